@@ -1,0 +1,75 @@
+//! The prescribed path of P: a polyline through via points, sampled by arc length.
+
+use nalgebra::Vector2;
+
+/// A validated polyline path in frame b.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Path {
+    /// Via points V_k, frame b [m].
+    pub via_b: Vec<Vector2<f64>>,
+    /// Labels of the via points (`V1`, …).
+    pub via_names: Vec<String>,
+    /// Number of samples, both ends included.
+    pub samples: usize,
+}
+
+/// One sample of the path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathSample {
+    /// Normalised arc length: 0 at the first via point, 1 at the last.
+    pub s: f64,
+    /// Position of P, frame b [m].
+    pub p_b: Vector2<f64>,
+}
+
+impl Path {
+    /// Cumulative arc length at every via point [m]; the first is 0.
+    fn cumulative(&self) -> Vec<f64> {
+        let mut acc = vec![0.0];
+        for w in self.via_b.windows(2) {
+            acc.push(acc.last().copied().unwrap_or(0.0) + (w[1] - w[0]).norm());
+        }
+        acc
+    }
+
+    /// Total length [m].
+    pub fn length(&self) -> f64 {
+        self.cumulative().last().copied().unwrap_or(0.0)
+    }
+
+    /// Normalised arc length of each via point.
+    pub fn via_s(&self) -> Vec<f64> {
+        let acc = self.cumulative();
+        let total = acc.last().copied().unwrap_or(1.0);
+        acc.iter().map(|a| a / total).collect()
+    }
+
+    /// The point at normalised arc length `s` ∈ [0, 1] (clamped).
+    pub fn point_at(&self, s: f64) -> Vector2<f64> {
+        let acc = self.cumulative();
+        let total = acc.last().copied().unwrap_or(0.0);
+        let target = s.clamp(0.0, 1.0) * total;
+        for (k, w) in self.via_b.windows(2).enumerate() {
+            let (s0, s1) = (acc[k], acc[k + 1]);
+            if target <= s1 || k + 2 == self.via_b.len() {
+                let f = ((target - s0) / (s1 - s0)).clamp(0.0, 1.0);
+                return w[0] + (w[1] - w[0]) * f;
+            }
+        }
+        self.via_b[0]
+    }
+
+    /// `samples` points equally spaced in arc length, the first and last via points included.
+    pub fn sample(&self) -> Vec<PathSample> {
+        let n = self.samples;
+        (0..n)
+            .map(|k| {
+                let s = k as f64 / (n - 1) as f64;
+                PathSample {
+                    s,
+                    p_b: self.point_at(s),
+                }
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,17 @@
+//! Output files: `results.csv`, `summary.json`, `summary.md` and the JSON lines of
+//! `cableloop solve`. Every file is written atomically ([`write_atomic`]).
+
+mod atomic;
+mod results;
+mod solve_json;
+mod summary;
+
+pub use atomic::write_atomic;
+pub use results::results_csv;
+pub use solve_json::{query_json, query_lines};
+pub use summary::{Summary, summary, summary_markdown};
+
+/// Radians to degrees, keeping `None` as `None`.
+pub(crate) fn deg(v: Option<f64>) -> Option<f64> {
+    v.map(f64::to_degrees)
+}

@@ -1,0 +1,104 @@
+//! Scene files: robot, path and study, read from TOML and validated.
+//!
+//! ```no_run
+//! let scene = cableloop::scene::Scene::load("scenes/cirp2018.toml").unwrap();
+//! assert_eq!(scene.robot.cables.len(), 3);
+//! ```
+
+mod file;
+mod validate;
+
+pub use file::{CableFile, LoopFile, PathFile, PlatformFile, SceneFile, StudyFile};
+
+use crate::model::{Path, Robot};
+use std::fmt;
+
+/// What a scene asks `cableloop run` to compute.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Study {
+    /// Loop tension differences δt = t2 − t1 [N], in the order given.
+    pub delta_t: Vec<f64>,
+}
+
+/// A validated scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    pub robot: Robot,
+    pub path: Path,
+    pub study: Study,
+}
+
+/// A scene that could not be read: the file, the field and the problem.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SceneError {
+    pub file: String,
+    /// Dotted path of the offending field (`platform.mass`, `cables[2].exit`), or a position
+    /// (`line 4, column 7`) for a syntax error.
+    pub field: String,
+    pub problem: String,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}: {}", self.file, self.field, self.problem)
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+impl Scene {
+    /// Reads and validates a scene file.
+    pub fn load(path: impl AsRef<std::path::Path>) -> Result<Self, SceneError> {
+        let path = path.as_ref();
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+            file: file.clone(),
+            field: "(file)".into(),
+            problem: format!("cannot read: {e}"),
+        })?;
+        Self::from_toml(&text, &file)
+    }
+
+    /// Parses and validates scene text; `file` names it in errors.
+    pub fn from_toml(text: &str, file: &str) -> Result<Self, SceneError> {
+        let raw = parse(text, file)?;
+        validate::validate(&raw).map_err(|(field, problem)| SceneError {
+            file: file.to_string(),
+            field,
+            problem,
+        })
+    }
+}
+
+/// Parses scene text into the unvalidated [`SceneFile`], naming the field on failure.
+pub fn parse(text: &str, file: &str) -> Result<SceneFile, SceneError> {
+    let err = |field: String, problem: String| SceneError {
+        file: file.to_string(),
+        field,
+        problem,
+    };
+    let de = toml::Deserializer::parse(text)
+        .map_err(|e| err(position(text, e.span()), e.message().to_string()))?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let field = e.path().to_string();
+        let inner = e.into_inner();
+        let field = if field == "." || field.is_empty() {
+            position(text, inner.span())
+        } else {
+            field
+        };
+        err(field, inner.message().to_string())
+    })
+}
+
+fn position(text: &str, span: Option<std::ops::Range<usize>>) -> String {
+    match span {
+        Some(r) => {
+            let before = &text[..r.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            format!("line {line}, column {column}")
+        }
+        None => "(document)".into(),
+    }
+}

@@ -1,0 +1,182 @@
+//! Validation of a parsed scene: every rule names the field it checks.
+
+use super::{Scene, SceneFile, Study};
+use crate::model::{Cable, CableLoop, Path, Robot};
+use nalgebra::Vector2;
+
+type Invalid = (String, String);
+
+/// Tolerance for "the anchor lies on the drum" and "exit points are distinct" [m].
+const GEOMETRY_TOL: f64 = 1e-9;
+
+fn fail<T>(field: impl Into<String>, problem: impl Into<String>) -> Result<T, Invalid> {
+    Err((field.into(), problem.into()))
+}
+
+fn finite(field: &str, v: f64) -> Result<f64, Invalid> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        fail(field, format!("must be a finite number, got {v}"))
+    }
+}
+
+fn positive(field: &str, v: f64) -> Result<f64, Invalid> {
+    finite(field, v)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        fail(field, format!("must be > 0, got {v}"))
+    }
+}
+
+fn point(field: &str, v: [f64; 2]) -> Result<Vector2<f64>, Invalid> {
+    for (k, c) in v.iter().enumerate() {
+        finite(&format!("{field}[{k}]"), *c)?;
+    }
+    Ok(Vector2::new(v[0], v[1]))
+}
+
+pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
+    let mass = positive("platform.mass", raw.platform.mass)?;
+    let h_p = point("platform.com", raw.platform.com)?;
+    let g_b = point("platform.gravity", raw.platform.gravity)?;
+    if g_b.norm() == 0.0 {
+        return fail("platform.gravity", "must not be zero");
+    }
+
+    if raw.cables.is_empty() {
+        return fail("cables", "at least one cable is needed");
+    }
+    let mut cables: Vec<Cable> = Vec::with_capacity(raw.cables.len());
+    for (i, c) in raw.cables.iter().enumerate() {
+        let f = |name: &str| format!("cables[{i}].{name}");
+        if c.name.trim().is_empty() {
+            return fail(f("name"), "must not be empty");
+        }
+        if let Some(j) = cables.iter().position(|o| o.name == c.name) {
+            return fail(f("name"), format!("`{}` is already the name of cables[{j}]", c.name));
+        }
+        let a_b = point(&f("exit"), c.exit)?;
+        if let Some(j) = cables.iter().position(|o| (o.a_b - a_b).norm() <= GEOMETRY_TOL) {
+            return fail(
+                f("exit"),
+                format!("exit point {:?} coincides with cables[{j}].exit", c.exit),
+            );
+        }
+        cables.push(Cable {
+            name: c.name.clone(),
+            a_b,
+            b_p: point(&f("anchor"), c.anchor)?,
+            stiffness: positive(&f("stiffness"), c.stiffness)?,
+        });
+    }
+
+    let mut loops: Vec<CableLoop> = Vec::with_capacity(raw.loops.len());
+    for (j, l) in raw.loops.iter().enumerate() {
+        let f = |name: &str| format!("loops[{j}].{name}");
+        let mut strands = [0usize; 2];
+        for (side, s) in l.strands.iter().enumerate() {
+            let field = f(&format!("strands[{side}]"));
+            let Some(i) = cables.iter().position(|c| &c.name == s) else {
+                return fail(field, format!("no cable is named `{s}`"));
+            };
+            if let Some(k) = loops.iter().position(|o| o.strands.contains(&i)) {
+                return fail(field, format!("cable `{s}` is already a strand of loops[{k}]"));
+            }
+            strands[side] = i;
+        }
+        if strands[0] == strands[1] {
+            return fail(f("strands"), "the two strands must be different cables");
+        }
+        let c_p = point(&f("drum_centre"), l.drum_centre)?;
+        let radius = positive(&f("drum_radius"), l.drum_radius)?;
+        for (side, &i) in strands.iter().enumerate() {
+            let dist = (cables[i].b_p - c_p).norm();
+            if (dist - radius).abs() > GEOMETRY_TOL {
+                return fail(
+                    format!("cables[{i}].anchor"),
+                    format!(
+                        "strand {} of loops[{j}] must leave the drum on its rim: \
+                         |anchor - drum_centre| = {dist} m but drum_radius = {radius} m",
+                        side + 1
+                    ),
+                );
+            }
+        }
+        let mid = (cables[strands[0]].b_p + cables[strands[1]].b_p) * 0.5;
+        if (mid - c_p).norm() > GEOMETRY_TOL {
+            return fail(
+                f("strands"),
+                format!(
+                    "the anchors of `{}` and `{}` must be diametrically opposite on the drum \
+                     (their midpoint is [{}, {}], the drum centre [{}, {}])",
+                    l.strands[0], l.strands[1], mid.x, mid.y, c_p.x, c_p.y
+                ),
+            );
+        }
+        loops.push(CableLoop {
+            name: l.name.clone().unwrap_or_else(|| format!("loop{}", j + 1)),
+            strands,
+            c_p,
+            radius,
+        });
+    }
+
+    let via = &raw.path.via;
+    if via.len() < 2 {
+        return fail("path.via", format!("needs at least 2 via points, got {}", via.len()));
+    }
+    let mut via_b: Vec<Vector2<f64>> = Vec::with_capacity(via.len());
+    for (k, v) in via.iter().enumerate() {
+        let p = point(&format!("path.via[{k}]"), *v)?;
+        if let Some(prev) = via_b.last()
+            && (p - prev).norm() <= GEOMETRY_TOL
+        {
+            return fail(
+                format!("path.via[{k}]"),
+                "repeats the previous via point (a zero-length segment)",
+            );
+        }
+        via_b.push(p);
+    }
+    let via_names = match &raw.path.via_names {
+        Some(names) if names.len() != via.len() => {
+            return fail(
+                "path.via_names",
+                format!("has {} names for {} via points", names.len(), via.len()),
+            );
+        }
+        Some(names) => names.clone(),
+        None => (1..=via.len()).map(|k| format!("V{k}")).collect(),
+    };
+    if raw.path.samples < 2 {
+        return fail("path.samples", format!("must be >= 2, got {}", raw.path.samples));
+    }
+
+    if raw.study.delta_t.is_empty() {
+        return fail("study.delta_t", "must list at least one value");
+    }
+    for (k, d) in raw.study.delta_t.iter().enumerate() {
+        finite(&format!("study.delta_t[{k}]"), *d)?;
+    }
+
+    Ok(Scene {
+        robot: Robot {
+            name: raw.name.clone().unwrap_or_else(|| "unnamed".into()),
+            mass,
+            h_p,
+            g_b,
+            cables,
+            loops,
+        },
+        path: Path {
+            via_b,
+            via_names,
+            samples: raw.path.samples,
+        },
+        study: Study {
+            delta_t: raw.study.delta_t.clone(),
+        },
+    })
+}

@@ -1,0 +1,42 @@
+//! Analytic solvers for the MP orientation (the paper's Sec. 4–5).
+//!
+//! - [`approach1`]: the geometrico-static model (Eq. 1–18), every equilibrium with its
+//!   tensions and stability.
+//! - [`approach2`]: the moment balance about the instantaneous centre of rotation (Eq. 19–31),
+//!   every real root of the degree-6 polynomial in tan(θ/2).
+//! - [`paper_system`]: the paper's seven equations (16a–17c), solved by Levenberg–Marquardt,
+//!   an independent check of Approach 1.
+//! - [`branch`]: choosing the physical branch and following it along a path (Sec. 5).
+
+pub mod approach1;
+pub mod approach2;
+pub mod branch;
+mod halftan;
+pub mod paper_system;
+
+pub use halftan::HalfTan;
+
+/// A robot that a solver cannot handle.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{approach} does not handle this robot: {reason}")]
+pub struct ArchitectureError {
+    pub approach: &'static str,
+    pub reason: String,
+}
+
+/// Wraps an angle to (−π, π].
+#[inline]
+pub fn wrap_angle(theta: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let mut t = theta.rem_euclid(TAU);
+    if t > PI {
+        t -= TAU;
+    }
+    t
+}
+
+/// Shortest signed angle from `b` to `a` [rad].
+#[inline]
+pub fn angle_diff(a: f64, b: f64) -> f64 {
+    wrap_angle(a - b)
+}

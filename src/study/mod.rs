@@ -1,0 +1,8 @@
+//! Studies built on the solvers: one pose with its physical branch ([`pose`]) and the scene's
+//! path study over every δt ([`path`]).
+
+pub mod path;
+pub mod pose;
+
+pub use path::{PathStudy, Track, ViaResult, run_path_study};
+pub use pose::{PoseAnswer, PoseQuery, parasitic, solve_pose, solve_query};

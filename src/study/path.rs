@@ -1,0 +1,117 @@
+//! The scene's study: every path sample for every δt, each branch followed continuously.
+
+use super::pose::{PoseAnswer, solve_pose};
+use crate::model::PathSample;
+use crate::scene::Scene;
+use crate::solvers::ArchitectureError;
+use rayon::prelude::*;
+
+/// One δt along the whole path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track {
+    pub delta_t: f64,
+    /// One answer per path sample, in path order.
+    pub answers: Vec<PoseAnswer>,
+}
+
+/// One via point, solved at the via point itself (not at the nearest sample).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ViaResult {
+    pub name: String,
+    /// Normalised arc length of the via point.
+    pub s: f64,
+    /// δt = 0.
+    pub natural: PoseAnswer,
+    /// One per study δt, in study order.
+    pub loaded: Vec<PoseAnswer>,
+}
+
+/// Everything `cableloop run` computes analytically.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathStudy {
+    pub samples: Vec<PathSample>,
+    /// δt = 0, the natural inclination θ_n.
+    pub natural: Track,
+    /// One per study δt, in study order.
+    pub loaded: Vec<Track>,
+    pub via: Vec<ViaResult>,
+}
+
+/// Follows one δt along the samples. Approach 1's branch starts at `start[0]` (θ_n at the same
+/// sample, or 0 for δt = 0) and then follows the previous sample's physical θ.
+fn follow(
+    scene: &Scene,
+    samples: &[PathSample],
+    delta_t: f64,
+    natural: Option<&Track>,
+) -> Result<Track, ArchitectureError> {
+    let mut answers: Vec<PoseAnswer> = Vec::with_capacity(samples.len());
+    let (mut ref1, mut ref2) = (0.0, None);
+    for (k, sample) in samples.iter().enumerate() {
+        if let Some(nat) = natural {
+            // Start from θ_n at the first sample, and fall back to it after a slack stretch.
+            let n = &nat.answers[k];
+            if k == 0 || answers.last().and_then(|a| a.theta1()).is_none() {
+                ref1 = n.theta1().unwrap_or(ref1);
+                ref2 = n.theta2().or(ref2);
+            }
+        }
+        let a = solve_pose(&scene.robot, &sample.p_b, delta_t, ref1, ref2)?;
+        ref1 = a.theta1().unwrap_or(ref1);
+        ref2 = a.theta2().or(ref2);
+        answers.push(a);
+    }
+    Ok(Track { delta_t, answers })
+}
+
+fn nearest_sample(samples: &[PathSample], s: f64) -> usize {
+    (0..samples.len())
+        .min_by(|&a, &b| (samples[a].s - s).abs().total_cmp(&(samples[b].s - s).abs()))
+        .unwrap_or(0)
+}
+
+/// Runs the scene's study: δt = 0 and every study δt along the path, and every via point.
+pub fn run_path_study(scene: &Scene) -> Result<PathStudy, ArchitectureError> {
+    let samples = scene.path.sample();
+    let natural = follow(scene, &samples, 0.0, None)?;
+    let loaded = scene
+        .study
+        .delta_t
+        .par_iter()
+        .map(|&d| {
+            if d == 0.0 {
+                Ok(natural.clone())
+            } else {
+                follow(scene, &samples, d, Some(&natural))
+            }
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let via_s = scene.path.via_s();
+    let mut via = Vec::with_capacity(via_s.len());
+    for (k, (&s, p_b)) in via_s.iter().zip(&scene.path.via_b).enumerate() {
+        let near = nearest_sample(&samples, s);
+        let pick = |track: &Track, fallback: f64| {
+            let a = &track.answers[near];
+            (a.theta1().unwrap_or(fallback), a.theta2())
+        };
+        let (r1, r2) = pick(&natural, 0.0);
+        let nat = solve_pose(&scene.robot, p_b, 0.0, r1, r2)?;
+        let mut per_dt = Vec::with_capacity(loaded.len());
+        for track in &loaded {
+            let (r1, r2) = pick(track, nat.theta1().unwrap_or(0.0));
+            per_dt.push(solve_pose(&scene.robot, p_b, track.delta_t, r1, r2)?);
+        }
+        via.push(ViaResult {
+            name: scene.path.via_names[k].clone(),
+            s,
+            natural: nat,
+            loaded: per_dt,
+        });
+    }
+    Ok(PathStudy {
+        samples,
+        natural,
+        loaded,
+        via,
+    })
+}

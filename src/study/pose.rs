@@ -1,0 +1,121 @@
+//! One pose: every equilibrium (Approach 1), every root (Approach 2), and the physical branch.
+
+use crate::model::Robot;
+use crate::solvers::approach1::{self, Equilibrium};
+use crate::solvers::{ArchitectureError, angle_diff, approach2, branch};
+use nalgebra::Vector2;
+
+/// Both approaches at one position of P and one δt, with the branch chosen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoseAnswer {
+    /// Position of P, frame b [m].
+    pub p_b: Vector2<f64>,
+    /// Loop tension difference [N].
+    pub delta_t: f64,
+    /// Every equilibrium of Approach 1, sorted by θ.
+    pub equilibria: Vec<Equilibrium>,
+    /// Index in `equilibria` of the physical (taut, stable) one on the followed branch.
+    pub physical: Option<usize>,
+    /// Where no equilibrium is physical: the cables the branch would need in compression.
+    pub slack: Vec<String>,
+    /// Approach 2's roots; `None` when the robot is not one Approach 2 handles.
+    pub approach2: Option<approach2::Solution>,
+    /// Index in `approach2.roots` of the root on the same branch.
+    pub root2: Option<usize>,
+}
+
+impl PoseAnswer {
+    /// Approach 1's physical equilibrium.
+    pub fn equilibrium(&self) -> Option<&Equilibrium> {
+        self.physical.map(|k| &self.equilibria[k])
+    }
+
+    /// θ of Approach 1's physical equilibrium [rad].
+    pub fn theta1(&self) -> Option<f64> {
+        self.equilibrium().map(|e| e.theta)
+    }
+
+    /// Approach 2's root on the same branch.
+    pub fn root2(&self) -> Option<approach2::Root> {
+        match (&self.approach2, self.root2) {
+            (Some(sol), Some(k)) => Some(sol.roots[k]),
+            _ => None,
+        }
+    }
+
+    /// θ of Approach 2's root on the same branch [rad].
+    pub fn theta2(&self) -> Option<f64> {
+        self.root2().map(|r| r.theta)
+    }
+}
+
+/// Solves one pose. `reference1` picks Approach 1's branch (nearest physical equilibrium);
+/// Approach 2's root is the one nearest to Approach 1's θ, or to `reference2` (else
+/// `reference1`) where Approach 1 has no physical equilibrium.
+pub fn solve_pose(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    delta_t: f64,
+    reference1: f64,
+    reference2: Option<f64>,
+) -> Result<PoseAnswer, ArchitectureError> {
+    let equilibria = approach1::solve(robot, p_b, delta_t)?;
+    let chosen = branch::physical(&equilibria, reference1);
+    let physical = chosen.and_then(|c| equilibria.iter().position(|e| std::ptr::eq(e, c)));
+    let slack = match chosen {
+        Some(_) => Vec::new(),
+        None => branch::would_be(&equilibria, reference1)
+            .map(|e| e.slack(robot))
+            .unwrap_or_default(),
+    };
+    let approach2 = approach2::solve(robot, p_b, delta_t).ok();
+    let target2 = chosen
+        .map(|e| e.theta)
+        .or(reference2)
+        .unwrap_or(reference1);
+    let root2 = approach2.as_ref().and_then(|sol| {
+        (0..sol.roots.len()).min_by(|&a, &b| {
+            angle_diff(sol.roots[a].theta, target2)
+                .abs()
+                .total_cmp(&angle_diff(sol.roots[b].theta, target2).abs())
+        })
+    });
+    Ok(PoseAnswer {
+        p_b: *p_b,
+        delta_t,
+        equilibria,
+        physical,
+        slack,
+        approach2,
+        root2,
+    })
+}
+
+/// θ_p = θ_m − θ_n (Eq. 32) for Approach 1 and Approach 2 [rad], where both ends exist.
+pub fn parasitic(natural: &PoseAnswer, loaded: &PoseAnswer) -> (Option<f64>, Option<f64>) {
+    let diff = |m: Option<f64>, n: Option<f64>| Some(angle_diff(m?, n?));
+    (
+        diff(loaded.theta1(), natural.theta1()),
+        diff(loaded.theta2(), natural.theta2()),
+    )
+}
+
+/// An isolated query (`cableloop solve`): θ_n at δt = 0 from θ = 0, then θ_m at δt from θ_n.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoseQuery {
+    pub natural: PoseAnswer,
+    pub loaded: PoseAnswer,
+}
+
+/// Solves P at `p_b` for δt = 0 (the branch nearest θ = 0) and for `delta_t` (the branch
+/// nearest that θ_n).
+pub fn solve_query(robot: &Robot, p_b: &Vector2<f64>, delta_t: f64) -> Result<PoseQuery, ArchitectureError> {
+    let natural = solve_pose(robot, p_b, 0.0, 0.0, None)?;
+    let loaded = if delta_t == 0.0 {
+        natural.clone()
+    } else {
+        let r1 = natural.theta1().unwrap_or(0.0);
+        solve_pose(robot, p_b, delta_t, r1, natural.theta2())?
+    };
+    Ok(PoseQuery { natural, loaded })
+}
