@@ -115,6 +115,32 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
                 ),
             );
         }
+        // Eq. (9)–(12) take the loop's moment on the drum as r (t_second − t_first): the first
+        // strand must pull the drum clockwise and the second counter-clockwise. Checked with
+        // the MP level (θ = 0) at the first via point.
+        if let Some(v) = raw.path.via.first() {
+            let p_b = Vector2::new(v[0], v[1]);
+            for (side, &i) in strands.iter().enumerate() {
+                let c = &cables[i];
+                let arm = c.b_p - c_p;
+                let pull = c.a_b - p_b - c.b_p;
+                let turn = arm.x * pull.y - arm.y * pull.x;
+                let wanted = if side == 0 { -1.0 } else { 1.0 };
+                if turn * wanted <= 0.0 {
+                    return fail(
+                        f("strands"),
+                        format!(
+                            "strand `{}` turns the drum {} but the {} strand must turn it {} \
+                             (δt = t_second − t_first); swap the strands",
+                            c.name,
+                            if turn < 0.0 { "clockwise" } else { "counter-clockwise" },
+                            if side == 0 { "first" } else { "second" },
+                            if side == 0 { "clockwise" } else { "counter-clockwise" },
+                        ),
+                    );
+                }
+            }
+        }
         loops.push(CableLoop {
             name: l.name.clone().unwrap_or_else(|| format!("loop{}", j + 1)),
             strands,

@@ -1,0 +1,173 @@
+//! The `cableloop` command line: files, JSON lines, exit statuses.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml");
+
+fn cableloop(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cableloop"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn lines(out: &Output) -> Vec<serde_json::Value> {
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn run_writes_results_and_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let r = cableloop(&["run", SCENE, "--out", out.to_str().unwrap()]);
+    assert_eq!(r.status.code(), Some(0), "{}", String::from_utf8_lossy(&r.stderr));
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(header.starts_with(
+        "s,px,py,delta_t,theta1_deg,theta2_deg,thetap1_deg,thetap2_deg,t1,t2,t3,l1,l2,l3,taut,stable"
+    ));
+    // 301 samples × 5 δt, plus the header.
+    assert_eq!(csv.lines().count(), 1 + 301 * 5);
+    assert!(!csv.contains("NaN") && !csv.to_lowercase().contains("inf"));
+    let first = csv.lines().nth(1).unwrap();
+    assert!(first.starts_with("0,-1,0,0,"), "{first}");
+    let last = csv.lines().last().unwrap();
+    assert!(last.starts_with("1,1,0,40,"), "{last}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["via"].as_array().unwrap().len(), 7 * 5);
+    assert_eq!(summary["path"].as_array().unwrap().len(), 5);
+    assert!(out.join("summary.md").exists());
+    // Nothing but the three files: the temporary files were renamed.
+    let names: Vec<_> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names.len(), 3, "{names:?}");
+}
+
+#[test]
+fn solve_prints_one_line_per_point_and_delta_t() {
+    let r = cableloop(&["solve", SCENE, "--at", "0,1", "--at=-1,0.65", "--delta-t", "0", "--delta-t", "20"]);
+    assert_eq!(r.status.code(), Some(0), "{}", String::from_utf8_lossy(&r.stderr));
+    let v = lines(&r);
+    assert_eq!(v.len(), 4);
+    assert_eq!(v[0]["p"], serde_json::json!([0.0, 1.0]));
+    assert_eq!(v[0]["delta_t"], 0.0);
+    assert!(v[0].get("parasitic").is_none());
+    assert_eq!(v[1]["delta_t"], 20.0);
+    let a1 = &v[1]["approach1"];
+    assert_eq!(a1["taut"], true);
+    assert_eq!(a1["stable"], true);
+    assert_eq!(a1["tensions"].as_array().unwrap().len(), 3);
+    assert_eq!(a1["lengths"].as_array().unwrap().len(), 3);
+    assert!(a1["equilibria"].as_array().unwrap().len() >= 2);
+    let a2 = &v[1]["approach2"];
+    assert!(a2["roots_deg"].as_array().unwrap().len() >= 1);
+    assert_eq!(a2["icr"].as_array().unwrap().len(), 2);
+    // θp = θm − θn; at V4 θn = 0, so θp equals θm.
+    let p1 = v[1]["parasitic"]["approach1_deg"].as_f64().unwrap();
+    assert!((p1 - a1["theta_deg"].as_f64().unwrap()).abs() < 1e-9);
+    // δt = t2 − t1 in the tensions.
+    let t = a1["tensions"].as_array().unwrap();
+    assert!((t[1].as_f64().unwrap() - t[0].as_f64().unwrap() - 20.0).abs() < 1e-9);
+    assert_eq!(v[2]["p"], serde_json::json!([-1.0, 0.65]));
+}
+
+#[test]
+fn solve_defaults_to_the_study_and_reads_points() {
+    let dir = tempfile::tempdir().unwrap();
+    let pts = dir.path().join("p.csv");
+    std::fs::write(&pts, "x,y\n0.0,1.0\n0.5, 0.8\n\n").unwrap();
+    let r = cableloop(&["solve", SCENE, "--points", pts.to_str().unwrap()]);
+    assert_eq!(r.status.code(), Some(0));
+    let v = lines(&r);
+    assert_eq!(v.len(), 2 * 5);
+    assert_eq!(v[6]["p"], serde_json::json!([0.5, 0.8]));
+}
+
+#[test]
+fn slack_pose_exits_3_and_names_the_cable() {
+    let r = cableloop(&["solve", SCENE, "--at", "1,0", "--at", "0,1", "--delta-t", "40"]);
+    assert_eq!(r.status.code(), Some(3));
+    let v = lines(&r);
+    assert_eq!(v.len(), 2);
+    assert_eq!(v[0]["approach1"]["taut"], false);
+    assert_eq!(v[0]["approach1"]["slack"], serde_json::json!(["C1"]));
+    assert!(v[0]["approach1"]["theta_deg"].is_null());
+    assert_eq!(v[1]["approach1"]["taut"], true);
+}
+
+fn assert_bad_input(args: &[&str], needle: &str) {
+    let r = cableloop(args);
+    assert_eq!(r.status.code(), Some(2), "{args:?}");
+    assert!(r.stdout.is_empty(), "{args:?}: stdout not empty");
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(err.contains(needle), "{args:?}: {err}");
+}
+
+#[test]
+fn bad_input_exits_2_with_a_clear_message_and_no_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("x.toml");
+    let text = std::fs::read_to_string(SCENE).unwrap().replacen("mass = 12.0", "mass = -12", 1);
+    std::fs::write(&bad, text).unwrap();
+    let out = dir.path().join("never");
+    assert_bad_input(
+        &["run", bad.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        "x.toml: platform.mass: must be > 0, got -12",
+    );
+    assert!(!out.exists(), "a bad scene wrote output");
+    assert_bad_input(&["solve", bad.to_str().unwrap(), "--at", "0,1"], "platform.mass");
+    assert_bad_input(&["solve", SCENE, "--at", "0;1"], "expected X,Y");
+    assert_bad_input(&["solve", SCENE, "--at", "0,nan"], "not a finite number");
+    assert_bad_input(&["solve", SCENE], "give at least one --at");
+    assert_bad_input(&["solve", SCENE, "--at", "0,1", "--delta-t", "inf"], "--delta-t");
+    let pts = dir.path().join("p.csv");
+    std::fs::write(&pts, "x,y\n0,1\n2,abc\n").unwrap();
+    assert_bad_input(&["solve", SCENE, "--points", pts.to_str().unwrap()], "p.csv: line 3");
+    assert_bad_input(&["solve", SCENE, "--points", "/no/such.csv"], "cannot read");
+    assert_bad_input(&["frobnicate"], "unrecognized subcommand");
+    assert_bad_input(&["run", "/no/such/scene.toml"], "/no/such/scene.toml: (file): cannot read");
+}
+
+#[test]
+fn unsupported_architecture_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let four = dir.path().join("four.toml");
+    let text = std::fs::read_to_string(SCENE).unwrap().replacen(
+        "[[loops]]",
+        "[[cables]]\nname = \"C4\"\nexit = [0.0, 3.5]\nanchor = [0.0, 0.3]\n\n[[loops]]",
+        1,
+    );
+    std::fs::write(&four, text).unwrap();
+    assert_bad_input(
+        &["run", four.to_str().unwrap(), "--out", dir.path().join("o").to_str().unwrap()],
+        "Approach 1 does not handle this robot: it needs plain cables + loops = 2",
+    );
+}
+
+#[test]
+fn help_on_every_subcommand_has_an_example() {
+    for sub in [&["--help"][..], &["run", "--help"], &["solve", "--help"]] {
+        let r = cableloop(sub);
+        assert_eq!(r.status.code(), Some(0));
+        let text = String::from_utf8_lossy(&r.stdout);
+        assert!(text.contains("Example:") && text.contains("cableloop"), "{sub:?}: {text}");
+    }
+}
+
+#[test]
+fn run_default_out_dir_is_out_slash_stem() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("mine.toml");
+    std::fs::copy(SCENE, &scene).unwrap();
+    let r = Command::new(env!("CARGO_BIN_EXE_cableloop"))
+        .args(["run", "mine.toml"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(0));
+    assert!(Path::new(&dir.path().join("out/mine/results.csv")).exists());
+}
