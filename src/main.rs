@@ -30,10 +30,12 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Runs the scene's whole study along its path: writes results.csv, summary.json, summary.md.
-    #[command(after_help = "Example:\n  cableloop run scenes/cirp2018.toml --out out/cirp2018\n\n\
+    #[command(
+        after_help = "Example:\n  cableloop run scenes/cirp2018.toml --out out/cirp2018\n\n\
         Writes DIR/results.csv (one row per path sample and δt), DIR/summary.json (per via point \
         and δt, plus maxima along the path) and DIR/summary.md (the same as tables). Default \
-        DIR: out/<scene file stem>/. Exit status: 0 done, 2 bad scene or arguments.")]
+        DIR: out/<scene file stem>/. Exit status: 0 done, 2 bad scene or arguments."
+    )]
     Run {
         /// Scene file (TOML).
         scene: PathBuf,
@@ -42,11 +44,13 @@ enum Command {
         out: Option<PathBuf>,
     },
     /// Solves given positions of P: one JSON object per point and δt on stdout.
-    #[command(after_help = "Example:\n  cableloop solve scenes/cirp2018.toml --at 0,1 --at=-1,0.65 --delta-t 0 --delta-t 20\n  \
+    #[command(
+        after_help = "Example:\n  cableloop solve scenes/cirp2018.toml --at 0,1 --at=-1,0.65 --delta-t 0 --delta-t 20\n  \
         cableloop solve scenes/cirp2018.toml --points poses.csv\n\n\
         Exit status: 0 all poses taut and stable, 2 bad scene or arguments (nothing on stdout), \
         3 some pose has no taut, stable equilibrium (its line says \"taut\":false and names the \
-        slack cables; the other lines are still printed).")]
+        slack cables; the other lines are still printed)."
+    )]
     Solve {
         /// Scene file (TOML).
         scene: PathBuf,
@@ -138,9 +142,14 @@ fn run(scene_path: &Path, out: Option<PathBuf>) -> Result<u8, Failure> {
     }
     let slack: usize = summary.path.iter().map(|r| r.slack_samples).sum();
     if slack > 0 {
-        eprintln!("cableloop: {slack} path sample(s) have no taut, stable equilibrium (see results.csv `slack`)");
+        eprintln!(
+            "cableloop: {slack} path sample(s) have no taut, stable equilibrium (see results.csv `slack`)"
+        );
     }
-    eprintln!("cableloop: wrote {}/{{results.csv,summary.json,summary.md}}", dir.display());
+    eprintln!(
+        "cableloop: wrote {}/{{results.csv,summary.json,summary.md}}",
+        dir.display()
+    );
     Ok(0)
 }
 
@@ -181,7 +190,9 @@ fn solve(
         all.extend(read_points(&file)?);
     }
     if all.is_empty() {
-        return Err(bad("solve: give at least one --at X,Y or --points FILE.csv"));
+        return Err(bad(
+            "solve: give at least one --at X,Y or --points FILE.csv",
+        ));
     }
     if let Some(d) = delta_t.iter().find(|d| !d.is_finite()) {
         return Err(bad(format!("--delta-t: must be a finite number, got {d}")));
@@ -193,31 +204,8 @@ fn solve(
     };
     let queries: Vec<Vec<PoseQuery>> = all
         .par_iter()
-        .map(|p| {
-            let p_b = Vector2::new(p[0], p[1]);
-            let natural = study::solve_pose(&scene.robot, &p_b, 0.0, 0.0, None)?;
-            deltas
-                .iter()
-                .map(|&d| {
-                    let loaded = if d == 0.0 {
-                        natural.clone()
-                    } else {
-                        study::solve_pose(
-                            &scene.robot,
-                            &p_b,
-                            d,
-                            natural.theta1().unwrap_or(0.0),
-                            natural.theta2(),
-                        )?
-                    };
-                    Ok(PoseQuery {
-                        natural: natural.clone(),
-                        loaded,
-                    })
-                })
-                .collect()
-        })
-        .collect::<Result<_, cableloop::solvers::ArchitectureError>>()
+        .map(|p| study::solve_point(&scene.robot, &Vector2::new(p[0], p[1]), &deltas))
+        .collect::<Result<_, _>>()
         .map_err(bad)?;
     let flat: Vec<PoseQuery> = queries.into_iter().flatten().collect();
     let (text, all_ok) = report::query_lines(&scene.robot, &flat);

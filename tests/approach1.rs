@@ -87,7 +87,13 @@ fn seven_equations_by_levenberg_marquardt_agree() {
                     let sol = paper_system::solve_from(&scene.robot, &s.p_b, d, &x0);
                     let err = angle_diff(sol.theta, e.theta).abs();
                     worst = worst.max(err);
-                    assert!(err < 1e-9, "LM θ {} vs {} (δt={d}, s={})", sol.theta, e.theta, s.s);
+                    assert!(
+                        err < 1e-9,
+                        "LM θ {} vs {} (δt={d}, s={})",
+                        sol.theta,
+                        e.theta,
+                        s.s
+                    );
                     for (a, b) in sol.tensions.iter().zip(&e.tensions) {
                         assert!((a - b).abs() < 1e-6 * b.abs().max(1.0));
                     }
@@ -199,7 +205,10 @@ fn architectures_handled_and_refused() {
         assert!(balance(&scene.robot, &p_b, e.theta, &e.tensions, 0.0) < 1e-10);
     }
     let err = cableloop::solvers::approach2::solve(&scene.robot, &p_b, 0.0).unwrap_err();
-    assert!(err.to_string().contains("0 loop(s) and 2 plain cable(s)"), "{err}");
+    assert!(
+        err.to_string().contains("0 loop(s) and 2 plain cable(s)"),
+        "{err}"
+    );
 
     let four = common::OTHER_ROBOT.replacen(
         "[[loops]]",
@@ -209,9 +218,15 @@ fn architectures_handled_and_refused() {
     let scene = cableloop::scene::Scene::from_toml(&four, "four.toml").unwrap();
     assert_eq!(scene.robot.cables.len(), 4);
     let err = approach1::solve(&scene.robot, &p_b, 0.0).unwrap_err();
-    assert!(err.to_string().contains("2 plain cable(s) and 1 loop(s)"), "{err}");
+    assert!(
+        err.to_string().contains("2 plain cable(s) and 1 loop(s)"),
+        "{err}"
+    );
     let err = cableloop::solvers::approach2::solve(&scene.robot, &p_b, 0.0).unwrap_err();
-    assert!(err.to_string().contains("1 loop(s) and 2 plain cable(s)"), "{err}");
+    assert!(
+        err.to_string().contains("1 loop(s) and 2 plain cable(s)"),
+        "{err}"
+    );
 }
 
 fn random_design() -> impl Strategy<Value = (Robot, Vector2<f64>, f64)> {

@@ -43,7 +43,9 @@ fn direct_roots(robot: &Robot, p_b: &Vector2<f64>, d: f64) -> Vec<f64> {
     for k in 0..n {
         let step = 2.0 * PI / n as f64;
         let (mut a, mut b) = (-PI + step * (k as f64 + 0.5), -PI + step * (k as f64 + 1.5));
-        let (Some(mut fa), Some(fb)) = (f(a), f(b)) else { continue };
+        let (Some(mut fa), Some(fb)) = (f(a), f(b)) else {
+            continue;
+        };
         if fa == 0.0 {
             out.push(a);
             continue;
@@ -113,7 +115,9 @@ fn icr_equals_the_geometric_line_intersection() {
     for scene in [common::cirp2018(), common::other()] {
         for s in scene.path.sample().iter().step_by(7) {
             for theta in [-2.0, -0.3, 0.0, 0.2, 1.1, 3.0] {
-                let i = approach2::icr(&scene.robot, &s.p_b, theta).unwrap().unwrap();
+                let i = approach2::icr(&scene.robot, &s.p_b, theta)
+                    .unwrap()
+                    .unwrap();
                 let j = line_intersection(&scene.robot, &s.p_b, theta).unwrap();
                 assert!((i - j).norm() < 1e-9 * j.norm().max(1.0), "{i} vs {j}");
             }
@@ -144,7 +148,11 @@ fn coefficients_reproduce_eq_19_times_denominator() {
         let i = approach2::icr(&scene.robot, &p_b, theta).unwrap().unwrap();
         let h = p_b + rot * scene.robot.h_p;
         let eq19 = 0.04 * 12.0 + cross(&(h - i), &(scene.robot.g_b * scene.robot.mass));
-        assert!((poly - d * eq19).abs() < 1e-10 * (d * eq19).abs().max(1.0), "{poly} vs {}", d * eq19);
+        assert!(
+            (poly - d * eq19).abs() < 1e-10 * (d * eq19).abs().max(1.0),
+            "{poly} vs {}",
+            d * eq19
+        );
     }
 }
 
@@ -159,7 +167,11 @@ fn theta_pi_root_from_the_vanishing_leading_coefficient() {
     let p_b = Vector2::new(0.0, 1.0);
     let sol = approach2::solve(&scene.robot, &p_b, 0.0).unwrap();
     let cmax = sol.coefficients.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-    assert!(sol.coefficients[6].abs() < 1e-13 * cmax, "{:?}", sol.coefficients);
+    assert!(
+        sol.coefficients[6].abs() < 1e-13 * cmax,
+        "{:?}",
+        sol.coefficients
+    );
     let thetas: Vec<f64> = sol.roots.iter().map(|r| r.theta).collect();
     assert_eq!(thetas.len(), 2, "{thetas:?}");
     assert!(thetas[0].abs() < 1e-12);

@@ -24,7 +24,12 @@ fn run_writes_results_and_summary() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("o");
     let r = cableloop(&["run", SCENE, "--out", out.to_str().unwrap()]);
-    assert_eq!(r.status.code(), Some(0), "{}", String::from_utf8_lossy(&r.stderr));
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
     let header = csv.lines().next().unwrap();
     assert!(header.starts_with(
@@ -43,14 +48,32 @@ fn run_writes_results_and_summary() {
     assert_eq!(summary["path"].as_array().unwrap().len(), 5);
     assert!(out.join("summary.md").exists());
     // Nothing but the three files: the temporary files were renamed.
-    let names: Vec<_> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(names.len(), 3, "{names:?}");
 }
 
 #[test]
 fn solve_prints_one_line_per_point_and_delta_t() {
-    let r = cableloop(&["solve", SCENE, "--at", "0,1", "--at=-1,0.65", "--delta-t", "0", "--delta-t", "20"]);
-    assert_eq!(r.status.code(), Some(0), "{}", String::from_utf8_lossy(&r.stderr));
+    let r = cableloop(&[
+        "solve",
+        SCENE,
+        "--at",
+        "0,1",
+        "--at=-1,0.65",
+        "--delta-t",
+        "0",
+        "--delta-t",
+        "20",
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
     let v = lines(&r);
     assert_eq!(v.len(), 4);
     assert_eq!(v[0]["p"], serde_json::json!([0.0, 1.0]));
@@ -64,7 +87,7 @@ fn solve_prints_one_line_per_point_and_delta_t() {
     assert_eq!(a1["lengths"].as_array().unwrap().len(), 3);
     assert!(a1["equilibria"].as_array().unwrap().len() >= 2);
     let a2 = &v[1]["approach2"];
-    assert!(a2["roots_deg"].as_array().unwrap().len() >= 1);
+    assert!(!a2["roots_deg"].as_array().unwrap().is_empty());
     assert_eq!(a2["icr"].as_array().unwrap().len(), 2);
     // θp = θm − θn; at V4 θn = 0, so θp equals θm.
     let p1 = v[1]["parasitic"]["approach1_deg"].as_f64().unwrap();
@@ -89,7 +112,16 @@ fn solve_defaults_to_the_study_and_reads_points() {
 
 #[test]
 fn slack_pose_exits_3_and_names_the_cable() {
-    let r = cableloop(&["solve", SCENE, "--at", "1,0", "--at", "0,1", "--delta-t", "40"]);
+    let r = cableloop(&[
+        "solve",
+        SCENE,
+        "--at",
+        "1,0",
+        "--at",
+        "0,1",
+        "--delta-t",
+        "40",
+    ]);
     assert_eq!(r.status.code(), Some(3));
     let v = lines(&r);
     assert_eq!(v.len(), 2);
@@ -111,7 +143,9 @@ fn assert_bad_input(args: &[&str], needle: &str) {
 fn bad_input_exits_2_with_a_clear_message_and_no_output() {
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("x.toml");
-    let text = std::fs::read_to_string(SCENE).unwrap().replacen("mass = 12.0", "mass = -12", 1);
+    let text = std::fs::read_to_string(SCENE)
+        .unwrap()
+        .replacen("mass = 12.0", "mass = -12", 1);
     std::fs::write(&bad, text).unwrap();
     let out = dir.path().join("never");
     assert_bad_input(
@@ -119,17 +153,29 @@ fn bad_input_exits_2_with_a_clear_message_and_no_output() {
         "x.toml: platform.mass: must be > 0, got -12",
     );
     assert!(!out.exists(), "a bad scene wrote output");
-    assert_bad_input(&["solve", bad.to_str().unwrap(), "--at", "0,1"], "platform.mass");
+    assert_bad_input(
+        &["solve", bad.to_str().unwrap(), "--at", "0,1"],
+        "platform.mass",
+    );
     assert_bad_input(&["solve", SCENE, "--at", "0;1"], "expected X,Y");
     assert_bad_input(&["solve", SCENE, "--at", "0,nan"], "not a finite number");
     assert_bad_input(&["solve", SCENE], "give at least one --at");
-    assert_bad_input(&["solve", SCENE, "--at", "0,1", "--delta-t", "inf"], "--delta-t");
+    assert_bad_input(
+        &["solve", SCENE, "--at", "0,1", "--delta-t", "inf"],
+        "--delta-t",
+    );
     let pts = dir.path().join("p.csv");
     std::fs::write(&pts, "x,y\n0,1\n2,abc\n").unwrap();
-    assert_bad_input(&["solve", SCENE, "--points", pts.to_str().unwrap()], "p.csv: line 3");
+    assert_bad_input(
+        &["solve", SCENE, "--points", pts.to_str().unwrap()],
+        "p.csv: line 3",
+    );
     assert_bad_input(&["solve", SCENE, "--points", "/no/such.csv"], "cannot read");
     assert_bad_input(&["frobnicate"], "unrecognized subcommand");
-    assert_bad_input(&["run", "/no/such/scene.toml"], "/no/such/scene.toml: (file): cannot read");
+    assert_bad_input(
+        &["run", "/no/such/scene.toml"],
+        "/no/such/scene.toml: (file): cannot read",
+    );
 }
 
 #[test]
@@ -143,7 +189,12 @@ fn unsupported_architecture_is_refused() {
     );
     std::fs::write(&four, text).unwrap();
     assert_bad_input(
-        &["run", four.to_str().unwrap(), "--out", dir.path().join("o").to_str().unwrap()],
+        &[
+            "run",
+            four.to_str().unwrap(),
+            "--out",
+            dir.path().join("o").to_str().unwrap(),
+        ],
         "Approach 1 does not handle this robot: it needs plain cables + loops = 2",
     );
 }
@@ -154,7 +205,10 @@ fn help_on_every_subcommand_has_an_example() {
         let r = cableloop(sub);
         assert_eq!(r.status.code(), Some(0));
         let text = String::from_utf8_lossy(&r.stdout);
-        assert!(text.contains("Example:") && text.contains("cableloop"), "{sub:?}: {text}");
+        assert!(
+            text.contains("Example:") && text.contains("cableloop"),
+            "{sub:?}: {text}"
+        );
     }
 }
 

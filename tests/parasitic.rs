@@ -19,11 +19,23 @@ fn parasitic_inclination_grows_with_delta_t_at_every_via_point() {
             }
             let (p1, p2) = cableloop::study::parasitic(&v.natural, a);
             let p2 = p2.unwrap();
-            assert!(p2 > prev.1, "{} δt={}: θp2 {p2} after {}", v.name, a.delta_t, prev.1);
+            assert!(
+                p2 > prev.1,
+                "{} δt={}: θp2 {p2} after {}",
+                v.name,
+                a.delta_t,
+                prev.1
+            );
             prev.1 = p2;
             // Approach 1 has no answer where a cable goes slack (V7 at 40 N).
             if let Some(p1) = p1 {
-                assert!(p1 > prev.0, "{} δt={}: θp1 {p1} after {}", v.name, a.delta_t, prev.0);
+                assert!(
+                    p1 > prev.0,
+                    "{} δt={}: θp1 {p1} after {}",
+                    v.name,
+                    a.delta_t,
+                    prev.0
+                );
                 prev.0 = p1;
             }
         }
@@ -69,7 +81,11 @@ fn branches_are_followed_continuously() {
     for track in std::iter::once(&study.natural).chain(&study.loaded) {
         let thetas: Vec<f64> = track.answers.iter().filter_map(|a| a.theta1()).collect();
         for w in thetas.windows(2) {
-            assert!((w[1] - w[0]).abs().to_degrees() < 0.5, "δt={}: jump {w:?}", track.delta_t);
+            assert!(
+                (w[1] - w[0]).abs().to_degrees() < 0.5,
+                "δt={}: jump {w:?}",
+                track.delta_t
+            );
         }
     }
 }

@@ -5,14 +5,17 @@ mod common;
 use cableloop::scene::Scene;
 
 fn broken(from: &str, to: &str) -> String {
-    let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml"))
-        .unwrap();
+    let base =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml"))
+            .unwrap();
     assert!(base.contains(from), "test setup: `{from}` not in the scene");
     base.replacen(from, to, 1)
 }
 
 fn error(text: &str) -> String {
-    Scene::from_toml(text, "scenes/x.toml").unwrap_err().to_string()
+    Scene::from_toml(text, "scenes/x.toml")
+        .unwrap_err()
+        .to_string()
 }
 
 #[test]
@@ -29,34 +32,129 @@ fn the_default_scene_is_table_1() {
 #[test]
 fn each_rule_names_file_field_and_problem() {
     let cases: &[(&str, &str, &str)] = &[
-        ("mass = 12.0", "mass = -12", "scenes/x.toml: platform.mass: must be > 0, got -12"),
-        ("mass = 12.0", "mass = nan", "scenes/x.toml: platform.mass: must be a finite number"),
-        ("com = [0.0, -0.3]", "com = [inf, -0.3]", "platform.com[0]: must be a finite number"),
-        ("gravity = [0.0, -9.81]", "gravity = [0.0, 0.0]", "platform.gravity: must not be zero"),
-        ("exit = [-1.97, 3.0]", "exit = [-2.03, 3.0]", "cables[1].exit: exit point [-2.03, 3.0] coincides with cables[0].exit"),
-        ("name = \"C2\"", "name = \"C1\"", "cables[1].name: `C1` is already the name of cables[0]"),
-        ("name = \"C3\"", "name = \" \"", "cables[2].name: must not be empty"),
-        ("anchor = [0.25, 0.25]", "anchor = [0.25, 0.25]\nstiffness = 0", "cables[2].stiffness: must be > 0, got 0"),
-        ("strands = [\"C1\", \"C2\"]", "strands = [\"C1\", \"C4\"]", "loops[0].strands[1]: no cable is named `C4`"),
-        ("strands = [\"C1\", \"C2\"]", "strands = [\"C1\", \"C1\"]", "loops[0].strands: the two strands must be different cables"),
-        ("strands = [\"C1\", \"C2\"]", "strands = [\"C2\", \"C1\"]", "loops[0].strands: strand `C2` turns the drum counter-clockwise but the first strand must turn it clockwise"),
-        ("drum_radius = 0.03 ", "drum_radius = -0.03 ", "loops[0].drum_radius: must be > 0, got -0.03"),
-        ("drum_radius = 0.03 ", "drum_radius = 0.031 ", "cables[0].anchor: strand 1 of loops[0] must leave the drum on its rim"),
-        ("drum_centre = [-0.25, 0.25]", "drum_centre = [-0.25, 0.28]", "cables[0].anchor: strand 1 of loops[0] must leave the drum on its rim"),
-        ("anchor = [-0.22, 0.25]", "anchor = [-0.25, 0.28]", "loops[0].strands: the anchors of `C1` and `C2` must be diametrically opposite"),
-        ("samples = 301", "samples = 1", "path.samples: must be >= 2, got 1"),
-        ("via = [[-1.0, 0.0], [-1.0, 0.65],", "via = [[-1.0, 0.0], [-1.0, 0.0],", "path.via[1]: repeats the previous via point"),
-        ("via = [[-1.0, 0.0], [-1.0, 0.65], [-0.65, 1.0], [0.0, 1.0], [0.65, 1.0], [1.0, 0.65], [1.0, 0.0]]", "via = [[-1.0, 0.0]]", "path.via: needs at least 2 via points, got 1"),
-        ("samples = 301", "samples = 301\nvia_names = [\"a\"]", "path.via_names: has 1 names for 7 via points"),
-        ("delta_t = [0.0, 5.0, 10.0, 20.0, 40.0]", "delta_t = []", "study.delta_t: must list at least one value"),
-        ("delta_t = [0.0, 5.0, 10.0, 20.0, 40.0]", "delta_t = [0.0, inf]", "study.delta_t[1]: must be a finite number"),
-        ("mass = 12.0", "masss = 12.0", "scenes/x.toml: platform.masss: unknown field `masss`, expected one of `mass`"),
-        ("mass = 12.0", "mass = \"heavy\"", "scenes/x.toml: platform.mass: invalid type: string \"heavy\", expected f64"),
+        (
+            "mass = 12.0",
+            "mass = -12",
+            "scenes/x.toml: platform.mass: must be > 0, got -12",
+        ),
+        (
+            "mass = 12.0",
+            "mass = nan",
+            "scenes/x.toml: platform.mass: must be a finite number",
+        ),
+        (
+            "com = [0.0, -0.3]",
+            "com = [inf, -0.3]",
+            "platform.com[0]: must be a finite number",
+        ),
+        (
+            "gravity = [0.0, -9.81]",
+            "gravity = [0.0, 0.0]",
+            "platform.gravity: must not be zero",
+        ),
+        (
+            "exit = [-1.97, 3.0]",
+            "exit = [-2.03, 3.0]",
+            "cables[1].exit: exit point [-2.03, 3.0] coincides with cables[0].exit",
+        ),
+        (
+            "name = \"C2\"",
+            "name = \"C1\"",
+            "cables[1].name: `C1` is already the name of cables[0]",
+        ),
+        (
+            "name = \"C3\"",
+            "name = \" \"",
+            "cables[2].name: must not be empty",
+        ),
+        (
+            "anchor = [0.25, 0.25]",
+            "anchor = [0.25, 0.25]\nstiffness = 0",
+            "cables[2].stiffness: must be > 0, got 0",
+        ),
+        (
+            "strands = [\"C1\", \"C2\"]",
+            "strands = [\"C1\", \"C4\"]",
+            "loops[0].strands[1]: no cable is named `C4`",
+        ),
+        (
+            "strands = [\"C1\", \"C2\"]",
+            "strands = [\"C1\", \"C1\"]",
+            "loops[0].strands: the two strands must be different cables",
+        ),
+        (
+            "strands = [\"C1\", \"C2\"]",
+            "strands = [\"C2\", \"C1\"]",
+            "loops[0].strands: strand `C2` turns the drum counter-clockwise but the first strand must turn it clockwise",
+        ),
+        (
+            "drum_radius = 0.03 ",
+            "drum_radius = -0.03 ",
+            "loops[0].drum_radius: must be > 0, got -0.03",
+        ),
+        (
+            "drum_radius = 0.03 ",
+            "drum_radius = 0.031 ",
+            "cables[0].anchor: strand 1 of loops[0] must leave the drum on its rim",
+        ),
+        (
+            "drum_centre = [-0.25, 0.25]",
+            "drum_centre = [-0.25, 0.28]",
+            "cables[0].anchor: strand 1 of loops[0] must leave the drum on its rim",
+        ),
+        (
+            "anchor = [-0.22, 0.25]",
+            "anchor = [-0.25, 0.28]",
+            "loops[0].strands: the anchors of `C1` and `C2` must be diametrically opposite",
+        ),
+        (
+            "samples = 301",
+            "samples = 1",
+            "path.samples: must be >= 2, got 1",
+        ),
+        (
+            "via = [[-1.0, 0.0], [-1.0, 0.65],",
+            "via = [[-1.0, 0.0], [-1.0, 0.0],",
+            "path.via[1]: repeats the previous via point",
+        ),
+        (
+            "via = [[-1.0, 0.0], [-1.0, 0.65], [-0.65, 1.0], [0.0, 1.0], [0.65, 1.0], [1.0, 0.65], [1.0, 0.0]]",
+            "via = [[-1.0, 0.0]]",
+            "path.via: needs at least 2 via points, got 1",
+        ),
+        (
+            "samples = 301",
+            "samples = 301\nvia_names = [\"a\"]",
+            "path.via_names: has 1 names for 7 via points",
+        ),
+        (
+            "delta_t = [0.0, 5.0, 10.0, 20.0, 40.0]",
+            "delta_t = []",
+            "study.delta_t: must list at least one value",
+        ),
+        (
+            "delta_t = [0.0, 5.0, 10.0, 20.0, 40.0]",
+            "delta_t = [0.0, inf]",
+            "study.delta_t[1]: must be a finite number",
+        ),
+        (
+            "mass = 12.0",
+            "masss = 12.0",
+            "scenes/x.toml: platform.masss: unknown field `masss`, expected one of `mass`",
+        ),
+        (
+            "mass = 12.0",
+            "mass = \"heavy\"",
+            "scenes/x.toml: platform.mass: invalid type: string \"heavy\", expected f64",
+        ),
         ("[platform]", "[platform", "scenes/x.toml: line "),
     ];
     for (from, to, expected) in cases {
         let msg = error(&broken(from, to));
-        assert!(msg.contains(expected), "`{from}` → `{to}`:\n  got      {msg}\n  expected {expected}");
+        assert!(
+            msg.contains(expected),
+            "`{from}` → `{to}`:\n  got      {msg}\n  expected {expected}"
+        );
     }
 }
 
@@ -65,7 +163,14 @@ fn missing_cables_and_missing_file() {
     let text = "[platform]\nmass = 1.0\ncom = [0.0, 0.0]\ncables = []\n[path]\nvia = [[0.0, 0.0], [1.0, 0.0]]\n";
     let text = text.replace("cables = []\n", "");
     let text = format!("cables = []\n{text}");
-    assert!(error(&text).contains("cables: at least one cable is needed"), "{}", error(&text));
+    assert!(
+        error(&text).contains("cables: at least one cable is needed"),
+        "{}",
+        error(&text)
+    );
     let e = Scene::load("no/such/scene.toml").unwrap_err().to_string();
-    assert!(e.starts_with("no/such/scene.toml: (file): cannot read"), "{e}");
+    assert!(
+        e.starts_with("no/such/scene.toml: (file): cannot read"),
+        "{e}"
+    );
 }

@@ -55,9 +55,10 @@ impl Robot {
 
     /// `(loop index, 0 for the first strand / 1 for the second)` when cable `i` is a strand.
     pub fn loop_of(&self, i: usize) -> Option<(usize, usize)> {
-        self.loops.iter().enumerate().find_map(|(j, l)| {
-            l.strands.iter().position(|&s| s == i).map(|side| (j, side))
-        })
+        self.loops
+            .iter()
+            .enumerate()
+            .find_map(|(j, l)| l.strands.iter().position(|&s| s == i).map(|side| (j, side)))
     }
 
     /// Weight of the MP, frame b [N].

@@ -89,12 +89,7 @@ pub fn hessian(robot: &Robot, p_b: &Vector2<f64>, theta: f64, tensions: &[f64]) 
 
 /// Smallest eigenvalue of ∇²V and whether the equilibrium is stable (∇²V positive definite,
 /// the smallest eigenvalue above 1e-9 times the largest in magnitude).
-pub fn classify(
-    robot: &Robot,
-    p_b: &Vector2<f64>,
-    theta: f64,
-    tensions: &[f64],
-) -> (f64, bool) {
+pub fn classify(robot: &Robot, p_b: &Vector2<f64>, theta: f64, tensions: &[f64]) -> (f64, bool) {
     let eig = hessian(robot, p_b, theta, tensions).symmetric_eigenvalues();
     let min = eig.min();
     let scale = eig.amax();

@@ -2,8 +2,8 @@
 
 use super::deg;
 use crate::model::Robot;
-use crate::study::{PathStudy, PoseAnswer, parasitic};
 use crate::solvers::branch;
+use crate::study::{PathStudy, PoseAnswer, parasitic};
 
 /// The reported equilibrium of a row: the physical one, or where there is none the one the
 /// branch would need (whose negative tensions name the slack cables).
@@ -13,7 +13,9 @@ fn reported(a: &PoseAnswer, reference: f64) -> Option<&crate::solvers::approach1
 }
 
 fn num(v: Option<f64>) -> String {
-    v.filter(|x| x.is_finite()).map(|x| x.to_string()).unwrap_or_default()
+    v.filter(|x| x.is_finite())
+        .map(|x| x.to_string())
+        .unwrap_or_default()
 }
 
 /// The CSV text: columns `s,px,py,delta_t,theta1_deg,theta2_deg,thetap1_deg,thetap2_deg,
@@ -24,7 +26,14 @@ fn num(v: Option<f64>) -> String {
 pub fn results_csv(robot: &Robot, study: &PathStudy) -> Result<Vec<u8>, csv::Error> {
     let n = robot.cables.len();
     let mut header: Vec<String> = [
-        "s", "px", "py", "delta_t", "theta1_deg", "theta2_deg", "thetap1_deg", "thetap2_deg",
+        "s",
+        "px",
+        "py",
+        "delta_t",
+        "theta1_deg",
+        "theta2_deg",
+        "thetap1_deg",
+        "thetap2_deg",
     ]
     .iter()
     .map(|s| s.to_string())

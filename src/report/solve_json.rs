@@ -4,76 +4,137 @@ use super::deg;
 use crate::model::Robot;
 use crate::solvers::approach1::Equilibrium;
 use crate::study::{PoseAnswer, PoseQuery, parasitic};
-use serde_json::{Value, json};
+use serde::Serialize;
 
-fn equilibrium_json(e: &Equilibrium) -> Value {
-    json!({
-        "theta_deg": e.theta.to_degrees(),
-        "tensions": e.tensions,
-        "lengths": e.lengths,
-        "residual": e.residual,
-        "taut": e.taut,
-        "stable": e.stable,
-        "hessian_min_eig": e.hessian_min_eig,
-    })
+#[derive(Serialize)]
+struct EquilibriumJson<'a> {
+    theta_deg: f64,
+    tensions: &'a [f64],
+    lengths: &'a [f64],
+    residual: f64,
+    taut: bool,
+    stable: bool,
+    hessian_min_eig: f64,
 }
 
-fn approach1_json(robot: &Robot, a: &PoseAnswer) -> Value {
+impl<'a> From<&'a Equilibrium> for EquilibriumJson<'a> {
+    fn from(e: &'a Equilibrium) -> Self {
+        Self {
+            theta_deg: e.theta.to_degrees(),
+            tensions: &e.tensions,
+            lengths: &e.lengths,
+            residual: e.residual,
+            taut: e.taut,
+            stable: e.stable,
+            hessian_min_eig: e.hessian_min_eig,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct Approach1Json<'a> {
+    theta_deg: Option<f64>,
+    tensions: Option<&'a [f64]>,
+    lengths: Option<&'a [f64]>,
+    residual: Option<f64>,
+    taut: bool,
+    stable: bool,
+    slack: &'a [String],
+    equilibria: Vec<EquilibriumJson<'a>>,
+    cables: Vec<&'a str>,
+}
+
+#[derive(Serialize)]
+struct Approach2Json {
+    theta_deg: Option<f64>,
+    roots_deg: Vec<f64>,
+    icr: Option<[f64; 2]>,
+    coefficients: [f64; 7],
+}
+
+#[derive(Serialize)]
+struct PairJson {
+    approach1_deg: Option<f64>,
+    approach2_deg: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct QueryJson<'a> {
+    p: [f64; 2],
+    delta_t: f64,
+    approach1: Approach1Json<'a>,
+    approach2: Option<Approach2Json>,
+    natural: PairJson,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    parasitic: Option<PairJson>,
+}
+
+fn approach1_json<'a>(robot: &'a Robot, a: &'a PoseAnswer) -> Approach1Json<'a> {
     let e = a.equilibrium();
-    json!({
-        "theta_deg": deg(a.theta1()),
-        "tensions": e.map(|e| e.tensions.clone()),
-        "lengths": e.map(|e| e.lengths.clone()),
-        "residual": e.map(|e| e.residual),
-        "taut": e.is_some(),
-        "stable": e.is_some_and(|e| e.stable),
-        "slack": a.slack,
-        "equilibria": a.equilibria.iter().map(equilibrium_json).collect::<Vec<_>>(),
-        "cables": robot.cables.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(),
+    Approach1Json {
+        theta_deg: deg(a.theta1()),
+        tensions: e.map(|e| e.tensions.as_slice()),
+        lengths: e.map(|e| e.lengths.as_slice()),
+        residual: e.map(|e| e.residual),
+        taut: e.is_some(),
+        stable: e.is_some_and(|e| e.stable),
+        slack: &a.slack,
+        equilibria: a.equilibria.iter().map(EquilibriumJson::from).collect(),
+        cables: robot.cables.iter().map(|c| c.name.as_str()).collect(),
+    }
+}
+
+fn approach2_json(a: &PoseAnswer) -> Option<Approach2Json> {
+    a.approach2.as_ref().map(|sol| Approach2Json {
+        theta_deg: deg(a.theta2()),
+        roots_deg: sol.roots.iter().map(|r| r.theta.to_degrees()).collect(),
+        icr: a.root2().and_then(|r| r.icr_b).map(|i| [i.x, i.y]),
+        coefficients: sol.coefficients,
     })
 }
 
-fn approach2_json(a: &PoseAnswer) -> Value {
-    match &a.approach2 {
-        None => Value::Null,
-        Some(sol) => json!({
-            "theta_deg": deg(a.theta2()),
-            "roots_deg": sol.roots.iter().map(|r| r.theta.to_degrees()).collect::<Vec<_>>(),
-            "icr": a.root2().and_then(|r| r.icr_b).map(|i| [i.x, i.y]),
-            "coefficients": sol.coefficients,
+fn query<'a>(robot: &'a Robot, q: &'a PoseQuery) -> QueryJson<'a> {
+    let a = &q.loaded;
+    QueryJson {
+        p: [a.p_b.x, a.p_b.y],
+        delta_t: a.delta_t,
+        approach1: approach1_json(robot, a),
+        approach2: approach2_json(a),
+        natural: PairJson {
+            approach1_deg: deg(q.natural.theta1()),
+            approach2_deg: deg(q.natural.theta2()),
+        },
+        parasitic: (a.delta_t != 0.0).then(|| {
+            let (p1, p2) = parasitic(&q.natural, a);
+            PairJson {
+                approach1_deg: deg(p1),
+                approach2_deg: deg(p2),
+            }
         }),
     }
 }
 
 /// One JSON object for a query (see the README's `cableloop solve`). `parasitic` appears when
-/// δt ≠ 0; `natural` carries θ_n of both approaches.
-pub fn query_json(robot: &Robot, q: &PoseQuery) -> Value {
-    let a = &q.loaded;
-    let mut v = json!({
-        "p": [a.p_b.x, a.p_b.y],
-        "delta_t": a.delta_t,
-        "approach1": approach1_json(robot, a),
-        "approach2": approach2_json(a),
-        "natural": {
-            "approach1_deg": deg(q.natural.theta1()),
-            "approach2_deg": deg(q.natural.theta2()),
-        },
-    });
-    if a.delta_t != 0.0 {
-        let (p1, p2) = parasitic(&q.natural, a);
-        v["parasitic"] = json!({ "approach1_deg": deg(p1), "approach2_deg": deg(p2) });
-    }
-    v
+/// δt ≠ 0; `natural` carries θ_n of both approaches. Non-finite numbers become `null`.
+pub fn query_json(robot: &Robot, q: &PoseQuery) -> String {
+    serde_json::to_string(&query(robot, q)).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
 }
 
-/// Every query as one line of JSON text each, and whether all were taut and stable.
+/// Every query as one line of JSON text each (built in parallel), and whether all were taut
+/// and stable.
 pub fn query_lines(robot: &Robot, queries: &[PoseQuery]) -> (String, bool) {
-    let mut out = String::new();
-    let mut all_ok = true;
-    for q in queries {
-        all_ok &= q.loaded.equilibrium().is_some();
-        out.push_str(&query_json(robot, q).to_string());
-        out.push('\n');
-    }
-    (out, all_ok)
+    use rayon::prelude::*;
+    let all_ok = queries.iter().all(|q| q.loaded.equilibrium().is_some());
+    let chunks: Vec<String> = queries
+        .par_chunks(256)
+        .map(|chunk| {
+            let mut out = String::with_capacity(chunk.len() * 1400);
+            for q in chunk {
+                out.push_str(&query_json(robot, q));
+                out.push('\n');
+            }
+            out
+        })
+        .collect();
+    (chunks.concat(), all_ok)
 }

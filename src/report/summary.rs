@@ -138,7 +138,8 @@ pub fn summary(scene_file: &str, scene: &Scene, study: &PathStudy) -> Summary {
 }
 
 fn cell(v: Option<f64>) -> String {
-    v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "slack".into())
+    v.map(|x| format!("{x:.4}"))
+        .unwrap_or_else(|| "slack".into())
 }
 
 /// A Markdown table per non-zero δt: θ_n, θ_m and θ_p of both approaches at every via point,

@@ -55,10 +55,16 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
             return fail(f("name"), "must not be empty");
         }
         if let Some(j) = cables.iter().position(|o| o.name == c.name) {
-            return fail(f("name"), format!("`{}` is already the name of cables[{j}]", c.name));
+            return fail(
+                f("name"),
+                format!("`{}` is already the name of cables[{j}]", c.name),
+            );
         }
         let a_b = point(&f("exit"), c.exit)?;
-        if let Some(j) = cables.iter().position(|o| (o.a_b - a_b).norm() <= GEOMETRY_TOL) {
+        if let Some(j) = cables
+            .iter()
+            .position(|o| (o.a_b - a_b).norm() <= GEOMETRY_TOL)
+        {
             return fail(
                 f("exit"),
                 format!("exit point {:?} coincides with cables[{j}].exit", c.exit),
@@ -82,7 +88,10 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
                 return fail(field, format!("no cable is named `{s}`"));
             };
             if let Some(k) = loops.iter().position(|o| o.strands.contains(&i)) {
-                return fail(field, format!("cable `{s}` is already a strand of loops[{k}]"));
+                return fail(
+                    field,
+                    format!("cable `{s}` is already a strand of loops[{k}]"),
+                );
             }
             strands[side] = i;
         }
@@ -133,9 +142,17 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
                             "strand `{}` turns the drum {} but the {} strand must turn it {} \
                              (δt = t_second − t_first); swap the strands",
                             c.name,
-                            if turn < 0.0 { "clockwise" } else { "counter-clockwise" },
+                            if turn < 0.0 {
+                                "clockwise"
+                            } else {
+                                "counter-clockwise"
+                            },
                             if side == 0 { "first" } else { "second" },
-                            if side == 0 { "clockwise" } else { "counter-clockwise" },
+                            if side == 0 {
+                                "clockwise"
+                            } else {
+                                "counter-clockwise"
+                            },
                         ),
                     );
                 }
@@ -151,7 +168,10 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
 
     let via = &raw.path.via;
     if via.len() < 2 {
-        return fail("path.via", format!("needs at least 2 via points, got {}", via.len()));
+        return fail(
+            "path.via",
+            format!("needs at least 2 via points, got {}", via.len()),
+        );
     }
     let mut via_b: Vec<Vector2<f64>> = Vec::with_capacity(via.len());
     for (k, v) in via.iter().enumerate() {
@@ -177,7 +197,10 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
         None => (1..=via.len()).map(|k| format!("V{k}")).collect(),
     };
     if raw.path.samples < 2 {
-        return fail("path.samples", format!("must be >= 2, got {}", raw.path.samples));
+        return fail(
+            "path.samples",
+            format!("must be >= 2, got {}", raw.path.samples),
+        );
     }
 
     if raw.study.delta_t.is_empty() {

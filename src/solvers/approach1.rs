@@ -74,29 +74,53 @@ pub fn check_architecture(robot: &Robot) -> Result<(), ArchitectureError> {
     }
 }
 
-/// The scalar function of θ whose roots are the equilibria, for one (p, δt).
+/// The scalar functions of θ whose roots are the equilibria, for one position p.
+///
+/// A(θ) does not depend on δt and the right-hand side is b0 + δt·b1 (b1 has ones on the loop
+/// rows), so t(θ) = t0 + δt·t1 and M_P(θ) = M0 + δt·M1: one evaluation serves every δt.
 struct Kernel<'a> {
     robot: &'a Robot,
     p_b: Vector2<f64>,
-    delta_t: f64,
 }
 
-/// A(θ) t = b solved at one θ.
+/// A(θ) t = b solved at one θ, split as above.
 struct Eval<const N: usize> {
     det: f64,
-    tensions: SVector<f64, N>,
-    /// Moment about P of tensions and weight, Eq. (8) [N·m].
-    moment: f64,
+    /// Tensions for δt = 0 and their rate per unit δt [N, N/N].
+    t0: SVector<f64, N>,
+    t1: SVector<f64, N>,
+    /// Moment about P of tensions and weight at δt = 0 (Eq. 8), and its rate per unit δt.
+    m0: f64,
+    m1: f64,
+}
+
+impl<const N: usize> Eval<N> {
+    fn tensions(&self, delta_t: f64) -> SVector<f64, N> {
+        self.t0 + self.t1 * delta_t
+    }
+
+    /// g(θ) = det A · M_P for this δt.
+    fn g(&self, delta_t: f64) -> f64 {
+        self.det * (self.m0 + delta_t * self.m1)
+    }
 }
 
 impl Kernel<'_> {
-    /// Builds A(θ) (rows: force x, force y, one row per loop) and solves it.
     fn eval<const N: usize>(&self, theta: f64) -> Option<Eval<N>>
     where
         Const<N>: DimMin<Const<N>, Output = Const<N>>,
     {
+        let (s, c) = theta.sin_cos();
+        self.eval_sc(s, c)
+    }
+
+    /// Builds A(θ) (rows: force x, force y, one row per loop) from sin θ, cos θ and solves it.
+    fn eval_sc<const N: usize>(&self, s: f64, c: f64) -> Option<Eval<N>>
+    where
+        Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    {
         let robot = self.robot;
-        let rot = rot_bp(theta);
+        let rot = nalgebra::Matrix2::new(c, -s, s, c);
         let mut a = SMatrix::<f64, N, N>::zeros();
         let mut moment_arm = SVector::<f64, N>::zeros();
         for (i, c) in robot.cables.iter().enumerate() {
@@ -111,33 +135,29 @@ impl Kernel<'_> {
             a[(1, i)] = u.y;
             moment_arm[i] = cross(&rb, &u);
         }
-        let mut rhs = SVector::<f64, N>::zeros();
+        let mut b0 = SVector::<f64, N>::zeros();
+        let mut b1 = SVector::<f64, N>::zeros();
         let weight = robot.weight_b();
-        rhs[0] = -weight.x;
-        rhs[1] = -weight.y;
+        b0[0] = -weight.x;
+        b0[1] = -weight.y;
         for (j, lp) in robot.loops.iter().enumerate() {
             a[(2 + j, lp.strands[0])] = -1.0;
             a[(2 + j, lp.strands[1])] = 1.0;
-            rhs[2 + j] = self.delta_t;
+            b1[2 + j] = 1.0;
         }
         let det = a.determinant();
         let inv = a.try_inverse()?;
-        let tensions = inv * rhs;
-        let moment = moment_arm.dot(&tensions) + cross(&(rot * robot.h_p), &weight);
-        Some(Eval {
+        let (t0, t1) = (inv * b0, inv * b1);
+        let m0 = moment_arm.dot(&t0) + cross(&(rot * robot.h_p), &weight);
+        let m1 = moment_arm.dot(&t1);
+        let e = Eval {
             det,
-            tensions,
-            moment,
-        })
-    }
-
-    fn g<const N: usize>(&self, theta: f64) -> Option<f64>
-    where
-        Const<N>: DimMin<Const<N>, Output = Const<N>>,
-    {
-        self.eval::<N>(theta)
-            .map(|e| e.det * e.moment)
-            .filter(|v| v.is_finite())
+            t0,
+            t1,
+            m0,
+            m1,
+        };
+        (e.det * e.m0).is_finite().then_some(e)
     }
 }
 
@@ -163,82 +183,128 @@ pub fn solve(
     p_b: &Vector2<f64>,
     delta_t: f64,
 ) -> Result<Vec<Equilibrium>, ArchitectureError> {
+    Ok(solve_many(robot, p_b, &[delta_t])?
+        .pop()
+        .unwrap_or_default())
+}
+
+/// [`solve`] for several δt at one position, sharing the grid evaluation: one list per δt, in
+/// the order given.
+pub fn solve_many(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    deltas: &[f64],
+) -> Result<Vec<Vec<Equilibrium>>, ArchitectureError> {
     check_architecture(robot)?;
-    let kernel = Kernel {
-        robot,
-        p_b: *p_b,
-        delta_t,
-    };
+    let kernel = Kernel { robot, p_b: *p_b };
     let thetas = match robot.cables.len() {
-        2 => roots_of::<2>(&kernel),
-        3 => roots_of::<3>(&kernel),
-        _ => roots_of::<4>(&kernel),
+        2 => roots_of::<2>(&kernel, deltas),
+        3 => roots_of::<3>(&kernel, deltas),
+        _ => roots_of::<4>(&kernel, deltas),
     };
-    let eq = thetas
+    Ok(thetas
         .into_iter()
-        .filter_map(|theta| equilibrium_at(robot, p_b, theta, delta_t))
-        .collect();
-    Ok(eq)
+        .zip(deltas)
+        .map(|(ts, &d)| {
+            ts.into_iter()
+                .filter_map(|(theta, t)| equilibrium_at(robot, p_b, theta, d, t))
+                .collect()
+        })
+        .collect())
 }
 
 /// The tensions of Eq. (11) at a given θ from the force and loop rows alone (the moment row
 /// is not imposed), or `None` where A(θ) is singular.
-pub fn tensions_at(robot: &Robot, p_b: &Vector2<f64>, theta: f64, delta_t: f64) -> Option<Vec<f64>> {
+pub fn tensions_at(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    theta: f64,
+    delta_t: f64,
+) -> Option<Vec<f64>> {
     check_architecture(robot).ok()?;
-    let kernel = Kernel {
-        robot,
-        p_b: *p_b,
-        delta_t,
-    };
+    let kernel = Kernel { robot, p_b: *p_b };
+    let v = |s: &[f64]| s.to_vec();
     match robot.cables.len() {
-        2 => kernel.eval::<2>(theta).map(|e| e.tensions.as_slice().to_vec()),
-        3 => kernel.eval::<3>(theta).map(|e| e.tensions.as_slice().to_vec()),
-        _ => kernel.eval::<4>(theta).map(|e| e.tensions.as_slice().to_vec()),
+        2 => kernel
+            .eval::<2>(theta)
+            .map(|e| v(e.tensions(delta_t).as_slice())),
+        3 => kernel
+            .eval::<3>(theta)
+            .map(|e| v(e.tensions(delta_t).as_slice())),
+        _ => kernel
+            .eval::<4>(theta)
+            .map(|e| v(e.tensions(delta_t).as_slice())),
     }
 }
 
-fn roots_of<const N: usize>(kernel: &Kernel) -> Vec<f64>
+/// The grid's (sin θ, cos θ), computed once.
+fn grid() -> &'static [(f64, f64, f64)] {
+    static GRID: std::sync::OnceLock<Vec<(f64, f64, f64)>> = std::sync::OnceLock::new();
+    GRID.get_or_init(|| {
+        let step = 2.0 * PI / SAMPLES as f64;
+        (0..=SAMPLES)
+            .map(|k| {
+                let theta = -PI + step * k as f64;
+                (theta, theta.sin(), theta.cos())
+            })
+            .collect()
+    })
+}
+
+/// The roots θ of g for each δt, with the tensions there.
+fn roots_of<const N: usize>(kernel: &Kernel, deltas: &[f64]) -> Vec<Vec<(f64, Vec<f64>)>>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let step = 2.0 * PI / SAMPLES as f64;
-    let grid: Vec<(f64, Option<f64>)> = (0..=SAMPLES)
-        .map(|k| {
-            let theta = -PI + step * k as f64;
-            (theta, kernel.g::<N>(theta))
-        })
+    let evals: Vec<(f64, Option<Eval<N>>)> = grid()
+        .iter()
+        .map(|&(theta, s, c)| (theta, kernel.eval_sc::<N>(s, c)))
         .collect();
-    let mut found: Vec<f64> = Vec::new();
-    for w in grid.windows(2) {
-        let ((t0, Some(g0)), (t1, Some(g1))) = (w[0], w[1]) else {
-            continue;
-        };
-        let root = if g0 == 0.0 {
-            Some(t0)
-        } else if g0 * g1 < 0.0 {
-            let f = |t: f64| kernel.g::<N>(t).unwrap_or(f64::NAN);
-            roots::find_root_brent(t0, t1, f, &mut Tight).ok()
-        } else {
-            None
-        };
-        if let Some(r) = root {
-            let r = wrap_angle(r);
-            if !found
-                .iter()
-                .any(|f| super::angle_diff(*f, r).abs() < 1e-9)
-            {
-                found.push(r);
+    deltas
+        .iter()
+        .map(|&d| {
+            let mut found: Vec<(f64, Vec<f64>)> = Vec::new();
+            for w in evals.windows(2) {
+                let ((t0, Some(e0)), (t1, Some(e1))) = (&w[0], &w[1]) else {
+                    continue;
+                };
+                let (g0, g1) = (e0.g(d), e1.g(d));
+                let root = if g0 == 0.0 {
+                    Some(*t0)
+                } else if g0 * g1 < 0.0 {
+                    let f = |t: f64| kernel.eval::<N>(t).map_or(f64::NAN, |e| e.g(d));
+                    roots::find_root_brent(*t0, *t1, f, &mut Tight).ok()
+                } else {
+                    None
+                };
+                let Some(r) = root.map(wrap_angle) else {
+                    continue;
+                };
+                if found
+                    .iter()
+                    .any(|(f, _)| super::angle_diff(*f, r).abs() < 1e-9)
+                {
+                    continue;
+                }
+                if let Some(e) = kernel.eval::<N>(r) {
+                    found.push((r, e.tensions(d).as_slice().to_vec()));
+                }
             }
-        }
-    }
-    found.sort_by(f64::total_cmp);
-    found
+            found.sort_by(|a, b| a.0.total_cmp(&b.0));
+            found
+        })
+        .collect()
 }
 
 /// Builds the equilibrium at a root θ, or `None` when Eq. (11) does not hold there to 1e-8
 /// (a root of g at a singular A, where the tensions are unbounded).
-fn equilibrium_at(robot: &Robot, p_b: &Vector2<f64>, theta: f64, delta_t: f64) -> Option<Equilibrium> {
-    let tensions = tensions_at(robot, p_b, theta, delta_t)?;
+fn equilibrium_at(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    theta: f64,
+    delta_t: f64,
+    tensions: Vec<f64>,
+) -> Option<Equilibrium> {
     if tensions.iter().any(|t| !t.is_finite()) {
         return None;
     }

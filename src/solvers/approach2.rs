@@ -114,7 +114,11 @@ fn lines(robot: &Robot, lay: &Layout, p_b: &Vector2<f64>) -> (Line, Line) {
 ///   (−ν1 − λ1 i_x)/μ1, which divides by zero whenever L12 is horizontal.
 ///
 /// μ1, μ2, ν2 and i_x are as printed.
-pub fn icr(robot: &Robot, p_b: &Vector2<f64>, theta: f64) -> Result<Option<Vector2<f64>>, ArchitectureError> {
+pub fn icr(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    theta: f64,
+) -> Result<Option<Vector2<f64>>, ArchitectureError> {
     let lay = layout(robot)?;
     Ok(icr_with(robot, &lay, p_b, theta))
 }
@@ -122,13 +126,24 @@ pub fn icr(robot: &Robot, p_b: &Vector2<f64>, theta: f64) -> Result<Option<Vecto
 fn icr_with(robot: &Robot, lay: &Layout, p_b: &Vector2<f64>, theta: f64) -> Option<Vector2<f64>> {
     let (l12, l3) = lines(robot, lay, p_b);
     let (s, c) = theta.sin_cos();
-    let (l1, m1, n1) = (Line::at(&l12.lambda, c, s), Line::at(&l12.mu, c, s), Line::at(&l12.nu, c, s));
-    let (l2, m2, n2) = (Line::at(&l3.lambda, c, s), Line::at(&l3.mu, c, s), Line::at(&l3.nu, c, s));
+    let (l1, m1, n1) = (
+        Line::at(&l12.lambda, c, s),
+        Line::at(&l12.mu, c, s),
+        Line::at(&l12.nu, c, s),
+    );
+    let (l2, m2, n2) = (
+        Line::at(&l3.lambda, c, s),
+        Line::at(&l3.mu, c, s),
+        Line::at(&l3.nu, c, s),
+    );
     let d = l1 * m2 - l2 * m1;
     if d == 0.0 {
         return None;
     }
-    Some(Vector2::new((m1 * n2 - m2 * n1) / d, (l2 * n1 - l1 * n2) / d))
+    Some(Vector2::new(
+        (m1 * n2 - m2 * n1) / d,
+        (l2 * n1 - l1 * n2) / d,
+    ))
 }
 
 /// Eq. (19) evaluated directly at θ: r_p δt + (h − i) × m g [N·m], with I from [`icr`].
@@ -148,15 +163,27 @@ pub fn moment_about_icr(
 
 /// Eq. (31): the coefficients C_0..C_6 (index = power of t = tan(θ/2)) of
 /// D(θ)·[r_p δt + (h − i) × m g] (1 + t²)³.
-pub fn polynomial(robot: &Robot, p_b: &Vector2<f64>, delta_t: f64) -> Result<[f64; 7], ArchitectureError> {
+pub fn polynomial(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    delta_t: f64,
+) -> Result<[f64; 7], ArchitectureError> {
     let lay = layout(robot)?;
     Ok(polynomial_with(robot, &lay, p_b, delta_t))
 }
 
 fn polynomial_with(robot: &Robot, lay: &Layout, p_b: &Vector2<f64>, delta_t: f64) -> [f64; 7] {
     let (l12, l3) = lines(robot, lay, p_b);
-    let (lam1, mu1, nu1) = (Line::half(&l12.lambda), Line::half(&l12.mu), Line::half(&l12.nu));
-    let (lam2, mu2, nu2) = (Line::half(&l3.lambda), Line::half(&l3.mu), Line::half(&l3.nu));
+    let (lam1, mu1, nu1) = (
+        Line::half(&l12.lambda),
+        Line::half(&l12.mu),
+        Line::half(&l12.nu),
+    );
+    let (lam2, mu2, nu2) = (
+        Line::half(&l3.lambda),
+        Line::half(&l3.mu),
+        Line::half(&l3.nu),
+    );
     // D = λ1 μ2 − λ2 μ1;  D·i_x = μ1 ν2 − μ2 ν1;  D·i_y = λ2 ν1 − λ1 ν2  (Eq. 27).
     let d = lam1.mul(&mu2).combine(1.0, &lam2.mul(&mu1), -1.0);
     let dix = mu1.mul(&nu2).combine(1.0, &mu2.mul(&nu1), -1.0);
@@ -208,7 +235,11 @@ impl Solution {
 const LEADING_ZERO: f64 = 1e-13;
 
 /// Every real θ satisfying Eq. (31) at position `p_b` and tension difference δt.
-pub fn solve(robot: &Robot, p_b: &Vector2<f64>, delta_t: f64) -> Result<Solution, ArchitectureError> {
+pub fn solve(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    delta_t: f64,
+) -> Result<Solution, ArchitectureError> {
     let lay = layout(robot)?;
     let coefficients = polynomial_with(robot, &lay, p_b, delta_t);
     let mut thetas = real_roots(&coefficients)

@@ -62,10 +62,7 @@ impl HalfTan {
     pub fn combine(&self, a: f64, o: &Self, b: f64) -> Self {
         let k = self.k.max(o.k);
         let (x, y) = (self.lift(k), o.lift(k));
-        let mut num = [0.0; 7];
-        for i in 0..7 {
-            num[i] = a * x.num[i] + b * y.num[i];
-        }
+        let num = std::array::from_fn(|i| a * x.num[i] + b * y.num[i]);
         Self { num, k }
     }
 

@@ -23,7 +23,11 @@ pub fn residuals(robot: &Robot, p_b: &Vector2<f64>, delta_t: f64, x: &[f64]) -> 
     let weight = robot.weight_b();
     let prod: f64 = l.iter().product();
     let others = |i: usize| -> f64 { (0..n).filter(|&j| j != i).map(|j| l[j]).product() };
-    let mut f = vec![prod * weight.x, prod * weight.y, prod * cross(&(rot * robot.h_p), &weight)];
+    let mut f = vec![
+        prod * weight.x,
+        prod * weight.y,
+        prod * cross(&(rot * robot.h_p), &weight),
+    ];
     let mut lengths = Vec::with_capacity(n);
     for (i, c) in robot.cables.iter().enumerate() {
         let rb = rot * c.b_p;

@@ -5,4 +5,6 @@ pub mod path;
 pub mod pose;
 
 pub use path::{PathStudy, Track, ViaResult, run_path_study};
-pub use pose::{PoseAnswer, PoseQuery, parasitic, solve_pose, solve_query};
+pub use pose::{
+    PoseAnswer, PoseQuery, RawPose, parasitic, solve_point, solve_pose, solve_query, solve_raw,
+};

@@ -1,6 +1,6 @@
 //! The scene's study: every path sample for every δt, each branch followed continuously.
 
-use super::pose::{PoseAnswer, solve_pose};
+use super::pose::{PoseAnswer, RawPose, solve_pose, solve_raw};
 use crate::model::PathSample;
 use crate::scene::Scene;
 use crate::solvers::ArchitectureError;
@@ -37,55 +37,67 @@ pub struct PathStudy {
     pub via: Vec<ViaResult>,
 }
 
-/// Follows one δt along the samples. Approach 1's branch starts at `start[0]` (θ_n at the same
-/// sample, or 0 for δt = 0) and then follows the previous sample's physical θ.
-fn follow(
-    scene: &Scene,
-    samples: &[PathSample],
-    delta_t: f64,
-    natural: Option<&Track>,
-) -> Result<Track, ArchitectureError> {
-    let mut answers: Vec<PoseAnswer> = Vec::with_capacity(samples.len());
+/// Follows one δt (column `col` of the raw answers) along the samples. Approach 1's branch
+/// starts at θ_n of the first sample (or 0 for δt = 0) and then follows the previous sample's
+/// physical θ; after a slack stretch it restarts from θ_n at that sample.
+fn follow(scene: &Scene, raw: &[RawPose], col: usize, natural: Option<&Track>) -> Track {
+    let delta_t = raw.first().map_or(0.0, |r| r.deltas[col]);
+    let mut answers: Vec<PoseAnswer> = Vec::with_capacity(raw.len());
     let (mut ref1, mut ref2) = (0.0, None);
-    for (k, sample) in samples.iter().enumerate() {
+    for (k, r) in raw.iter().enumerate() {
         if let Some(nat) = natural {
-            // Start from θ_n at the first sample, and fall back to it after a slack stretch.
             let n = &nat.answers[k];
             if k == 0 || answers.last().and_then(|a| a.theta1()).is_none() {
                 ref1 = n.theta1().unwrap_or(ref1);
                 ref2 = n.theta2().or(ref2);
             }
         }
-        let a = solve_pose(&scene.robot, &sample.p_b, delta_t, ref1, ref2)?;
+        let a = PoseAnswer::select(
+            &scene.robot,
+            r.p_b,
+            delta_t,
+            r.equilibria[col].clone(),
+            r.approach2[col].clone(),
+            ref1,
+            ref2,
+        );
         ref1 = a.theta1().unwrap_or(ref1);
         ref2 = a.theta2().or(ref2);
         answers.push(a);
     }
-    Ok(Track { delta_t, answers })
+    Track { delta_t, answers }
 }
 
 fn nearest_sample(samples: &[PathSample], s: f64) -> usize {
     (0..samples.len())
-        .min_by(|&a, &b| (samples[a].s - s).abs().total_cmp(&(samples[b].s - s).abs()))
+        .min_by(|&a, &b| {
+            (samples[a].s - s)
+                .abs()
+                .total_cmp(&(samples[b].s - s).abs())
+        })
         .unwrap_or(0)
 }
 
 /// Runs the scene's study: δt = 0 and every study δt along the path, and every via point.
+/// The solves run in parallel over the samples; the branches are then followed in order.
 pub fn run_path_study(scene: &Scene) -> Result<PathStudy, ArchitectureError> {
     let samples = scene.path.sample();
-    let natural = follow(scene, &samples, 0.0, None)?;
-    let loaded = scene
-        .study
-        .delta_t
+    let mut deltas = vec![0.0];
+    deltas.extend(scene.study.delta_t.iter().copied());
+    let raw = samples
         .par_iter()
-        .map(|&d| {
-            if d == 0.0 {
-                Ok(natural.clone())
+        .map(|s| solve_raw(&scene.robot, &s.p_b, &deltas))
+        .collect::<Result<Vec<_>, _>>()?;
+    let natural = follow(scene, &raw, 0, None);
+    let loaded: Vec<Track> = (1..deltas.len())
+        .map(|col| {
+            if deltas[col] == 0.0 {
+                natural.clone()
             } else {
-                follow(scene, &samples, d, Some(&natural))
+                follow(scene, &raw, col, Some(&natural))
             }
         })
-        .collect::<Result<Vec<_>, _>>()?;
+        .collect();
     let via_s = scene.path.via_s();
     let mut via = Vec::with_capacity(via_s.len());
     for (k, (&s, p_b)) in via_s.iter().zip(&scene.path.via_b).enumerate() {

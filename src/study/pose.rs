@@ -49,9 +49,76 @@ impl PoseAnswer {
     }
 }
 
-/// Solves one pose. `reference1` picks Approach 1's branch (nearest physical equilibrium);
-/// Approach 2's root is the one nearest to Approach 1's θ, or to `reference2` (else
-/// `reference1`) where Approach 1 has no physical equilibrium.
+/// Both approaches' raw answers at one position, for several δt (no branch chosen yet).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RawPose {
+    pub p_b: Vector2<f64>,
+    pub deltas: Vec<f64>,
+    /// Approach 1's equilibria, one list per δt.
+    pub equilibria: Vec<Vec<Equilibrium>>,
+    /// Approach 2's roots, one per δt; `None` when the robot is not one Approach 2 handles.
+    pub approach2: Vec<Option<approach2::Solution>>,
+}
+
+/// Solves one position for every δt in `deltas` with both approaches.
+pub fn solve_raw(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    deltas: &[f64],
+) -> Result<RawPose, ArchitectureError> {
+    Ok(RawPose {
+        p_b: *p_b,
+        deltas: deltas.to_vec(),
+        equilibria: approach1::solve_many(robot, p_b, deltas)?,
+        approach2: deltas
+            .iter()
+            .map(|&d| approach2::solve(robot, p_b, d).ok())
+            .collect(),
+    })
+}
+
+impl PoseAnswer {
+    /// Chooses the branch. `reference1` picks Approach 1's physical equilibrium (the nearest);
+    /// Approach 2's root is the one nearest to Approach 1's θ, or to `reference2` (else
+    /// `reference1`) where Approach 1 has no physical equilibrium.
+    pub fn select(
+        robot: &Robot,
+        p_b: Vector2<f64>,
+        delta_t: f64,
+        equilibria: Vec<Equilibrium>,
+        approach2: Option<approach2::Solution>,
+        reference1: f64,
+        reference2: Option<f64>,
+    ) -> Self {
+        let chosen = branch::physical(&equilibria, reference1);
+        let physical = chosen.and_then(|c| equilibria.iter().position(|e| std::ptr::eq(e, c)));
+        let slack = match chosen {
+            Some(_) => Vec::new(),
+            None => branch::would_be(&equilibria, reference1)
+                .map(|e| e.slack(robot))
+                .unwrap_or_default(),
+        };
+        let target2 = chosen.map(|e| e.theta).or(reference2).unwrap_or(reference1);
+        let root2 = approach2.as_ref().and_then(|sol| {
+            (0..sol.roots.len()).min_by(|&a, &b| {
+                angle_diff(sol.roots[a].theta, target2)
+                    .abs()
+                    .total_cmp(&angle_diff(sol.roots[b].theta, target2).abs())
+            })
+        });
+        Self {
+            p_b,
+            delta_t,
+            equilibria,
+            physical,
+            slack,
+            approach2,
+            root2,
+        }
+    }
+}
+
+/// Solves one pose and chooses the branch (see [`PoseAnswer::select`]).
 pub fn solve_pose(
     robot: &Robot,
     p_b: &Vector2<f64>,
@@ -59,36 +126,16 @@ pub fn solve_pose(
     reference1: f64,
     reference2: Option<f64>,
 ) -> Result<PoseAnswer, ArchitectureError> {
-    let equilibria = approach1::solve(robot, p_b, delta_t)?;
-    let chosen = branch::physical(&equilibria, reference1);
-    let physical = chosen.and_then(|c| equilibria.iter().position(|e| std::ptr::eq(e, c)));
-    let slack = match chosen {
-        Some(_) => Vec::new(),
-        None => branch::would_be(&equilibria, reference1)
-            .map(|e| e.slack(robot))
-            .unwrap_or_default(),
-    };
-    let approach2 = approach2::solve(robot, p_b, delta_t).ok();
-    let target2 = chosen
-        .map(|e| e.theta)
-        .or(reference2)
-        .unwrap_or(reference1);
-    let root2 = approach2.as_ref().and_then(|sol| {
-        (0..sol.roots.len()).min_by(|&a, &b| {
-            angle_diff(sol.roots[a].theta, target2)
-                .abs()
-                .total_cmp(&angle_diff(sol.roots[b].theta, target2).abs())
-        })
-    });
-    Ok(PoseAnswer {
-        p_b: *p_b,
+    let mut raw = solve_raw(robot, p_b, &[delta_t])?;
+    Ok(PoseAnswer::select(
+        robot,
+        *p_b,
         delta_t,
-        equilibria,
-        physical,
-        slack,
-        approach2,
-        root2,
-    })
+        raw.equilibria.pop().unwrap_or_default(),
+        raw.approach2.pop().flatten(),
+        reference1,
+        reference2,
+    ))
 }
 
 /// θ_p = θ_m − θ_n (Eq. 32) for Approach 1 and Approach 2 [rad], where both ends exist.
@@ -107,15 +154,51 @@ pub struct PoseQuery {
     pub loaded: PoseAnswer,
 }
 
-/// Solves P at `p_b` for δt = 0 (the branch nearest θ = 0) and for `delta_t` (the branch
-/// nearest that θ_n).
-pub fn solve_query(robot: &Robot, p_b: &Vector2<f64>, delta_t: f64) -> Result<PoseQuery, ArchitectureError> {
-    let natural = solve_pose(robot, p_b, 0.0, 0.0, None)?;
-    let loaded = if delta_t == 0.0 {
-        natural.clone()
-    } else {
-        let r1 = natural.theta1().unwrap_or(0.0);
-        solve_pose(robot, p_b, delta_t, r1, natural.theta2())?
-    };
-    Ok(PoseQuery { natural, loaded })
+/// Solves P at `p_b` for δt = 0 (the branch nearest θ = 0) and for each of `deltas` (the
+/// branch nearest that θ_n): one query per δt, in order.
+pub fn solve_point(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    deltas: &[f64],
+) -> Result<Vec<PoseQuery>, ArchitectureError> {
+    let mut all = vec![0.0];
+    all.extend_from_slice(deltas);
+    let raw = solve_raw(robot, p_b, &all)?;
+    let mut eqs = raw.equilibria.into_iter();
+    let mut a2s = raw.approach2.into_iter();
+    let natural = PoseAnswer::select(
+        robot,
+        *p_b,
+        0.0,
+        eqs.next().unwrap_or_default(),
+        a2s.next().flatten(),
+        0.0,
+        None,
+    );
+    let (r1, r2) = (natural.theta1().unwrap_or(0.0), natural.theta2());
+    Ok(deltas
+        .iter()
+        .zip(eqs.zip(a2s))
+        .map(|(&d, (e, a2))| {
+            let loaded = if d == 0.0 {
+                natural.clone()
+            } else {
+                PoseAnswer::select(robot, *p_b, d, e, a2, r1, r2)
+            };
+            PoseQuery {
+                natural: natural.clone(),
+                loaded,
+            }
+        })
+        .collect())
+}
+
+/// [`solve_point`] for one δt.
+pub fn solve_query(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    delta_t: f64,
+) -> Result<PoseQuery, ArchitectureError> {
+    let mut q = solve_point(robot, p_b, &[delta_t])?;
+    Ok(q.remove(0))
 }
