@@ -284,3 +284,51 @@ proptest! {
         }
     }
 }
+
+/// det A(θ) · M_P(θ) written out here for the one-loop, one-plain-cable robot of
+/// `random_design` (strands 0, 1; plain cable 2).
+fn det_moment(robot: &Robot, p_b: &Vector2<f64>, theta: f64, d: f64) -> f64 {
+    use nalgebra::{Matrix3, Vector3};
+    let rot = rot_bp(theta);
+    let mut a = Matrix3::zeros();
+    let mut arm = Vector3::zeros();
+    for (i, c) in robot.cables.iter().enumerate() {
+        let b = rot * c.b_p;
+        let dv = c.a_b - p_b - b;
+        let u = dv / dv.norm();
+        a[(0, i)] = u.x;
+        a[(1, i)] = u.y;
+        arm[i] = b.x * u.y - b.y * u.x;
+    }
+    a[(2, 0)] = -1.0;
+    a[(2, 1)] = 1.0;
+    let w = robot.g_b * robot.mass;
+    let t = a.lu().solve(&Vector3::new(-w.x, -w.y, d)).unwrap();
+    let h = rot * robot.h_p;
+    a.determinant() * (arm.dot(&t) + h.x * w.y - h.y * w.x)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+    /// Approach 1's 256-point bracketing finds every root: a scan of det·M_P on 20,000 points
+    /// finds no sign change that Approach 1 missed.
+    #[test]
+    fn bracketing_misses_no_root((robot, p_b, d) in random_design()) {
+        let eqs = approach1::solve(&robot, &p_b, d).unwrap();
+        let n = 20_000;
+        let mut prev: Option<(f64, f64)> = None;
+        for k in 0..=n {
+            let theta = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * (k as f64 + 0.5) / n as f64;
+            let g = det_moment(&robot, &p_b, theta, d);
+            if let Some((t0, g0)) = prev
+                && g0 * g < 0.0
+            {
+                let mid = 0.5 * (t0 + theta);
+                let near = eqs.iter().any(|e| angle_diff(e.theta, mid).abs() < 1e-3);
+                prop_assert!(near, "root near θ = {mid} missed; found {:?}",
+                    eqs.iter().map(|e| e.theta).collect::<Vec<_>>());
+            }
+            prev = Some((theta, g));
+        }
+    }
+}

@@ -225,3 +225,45 @@ fn run_default_out_dir_is_out_slash_stem() {
     assert_eq!(r.status.code(), Some(0));
     assert!(Path::new(&dir.path().join("out/mine/results.csv")).exists());
 }
+
+/// A robot that Approach 1 handles but Approach 2 does not (two plain cables): `run` says so
+/// and leaves Approach 2's columns empty.
+#[test]
+fn run_with_a_robot_approach_2_does_not_handle() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("two.toml");
+    std::fs::write(
+        &scene,
+        "[platform]\nmass = 4.2\ncom = [0.02, -0.15]\n\
+         [[cables]]\nname = \"L\"\nexit = [-1.3, 2.2]\nanchor = [-0.2, 0.1]\n\
+         [[cables]]\nname = \"R\"\nexit = [1.1, 2.6]\nanchor = [0.15, 0.12]\n\
+         [path]\nvia = [[0.0, 0.5], [0.2, 0.6]]\nsamples = 5\n",
+    )
+    .unwrap();
+    let out = dir.path().join("o");
+    let r = cableloop(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    assert!(String::from_utf8_lossy(&r.stderr).contains("Approach 2 does not handle this robot"));
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    assert!(!row[4].is_empty() && row[5].is_empty(), "{row:?}");
+    assert_eq!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .split(',')
+            .filter(|h| h.starts_with('t') && h.len() == 2)
+            .count(),
+        2
+    );
+}

@@ -158,6 +158,20 @@ fn each_rule_names_file_field_and_problem() {
     }
 }
 
+/// A cable is a strand of at most one loop.
+#[test]
+fn a_strand_belongs_to_one_loop() {
+    let text = broken(
+        "[path]",
+        "[[loops]]\nstrands = [\"C1\", \"C3\"]\ndrum_centre = [0.0, 0.0]\ndrum_radius = 0.1\n\n[path]",
+    );
+    let msg = error(&text);
+    assert!(
+        msg.contains("loops[1].strands[0]: cable `C1` is already a strand of loops[0]"),
+        "{msg}"
+    );
+}
+
 #[test]
 fn missing_cables_and_missing_file() {
     let text = "[platform]\nmass = 1.0\ncom = [0.0, 0.0]\ncables = []\n[path]\nvia = [[0.0, 0.0], [1.0, 0.0]]\n";
