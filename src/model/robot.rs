@@ -65,9 +65,4 @@ impl Robot {
     pub fn weight_b(&self) -> Vector2<f64> {
         self.g_b * self.mass
     }
-
-    /// Cable names joined, for messages.
-    pub fn cable_name(&self, i: usize) -> &str {
-        &self.cables[i].name
-    }
 }

@@ -213,30 +213,6 @@ pub fn solve_many(
         .collect())
 }
 
-/// The tensions of Eq. (11) at a given θ from the force and loop rows alone (the moment row
-/// is not imposed), or `None` where A(θ) is singular.
-pub fn tensions_at(
-    robot: &Robot,
-    p_b: &Vector2<f64>,
-    theta: f64,
-    delta_t: f64,
-) -> Option<Vec<f64>> {
-    check_architecture(robot).ok()?;
-    let kernel = Kernel { robot, p_b: *p_b };
-    let v = |s: &[f64]| s.to_vec();
-    match robot.cables.len() {
-        2 => kernel
-            .eval::<2>(theta)
-            .map(|e| v(e.tensions(delta_t).as_slice())),
-        3 => kernel
-            .eval::<3>(theta)
-            .map(|e| v(e.tensions(delta_t).as_slice())),
-        _ => kernel
-            .eval::<4>(theta)
-            .map(|e| v(e.tensions(delta_t).as_slice())),
-    }
-}
-
 /// The grid's (sin θ, cos θ), computed once.
 fn grid() -> &'static [(f64, f64, f64)] {
     static GRID: std::sync::OnceLock<Vec<(f64, f64, f64)>> = std::sync::OnceLock::new();

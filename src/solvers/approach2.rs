@@ -146,21 +146,6 @@ fn icr_with(robot: &Robot, lay: &Layout, p_b: &Vector2<f64>, theta: f64) -> Opti
     ))
 }
 
-/// Eq. (19) evaluated directly at θ: r_p δt + (h − i) × m g [N·m], with I from [`icr`].
-/// `None` where L12 ∥ L3.
-pub fn moment_about_icr(
-    robot: &Robot,
-    p_b: &Vector2<f64>,
-    theta: f64,
-    delta_t: f64,
-) -> Result<Option<f64>, ArchitectureError> {
-    let lay = layout(robot)?;
-    Ok(icr_with(robot, &lay, p_b, theta).map(|i| {
-        let h_b = p_b + crate::model::rot_bp(theta) * robot.h_p;
-        lay.radius * delta_t + crate::model::cross(&(h_b - i), &robot.weight_b())
-    }))
-}
-
 /// Eq. (31): the coefficients C_0..C_6 (index = power of t = tan(θ/2)) of
 /// D(θ)·[r_p δt + (h − i) × m g] (1 + t²)³.
 pub fn polynomial(

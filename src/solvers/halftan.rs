@@ -9,13 +9,6 @@ pub struct HalfTan {
 }
 
 impl HalfTan {
-    /// The constant `c` (k = 0).
-    pub fn constant(c: f64) -> Self {
-        let mut num = [0.0; 7];
-        num[0] = c;
-        Self { num, k: 0 }
-    }
-
     /// `f0 + fc cos θ + fs sin θ` = `(f0 (1+t²) + fc (1−t²) + 2 fs t) / (1+t²)` (Eq. 29).
     pub fn linear(f0: f64, fc: f64, fs: f64) -> Self {
         let mut num = [0.0; 7];
@@ -69,17 +62,5 @@ impl HalfTan {
     /// The numerator over `(1+t²)³`: the coefficients C_0..C_6 of Eq. (31).
     pub fn coefficients(&self) -> [f64; 7] {
         self.lift(3).num
-    }
-
-    /// Value at θ, through t = tan(θ/2) (not defined at θ = π; use [`Self::value_at_pi`]).
-    pub fn eval(&self, theta: f64) -> f64 {
-        let t = (theta / 2.0).tan();
-        let n = self.num.iter().rev().fold(0.0, |acc, c| acc * t + c);
-        n / (1.0 + t * t).powi(self.k as i32)
-    }
-
-    /// Value at θ = π, the limit t → ∞: the coefficient of t^(2k).
-    pub fn value_at_pi(&self) -> f64 {
-        self.num[2 * self.k]
     }
 }
