@@ -46,7 +46,11 @@ impl Path {
 
     /// The point at normalised arc length `s` ∈ [0, 1] (clamped).
     pub fn point_at(&self, s: f64) -> Vector2<f64> {
-        let acc = self.cumulative();
+        self.point_on(&self.cumulative(), s)
+    }
+
+    /// [`Self::point_at`] with the cumulative lengths already computed.
+    fn point_on(&self, acc: &[f64], s: f64) -> Vector2<f64> {
         let total = acc.last().copied().unwrap_or(0.0);
         let target = s.clamp(0.0, 1.0) * total;
         for (k, w) in self.via_b.windows(2).enumerate() {
@@ -62,12 +66,13 @@ impl Path {
     /// `samples` points equally spaced in arc length, the first and last via points included.
     pub fn sample(&self) -> Vec<PathSample> {
         let n = self.samples;
+        let acc = self.cumulative();
         (0..n)
             .map(|k| {
                 let s = k as f64 / (n - 1) as f64;
                 PathSample {
                     s,
-                    p_b: self.point_at(s),
+                    p_b: self.point_on(&acc, s),
                 }
             })
             .collect()

@@ -2,15 +2,7 @@
 
 use super::deg;
 use crate::model::Robot;
-use crate::solvers::branch;
-use crate::study::{PathStudy, PoseAnswer, parasitic};
-
-/// The reported equilibrium of a row: the physical one, or where there is none the one the
-/// branch would need (whose negative tensions name the slack cables).
-fn reported(a: &PoseAnswer, reference: f64) -> Option<&crate::solvers::approach1::Equilibrium> {
-    a.equilibrium()
-        .or_else(|| branch::would_be(&a.equilibria, reference))
-}
+use crate::study::{PathStudy, parasitic};
 
 fn num(v: Option<f64>) -> String {
     v.filter(|x| x.is_finite())
@@ -48,7 +40,7 @@ pub fn results_csv(robot: &Robot, study: &PathStudy) -> Result<Vec<u8>, csv::Err
             let natural = &study.natural.answers[k];
             let (p1, p2) = parasitic(natural, a);
             let e = a.equilibrium();
-            let shown = reported(a, natural.theta1().unwrap_or(0.0));
+            let shown = a.branch_equilibrium();
             let mut row = vec![
                 study.samples[k].s.to_string(),
                 a.p_b.x.to_string(),

@@ -205,13 +205,10 @@ pub struct Solution {
 }
 
 impl Solution {
-    /// The root nearest to `reference` [rad], if any.
-    pub fn nearest(&self, reference: f64) -> Option<Root> {
-        self.roots.iter().copied().min_by(|a, b| {
-            super::angle_diff(a.theta, reference)
-                .abs()
-                .total_cmp(&super::angle_diff(b.theta, reference).abs())
-        })
+    /// Index in `roots` of the root nearest to `reference` [rad], if any.
+    pub fn nearest(&self, reference: f64) -> Option<usize> {
+        let dist = |k: usize| super::angle_diff(self.roots[k].theta, reference).abs();
+        (0..self.roots.len()).min_by(|&a, &b| dist(a).total_cmp(&dist(b)))
     }
 }
 

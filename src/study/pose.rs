@@ -16,6 +16,9 @@ pub struct PoseAnswer {
     pub equilibria: Vec<Equilibrium>,
     /// Index in `equilibria` of the physical (taut, stable) one on the followed branch.
     pub physical: Option<usize>,
+    /// Where no equilibrium is physical: index of the one the branch would need (see
+    /// [`branch::would_be`]), whose negative tensions name the slack cables.
+    pub would_be: Option<usize>,
     /// Where no equilibrium is physical: the cables the branch would need in compression.
     pub slack: Vec<String>,
     /// Approach 2's roots; `None` when the robot is not one Approach 2 handles.
@@ -28,6 +31,11 @@ impl PoseAnswer {
     /// Approach 1's physical equilibrium.
     pub fn equilibrium(&self) -> Option<&Equilibrium> {
         self.physical.map(|k| &self.equilibria[k])
+    }
+
+    /// The physical equilibrium, or where there is none the one the branch would need.
+    pub fn branch_equilibrium(&self) -> Option<&Equilibrium> {
+        self.physical.or(self.would_be).map(|k| &self.equilibria[k])
     }
 
     /// θ of Approach 1's physical equilibrium [rad].
@@ -90,27 +98,24 @@ impl PoseAnswer {
         reference1: f64,
         reference2: Option<f64>,
     ) -> Self {
+        let index = |c: &Equilibrium| equilibria.iter().position(|e| std::ptr::eq(e, c));
         let chosen = branch::physical(&equilibria, reference1);
-        let physical = chosen.and_then(|c| equilibria.iter().position(|e| std::ptr::eq(e, c)));
-        let slack = match chosen {
-            Some(_) => Vec::new(),
-            None => branch::would_be(&equilibria, reference1)
-                .map(|e| e.slack(robot))
-                .unwrap_or_default(),
+        let physical = chosen.and_then(index);
+        let would_be = match chosen {
+            Some(_) => None,
+            None => branch::would_be(&equilibria, reference1).and_then(index),
         };
+        let slack = would_be
+            .map(|k| equilibria[k].slack(robot))
+            .unwrap_or_default();
         let target2 = chosen.map(|e| e.theta).or(reference2).unwrap_or(reference1);
-        let root2 = approach2.as_ref().and_then(|sol| {
-            (0..sol.roots.len()).min_by(|&a, &b| {
-                angle_diff(sol.roots[a].theta, target2)
-                    .abs()
-                    .total_cmp(&angle_diff(sol.roots[b].theta, target2).abs())
-            })
-        });
+        let root2 = approach2.as_ref().and_then(|sol| sol.nearest(target2));
         Self {
             p_b,
             delta_t,
             equilibria,
             physical,
+            would_be,
             slack,
             approach2,
             root2,
