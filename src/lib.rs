@@ -12,5 +12,6 @@
 pub mod model;
 pub mod report;
 pub mod scene;
+pub mod sim;
 pub mod solvers;
 pub mod study;

@@ -1,14 +1,18 @@
 //! The `cableloop` command line: a thin layer over the library.
 
 use cableloop::report;
-use cableloop::scene::Scene;
+use cableloop::scene::{ContactModel, Scene};
+use cableloop::sim::{Settled, Settler, SimError};
 use cableloop::solvers::{approach1, approach2};
 use cableloop::study::{self, PoseQuery};
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use nalgebra::Vector2;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
 
 /// Exit status for a bad scene or bad arguments.
 const EXIT_BAD_INPUT: u8 = 2;
@@ -27,14 +31,35 @@ struct Cli {
     command: Command,
 }
 
+/// The cable–drum contact model of the simulation (overrides the scene's `simulation.contact`).
+#[derive(Clone, Copy, ValueEnum)]
+enum Contact {
+    /// The paper's assumption: strands pull at the anchor points B_i.
+    Fixed,
+    /// Strands leave the drum tangentially; length = free segment + wrapped arc.
+    Wrap,
+}
+
+impl From<Contact> for ContactModel {
+    fn from(c: Contact) -> Self {
+        match c {
+            Contact::Fixed => ContactModel::Fixed,
+            Contact::Wrap => ContactModel::Wrap,
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
-    /// Runs the scene's whole study along its path: writes results.csv, summary.json, summary.md.
+    /// Runs the scene's whole study along its path, analytic and simulated: writes results.csv,
+    /// summary.json, summary.md.
     #[command(
         after_help = "Example:\n  cableloop run scenes/cirp2018.toml --out out/cirp2018\n\n\
         Writes DIR/results.csv (one row per path sample and δt), DIR/summary.json (per via point \
         and δt, plus maxima along the path) and DIR/summary.md (the same as tables). Default \
-        DIR: out/<scene file stem>/. Exit status: 0 done, 2 bad scene or arguments."
+        DIR: out/<scene file stem>/. The rapier2d simulation settles every sample and via point \
+        for every δt (needs the scene's [mechanism]; skipped with a note when it has none). \
+        Exit status: 0 done, 2 bad scene or arguments, 1 the simulation failed or I/O."
     )]
     Run {
         /// Scene file (TOML).
@@ -42,6 +67,33 @@ enum Command {
         /// Output directory [default: out/<scene file stem>].
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
+        /// Skip the simulation (analytic columns only).
+        #[arg(long)]
+        no_sim: bool,
+        /// Cable–drum contact model of the simulation [default: the scene's].
+        #[arg(long, value_enum)]
+        contact: Option<Contact>,
+    },
+    /// Runs the dynamic mode: P travels the path while the end-effector turns out and back;
+    /// writes DIR/dynamic.csv.
+    #[command(
+        after_help = "Example:\n  cableloop simulate scenes/cirp2018.toml --duration 30\n\n\
+        Settles the start, then runs the scene's [dynamic] section in the simulation; writes \
+        DIR/dynamic.csv (one row per 1/sample_rate s). Exit status: 0 done, 2 bad scene or \
+        arguments, 1 the simulation failed or I/O."
+    )]
+    Simulate {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Output directory [default: out/<scene file stem>].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Duration of the run [s] [default: the scene's dynamic.duration].
+        #[arg(long, value_name = "S")]
+        duration: Option<f64>,
+        /// Cable–drum contact model [default: the scene's].
+        #[arg(long, value_enum)]
+        contact: Option<Contact>,
     },
     /// Solves given positions of P: one JSON object per point and δt on stdout.
     #[command(
@@ -63,6 +115,12 @@ enum Command {
         /// Loop tension difference δt = t2 − t1 [N]; repeat for more [default: the scene's study].
         #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true)]
         delta_t: Vec<f64>,
+        /// Also settle each pose in the rapier2d simulation (adds "sim" to each line).
+        #[arg(long)]
+        sim: bool,
+        /// Cable–drum contact model of the simulation [default: the scene's].
+        #[arg(long, value_enum)]
+        contact: Option<Contact>,
     },
 }
 
@@ -90,13 +148,26 @@ fn bad(msg: impl ToString) -> Failure {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { scene, out } => run(&scene, out),
+        Command::Run {
+            scene,
+            out,
+            no_sim,
+            contact,
+        } => run(&scene, out, !no_sim, contact),
+        Command::Simulate {
+            scene,
+            out,
+            duration,
+            contact,
+        } => simulate(&scene, out, duration, contact),
         Command::Solve {
             scene,
             at,
             points,
             delta_t,
-        } => solve(&scene, at, points, delta_t),
+            sim,
+            contact,
+        } => solve(&scene, at, points, delta_t, sim, contact),
     };
     match result {
         Ok(code) => ExitCode::from(code),
@@ -117,16 +188,109 @@ fn load(scene: &Path) -> Result<Scene, Failure> {
     Ok(s)
 }
 
-fn run(scene_path: &Path, out: Option<PathBuf>) -> Result<u8, Failure> {
-    let scene = load(scene_path)?;
-    let dir = out.unwrap_or_else(|| {
+/// A progress bar on stderr that appears only once the work has taken a second, and never when
+/// stderr is not a terminal (indicatif hides it then).
+struct Progress {
+    bar: ProgressBar,
+    started: Instant,
+    shown: AtomicBool,
+}
+
+impl Progress {
+    fn new(len: u64, what: &str) -> Self {
+        let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::hidden());
+        if let Ok(style) =
+            ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({elapsed}, eta {eta})")
+        {
+            bar.set_style(style.progress_chars("=> "));
+        }
+        bar.set_message(what.to_string());
+        Self {
+            bar,
+            started: Instant::now(),
+            shown: AtomicBool::new(false),
+        }
+    }
+
+    fn set(&self, pos: u64) {
+        self.bar.set_position(pos);
+        self.reveal();
+    }
+
+    fn inc(&self) {
+        self.bar.inc(1);
+        self.reveal();
+    }
+
+    fn reveal(&self) {
+        if self.started.elapsed() > Duration::from_secs(1)
+            && !self.shown.swap(true, Ordering::Relaxed)
+        {
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+    }
+
+    fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+fn sim_failure(e: SimError) -> Failure {
+    match e {
+        SimError::NoMechanism | SimError::Architecture(_) | SimError::TimestepTooLong { .. } => {
+            bad(e)
+        }
+        _ => Failure(1, e.to_string()),
+    }
+}
+
+fn out_dir(scene_path: &Path, out: Option<PathBuf>) -> PathBuf {
+    out.unwrap_or_else(|| {
         let stem = scene_path.file_stem().unwrap_or_default();
         Path::new("out").join(stem)
-    });
+    })
+}
+
+fn contact_of(scene: &Scene, contact: Option<Contact>) -> ContactModel {
+    contact.map_or(scene.simulation.contact, ContactModel::from)
+}
+
+fn run(
+    scene_path: &Path,
+    out: Option<PathBuf>,
+    with_sim: bool,
+    contact: Option<Contact>,
+) -> Result<u8, Failure> {
+    let scene = load(scene_path)?;
+    let dir = out_dir(scene_path, out);
     let study = study::run_path_study(&scene).map_err(bad)?;
-    let csv = report::results_csv(&scene.robot, &study)
+    let sim = if with_sim && scene.mechanism.is_none() {
+        eprintln!(
+            "cableloop: note: {}; the simulation columns stay out",
+            SimError::NoMechanism
+        );
+        None
+    } else if with_sim {
+        let poses = study::sim_study_poses(&scene, study.samples.len());
+        let progress = Progress::new(poses as u64, "simulation");
+        let sim =
+            study::run_sim_study(&scene, &study.samples, contact_of(&scene, contact), &|| {
+                progress.inc()
+            })
+            .map_err(sim_failure)?;
+        progress.finish();
+        Some(sim)
+    } else {
+        None
+    };
+    let csv = report::results_csv(&scene.robot, &study, sim.as_ref())
         .map_err(|e| Failure(1, format!("results.csv: {e}")))?;
-    let summary = report::summary(&scene_path.display().to_string(), &scene, &study);
+    let summary = report::summary(
+        &scene_path.display().to_string(),
+        &scene,
+        &study,
+        sim.as_ref(),
+    );
     let json = serde_json::to_vec_pretty(&summary).map_err(|e| Failure(1, e.to_string()))?;
     let md = report::summary_markdown(&summary);
     std::fs::create_dir_all(&dir)
@@ -146,11 +310,119 @@ fn run(scene_path: &Path, out: Option<PathBuf>) -> Result<u8, Failure> {
             "cableloop: {slack} path sample(s) have no taut, stable equilibrium (see results.csv `slack`)"
         );
     }
+    if let Some(s) = summary.simulation.as_ref() {
+        let off: usize = summary
+            .path
+            .iter()
+            .filter_map(|r| r.sim.as_ref())
+            .map(|r| r.slack_samples + r.unsettled_samples)
+            .sum();
+        eprintln!(
+            "cableloop: simulation ({}): {} poses, {} steps in {:.1} s ({:.0} steps/s){}",
+            s.contact,
+            s.poses,
+            s.steps,
+            s.wall_s,
+            s.steps_per_s,
+            if off > 0 {
+                format!("; {off} sample(s) slack or unsettled (see results.csv `sim_slack`)")
+            } else {
+                String::new()
+            }
+        );
+    }
     eprintln!(
         "cableloop: wrote {}/{{results.csv,summary.json,summary.md}}",
         dir.display()
     );
     Ok(0)
+}
+
+fn simulate(
+    scene_path: &Path,
+    out: Option<PathBuf>,
+    duration: Option<f64>,
+    contact: Option<Contact>,
+) -> Result<u8, Failure> {
+    let mut scene = load(scene_path)?;
+    if let Some(d) = duration {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(bad(format!("--duration: must be a number > 0, got {d}")));
+        }
+        scene.dynamic.duration = d;
+    }
+    let dir = out_dir(scene_path, out);
+    let progress = Progress::new(1000, "dynamic run");
+    let samples = study::run_dynamic_study(&scene, contact_of(&scene, contact), &|f| {
+        progress.set((f * 1000.0) as u64)
+    })
+    .map_err(sim_failure)?;
+    progress.finish();
+    let csv = report::dynamic_csv(&scene.robot, &samples)
+        .map_err(|e| Failure(1, format!("dynamic.csv: {e}")))?;
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
+    let path = dir.join("dynamic.csv");
+    report::write_atomic(&path, &csv)
+        .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
+    let slack_rows = samples
+        .iter()
+        .filter(|s| s.row.tensions.iter().any(|t| *t <= 0.0))
+        .count();
+    if slack_rows > 0 {
+        eprintln!(
+            "cableloop: {slack_rows} row(s) of dynamic.csv have a slack cable (column `slack`)"
+        );
+    }
+    eprintln!(
+        "cableloop: wrote {} ({} rows)",
+        path.display(),
+        samples.len()
+    );
+    Ok(0)
+}
+
+/// Settles every (point, δt) in the simulation, in order, warm-starting along chunks of points.
+fn solve_sim(
+    scene: &Scene,
+    points: &[[f64; 2]],
+    deltas: &[f64],
+    contact: ContactModel,
+) -> Result<Vec<Settled>, Failure> {
+    let mechanism = scene
+        .mechanism
+        .as_ref()
+        .ok_or_else(|| bad(SimError::NoMechanism))?;
+    Settler::new(&scene.robot, mechanism, &scene.simulation, contact).map_err(sim_failure)?;
+    let progress = Progress::new((points.len() * deltas.len()) as u64, "simulation");
+    let chunk = points
+        .len()
+        .div_ceil(rayon::current_num_threads().max(1) * 4)
+        .max(1);
+    let out: Vec<Vec<Settled>> = points
+        .par_chunks(chunk)
+        .map(|pts| {
+            let mut settler = Settler::new(&scene.robot, mechanism, &scene.simulation, contact)?;
+            let mut out = Vec::with_capacity(pts.len() * deltas.len());
+            for p in pts {
+                for &d in deltas {
+                    let p_b = Vector2::new(p[0], p[1]);
+                    let mut r = settler.settle(&p_b, d)?;
+                    if !r.ok() {
+                        // A warm start from a far pose can fail where a cold one does not.
+                        settler.cold_start(0.0);
+                        r = settler.settle(&p_b, d)?;
+                    }
+                    out.push(r);
+                    progress.inc();
+                }
+            }
+            Ok(out)
+        })
+        .collect::<Result<_, SimError>>()
+        .map_err(sim_failure)?;
+    progress.finish();
+    Ok(out.into_iter().flatten().collect())
 }
 
 /// Reads `x,y` rows; a first row that is not two numbers is taken as a header.
@@ -183,6 +455,8 @@ fn solve(
     at: Vec<[f64; 2]>,
     points: Option<PathBuf>,
     delta_t: Vec<f64>,
+    with_sim: bool,
+    contact: Option<Contact>,
 ) -> Result<u8, Failure> {
     let scene = load(scene_path)?;
     let mut all = at;
@@ -208,7 +482,17 @@ fn solve(
         .collect::<Result<_, _>>()
         .map_err(bad)?;
     let flat: Vec<PoseQuery> = queries.into_iter().flatten().collect();
-    let (text, all_ok) = report::query_lines(&scene.robot, &flat);
+    let sims = if with_sim {
+        Some(solve_sim(
+            &scene,
+            &all,
+            &deltas,
+            contact_of(&scene, contact),
+        )?)
+    } else {
+        None
+    };
+    let (text, all_ok) = report::query_lines(&scene.robot, &flat, sims.as_deref());
     use std::io::Write;
     let mut stdout = std::io::stdout().lock();
     stdout

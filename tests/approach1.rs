@@ -245,6 +245,7 @@ fn random_design() -> impl Strategy<Value = (Robot, Vector2<f64>, f64)> {
                 a_b: Vector2::new(a[0], a[1]),
                 b_p: Vector2::new(b[0], b[1]),
                 stiffness: 1e5,
+                damping: 1e3,
             };
             let robot = Robot {
                 name: "random".into(),

@@ -6,7 +6,7 @@ mod common;
 fn readme_table_matches_the_program() {
     let scene = common::cirp2018();
     let study = cableloop::study::run_path_study(&scene).unwrap();
-    let summary = cableloop::report::summary("scenes/cirp2018.toml", &scene, &study);
+    let summary = cableloop::report::summary("scenes/cirp2018.toml", &scene, &study, None);
     let md = cableloop::report::summary_markdown(&summary);
     let section: Vec<&str> = md
         .split("## δt = 20 N")

@@ -1,12 +1,14 @@
 //! Geometry and statics of the robot (the paper's Sec. 3), free of any solver.
 
 mod geometry;
+mod mechanism;
 mod path;
 mod robot;
 pub mod stability;
 mod statics;
 
 pub use geometry::{CableGeometry, anchor_b, loop_closure, rot_bp};
+pub use mechanism::{Mechanism, Part};
 pub use path::{Path, PathSample};
 pub use robot::{Cable, CableLoop, Robot};
 pub use statics::{external_wrench, load_moments, static_residual, wrench_matrix};

@@ -12,6 +12,8 @@ pub struct Cable {
     pub b_p: Vector2<f64>,
     /// Axial stiffness of the whole cable [N/m].
     pub stiffness: f64,
+    /// Axial damping of the whole cable [N·s/m]; used by the simulation only.
+    pub damping: f64,
 }
 
 /// A cable loop: two strands (cables) wound round one drum, driven by two motors.

@@ -2,14 +2,16 @@
 //! `cableloop solve`. Every file is written atomically ([`write_atomic`]).
 
 mod atomic;
+mod dynamic;
 mod results;
 mod solve_json;
 mod summary;
 
 pub use atomic::write_atomic;
+pub use dynamic::dynamic_csv;
 pub use results::results_csv;
 pub use solve_json::{query_json, query_lines};
-pub use summary::{Summary, summary, summary_markdown};
+pub use summary::{SimPathRow, SimPose, SimSummary, Summary, summary, summary_markdown};
 
 /// Radians to degrees, keeping `None` as `None`.
 pub(crate) fn deg(v: Option<f64>) -> Option<f64> {

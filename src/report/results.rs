@@ -2,7 +2,8 @@
 
 use super::deg;
 use crate::model::Robot;
-use crate::study::{PathStudy, parasitic};
+use crate::solvers::angle_diff;
+use crate::study::{PathStudy, SimStudy, parasitic};
 
 fn num(v: Option<f64>) -> String {
     v.filter(|x| x.is_finite())
@@ -15,7 +16,16 @@ fn num(v: Option<f64>) -> String {
 /// θ in degrees, tensions in N, lengths in m. Where the branch has no taut, stable
 /// equilibrium, θ1, θp1 and the tensions are left empty, `taut` is false and `slack` names the
 /// cables (`C1;C3`).
-pub fn results_csv(robot: &Robot, study: &PathStudy) -> Result<Vec<u8>, csv::Error> {
+///
+/// With a simulation, the columns `theta_sim_deg,thetap_sim_deg,t1_sim..tn_sim,dt_sim,
+/// sim_steps,sim_settled,sim_slack` follow: the settled θ (left empty where the pose did not
+/// settle or a cable went slack), θ_p of the simulation (θ_sim − θ_sim at δt = 0), the
+/// measured tensions and δt = t_second − t_first, the steps spent, and the slack cables.
+pub fn results_csv(
+    robot: &Robot,
+    study: &PathStudy,
+    sim: Option<&SimStudy>,
+) -> Result<Vec<u8>, csv::Error> {
     let n = robot.cables.len();
     let mut header: Vec<String> = [
         "s",
@@ -33,9 +43,14 @@ pub fn results_csv(robot: &Robot, study: &PathStudy) -> Result<Vec<u8>, csv::Err
     header.extend((1..=n).map(|i| format!("t{i}")));
     header.extend((1..=n).map(|i| format!("l{i}")));
     header.extend(["taut", "stable", "slack", "equilibria"].map(String::from));
+    if sim.is_some() {
+        header.extend(["theta_sim_deg", "thetap_sim_deg"].map(String::from));
+        header.extend((1..=n).map(|i| format!("t{i}_sim")));
+        header.extend(["dt_sim", "sim_steps", "sim_settled", "sim_slack"].map(String::from));
+    }
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(&header)?;
-    for track in &study.loaded {
+    for (j, track) in study.loaded.iter().enumerate() {
         for (k, a) in track.answers.iter().enumerate() {
             let natural = &study.natural.answers[k];
             let (p1, p2) = parasitic(natural, a);
@@ -57,6 +72,21 @@ pub fn results_csv(robot: &Robot, study: &PathStudy) -> Result<Vec<u8>, csv::Err
             row.push(shown.is_some_and(|e| e.stable).to_string());
             row.push(a.slack.join(";"));
             row.push(a.equilibria.len().to_string());
+            if let Some(sim) = sim {
+                let r = &sim.loaded[j].samples[k];
+                let n0 = &sim.natural.samples[k];
+                let theta = r.ok().then_some(r.config.theta);
+                let thetap = theta
+                    .filter(|_| n0.ok())
+                    .map(|t| angle_diff(t, n0.config.theta));
+                row.push(num(deg(theta)));
+                row.push(num(deg(thetap)));
+                row.extend(r.tensions.iter().map(|t| num(Some(*t))));
+                row.push(num(Some(r.delta_t_measured)));
+                row.push(r.steps.to_string());
+                row.push(r.settled.to_string());
+                row.push(r.slack.join(";"));
+            }
             w.write_record(&row)?;
         }
     }

@@ -1,7 +1,9 @@
 //! The JSON lines of `cableloop solve`: one object per queried point and δt.
 
+use super::SimPose;
 use super::deg;
 use crate::model::Robot;
+use crate::sim::Settled;
 use crate::solvers::approach1::Equilibrium;
 use crate::study::{PoseAnswer, PoseQuery, parasitic};
 use serde::Serialize;
@@ -67,6 +69,8 @@ struct QueryJson<'a> {
     natural: PairJson,
     #[serde(skip_serializing_if = "Option::is_none")]
     parasitic: Option<PairJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sim: Option<SimPose>,
 }
 
 fn approach1_json<'a>(robot: &'a Robot, a: &'a PoseAnswer) -> Approach1Json<'a> {
@@ -93,7 +97,7 @@ fn approach2_json(a: &PoseAnswer) -> Option<Approach2Json> {
     })
 }
 
-fn query<'a>(robot: &'a Robot, q: &'a PoseQuery) -> QueryJson<'a> {
+fn query<'a>(robot: &'a Robot, q: &'a PoseQuery, sim: Option<&Settled>) -> QueryJson<'a> {
     let a = &q.loaded;
     QueryJson {
         p: [a.p_b.x, a.p_b.y],
@@ -111,26 +115,35 @@ fn query<'a>(robot: &'a Robot, q: &'a PoseQuery) -> QueryJson<'a> {
                 approach2_deg: deg(p2),
             }
         }),
+        sim: sim.map(|r| SimPose::new(r, None, a.theta1())),
     }
 }
 
 /// One JSON object for a query (see the README's `cableloop solve`). `parasitic` appears when
 /// δt ≠ 0; `natural` carries θ_n of both approaches. Non-finite numbers become `null`.
-pub fn query_json(robot: &Robot, q: &PoseQuery) -> String {
-    serde_json::to_string(&query(robot, q)).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
+pub fn query_json(robot: &Robot, q: &PoseQuery, sim: Option<&Settled>) -> String {
+    serde_json::to_string(&query(robot, q, sim))
+        .unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
 }
 
 /// Every query as one line of JSON text each (built in parallel), and whether all were taut
-/// and stable.
-pub fn query_lines(robot: &Robot, queries: &[PoseQuery]) -> (String, bool) {
+/// and stable (and, with `sims` — one per query — settled with every cable taut).
+pub fn query_lines(
+    robot: &Robot,
+    queries: &[PoseQuery],
+    sims: Option<&[Settled]>,
+) -> (String, bool) {
     use rayon::prelude::*;
-    let all_ok = queries.iter().all(|q| q.loaded.equilibrium().is_some());
+    let all_ok = queries.iter().all(|q| q.loaded.equilibrium().is_some())
+        && sims.is_none_or(|s| s.iter().all(Settled::ok));
     let chunks: Vec<String> = queries
         .par_chunks(256)
-        .map(|chunk| {
+        .enumerate()
+        .map(|(c, chunk)| {
             let mut out = String::with_capacity(chunk.len() * 1400);
-            for q in chunk {
-                out.push_str(&query_json(robot, q));
+            for (k, q) in chunk.iter().enumerate() {
+                let sim = sims.and_then(|s| s.get(c * 256 + k));
+                out.push_str(&query_json(robot, q, sim));
                 out.push('\n');
             }
             out

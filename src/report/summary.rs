@@ -2,8 +2,9 @@
 
 use super::deg;
 use crate::scene::Scene;
+use crate::sim::Settled;
 use crate::solvers::angle_diff;
-use crate::study::{PathStudy, PoseAnswer, parasitic};
+use crate::study::{PathStudy, PoseAnswer, SimStudy, parasitic};
 use serde::Serialize;
 
 /// One via point at one δt.
@@ -24,6 +25,79 @@ pub struct ViaRow {
     pub stable: bool,
     pub slack: Vec<String>,
     pub equilibria: usize,
+    /// The settled simulation at this via point, when it ran.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sim: Option<SimPose>,
+}
+
+/// One settled pose of the simulation.
+#[derive(Debug, Clone, Serialize)]
+pub struct SimPose {
+    /// Settled θ; `None` when the pose did not settle or a cable is slack [deg].
+    pub theta_deg: Option<f64>,
+    /// θ_sim − θ_sim(δt = 0) [deg].
+    pub thetap_deg: Option<f64>,
+    /// θ_sim − θ_1 (Approach 1) [deg].
+    pub theta_minus_theta1_deg: Option<f64>,
+    pub p: [f64; 2],
+    pub tensions: Vec<f64>,
+    /// Measured t_second − t_first [N].
+    pub delta_t: f64,
+    pub steps: usize,
+    pub sim_time_s: f64,
+    pub corrections: usize,
+    pub settled: bool,
+    pub slack: Vec<String>,
+}
+
+impl SimPose {
+    /// The pose `r`; θ_p against `natural` (the same pose at δt = 0) when given, and the gap
+    /// to Approach 1's `theta1` [rad] when given.
+    pub fn new(r: &Settled, natural: Option<&Settled>, theta1: Option<f64>) -> Self {
+        let theta = r.ok().then_some(r.config.theta);
+        Self {
+            theta_deg: deg(theta),
+            thetap_deg: theta
+                .zip(natural.filter(|n| n.ok()))
+                .map(|(t, n)| angle_diff(t, n.config.theta).to_degrees()),
+            theta_minus_theta1_deg: theta
+                .zip(theta1)
+                .map(|(t, a)| angle_diff(t, a).to_degrees()),
+            p: [r.config.p_b.x, r.config.p_b.y],
+            tensions: r.tensions.clone(),
+            delta_t: r.delta_t_measured,
+            steps: r.steps,
+            sim_time_s: r.sim_time,
+            corrections: r.corrections,
+            settled: r.settled,
+            slack: r.slack.clone(),
+        }
+    }
+}
+
+/// The simulation along the path for one δt.
+#[derive(Debug, Clone, Serialize)]
+pub struct SimPathRow {
+    /// max |θ_sim − θ_1| over the samples where both exist [deg].
+    pub max_abs_theta_sim_minus_theta1_deg: Option<f64>,
+    /// max |t_sim − t_1| / t_1 over every cable and sample where both exist.
+    pub max_rel_tension_error: Option<f64>,
+    /// max |δt_sim − δt| [N] over the settled, taut samples.
+    pub max_abs_delta_t_error: Option<f64>,
+    /// Samples that settled with a slack cable, and samples that did not settle.
+    pub slack_samples: usize,
+    pub unsettled_samples: usize,
+    pub steps: usize,
+}
+
+/// The simulation as a whole.
+#[derive(Debug, Clone, Serialize)]
+pub struct SimSummary {
+    pub contact: String,
+    pub poses: usize,
+    pub steps: usize,
+    pub wall_s: f64,
+    pub steps_per_s: f64,
 }
 
 /// Maxima along the path for one δt.
@@ -42,6 +116,8 @@ pub struct PathRow {
     /// Samples with no taut, stable equilibrium on the branch.
     pub slack_samples: usize,
     pub samples: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sim: Option<SimPathRow>,
 }
 
 /// Everything in `summary.json`.
@@ -57,6 +133,8 @@ pub struct Summary {
     pub max_abs_thetan1_minus_thetan2_deg: Option<f64>,
     pub via: Vec<ViaRow>,
     pub path: Vec<PathRow>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub simulation: Option<SimSummary>,
 }
 
 fn max_abs(values: impl Iterator<Item = Option<f64>>) -> Option<f64> {
@@ -82,17 +160,63 @@ fn via_row(name: &str, s: f64, natural: &PoseAnswer, a: &PoseAnswer) -> ViaRow {
         stable: e.is_some_and(|e| e.stable),
         slack: a.slack.clone(),
         equilibria: a.equilibria.len(),
+        sim: None,
     }
 }
 
-/// Builds the summary of a path study.
-pub fn summary(scene_file: &str, scene: &Scene, study: &PathStudy) -> Summary {
+fn sim_path_row(study_track: &crate::study::Track, sim: &crate::study::SimTrack) -> SimPathRow {
+    let mut row = SimPathRow {
+        max_abs_theta_sim_minus_theta1_deg: None,
+        max_rel_tension_error: None,
+        max_abs_delta_t_error: None,
+        slack_samples: 0,
+        unsettled_samples: 0,
+        steps: 0,
+    };
+    let up = |m: &mut Option<f64>, v: f64| *m = Some(m.map_or(v, |x: f64| x.max(v)));
+    for (a, r) in study_track.answers.iter().zip(&sim.samples) {
+        row.steps += r.steps;
+        if !r.settled {
+            row.unsettled_samples += 1;
+        } else if !r.slack.is_empty() {
+            row.slack_samples += 1;
+        }
+        if !r.ok() {
+            continue;
+        }
+        up(
+            &mut row.max_abs_delta_t_error,
+            (r.delta_t_measured - sim.delta_t).abs(),
+        );
+        if let Some(e) = a.equilibrium() {
+            up(
+                &mut row.max_abs_theta_sim_minus_theta1_deg,
+                angle_diff(r.config.theta, e.theta).to_degrees().abs(),
+            );
+            for (t, t1) in r.tensions.iter().zip(&e.tensions) {
+                up(&mut row.max_rel_tension_error, ((t - t1) / t1).abs());
+            }
+        }
+    }
+    row
+}
+
+/// Builds the summary of a path study, and of its simulation when it ran.
+pub fn summary(
+    scene_file: &str,
+    scene: &Scene,
+    study: &PathStudy,
+    sim: Option<&SimStudy>,
+) -> Summary {
     let nat = &study.natural.answers;
     let diff = |a: Option<f64>, b: Option<f64>| Some(angle_diff(a?, b?).to_degrees());
     let mut via = Vec::new();
-    for v in &study.via {
-        for a in &v.loaded {
-            via.push(via_row(&v.name, v.s, &v.natural, a));
+    for (k, v) in study.via.iter().enumerate() {
+        for (j, a) in v.loaded.iter().enumerate() {
+            let mut row = via_row(&v.name, v.s, &v.natural, a);
+            row.sim =
+                sim.map(|s| SimPose::new(&s.loaded[j].via[k], Some(&s.natural.via[k]), a.theta1()));
+            via.push(row);
         }
     }
     let path = study
@@ -119,9 +243,26 @@ pub fn summary(scene_file: &str, scene: &Scene, study: &PathStudy) -> Summary {
                     .reduce(f64::min),
                 slack_samples: ans.iter().filter(|a| a.equilibrium().is_none()).count(),
                 samples: ans.len(),
+                sim: None,
             }
         })
         .collect();
+    let mut path: Vec<PathRow> = path;
+    if let Some(s) = sim {
+        for (row, (track, sim_track)) in path.iter_mut().zip(study.loaded.iter().zip(&s.loaded)) {
+            row.sim = Some(sim_path_row(track, sim_track));
+        }
+    }
+    let simulation = sim.map(|s| {
+        let steps = s.steps();
+        SimSummary {
+            contact: format!("{:?}", s.contact).to_lowercase(),
+            poses: s.loaded.iter().map(|t| t.samples.len() + t.via.len()).sum(),
+            steps,
+            wall_s: s.wall_s,
+            steps_per_s: steps as f64 / s.wall_s.max(1e-9),
+        }
+    });
     Summary {
         scene: scene_file.to_string(),
         robot: scene.robot.name.clone(),
@@ -134,6 +275,7 @@ pub fn summary(scene_file: &str, scene: &Scene, study: &PathStudy) -> Summary {
         ),
         via,
         path,
+        simulation,
     }
 }
 
@@ -187,5 +329,31 @@ pub fn summary_markdown(s: &Summary) -> String {
         "\nmax abs θn1 − θn2 along the path: {} °\n",
         cell(s.max_abs_thetan1_minus_thetan2_deg)
     ));
+    if let Some(sim) = &s.simulation {
+        md.push_str(&format!(
+            "\n## Simulation (rapier2d, contact `{}`)\n\n             | via | δt [N] | θ_sim [°] | θ_sim − θ1 [°] | θp_sim [°] | δt measured [N] | steps |\n             |---|---:|---:|---:|---:|---:|---:|\n",
+            sim.contact
+        ));
+        for r in &s.via {
+            if let Some(p) = &r.sim {
+                let sci =
+                    |v: Option<f64>| v.map_or_else(|| "slack".to_string(), |x| format!("{x:.2e}"));
+                md.push_str(&format!(
+                    "| {} | {} | {} | {} | {} | {:.4} | {} |\n",
+                    r.via,
+                    r.delta_t,
+                    cell(p.theta_deg),
+                    sci(p.theta_minus_theta1_deg),
+                    cell(p.thetap_deg),
+                    p.delta_t,
+                    p.steps
+                ));
+            }
+        }
+        md.push_str(&format!(
+            "\n{} poses, {} steps in {:.2} s wall ({:.0} steps/s).\n",
+            sim.poses, sim.steps, sim.wall_s, sim.steps_per_s
+        ));
+    }
     md
 }

@@ -23,6 +23,13 @@ pub struct SceneFile {
     pub path: PathFile,
     #[serde(default)]
     pub study: StudyFile,
+    /// The MP's parts for the simulation; without it the simulation is not available.
+    #[serde(default)]
+    pub mechanism: Option<MechanismFile>,
+    #[serde(default)]
+    pub simulation: SimulationFile,
+    #[serde(default)]
+    pub dynamic: DynamicFile,
 }
 
 /// The moving platform taken as one rigid body (support, drum and end-effector together).
@@ -51,6 +58,9 @@ pub struct CableFile {
     /// Axial stiffness of the whole cable [N/m]; default 1e5.
     #[serde(default = "default_stiffness")]
     pub stiffness: f64,
+    /// Axial damping of the whole cable (simulation only) [N·s/m]; default 1000.
+    #[serde(default = "default_damping")]
+    pub damping: f64,
 }
 
 /// A cable loop wound round a drum on the MP.
@@ -98,6 +108,147 @@ impl Default for StudyFile {
     }
 }
 
+/// Inertial data of one part of the MP.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PartFile {
+    /// Mass [kg].
+    pub mass: f64,
+    /// Moment of inertia about the part's centre of mass [kg·m²].
+    pub inertia: f64,
+}
+
+/// The support: carries the cable anchors; its centre of mass is anywhere.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SupportFile {
+    pub mass: f64,
+    /// Centre of mass of the support alone, frame p [m].
+    pub com: [f64; 2],
+    pub inertia: f64,
+}
+
+/// The end-effector: turns about `centre`, where its centre of mass is.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EndEffectorFile {
+    pub mass: f64,
+    pub inertia: f64,
+    /// Axis (and centre of mass) of the end-effector, frame p [m].
+    pub centre: [f64; 2],
+}
+
+/// The articulated MP of the paper's Fig. 1: support, drum (on the loop's drum centre) and
+/// end-effector geared to the drum. Masses and centres of mass must add up to `platform`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MechanismFile {
+    pub support: SupportFile,
+    /// The drum turns about the loop's `drum_centre`, where its centre of mass is.
+    pub drum: PartFile,
+    pub end_effector: EndEffectorFile,
+    /// n = ω_ee / ω_drum relative to the support; default −1.
+    #[serde(default = "default_gear_ratio")]
+    pub gear_ratio: f64,
+    /// Gear mesh stiffness at the end-effector [N·m/rad]; default 5000.
+    #[serde(default = "default_gear_stiffness")]
+    pub gear_stiffness: f64,
+    /// Gear mesh damping at the end-effector [N·m·s/rad]; default 3.
+    #[serde(default = "default_gear_damping")]
+    pub gear_damping: f64,
+}
+
+/// How a loop strand meets the drum in the simulation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum ContactModel {
+    /// The paper's assumption: the strand pulls at B_i, fixed in the support frame, and its
+    /// length changes by ∓r·φ as the drum turns.
+    #[default]
+    Fixed,
+    /// The strand leaves the drum tangentially at the tangent point of each step; its length
+    /// is the free segment plus the wrapped arc.
+    Wrap,
+}
+
+/// Settings of the rapier2d simulation and of its quasi-static settling.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimulationFile {
+    pub contact: ContactModel,
+    /// Time step [s].
+    pub timestep: f64,
+    /// Extra linear and angular damping of every body while settling [1/s] (rapier's body
+    /// damping: proportional to velocity, so it does not move the equilibrium).
+    pub settle_damping: f64,
+    /// Settled when the kinetic energy is below this [J] …
+    pub settle_kinetic_energy: f64,
+    /// … and every component of the residual wrench is below this [N, N·m].
+    pub settle_residual: f64,
+    /// Steps allowed per settling (each winch correction settles again).
+    pub max_steps: usize,
+    /// Required |P − p| after the winch corrections [m].
+    pub position_tolerance: f64,
+    /// Winch corrections allowed per pose.
+    pub max_corrections: usize,
+}
+
+impl Default for SimulationFile {
+    fn default() -> Self {
+        Self {
+            contact: ContactModel::Fixed,
+            timestep: 1e-3,
+            settle_damping: 10.0,
+            settle_kinetic_energy: 1e-12,
+            settle_residual: 1e-6,
+            max_steps: 20_000,
+            position_tolerance: 1e-6,
+            max_corrections: 12,
+        }
+    }
+}
+
+/// The timed run of `cableloop simulate`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DynamicFile {
+    /// Time for P to travel the whole path [s].
+    pub duration: f64,
+    /// Loop tension difference the load moment imposes [N].
+    pub delta_t: f64,
+    /// End-effector turns out and back, relative to the support.
+    pub ee_turns: f64,
+    /// Rows per simulated second written to dynamic.csv [Hz].
+    pub sample_rate: f64,
+    /// Body damping during the run [1/s]; default 0.5. The cables' damping cannot reach the
+    /// MP's pendulum mode (it does not stretch them), so this stands for air and joint losses.
+    pub body_damping: f64,
+}
+
+impl Default for DynamicFile {
+    fn default() -> Self {
+        Self {
+            duration: 30.0,
+            delta_t: 20.0,
+            ee_turns: 2.0,
+            sample_rate: 100.0,
+            body_damping: 0.5,
+        }
+    }
+}
+
+fn default_damping() -> f64 {
+    1000.0
+}
+fn default_gear_ratio() -> f64 {
+    -1.0
+}
+fn default_gear_stiffness() -> f64 {
+    5e3
+}
+fn default_gear_damping() -> f64 {
+    3.0
+}
 fn default_gravity() -> [f64; 2] {
     [0.0, -9.81]
 }

@@ -8,9 +8,12 @@
 mod file;
 mod validate;
 
-pub use file::{CableFile, LoopFile, PathFile, PlatformFile, SceneFile, StudyFile};
+pub use file::{
+    CableFile, ContactModel, DynamicFile, EndEffectorFile, LoopFile, MechanismFile, PartFile,
+    PathFile, PlatformFile, SceneFile, SimulationFile, StudyFile, SupportFile,
+};
 
-use crate::model::{Path, Robot};
+use crate::model::{Mechanism, Path, Robot};
 use std::fmt;
 
 /// What a scene asks `cableloop run` to compute.
@@ -20,12 +23,48 @@ pub struct Study {
     pub delta_t: Vec<f64>,
 }
 
+/// Settings of the simulation, validated (see [`SimulationFile`] for each field).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Simulation {
+    pub contact: ContactModel,
+    /// [s]
+    pub timestep: f64,
+    /// [1/s]
+    pub settle_damping: f64,
+    /// [J]
+    pub settle_kinetic_energy: f64,
+    /// [N, N·m]
+    pub settle_residual: f64,
+    pub max_steps: usize,
+    /// [m]
+    pub position_tolerance: f64,
+    pub max_corrections: usize,
+}
+
+/// The dynamic run, validated (see [`DynamicFile`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dynamic {
+    /// [s]
+    pub duration: f64,
+    /// [N]
+    pub delta_t: f64,
+    pub ee_turns: f64,
+    /// [Hz]
+    pub sample_rate: f64,
+    /// [1/s]
+    pub body_damping: f64,
+}
+
 /// A validated scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
     pub robot: Robot,
     pub path: Path,
     pub study: Study,
+    /// The MP's parts; `None` when the scene has no `[mechanism]` (no simulation then).
+    pub mechanism: Option<Mechanism>,
+    pub simulation: Simulation,
+    pub dynamic: Dynamic,
 }
 
 /// A scene that could not be read: the file, the field and the problem.

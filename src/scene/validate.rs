@@ -1,7 +1,7 @@
 //! Validation of a parsed scene: every rule names the field it checks.
 
-use super::{Scene, SceneFile, Study};
-use crate::model::{Cable, CableLoop, Path, Robot};
+use super::{Dynamic, Scene, SceneFile, Simulation, Study};
+use crate::model::{Cable, CableLoop, Mechanism, Part, Path, Robot};
 use nalgebra::Vector2;
 
 type Invalid = (String, String);
@@ -27,6 +27,15 @@ fn positive(field: &str, v: f64) -> Result<f64, Invalid> {
         Ok(v)
     } else {
         fail(field, format!("must be > 0, got {v}"))
+    }
+}
+
+fn non_negative(field: &str, v: f64) -> Result<f64, Invalid> {
+    finite(field, v)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        fail(field, format!("must be >= 0, got {v}"))
     }
 }
 
@@ -75,6 +84,7 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
             a_b,
             b_p: point(&f("anchor"), c.anchor)?,
             stiffness: positive(&f("stiffness"), c.stiffness)?,
+            damping: non_negative(&f("damping"), c.damping)?,
         });
     }
 
@@ -210,15 +220,23 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
         finite(&format!("study.delta_t[{k}]"), *d)?;
     }
 
+    let robot = Robot {
+        name: raw.name.clone().unwrap_or_else(|| "unnamed".into()),
+        mass,
+        h_p,
+        g_b,
+        cables,
+        loops,
+    };
+    let mechanism = match &raw.mechanism {
+        Some(m) => Some(mechanism(m, &robot)?),
+        None => None,
+    };
     Ok(Scene {
-        robot: Robot {
-            name: raw.name.clone().unwrap_or_else(|| "unnamed".into()),
-            mass,
-            h_p,
-            g_b,
-            cables,
-            loops,
-        },
+        mechanism,
+        simulation: simulation(&raw.simulation)?,
+        dynamic: dynamic(&raw.dynamic)?,
+        robot,
         path: Path {
             via_b,
             via_names,
@@ -227,5 +245,104 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
         study: Study {
             delta_t: raw.study.delta_t.clone(),
         },
+    })
+}
+
+fn mechanism(m: &super::MechanismFile, robot: &Robot) -> Result<Mechanism, Invalid> {
+    let [lp] = robot.loops.as_slice() else {
+        return fail(
+            "mechanism",
+            format!(
+                "the simulated MP has one drum, so the scene needs exactly one [[loops]] entry; \
+                 it has {}",
+                robot.loops.len()
+            ),
+        );
+    };
+    let part = |name: &str, mass: f64, com_p: Vector2<f64>, inertia: f64| {
+        Ok::<_, Invalid>(Part {
+            mass: positive(&format!("mechanism.{name}.mass"), mass)?,
+            com_p,
+            inertia: positive(&format!("mechanism.{name}.inertia"), inertia)?,
+        })
+    };
+    let support = part(
+        "support",
+        m.support.mass,
+        point("mechanism.support.com", m.support.com)?,
+        m.support.inertia,
+    )?;
+    let drum = part("drum", m.drum.mass, lp.c_p, m.drum.inertia)?;
+    let end_effector = part(
+        "end_effector",
+        m.end_effector.mass,
+        point("mechanism.end_effector.centre", m.end_effector.centre)?,
+        m.end_effector.inertia,
+    )?;
+    let gear_ratio = finite("mechanism.gear_ratio", m.gear_ratio)?;
+    if gear_ratio == 0.0 {
+        return fail("mechanism.gear_ratio", "must not be zero");
+    }
+    let mech = Mechanism {
+        support,
+        drum,
+        end_effector,
+        gear_ratio,
+        gear_stiffness: positive("mechanism.gear_stiffness", m.gear_stiffness)?,
+        gear_damping: non_negative("mechanism.gear_damping", m.gear_damping)?,
+    };
+    let total = mech.total_mass();
+    if (total - robot.mass).abs() > 1e-9 * robot.mass {
+        return fail(
+            "mechanism",
+            format!(
+                "the parts' masses add up to {total} kg but platform.mass is {} kg",
+                robot.mass
+            ),
+        );
+    }
+    let com = mech.com_p();
+    if (com - robot.h_p).norm() > GEOMETRY_TOL {
+        return fail(
+            "mechanism",
+            format!(
+                "the parts' centre of mass is [{}, {}] m but platform.com is [{}, {}] m",
+                com.x, com.y, robot.h_p.x, robot.h_p.y
+            ),
+        );
+    }
+    Ok(mech)
+}
+
+fn simulation(s: &super::SimulationFile) -> Result<Simulation, Invalid> {
+    let count = |field: &str, v: usize| {
+        if v == 0 {
+            fail(field, "must be >= 1")
+        } else {
+            Ok(v)
+        }
+    };
+    Ok(Simulation {
+        contact: s.contact,
+        timestep: positive("simulation.timestep", s.timestep)?,
+        settle_damping: non_negative("simulation.settle_damping", s.settle_damping)?,
+        settle_kinetic_energy: positive(
+            "simulation.settle_kinetic_energy",
+            s.settle_kinetic_energy,
+        )?,
+        settle_residual: positive("simulation.settle_residual", s.settle_residual)?,
+        max_steps: count("simulation.max_steps", s.max_steps)?,
+        position_tolerance: positive("simulation.position_tolerance", s.position_tolerance)?,
+        max_corrections: count("simulation.max_corrections", s.max_corrections)?,
+    })
+}
+
+fn dynamic(d: &super::DynamicFile) -> Result<Dynamic, Invalid> {
+    Ok(Dynamic {
+        duration: positive("dynamic.duration", d.duration)?,
+        delta_t: finite("dynamic.delta_t", d.delta_t)?,
+        ee_turns: finite("dynamic.ee_turns", d.ee_turns)?,
+        sample_rate: positive("dynamic.sample_rate", d.sample_rate)?,
+        body_damping: non_negative("dynamic.body_damping", d.body_damping)?,
     })
 }

@@ -1,10 +1,14 @@
 //! Studies built on the solvers: one pose with its physical branch ([`pose`]) and the scene's
-//! path study over every δt ([`path`]).
+//! path study over every δt ([`path`]), and the same study in the simulation ([`sim_path`]).
 
+pub mod dynamic;
 pub mod path;
 pub mod pose;
+pub mod sim_path;
 
+pub use dynamic::{DynamicSample, run_dynamic_study};
 pub use path::{PathStudy, Track, ViaResult, run_path_study};
 pub use pose::{
     PoseAnswer, PoseQuery, RawPose, parasitic, solve_point, solve_pose, solve_query, solve_raw,
 };
+pub use sim_path::{SimStudy, SimTrack, run_sim_study, sim_study_poses};

@@ -1,0 +1,79 @@
+//! `dynamic.csv`: one row per recorded instant of the dynamic run.
+
+use super::deg;
+use crate::model::Robot;
+use crate::solvers::angle_diff;
+use crate::study::DynamicSample;
+
+fn num(v: Option<f64>) -> String {
+    v.filter(|x| x.is_finite())
+        .map(|x| x.to_string())
+        .unwrap_or_default()
+}
+
+/// Columns `time_s,s,px_cmd,py_cmd,px,py,theta_deg,thetan1_deg,thetam1_deg,thetap_sim_deg,
+/// ee_deg,psi_deg,psi_cmd_deg,phi_deg,gear_error_deg,t1..tn,dt_sim,kinetic_energy,slack`.
+/// θ is the support's orientation; ψ and φ the end-effector's and drum's rotations relative to
+/// it, unwrapped (ψ grows past 360° as the end-effector turns); `ee_deg` = θ + ψ, the
+/// end-effector's orientation in frame b. θ_n1 and θ_m1 are Approach 1 at the *measured* P
+/// (δt = 0 and the run's δt); θp_sim = θ − θ_n1.
+pub fn dynamic_csv(robot: &Robot, samples: &[DynamicSample]) -> Result<Vec<u8>, csv::Error> {
+    let n = robot.cables.len();
+    let mut header: Vec<String> = [
+        "time_s",
+        "s",
+        "px_cmd",
+        "py_cmd",
+        "px",
+        "py",
+        "theta_deg",
+        "thetan1_deg",
+        "thetam1_deg",
+        "thetap_sim_deg",
+        "ee_deg",
+        "psi_deg",
+        "psi_cmd_deg",
+        "phi_deg",
+        "gear_error_deg",
+    ]
+    .map(String::from)
+    .to_vec();
+    header.extend((1..=n).map(|i| format!("t{i}")));
+    header.extend(["dt_sim", "kinetic_energy", "slack"].map(String::from));
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(&header)?;
+    for d in samples {
+        let r = &d.row;
+        let c = &r.config;
+        let mut row = vec![
+            num(Some(r.time)),
+            num(Some(r.s)),
+            num(Some(r.p_cmd_b.x)),
+            num(Some(r.p_cmd_b.y)),
+            num(Some(c.p_b.x)),
+            num(Some(c.p_b.y)),
+            num(Some(c.theta.to_degrees())),
+            num(deg(d.thetan1)),
+            num(deg(d.thetam1)),
+            num(deg(d.thetan1.map(|t| angle_diff(c.theta, t)))),
+            num(Some((c.theta + c.psi).to_degrees())),
+            num(Some(c.psi.to_degrees())),
+            num(Some(r.psi_cmd.to_degrees())),
+            num(Some(c.phi.to_degrees())),
+            num(Some(r.gear_error.to_degrees())),
+        ];
+        row.extend(r.tensions.iter().map(|t| num(Some(*t))));
+        row.push(num(Some(r.delta_t_measured)));
+        row.push(num(Some(r.kinetic_energy)));
+        let slack: Vec<&str> = r
+            .tensions
+            .iter()
+            .zip(&robot.cables)
+            .filter(|(t, _)| **t <= 0.0)
+            .map(|(_, c)| c.name.as_str())
+            .collect();
+        row.push(slack.join(";"));
+        w.write_record(&row)?;
+    }
+    w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
+}

@@ -1,0 +1,182 @@
+//! The dynamic mode: P travels the path while the loop's motors turn the end-effector out and
+//! back, against the load moment.
+//!
+//! The run starts from the settled pose at the path's start (see [`super::settle`]) and then
+//! follows, for τ = t / T over the duration T:
+//! - P along the path segment by segment, at rest at every via point (a polyline's corner
+//!   cannot be turned at speed): on each segment the cycloidal law f(u) = u − sin(2πu)/(2π),
+//!   the segments' times in proportion to the square roots of their lengths (the same peak
+//!   acceleration on each);
+//! - the end-effector relative to the support at ψ(τ) = 2π N (1 − cos 2πτ)/2, N turns out at
+//!   τ = ½ and back at τ = 1, so the drum at φ = φ_0 + ψ/n;
+//! - winch lengths from a feed-forward table made by the simulation itself: before the run,
+//!   the MP is settled (quasi-statically, under the same δt) at [`FEEDFORWARD_POINTS`] points
+//!   equally spaced in s, and the settled winch lengths are interpolated in s; the loop's
+//!   differential σ r φ(τ) is added to the strands. No analytic θ enters. (Feeding the
+//!   measured θ back into the inverse model instead excites the MP's pendulum mode.)
+
+use super::SimError;
+use super::settle::Settler;
+use super::world::Config;
+use crate::model::{Mechanism, Path, Robot};
+use crate::scene::{ContactModel, Dynamic, Simulation};
+use nalgebra::Vector2;
+use std::f64::consts::TAU;
+
+/// Number of settled poses in the feed-forward table.
+pub const FEEDFORWARD_POINTS: usize = 61;
+
+/// One row of the dynamic run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynamicRow {
+    /// Simulated time [s].
+    pub time: f64,
+    /// Commanded normalised arc length.
+    pub s: f64,
+    /// Commanded P, frame b [m].
+    pub p_cmd_b: Vector2<f64>,
+    /// Commanded end-effector rotation relative to the support, ψ, counted from the settled
+    /// start's ψ [rad].
+    pub psi_cmd: f64,
+    /// Measured configuration (P, θ, φ, ψ).
+    pub config: Config,
+    /// Tensions [N].
+    pub tensions: Vec<f64>,
+    /// Measured t_second − t_first [N].
+    pub delta_t_measured: f64,
+    /// Gear error ψ − n φ [rad].
+    pub gear_error: f64,
+    /// Kinetic energy [J].
+    pub kinetic_energy: f64,
+    /// Unstretched winch lengths [m].
+    pub rest_lengths: Vec<f64>,
+}
+
+/// The cycloidal rest-to-rest law f(u) = u − sin(2πu)/(2π) on u ∈ [0, 1].
+pub fn cycloid(u: f64) -> f64 {
+    u - (TAU * u).sin() / TAU
+}
+
+/// The time law of P: the normalised arc length s at τ = t / T ∈ [0, 1], at rest at every via
+/// point (`via_s`, the via points' normalised arc lengths, from 0 to 1).
+pub fn path_law(tau: f64, via_s: &[f64]) -> f64 {
+    let weights: Vec<f64> = via_s.windows(2).map(|w| (w[1] - w[0]).sqrt()).collect();
+    let total: f64 = weights.iter().sum();
+    let mut t0 = 0.0;
+    for (k, w) in weights.iter().enumerate() {
+        let t1 = t0 + w / total;
+        if tau <= t1 || k + 1 == weights.len() {
+            let u = ((tau - t0) / (t1 - t0)).clamp(0.0, 1.0);
+            return via_s[k] + (via_s[k + 1] - via_s[k]) * cycloid(u);
+        }
+        t0 = t1;
+    }
+    1.0
+}
+
+/// The end-effector's commanded rotation ψ(τ) for `turns` turns out and back [rad].
+pub fn ee_law(tau: f64, turns: f64) -> f64 {
+    TAU * turns * 0.5 * (1.0 - (TAU * tau).cos())
+}
+
+/// Runs the dynamic mode. `progress` is called with the fraction done, now and then.
+#[allow(clippy::too_many_arguments)]
+pub fn run_dynamic(
+    robot: &Robot,
+    mechanism: &Mechanism,
+    settings: &Simulation,
+    dynamic: &Dynamic,
+    path: &Path,
+    contact: ContactModel,
+    progress: &dyn Fn(f64),
+) -> Result<(Vec<DynamicRow>, super::Settled), SimError> {
+    // The feed-forward table, settled from the end back to the start so that the settler is
+    // left at the start pose.
+    let mut settler = Settler::new(robot, mechanism, settings, contact)?;
+    let mut table: Vec<Vec<f64>> = vec![Vec::new(); FEEDFORWARD_POINTS];
+    let mut start = None;
+    for j in (0..FEEDFORWARD_POINTS).rev() {
+        let s = j as f64 / (FEEDFORWARD_POINTS - 1) as f64;
+        let settled = settler.settle(&path.point_at(s), dynamic.delta_t)?;
+        if !settled.ok() {
+            return Err(SimError::Unsettled {
+                what: format!(
+                    "the dynamic run's start table at s = {s:.3} (P = [{:.4}, {:.4}])",
+                    settled.target_b.x, settled.target_b.y
+                ),
+                slack: settled.slack.clone(),
+            });
+        }
+        table[j] = settled.rest_lengths.clone();
+        progress(0.0);
+        start = Some(settled);
+    }
+    let start = start.expect("FEEDFORWARD_POINTS > 0");
+    let mut world = settler.into_world();
+    world.set_body_damping(dynamic.body_damping);
+    let dt = world.timestep();
+    let lookup = |s: f64| -> Vec<f64> {
+        let x = s.clamp(0.0, 1.0) * (FEEDFORWARD_POINTS - 1) as f64;
+        let j = (x.floor() as usize).min(FEEDFORWARD_POINTS - 2);
+        let w = x - j as f64;
+        table[j]
+            .iter()
+            .zip(&table[j + 1])
+            .map(|(a, b)| a + (b - a) * w)
+            .collect()
+    };
+    let sigma_r: Vec<f64> = world
+        .cables
+        .iter()
+        .map(|c| match c.attachment {
+            super::Attachment::Strand { sigma, radius, .. } => sigma * radius,
+            super::Attachment::Support => 0.0,
+        })
+        .collect();
+    let n = mechanism.gear_ratio;
+    let steps = (dynamic.duration / dt).round() as usize;
+    let every = ((1.0 / (dynamic.sample_rate * dt)).round() as usize).max(1);
+    let [s1, s2] = robot.loops[0].strands;
+    let via_s = path.via_s();
+    let mut rows = Vec::with_capacity(steps / every + 2);
+    let mut prev_rest = start.rest_lengths.clone();
+    for k in 0..=steps {
+        let time = k as f64 * dt;
+        let tau = (time / dynamic.duration).min(1.0);
+        let s = path_law(tau, &via_s);
+        let p_cmd_b = path.point_at(s);
+        let psi_cmd = ee_law(tau, dynamic.ee_turns);
+        let state = world.state();
+        let rest: Vec<f64> = lookup(s)
+            .iter()
+            .zip(&sigma_r)
+            .map(|(l, sr)| l + sr * psi_cmd / n)
+            .collect();
+        for ((c, l), before) in world.cables.iter_mut().zip(&rest).zip(&prev_rest) {
+            c.winch.rest_length = *l;
+            c.winch.rate = if k == 0 { 0.0 } else { (l - before) / dt };
+        }
+        prev_rest.clone_from(&rest);
+        if k % every == 0 || k == steps {
+            let report = world.evaluate(&state);
+            let tensions = report.tensions();
+            rows.push(DynamicRow {
+                time,
+                s,
+                p_cmd_b,
+                psi_cmd: start.config.psi + psi_cmd,
+                config: state.config,
+                delta_t_measured: tensions[s2] - tensions[s1],
+                tensions,
+                gear_error: world.gear.error(state.config.psi, state.config.phi),
+                kinetic_energy: report.kinetic_energy,
+                rest_lengths: rest,
+            });
+            progress(tau);
+        }
+        if k < steps {
+            world.step()?;
+        }
+    }
+    Ok((rows, start))
+}

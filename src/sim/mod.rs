@@ -1,0 +1,56 @@
+//! The rapier2d simulation of the articulated MP, knowing nothing of the analytic answer.
+//!
+//! This module depends on [`crate::model`] (geometry, the robot, its mechanism) and
+//! [`crate::scene`] settings only — never on [`crate::solvers`]: no analytic θ can enter the
+//! simulation. [`crate::study`] compares the two afterwards.
+//!
+//! - [`convert`]: the one boundary between rapier's glam types and our nalgebra types;
+//! - [`cable`]: a cable as a tendon-like force element with its winch;
+//! - [`gear`]: the drum–end-effector gear coupling;
+//! - [`load`]: the load moment through which δt enters;
+//! - [`world`]: the bodies, joints and force elements stepped together;
+//! - [`settle`]: the quasi-static study of one pose (settling and winch corrections);
+//! - [`dynamic`]: the timed run along the path.
+
+pub mod cable;
+pub mod convert;
+pub mod dynamic;
+pub mod gear;
+pub mod load;
+pub mod settle;
+pub mod world;
+
+pub use cable::{Attachment, CableElement, CableGeometry, Pull, Winch};
+pub use convert::BodyState;
+pub use dynamic::{DynamicRow, run_dynamic};
+
+pub use gear::{GearCoupling, GearTorques};
+pub use load::LoadMoment;
+pub use settle::{Settled, Settler};
+pub use world::{Config, MpState, SimWorld, StepReport, StepStatus, check_timestep};
+
+/// Why the simulation cannot run or did not finish.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    #[error(
+        "the scene has no [mechanism] section: the simulation needs the masses and inertias of \
+         support, drum and end-effector (see the README's scene schema), or use --no-sim"
+    )]
+    NoMechanism,
+    #[error("{0}")]
+    Architecture(String),
+    #[error(
+        "simulation.timestep: {dt} s is too long for the stiffest mode ({mode}: ω = {omega:.0} \
+         rad/s, ω·dt = {:.2} > 1.5); use at most {max:.2e} s", omega * dt
+    )]
+    TimestepTooLong {
+        dt: f64,
+        mode: &'static str,
+        omega: f64,
+        max: f64,
+    },
+    #[error("{what} did not settle{}", if slack.is_empty() { String::new() } else { format!(" (slack: {})", slack.join(", ")) })]
+    Unsettled { what: String, slack: Vec<String> },
+    #[error("the simulation diverged at t = {time} s (step {step}): a state became non-finite")]
+    Diverged { time: f64, step: usize },
+}

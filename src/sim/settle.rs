@@ -1,0 +1,241 @@
+//! Settling: the quasi-static study of one pose.
+//!
+//! For a target position p of P and a tension difference δt:
+//! 1. **Inverse model** (which does not know θ): the winch lengths are the effective cable
+//!    lengths at (p, θ_ref) with the drum at its reference, θ_ref being 0 on a cold start or the
+//!    previous pose's *measured* θ on a warm start (then the previous pose's stretch is kept:
+//!    L ← L_prev + ℓ(p, θ_prev) − ℓ(P_prev, θ_prev)).
+//! 2. **Settle**: step with extra body damping (rapier's linear and angular damping, which is
+//!    proportional to velocity and so leaves the equilibrium where it is) until the kinetic
+//!    energy and every component of the residual wrench are below the scene's thresholds.
+//! 3. **Correct** from the measured error of P alone: L ← L + ℓ(p, θ_m, φ_m) − ℓ(P_m, θ_m, φ_m),
+//!    with the MP moved by p − P_m (keeping θ_m, φ_m, ψ_m), and settle again, until
+//!    |P − p| is below the tolerance.
+
+use super::SimError;
+use super::world::{Config, SimWorld};
+use crate::model::{Mechanism, Robot};
+use crate::scene::{ContactModel, Simulation};
+use nalgebra::Vector2;
+
+/// The settled state of one pose.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settled {
+    /// Target p, frame b [m].
+    pub target_b: Vector2<f64>,
+    /// Imposed δt [N].
+    pub delta_t: f64,
+    /// Measured configuration (P, θ, φ, ψ).
+    pub config: Config,
+    /// Measured tensions [N].
+    pub tensions: Vec<f64>,
+    /// Measured t_second − t_first of the loop [N].
+    pub delta_t_measured: f64,
+    /// Winch lengths at the end [m].
+    pub rest_lengths: Vec<f64>,
+    /// Steps and simulated time spent on this pose [s].
+    pub steps: usize,
+    pub sim_time: f64,
+    /// Winch corrections made.
+    pub corrections: usize,
+    /// Kinetic energy and residual wrench at the end [J, N].
+    pub kinetic_energy: f64,
+    pub residual: f64,
+    /// |P − p| [m].
+    pub position_error: f64,
+    /// Kinetic energy and residual fell below the thresholds and |P − p| below the tolerance.
+    pub settled: bool,
+    /// Cables with no tension at the end.
+    pub slack: Vec<String>,
+}
+
+impl Settled {
+    /// Settled, and every cable taut: the pose is a physical answer.
+    pub fn ok(&self) -> bool {
+        self.settled && self.slack.is_empty()
+    }
+}
+
+/// Settles poses one after another, each warm-started from the last.
+pub struct Settler {
+    world: SimWorld,
+    settings: Simulation,
+    strands: [usize; 2],
+    names: Vec<String>,
+    /// Last settled configuration and winch lengths, for the warm start.
+    warm: Option<(Config, Vec<f64>)>,
+    /// θ_ref of the next cold start [rad].
+    theta_ref: f64,
+}
+
+impl Settler {
+    /// A settler for `robot` with its `mechanism`; `contact` overrides the scene's model.
+    pub fn new(
+        robot: &Robot,
+        mechanism: &Mechanism,
+        settings: &Simulation,
+        contact: ContactModel,
+    ) -> Result<Self, SimError> {
+        let at = Config {
+            p_b: Vector2::zeros(),
+            theta: 0.0,
+            phi: 0.0,
+            psi: 0.0,
+        };
+        let world = SimWorld::new(robot, mechanism, settings, contact, &at)?;
+        Ok(Self {
+            world,
+            settings: *settings,
+            strands: robot.loops[0].strands,
+            names: robot.cables.iter().map(|c| c.name.clone()).collect(),
+            warm: None,
+            theta_ref: 0.0,
+        })
+    }
+
+    /// The world, for inspection.
+    pub fn world(&self) -> &SimWorld {
+        &self.world
+    }
+
+    /// Forgets the warm start: the next pose starts cold, its inverse model at θ_ref [rad].
+    pub fn cold_start(&mut self, theta_ref: f64) {
+        self.warm = None;
+        self.theta_ref = theta_ref;
+    }
+
+    fn set_rest_lengths(&mut self, lengths: &[f64]) {
+        for (c, l) in self.world.cables.iter_mut().zip(lengths) {
+            c.winch.rest_length = *l;
+            c.winch.rate = 0.0;
+        }
+    }
+
+    fn rest_lengths(&self) -> Vec<f64> {
+        self.world
+            .cables
+            .iter()
+            .map(|c| c.winch.rest_length)
+            .collect()
+    }
+
+    /// Steps until settled or out of steps; returns whether it settled.
+    fn run_until_settled(&mut self) -> Result<bool, SimError> {
+        for _ in 0..self.settings.max_steps {
+            let r = self.world.step()?;
+            if r.kinetic_energy < self.settings.settle_kinetic_energy
+                && r.residual < self.settings.settle_residual
+            {
+                return Ok(true);
+            }
+        }
+        Ok(false)
+    }
+
+    /// Settles the MP with P at `p_b` under the load of `delta_t` [N].
+    pub fn settle(&mut self, p_b: &Vector2<f64>, delta_t: f64) -> Result<Settled, SimError> {
+        let (steps0, time0) = (self.world.steps(), self.world.time());
+        let (start, rest) = match self.warm.take() {
+            Some((prev, prev_rest)) => {
+                let start = Config { p_b: *p_b, ..prev };
+                let (now, before) = (self.world.lengths(&start), self.world.lengths(&prev));
+                let rest = prev_rest
+                    .iter()
+                    .zip(now.iter().zip(&before))
+                    .map(|(l, (a, b))| l + a - b)
+                    .collect();
+                (start, rest)
+            }
+            None => {
+                let start = Config {
+                    p_b: *p_b,
+                    theta: self.theta_ref,
+                    phi: 0.0,
+                    psi: 0.0,
+                };
+                (start, self.world.lengths(&start))
+            }
+        };
+        self.world.place(&start);
+        self.set_rest_lengths(&rest);
+        self.world.set_delta_t(delta_t);
+        self.world.set_body_damping(self.settings.settle_damping);
+        let mut corrections = 0;
+        let mut quiet;
+        let mut error;
+        let mut slack_settles = 0;
+        loop {
+            quiet = self.run_until_settled()?;
+            let state = self.world.state();
+            let measured = state.config;
+            error = (measured.p_b - p_b).norm();
+            // A cable that stays slack after a correction will not come back by more of them.
+            let slack = self
+                .world
+                .evaluate(&state)
+                .pulls
+                .iter()
+                .any(|p| p.tension <= 0.0);
+            slack_settles = if slack { slack_settles + 1 } else { 0 };
+            if error < self.settings.position_tolerance
+                || corrections == self.settings.max_corrections
+                || slack_settles >= 2
+            {
+                break;
+            }
+            let target = Config {
+                p_b: *p_b,
+                ..measured
+            };
+            let (now, before) = (self.world.lengths(&target), self.world.lengths(&measured));
+            let rest: Vec<f64> = self
+                .rest_lengths()
+                .iter()
+                .zip(now.iter().zip(&before))
+                .map(|(l, (a, b))| l + a - b)
+                .collect();
+            self.set_rest_lengths(&rest);
+            self.world.place(&target);
+            corrections += 1;
+        }
+        let state = self.world.state();
+        let report = self.world.evaluate(&state);
+        let tensions = report.tensions();
+        let slack: Vec<String> = tensions
+            .iter()
+            .zip(&self.names)
+            .filter(|(t, _)| **t <= 0.0)
+            .map(|(_, n)| n.clone())
+            .collect();
+        let settled = quiet && error < self.settings.position_tolerance;
+        let rest_lengths = self.rest_lengths();
+        if settled && slack.is_empty() {
+            self.warm = Some((state.config, rest_lengths.clone()));
+            self.theta_ref = state.config.theta;
+        }
+        let [s1, s2] = self.strands;
+        Ok(Settled {
+            target_b: *p_b,
+            delta_t,
+            config: state.config,
+            delta_t_measured: tensions[s2] - tensions[s1],
+            tensions,
+            rest_lengths,
+            steps: self.world.steps() - steps0,
+            sim_time: self.world.time() - time0,
+            corrections,
+            kinetic_energy: report.kinetic_energy,
+            residual: report.residual_max(),
+            position_error: error,
+            settled,
+            slack,
+        })
+    }
+}
+
+impl Settler {
+    /// Gives up the settler for its world (to go on from the settled state).
+    pub fn into_world(self) -> SimWorld {
+        self.world
+    }
+}
