@@ -70,6 +70,7 @@ fn cli(c: &mut Criterion) {
                 .args([
                     "run",
                     SCENE,
+                    "--no-sim",
                     "--out",
                     dir.path().join("run").to_str().unwrap(),
                 ])

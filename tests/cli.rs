@@ -267,3 +267,173 @@ fn run_with_a_robot_approach_2_does_not_handle() {
         2
     );
 }
+
+fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    (
+        header,
+        lines
+            .map(|l| l.split(',').map(String::from).collect())
+            .collect(),
+    )
+}
+
+/// `run` adds the simulation's columns; θ_sim follows θ1 along the whole path wherever both
+/// exist, and the slack samples of δt = 40 N are slack in the simulation too.
+#[test]
+fn run_adds_the_simulation_and_no_sim_skips_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let r = cableloop(&["run", SCENE, "--out", out.to_str().unwrap()]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let (header, rows) = csv_rows(&std::fs::read_to_string(out.join("results.csv")).unwrap());
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    for name in [
+        "theta_sim_deg",
+        "t1_sim",
+        "t2_sim",
+        "t3_sim",
+        "dt_sim",
+        "sim_steps",
+    ] {
+        col(name);
+    }
+    let (t1, ts, slack, sim_slack) = (
+        col("theta1_deg"),
+        col("theta_sim_deg"),
+        col("slack"),
+        col("sim_slack"),
+    );
+    let mut compared = 0;
+    for row in &rows {
+        if let (Ok(a), Ok(b)) = (row[t1].parse::<f64>(), row[ts].parse::<f64>()) {
+            assert!((a - b).abs() < 0.01, "{row:?}");
+            compared += 1;
+        }
+        if !row[slack].is_empty() {
+            assert!(row[ts].is_empty(), "a slack sample has no θ_sim: {row:?}");
+            assert_eq!(row[sim_slack], row[slack], "{row:?}");
+        }
+    }
+    assert_eq!(compared, 301 * 5 - 16);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["simulation"]["contact"], "fixed");
+    assert!(summary["via"][0]["sim"]["settled"].as_bool().unwrap());
+
+    let out2 = dir.path().join("analytic");
+    let r = cableloop(&["run", SCENE, "--no-sim", "--out", out2.to_str().unwrap()]);
+    assert_eq!(r.status.code(), Some(0));
+    let csv = std::fs::read_to_string(out2.join("results.csv")).unwrap();
+    assert!(!csv.lines().next().unwrap().contains("sim"));
+}
+
+#[test]
+fn solve_sim_adds_the_settled_pose() {
+    let r = cableloop(&[
+        "solve",
+        SCENE,
+        "--at",
+        "0,1",
+        "--at=-1,0.65",
+        "--delta-t",
+        "20",
+        "--sim",
+        "--contact",
+        "wrap",
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let ls = lines(&r);
+    assert_eq!(ls.len(), 2);
+    for l in &ls {
+        let sim = &l["sim"];
+        assert_eq!(sim["settled"], true);
+        let p = sim["p"].as_array().unwrap();
+        let target = l["p"].as_array().unwrap();
+        for k in 0..2 {
+            assert!((p[k].as_f64().unwrap() - target[k].as_f64().unwrap()).abs() < 1e-6);
+        }
+        assert!((sim["delta_t"].as_f64().unwrap() - 20.0).abs() < 0.02);
+        // wrap contact is not the paper's model: θ differs from Approach 1, by 0.06–0.12°.
+        let gap = sim["theta_minus_theta1_deg"].as_f64().unwrap();
+        assert!(gap > 0.03 && gap < 0.2, "{gap}");
+        assert!(sim["steps"].as_u64().unwrap() > 0);
+        assert!(sim["sim_time_s"].as_f64().unwrap() > 0.0);
+    }
+}
+
+#[test]
+fn sim_needs_a_mechanism() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("bare.toml");
+    let text = std::fs::read_to_string(SCENE).unwrap();
+    let cut = text.find("[mechanism]").unwrap();
+    let end = text.find("[dynamic]").unwrap();
+    let bare = format!("{}{}", &text[..cut], &text[end..]);
+    std::fs::write(&scene, bare).unwrap();
+    let r = cableloop(&["solve", scene.to_str().unwrap(), "--at", "0,1", "--sim"]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(r.stdout.is_empty());
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(err.contains("no [mechanism] section"), "{err}");
+    let r = cableloop(&[
+        "simulate",
+        scene.to_str().unwrap(),
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(!dir.path().join("dynamic.csv").exists());
+}
+
+/// The dynamic run: P from V1 to V7, the end-effector two turns out and back, a row per 10 ms.
+#[test]
+fn simulate_writes_the_dynamic_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = cableloop(&[
+        "simulate",
+        SCENE,
+        "--duration",
+        "12",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let text = std::fs::read_to_string(dir.path().join("dynamic.csv")).unwrap();
+    assert!(!text.contains("NaN") && !text.to_lowercase().contains("inf"));
+    let (header, rows) = csv_rows(&text);
+    assert_eq!(rows.len(), 1201);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let f = |row: &Vec<String>, name: &str| row[col(name)].parse::<f64>().unwrap();
+    let psi: Vec<f64> = rows
+        .iter()
+        .map(|r| f(r, "psi_deg") - f(&rows[0], "psi_deg"))
+        .collect();
+    let peak = psi.iter().fold(0.0f64, |m, p| m.max(p.abs()));
+    assert!((peak - 720.0).abs() < 10.0, "the EE turned {peak}° at most");
+    assert!(
+        psi.last().unwrap().abs() < 10.0,
+        "and came back to {}",
+        psi.last().unwrap()
+    );
+    let last = rows.last().unwrap();
+    assert!((f(last, "px") - 1.0).abs() < 0.01 && f(last, "py").abs() < 0.01);
+    // At rest at the end, near the quasi-static answer at the measured P.
+    assert!((f(last, "theta_deg") - f(last, "thetam1_deg")).abs() < 1.0);
+}

@@ -188,3 +188,71 @@ fn missing_cables_and_missing_file() {
         "{e}"
     );
 }
+
+#[test]
+fn mechanism_and_simulation_rules_name_their_field() {
+    let cases: &[(&str, &str, &str)] = &[
+        (
+            "mass = 10.0",
+            "mass = 9.0",
+            "scenes/x.toml: mechanism: the parts' masses add up to 11 kg but platform.mass is 12 kg",
+        ),
+        (
+            "com = [0.05, -0.3875]",
+            "com = [0.05, -0.38]",
+            "scenes/x.toml: mechanism: the parts' centre of mass is [0, -0.29375] m but platform.com is [0, -0.3] m",
+        ),
+        (
+            "inertia = 0.002",
+            "inertia = 0",
+            "scenes/x.toml: mechanism.drum.inertia: must be > 0, got 0",
+        ),
+        (
+            "gear_ratio = -0.5",
+            "gear_ratio = 0",
+            "scenes/x.toml: mechanism.gear_ratio: must not be zero",
+        ),
+        (
+            "contact = \"fixed\"",
+            "contact = \"glued\"",
+            "scenes/x.toml: simulation.contact: unknown variant `glued`, expected `fixed` or `wrap`",
+        ),
+        (
+            "timestep = 0.001",
+            "timestep = -1",
+            "scenes/x.toml: simulation.timestep: must be > 0, got -1",
+        ),
+        (
+            "duration = 30.0",
+            "duration = 0",
+            "scenes/x.toml: dynamic.duration: must be > 0, got 0",
+        ),
+    ];
+    for (from, to, expected) in cases {
+        let text = broken(from, to);
+        assert_eq!(&error(&text), expected, "{from} -> {to}");
+    }
+}
+
+/// A time step too long for the stiffest mode is refused before anything runs, naming the
+/// field, the mode and the longest step that would do.
+#[test]
+fn too_long_a_timestep_is_refused_by_the_simulation() {
+    let text = broken("timestep = 0.001", "timestep = 0.01");
+    let scene = Scene::from_toml(&text, "x.toml").unwrap();
+    let mech = scene.mechanism.unwrap();
+    let err = cableloop::sim::Settler::new(
+        &scene.robot,
+        &mech,
+        &scene.simulation,
+        scene.simulation.contact,
+    )
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(
+        err.starts_with("simulation.timestep: 0.01 s is too long"),
+        "{err}"
+    );
+    assert!(err.contains("gear mesh"), "{err}");
+}

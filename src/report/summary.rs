@@ -84,7 +84,7 @@ pub struct SimPathRow {
     pub max_rel_tension_error: Option<f64>,
     /// max |δt_sim − δt| [N] over the settled, taut samples.
     pub max_abs_delta_t_error: Option<f64>,
-    /// Samples that settled with a slack cable, and samples that did not settle.
+    /// Samples that ended with a slack cable, and samples that did not settle otherwise.
     pub slack_samples: usize,
     pub unsettled_samples: usize,
     pub steps: usize,
@@ -176,10 +176,10 @@ fn sim_path_row(study_track: &crate::study::Track, sim: &crate::study::SimTrack)
     let up = |m: &mut Option<f64>, v: f64| *m = Some(m.map_or(v, |x: f64| x.max(v)));
     for (a, r) in study_track.answers.iter().zip(&sim.samples) {
         row.steps += r.steps;
-        if !r.settled {
-            row.unsettled_samples += 1;
-        } else if !r.slack.is_empty() {
+        if !r.slack.is_empty() {
             row.slack_samples += 1;
+        } else if !r.settled {
+            row.unsettled_samples += 1;
         }
         if !r.ok() {
             continue;

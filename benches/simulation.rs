@@ -1,0 +1,66 @@
+//! Simulation benchmarks: one settled pose from a warm start, and steps per second.
+
+use cableloop::scene::{ContactModel, Scene};
+use cableloop::sim::Settler;
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+fn scene() -> Scene {
+    Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml")).unwrap()
+}
+
+/// Settles alternately at two neighbouring path samples (1.5 cm apart, the default scene's
+/// spacing) near V4 at δt = 20 N, each warm-started from the other: one settled pose per
+/// iteration, single thread.
+fn settle_warm(c: &mut Criterion) {
+    let scene = scene();
+    let samples = scene.path.sample();
+    let (a, b) = (samples[150].p_b, samples[151].p_b);
+    let mech = scene.mechanism.unwrap();
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        let mut settler = Settler::new(&scene.robot, &mech, &scene.simulation, contact).unwrap();
+        settler.settle(&a, 20.0).unwrap();
+        let mut flip = false;
+        let mut steps = 0usize;
+        let mut count = 0usize;
+        c.bench_function(
+            &format!("settle one pose, warm start, {contact:?}"),
+            |bench| {
+                bench.iter(|| {
+                    flip = !flip;
+                    let r = settler
+                        .settle(black_box(if flip { &b } else { &a }), 20.0)
+                        .unwrap();
+                    steps += r.steps;
+                    count += 1;
+                    r.config.theta
+                })
+            },
+        );
+        eprintln!(
+            "{contact:?}: {:.0} steps per settled pose on average",
+            steps as f64 / count.max(1) as f64
+        );
+    }
+}
+
+/// Raw stepping speed of the world (three bodies, two joints, three cables, the gear).
+fn steps_per_second(c: &mut Criterion) {
+    let scene = scene();
+    let mech = scene.mechanism.unwrap();
+    let mut settler =
+        Settler::new(&scene.robot, &mech, &scene.simulation, ContactModel::Fixed).unwrap();
+    settler.settle(&scene.path.via_b[3], 20.0).unwrap();
+    let mut world = settler.into_world();
+    c.bench_function("1000 simulation steps", |bench| {
+        bench.iter(|| {
+            for _ in 0..1000 {
+                world.step().unwrap();
+            }
+            world.time()
+        })
+    });
+}
+
+criterion_group!(benches, settle_warm, steps_per_second);
+criterion_main!(benches);
