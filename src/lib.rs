@@ -10,6 +10,8 @@
 //! library and in degrees in the files it writes.
 
 pub mod model;
+#[cfg(feature = "rerun")]
+pub mod record;
 pub mod report;
 pub mod scene;
 pub mod sim;

@@ -73,13 +73,17 @@ enum Command {
         /// Cable–drum contact model of the simulation [default: the scene's].
         #[arg(long, value_enum)]
         contact: Option<Contact>,
+        /// Do not write DIR/recording.rrd.
+        #[arg(long)]
+        no_rrd: bool,
     },
     /// Runs the dynamic mode: P travels the path while the end-effector turns out and back;
     /// writes DIR/dynamic.csv.
     #[command(
         after_help = "Example:\n  cableloop simulate scenes/cirp2018.toml --duration 30\n\n\
         Settles the start, then runs the scene's [dynamic] section in the simulation; writes \
-        DIR/dynamic.csv (one row per 1/sample_rate s). Exit status: 0 done, 2 bad scene or \
+        DIR/dynamic.csv (one row per 1/sample_rate s) and DIR/dynamic.rrd (open it with \
+        `rerun DIR/dynamic.rrd`). Exit status: 0 done, 2 bad scene or \
         arguments, 1 the simulation failed or I/O."
     )]
     Simulate {
@@ -94,6 +98,9 @@ enum Command {
         /// Cable–drum contact model [default: the scene's].
         #[arg(long, value_enum)]
         contact: Option<Contact>,
+        /// Do not write DIR/dynamic.rrd.
+        #[arg(long)]
+        no_rrd: bool,
     },
     /// Solves given positions of P: one JSON object per point and δt on stdout.
     #[command(
@@ -153,13 +160,15 @@ fn main() -> ExitCode {
             out,
             no_sim,
             contact,
-        } => run(&scene, out, !no_sim, contact),
+            no_rrd,
+        } => run(&scene, out, !no_sim, contact, !no_rrd),
         Command::Simulate {
             scene,
             out,
             duration,
             contact,
-        } => simulate(&scene, out, duration, contact),
+            no_rrd,
+        } => simulate(&scene, out, duration, contact, !no_rrd),
         Command::Solve {
             scene,
             at,
@@ -255,11 +264,22 @@ fn contact_of(scene: &Scene, contact: Option<Contact>) -> ContactModel {
     contact.map_or(scene.simulation.contact, ContactModel::from)
 }
 
+/// Writes a recording, or says why it cannot when the build has no Rerun.
+#[cfg(feature = "rerun")]
+fn record(
+    path: &Path,
+    write: impl FnOnce(&Path) -> Result<(), cableloop::record::RecordError>,
+) -> Result<Option<PathBuf>, Failure> {
+    write(path).map_err(|e| Failure(1, e.to_string()))?;
+    Ok(Some(path.to_path_buf()))
+}
+
 fn run(
     scene_path: &Path,
     out: Option<PathBuf>,
     with_sim: bool,
     contact: Option<Contact>,
+    with_rrd: bool,
 ) -> Result<u8, Failure> {
     let scene = load(scene_path)?;
     let dir = out_dir(scene_path, out);
@@ -304,6 +324,29 @@ fn run(
         report::write_atomic(&path, bytes)
             .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
     }
+    let shown = study.display_delta_t();
+    let figures = report::write_figures(&dir, &scene, &study, sim.as_ref(), shown)
+        .map_err(|e| Failure(1, e))?;
+    let mut written: Vec<String> = ["results.csv", "summary.json", "summary.md"]
+        .map(String::from)
+        .to_vec();
+    written.extend(
+        figures
+            .iter()
+            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned())),
+    );
+    if with_rrd {
+        #[cfg(feature = "rerun")]
+        {
+            let path = dir.join("recording.rrd");
+            record(&path, |p| {
+                cableloop::record::write_run_recording(p, &scene, &study, sim.as_ref())
+            })?;
+            written.push("recording.rrd".into());
+        }
+        #[cfg(not(feature = "rerun"))]
+        eprintln!("cableloop: note: built without the `rerun` feature; no recording.rrd");
+    }
     let slack: usize = summary.path.iter().map(|r| r.slack_samples).sum();
     if slack > 0 {
         eprintln!(
@@ -332,8 +375,9 @@ fn run(
         );
     }
     eprintln!(
-        "cableloop: wrote {}/{{results.csv,summary.json,summary.md}}",
-        dir.display()
+        "cableloop: wrote {}/{{{}}}",
+        dir.display(),
+        written.join(",")
     );
     Ok(0)
 }
@@ -343,6 +387,7 @@ fn simulate(
     out: Option<PathBuf>,
     duration: Option<f64>,
     contact: Option<Contact>,
+    with_rrd: bool,
 ) -> Result<u8, Failure> {
     let mut scene = load(scene_path)?;
     if let Some(d) = duration {
@@ -365,6 +410,18 @@ fn simulate(
     let path = dir.join("dynamic.csv");
     report::write_atomic(&path, &csv)
         .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
+    if with_rrd {
+        #[cfg(feature = "rerun")]
+        {
+            let rrd = dir.join("dynamic.rrd");
+            record(&rrd, |p| {
+                cableloop::record::write_dynamic_recording(p, &scene, &samples)
+            })?;
+            eprintln!("cableloop: wrote {}", rrd.display());
+        }
+        #[cfg(not(feature = "rerun"))]
+        eprintln!("cableloop: note: built without the `rerun` feature; no dynamic.rrd");
+    }
     let slack_rows = samples
         .iter()
         .filter(|s| s.row.tensions.iter().any(|t| *t <= 0.0))

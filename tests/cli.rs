@@ -47,12 +47,70 @@ fn run_writes_results_and_summary() {
     assert_eq!(summary["via"].as_array().unwrap().len(), 7 * 5);
     assert_eq!(summary["path"].as_array().unwrap().len(), 5);
     assert!(out.join("summary.md").exists());
-    // Nothing but the three files: the temporary files were renamed.
-    let names: Vec<_> = std::fs::read_dir(&out)
+    // Nothing but the finished files: every temporary file was renamed.
+    let mut names: Vec<String> = std::fs::read_dir(&out)
         .unwrap()
-        .map(|e| e.unwrap().file_name())
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(names.len(), 3, "{names:?}");
+    names.sort();
+    let mut expected = vec![
+        "fig4_natural.png",
+        "fig5_loaded.png",
+        "fig6_parasitic.png",
+        "poses.png",
+        "results.csv",
+        "summary.json",
+        "summary.md",
+    ];
+    if cfg!(feature = "rerun") {
+        expected.push("recording.rrd");
+        expected.sort();
+        keep_recording(&out.join("recording.rrd"), "run");
+    }
+    assert_eq!(names, expected);
+    for png in ["fig4_natural.png", "poses.png"] {
+        let bytes = std::fs::read(out.join(png)).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG", "{png}");
+        assert!(bytes.len() > 20_000, "{png} is only {} bytes", bytes.len());
+    }
+}
+
+/// Copies a recording a test made to `$CABLELOOP_KEEP_RRD/<name>.rrd` when that is set, so that
+/// CI can run `rerun rrd verify` on every recording the tests make.
+fn keep_recording(path: &Path, name: &str) {
+    assert!(path.exists(), "{} missing", path.display());
+    if let Ok(dir) = std::env::var("CABLELOOP_KEEP_RRD") {
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::copy(path, Path::new(&dir).join(format!("{name}.rrd"))).unwrap();
+    }
+}
+
+#[test]
+fn no_rrd_skips_the_recordings() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = cableloop(&[
+        "run",
+        SCENE,
+        "--no-sim",
+        "--no-rrd",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(0));
+    assert!(dir.path().join("results.csv").exists());
+    assert!(!dir.path().join("recording.rrd").exists());
+    let r = cableloop(&[
+        "simulate",
+        SCENE,
+        "--duration",
+        "2",
+        "--no-rrd",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(0));
+    assert!(dir.path().join("dynamic.csv").exists());
+    assert!(!dir.path().join("dynamic.rrd").exists());
 }
 
 #[test]
@@ -327,6 +385,9 @@ fn run_adds_the_simulation_and_no_sim_skips_it() {
     assert_eq!(summary["simulation"]["contact"], "fixed");
     assert!(summary["via"][0]["sim"]["settled"].as_bool().unwrap());
 
+    if cfg!(feature = "rerun") {
+        keep_recording(&out.join("recording.rrd"), "run_with_sim");
+    }
     let out2 = dir.path().join("analytic");
     let r = cableloop(&["run", SCENE, "--no-sim", "--out", out2.to_str().unwrap()]);
     assert_eq!(r.status.code(), Some(0));
@@ -417,6 +478,9 @@ fn simulate_writes_the_dynamic_run() {
     );
     let text = std::fs::read_to_string(dir.path().join("dynamic.csv")).unwrap();
     assert!(!text.contains("NaN") && !text.to_lowercase().contains("inf"));
+    if cfg!(feature = "rerun") {
+        keep_recording(&dir.path().join("dynamic.rrd"), "simulate");
+    }
     let (header, rows) = csv_rows(&text);
     assert_eq!(rows.len(), 1201);
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();

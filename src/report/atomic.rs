@@ -2,21 +2,40 @@
 
 use std::io::Write;
 use std::path::Path;
+use tempfile::NamedTempFile;
+
+/// A temporary file in the directory of `path` (so that the final rename stays on one file
+/// system), named `.cableloop-*<suffix>`.
+pub fn temp_beside(path: &Path, suffix: &str) -> std::io::Result<NamedTempFile> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    tempfile::Builder::new()
+        .prefix(".cableloop-")
+        .suffix(suffix)
+        .tempfile_in(dir)
+}
+
+/// Syncs the finished temporary file, gives it the usual permissions (0644 on Unix, where
+/// temporary files start as 0600) and renames it over `path`.
+pub fn publish(tmp: NamedTempFile, path: &Path) -> std::io::Result<()> {
+    tmp.as_file().sync_all()?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        tmp.as_file()
+            .set_permissions(std::fs::Permissions::from_mode(0o644))?;
+    }
+    tmp.persist(path).map_err(|e| e.error)?;
+    Ok(())
+}
 
 /// Writes `bytes` to `path` so that readers see either the old file or the whole new one,
 /// never a truncated one: the bytes go to a temporary file in the same directory, which is
 /// synced and then renamed over `path`.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".cableloop-")
-        .suffix(".tmp")
-        .tempfile_in(dir)?;
+    let mut tmp = temp_beside(path, ".tmp")?;
     tmp.write_all(bytes)?;
-    tmp.as_file().sync_all()?;
-    tmp.persist(path).map_err(|e| e.error)?;
-    Ok(())
+    publish(tmp, path)
 }

@@ -3,12 +3,15 @@
 
 mod atomic;
 mod dynamic;
+mod figures;
 mod results;
+pub mod sketch;
 mod solve_json;
 mod summary;
 
-pub use atomic::write_atomic;
+pub use atomic::{publish, temp_beside, write_atomic};
 pub use dynamic::dynamic_csv;
+pub use figures::write_figures;
 pub use results::results_csv;
 pub use solve_json::{query_json, query_lines};
 pub use summary::{SimPathRow, SimPose, SimSummary, Summary, summary, summary_markdown};

@@ -11,7 +11,8 @@
 //!   τ = ½ and back at τ = 1, so the drum at φ = φ_0 + ψ/n;
 //! - winch lengths from a feed-forward table made by the simulation itself: before the run,
 //!   the MP is settled (quasi-statically, under the same δt) at [`FEEDFORWARD_POINTS`] points
-//!   equally spaced in s, and the settled winch lengths are interpolated in s; the loop's
+//!   equally spaced in s, and the settled winch lengths are interpolated in s (cubic Hermite, so
+//!   the winch speeds are continuous); the loop's
 //!   differential σ r φ(τ) is added to the strands. No analytic θ enters. (Feeding the
 //!   measured θ back into the inverse model instead excites the MP's pendulum mode.)
 
@@ -50,6 +51,8 @@ pub struct DynamicRow {
     pub kinetic_energy: f64,
     /// Unstretched winch lengths [m].
     pub rest_lengths: Vec<f64>,
+    /// Where each cable pulls on the MP (B_i, or the tangent point for `wrap`), frame b [m].
+    pub pull_points_b: Vec<Vector2<f64>>,
 }
 
 /// The cycloidal rest-to-rest law f(u) = u − sin(2πu)/(2π) on u ∈ [0, 1].
@@ -115,14 +118,29 @@ pub fn run_dynamic(
     let mut world = settler.into_world();
     world.set_body_damping(dynamic.body_damping);
     let dt = world.timestep();
+    // Cubic Hermite (Catmull–Rom) interpolation in s: C¹, so that the winch speeds have no
+    // jumps at the table's knots (linear interpolation made the cable damping spike there).
+    let h = 1.0 / (FEEDFORWARD_POINTS - 1) as f64;
+    let slope = |j: usize, i: usize| -> f64 {
+        let (a, b) = (j.saturating_sub(1), (j + 1).min(FEEDFORWARD_POINTS - 1));
+        (table[b][i] - table[a][i]) / ((b - a) as f64 * h)
+    };
     let lookup = |s: f64| -> Vec<f64> {
         let x = s.clamp(0.0, 1.0) * (FEEDFORWARD_POINTS - 1) as f64;
         let j = (x.floor() as usize).min(FEEDFORWARD_POINTS - 2);
-        let w = x - j as f64;
-        table[j]
-            .iter()
-            .zip(&table[j + 1])
-            .map(|(a, b)| a + (b - a) * w)
+        let u = x - j as f64;
+        let (h00, h10) = (
+            2.0 * u.powi(3) - 3.0 * u * u + 1.0,
+            u.powi(3) - 2.0 * u * u + u,
+        );
+        let (h01, h11) = (-2.0 * u.powi(3) + 3.0 * u * u, u.powi(3) - u * u);
+        (0..table[j].len())
+            .map(|i| {
+                h00 * table[j][i]
+                    + h10 * h * slope(j, i)
+                    + h01 * table[j + 1][i]
+                    + h11 * h * slope(j + 1, i)
+            })
             .collect()
     };
     let sigma_r: Vec<f64> = world
@@ -170,6 +188,7 @@ pub fn run_dynamic(
                 tensions,
                 gear_error: world.gear.error(state.config.psi, state.config.phi),
                 kinetic_energy: report.kinetic_energy,
+                pull_points_b: report.pulls.iter().map(|p| p.geometry.point_b).collect(),
                 rest_lengths: rest,
             });
             progress(tau);

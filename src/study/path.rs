@@ -127,3 +127,18 @@ pub fn run_path_study(scene: &Scene) -> Result<PathStudy, ArchitectureError> {
         via,
     })
 }
+
+impl PathStudy {
+    /// The δt whose robot the recording and the figures draw: the largest study δt at which
+    /// every sample is taut in Approach 1 (else the smallest study δt).
+    pub fn display_delta_t(&self) -> f64 {
+        let taut = |t: &&Track| t.answers.iter().all(|a| a.equilibrium().is_some());
+        self.loaded
+            .iter()
+            .filter(taut)
+            .map(|t| t.delta_t)
+            .reduce(f64::max)
+            .or_else(|| self.loaded.iter().map(|t| t.delta_t).reduce(f64::min))
+            .unwrap_or(0.0)
+    }
+}

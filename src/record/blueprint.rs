@@ -1,0 +1,66 @@
+//! The layout a recording opens with: the robot in 2-D beside its plots.
+
+use rerun::blueprint::components::PanelState;
+use rerun::blueprint::{
+    Blueprint, BlueprintPanel, Horizontal, SelectionPanel, Spatial2DView, TimePanel,
+    TimeSeriesView, Vertical,
+};
+
+/// Side panels folded away, so the views get the window.
+fn panels(b: Blueprint, timeline: &str) -> Blueprint {
+    b.with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
+        .with_time_panel(TimePanel::new().with_timeline(timeline))
+}
+
+/// `cableloop run`: the robot (left), θ, θp and the tensions (right), on the `path` timeline.
+pub(crate) fn run_blueprint(shown_delta_t: f64) -> Blueprint {
+    let b = Blueprint::new(
+        Horizontal::new([
+            Spatial2DView::new(format!("robot (δt = {shown_delta_t} N)"))
+                .with_origin("/")
+                .with_contents(["/world/**"])
+                .into(),
+            Vertical::new([
+                TimeSeriesView::new(format!("θ [°], δt = {shown_delta_t} N"))
+                    .with_origin("/plots/theta")
+                    .into(),
+                TimeSeriesView::new("θp [°], every δt")
+                    .with_origin("/plots/thetap")
+                    .into(),
+                TimeSeriesView::new("tensions [N]")
+                    .with_origin("/plots/tension")
+                    .into(),
+            ])
+            .into(),
+        ])
+        .with_column_shares([0.6, 0.4]),
+    );
+    panels(b, "path")
+}
+
+/// `cableloop simulate`: the robot, θ beside the quasi-static θ, the tensions, the EE angle.
+pub(crate) fn dynamic_blueprint() -> Blueprint {
+    let b = Blueprint::new(
+        Horizontal::new([
+            Spatial2DView::new("robot")
+                .with_origin("/")
+                .with_contents(["/world/**"])
+                .into(),
+            Vertical::new([
+                TimeSeriesView::new("θ [°]")
+                    .with_origin("/plots/theta")
+                    .into(),
+                TimeSeriesView::new("tensions [N]")
+                    .with_origin("/plots/tension")
+                    .into(),
+                TimeSeriesView::new("end-effector ψ [°]")
+                    .with_origin("/plots/ee")
+                    .into(),
+            ])
+            .into(),
+        ])
+        .with_column_shares([0.6, 0.4]),
+    );
+    panels(b, "sim_time")
+}

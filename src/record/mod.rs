@@ -1,0 +1,56 @@
+//! Rerun recordings (`.rrd`): the robot as one entity tree, the plots, and a blueprint.
+//!
+//! Entity tree (frame b, metres; see the README's "Viewing results"):
+//! - `world` — carries a y-flip for the viewer's 2-D view, whose y axis points down: the data
+//!   under it are in frame b as they are, and appear with y up;
+//! - `world/frame`, `world/frame/exits` (A_i, labelled), `world/path`, `world/path/via`
+//!   (V1..Vn, labelled) — static;
+//! - `world/mp/{support,drum,end_effector,com,icr}` — the simulated MP (or Approach 1's when
+//!   there is no simulation), `world/cables/<name>` — coloured by tension and labelled with it;
+//! - `world/ghosts/{approach1,approach2}` — the analytic poses' support outlines;
+//! - `plots/...` — scalars on the same timeline.
+//!
+//! Timelines: `path` (the sample index along the path) for `cableloop run`, `sim_time` (seconds
+//! of simulated time) for `cableloop simulate`.
+
+mod blueprint;
+mod draw;
+mod dynamic;
+mod run;
+
+pub use dynamic::write_dynamic_recording;
+pub use run::write_run_recording;
+
+use std::path::Path;
+
+/// A recording that could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    #[error("{path}: {message}")]
+    Write { path: String, message: String },
+}
+
+/// Application id of every cableloop recording.
+pub const APPLICATION_ID: &str = "cableloop";
+
+/// Writes a recording atomically: into a temporary file beside `path`, flushed, then renamed,
+/// so that an interrupted run never leaves a truncated recording at `path`.
+pub(crate) fn save_atomic(
+    path: &Path,
+    log: impl FnOnce(&rerun::RecordingStream) -> rerun::RecordingStreamResult<()>,
+) -> Result<(), RecordError> {
+    let fail = |message: String| RecordError::Write {
+        path: path.display().to_string(),
+        message,
+    };
+    let tmp = crate::report::temp_beside(path, ".rrd.tmp")
+        .map_err(|e| fail(format!("cannot create a temporary file: {e}")))?;
+    let rec = rerun::RecordingStreamBuilder::new(APPLICATION_ID)
+        .save(tmp.path())
+        .map_err(|e| fail(e.to_string()))?;
+    log(&rec).map_err(|e| fail(e.to_string()))?;
+    rec.flush_blocking().map_err(|e| fail(e.to_string()))?;
+    drop(rec);
+    crate::report::publish(tmp, path)
+        .map_err(|e| fail(format!("cannot rename the temporary file: {e}")))
+}

@@ -1,0 +1,161 @@
+//! `DIR/recording.rrd` of `cableloop run`: the path study, one sample per step of the `path`
+//! timeline.
+
+use super::draw::{self, GHOST1, GHOST2, ICR, xy};
+use super::{RecordError, blueprint, save_atomic};
+use crate::report::sketch::sketch;
+use crate::scene::Scene;
+use crate::solvers::angle_diff;
+use crate::study::{PathStudy, SimStudy, parasitic};
+use rerun::{Points2D, Scalars, SeriesLines};
+use std::path::Path;
+
+/// Entity-path-safe name of a δt: `dt20`, `dt2_5`, `dt-5`.
+fn dt_name(d: f64) -> String {
+    format!("dt{d}").replace('.', "_")
+}
+
+/// Writes the recording of a path study (and its simulation, when it ran).
+pub fn write_run_recording(
+    path: &Path,
+    scene: &Scene,
+    study: &PathStudy,
+    sim: Option<&SimStudy>,
+) -> Result<(), RecordError> {
+    let robot = &scene.robot;
+    let ee_p = scene.mechanism.map(|m| m.end_effector.com_p);
+    let shown = study.display_delta_t();
+    let j = study
+        .loaded
+        .iter()
+        .position(|t| t.delta_t == shown)
+        .unwrap_or(0);
+    let track = &study.loaded[j];
+    let sim_track = sim.map(|s| &s.loaded[j]);
+    let t_max = track
+        .answers
+        .iter()
+        .filter_map(|a| a.equilibrium())
+        .flat_map(|e| e.tensions.iter().copied())
+        .fold(1.0, f64::max);
+    save_atomic(path, |rec| {
+        blueprint::run_blueprint(shown)
+            .send(rec, rerun::blueprint::BlueprintActivation::default())?;
+        draw::log_static_scene(rec, robot, &scene.path)?;
+        let series = |rec: &rerun::RecordingStream, path: &str, name: &str| {
+            rec.log_static(path, &SeriesLines::new().with_names([name]))
+        };
+        series(rec, "plots/theta/sim", "θ simulated [°]")?;
+        series(rec, "plots/theta/approach1", "θ Approach 1 [°]")?;
+        series(rec, "plots/theta/approach2", "θ Approach 2 [°]")?;
+        for (i, c) in robot.cables.iter().enumerate() {
+            series(
+                rec,
+                &format!("plots/tension/t{}", i + 1),
+                &format!("{} [N]", c.name),
+            )?;
+        }
+        series(rec, "plots/delta_t/measured", "δt measured [N]")?;
+        for t in study.loaded.iter().filter(|t| t.delta_t != 0.0) {
+            let d = dt_name(t.delta_t);
+            series(
+                rec,
+                &format!("plots/thetap/approach1/{d}"),
+                &format!("θp1, δt = {} N [°]", t.delta_t),
+            )?;
+            series(
+                rec,
+                &format!("plots/thetap/approach2/{d}"),
+                &format!("θp2, δt = {} N [°]", t.delta_t),
+            )?;
+            if sim.is_some() {
+                series(
+                    rec,
+                    &format!("plots/thetap/sim/{d}"),
+                    &format!("θp sim, δt = {} N [°]", t.delta_t),
+                )?;
+            }
+        }
+        for (k, sample) in study.samples.iter().enumerate() {
+            rec.set_time_sequence("path", k as i64);
+            let a = &track.answers[k];
+            let settled = sim_track.map(|s| &s.samples[k]);
+            // The drawn MP: the simulation's settled pose, else Approach 1's.
+            let pose = match settled {
+                Some(r) => Some((r.config.p_b, r.config.theta, r.config.phi, r.config.psi)),
+                None => a.branch_equilibrium().map(|e| (a.p_b, e.theta, 0.0, 0.0)),
+            };
+            if let Some((p, theta, phi, psi)) = pose {
+                let s = sketch(robot, ee_p, &p, theta, phi, psi);
+                draw::log_mp(rec, "world/mp", &s)?;
+                for (i, c) in robot.cables.iter().enumerate() {
+                    let tension = match settled {
+                        Some(r) => Some(r.tensions[i]),
+                        None => a.equilibrium().map(|e| e.tensions[i]),
+                    };
+                    draw::log_cable(rec, &c.name, &c.a_b, &s.anchors[i], tension, t_max)?;
+                }
+            }
+            if let Some(e) = a.branch_equilibrium() {
+                let s = sketch(robot, ee_p, &a.p_b, e.theta, 0.0, 0.0);
+                draw::log_ghost(rec, "world/ghosts/approach1", &s, GHOST1)?;
+            }
+            if let Some(root) = a.root2() {
+                let s = sketch(robot, ee_p, &a.p_b, root.theta, 0.0, 0.0);
+                draw::log_ghost(rec, "world/ghosts/approach2", &s, GHOST2)?;
+                if let Some(i) = root.icr_b {
+                    rec.log(
+                        "world/mp/icr",
+                        &Points2D::new([xy(&i)])
+                            .with_labels(["I"])
+                            .with_colors([ICR])
+                            .with_radii([0.015]),
+                    )?;
+                }
+            }
+            let scalar = |path: &str, v: Option<f64>| match v.filter(|x| x.is_finite()) {
+                Some(x) => rec.log(path, &Scalars::new([x])),
+                None => Ok(()),
+            };
+            scalar("plots/theta/approach1", a.theta1().map(f64::to_degrees))?;
+            scalar("plots/theta/approach2", a.theta2().map(f64::to_degrees))?;
+            if let Some(r) = settled {
+                scalar(
+                    "plots/theta/sim",
+                    r.ok().then(|| r.config.theta.to_degrees()),
+                )?;
+                for (i, t) in r.tensions.iter().enumerate() {
+                    scalar(&format!("plots/tension/t{}", i + 1), Some(*t))?;
+                }
+                scalar("plots/delta_t/measured", Some(r.delta_t_measured))?;
+            } else if let Some(e) = a.equilibrium() {
+                for (i, t) in e.tensions.iter().enumerate() {
+                    scalar(&format!("plots/tension/t{}", i + 1), Some(*t))?;
+                }
+            }
+            for (jj, t) in study.loaded.iter().enumerate() {
+                if t.delta_t == 0.0 {
+                    continue;
+                }
+                let d = dt_name(t.delta_t);
+                let (p1, p2) = parasitic(&study.natural.answers[k], &t.answers[k]);
+                scalar(
+                    &format!("plots/thetap/approach1/{d}"),
+                    p1.map(f64::to_degrees),
+                )?;
+                scalar(
+                    &format!("plots/thetap/approach2/{d}"),
+                    p2.map(f64::to_degrees),
+                )?;
+                if let Some(s) = sim {
+                    let (r, n) = (&s.loaded[jj].samples[k], &s.natural.samples[k]);
+                    let tp = (r.ok() && n.ok())
+                        .then(|| angle_diff(r.config.theta, n.config.theta).to_degrees());
+                    scalar(&format!("plots/thetap/sim/{d}"), tp)?;
+                }
+            }
+            let _ = sample;
+        }
+        Ok(())
+    })
+}

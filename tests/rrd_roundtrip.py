@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""Reads cableloop's recordings back with the Rerun SDK (rerun-sdk, the version pinned in the
+README) and checks them against the CSV files written by the same run.
+
+    python tests/rrd_roundtrip.py OUT_DIR DELTA_T
+
+OUT_DIR holds results.csv, recording.rrd (from `cableloop run`) and dynamic.csv, dynamic.rrd
+(from `cableloop simulate`); DELTA_T is the δt the recording draws (the README's "Viewing
+results"). Exits non-zero, naming the series, on any mismatch.
+"""
+import csv
+import math
+import sys
+from pathlib import Path
+
+from rerun.experimental import RrdReader
+
+
+def series(rrd: Path, entity: str, timeline: str) -> dict:
+    """{time: value} of the Scalars logged at `entity` on `timeline`."""
+    out = {}
+    for chunk in RrdReader(str(rrd)).stream().collect().stream():
+        if str(chunk.entity_path) != entity or chunk.is_static:
+            continue
+        batch = chunk.to_record_batch()
+        names = batch.schema.names
+        if timeline not in names or "Scalars:scalars" not in names:
+            continue
+        times = batch.column(names.index(timeline))
+        values = batch.column(names.index("Scalars:scalars")).to_pylist()
+        for k in range(batch.num_rows):
+            t = times[k].value if hasattr(times[k], "value") else times[k].as_py()
+            if values[k]:
+                out[t] = values[k][0]
+    return out
+
+
+def check(name: str, logged: dict, expected: dict, tol: float = 1e-12) -> None:
+    if set(logged) != set(expected):
+        missing = sorted(set(expected) - set(logged))[:5]
+        extra = sorted(set(logged) - set(expected))[:5]
+        sys.exit(f"{name}: {len(logged)} values logged, {len(expected)} expected "
+                 f"(missing {missing}, extra {extra})")
+    worst = max((abs(logged[k] - expected[k]) for k in expected), default=0.0)
+    if not worst <= tol * max(1.0, max(abs(v) for v in expected.values())):
+        sys.exit(f"{name}: differs from the CSV by up to {worst}")
+    print(f"ok {name}: {len(expected)} values, max |difference| {worst:.3g}")
+
+
+def main() -> None:
+    out, shown = Path(sys.argv[1]), float(sys.argv[2])
+    rows = list(csv.DictReader(open(out / "results.csv")))
+    rrd = out / "recording.rrd"
+    if not RrdReader(str(rrd)).blueprints():
+        sys.exit(f"{rrd}: no blueprint")
+    at = [r for r in rows if float(r["delta_t"]) == shown]
+    def column(rs, key):
+        return {k: float(r[key]) for k, r in enumerate(rs) if r[key] != ""}
+    check("plots/theta/sim", series(rrd, "/plots/theta/sim", "path"), column(at, "theta_sim_deg"))
+    check("plots/theta/approach1", series(rrd, "/plots/theta/approach1", "path"),
+          column(at, "theta1_deg"))
+    check("plots/theta/approach2", series(rrd, "/plots/theta/approach2", "path"),
+          column(at, "theta2_deg"))
+    for d in sorted({float(r["delta_t"]) for r in rows} - {0.0}):
+        name = ("dt%g" % d).replace(".", "_")
+        at_d = [r for r in rows if float(r["delta_t"]) == d]
+        check(f"plots/thetap/approach1/{name}",
+              series(rrd, f"/plots/thetap/approach1/{name}", "path"), column(at_d, "thetap1_deg"))
+    dyn = out / "dynamic.rrd"
+    drows = list(csv.DictReader(open(out / "dynamic.csv")))
+    logged = series(dyn, "/plots/theta/sim", "sim_time")
+    # sim_time is a duration in nanoseconds; match rows by order.
+    times = sorted(logged)
+    if len(times) != len(drows):
+        sys.exit(f"dynamic.rrd: {len(times)} θ values for {len(drows)} rows of dynamic.csv")
+    for t, r in zip(times, drows):
+        if abs(t * 1e-9 - float(r["time_s"])) > 1e-6:
+            sys.exit(f"dynamic.rrd: time {t * 1e-9} s against dynamic.csv {r['time_s']}")
+    check("dynamic plots/theta/sim", {k: logged[t] for k, t in enumerate(times)},
+          {k: float(r["theta_deg"]) for k, r in enumerate(drows)})
+
+
+if __name__ == "__main__":
+    main()
