@@ -264,14 +264,13 @@ fn contact_of(scene: &Scene, contact: Option<Contact>) -> ContactModel {
     contact.map_or(scene.simulation.contact, ContactModel::from)
 }
 
-/// Writes a recording, or says why it cannot when the build has no Rerun.
+/// Writes a recording; a failure is an I/O failure (exit status 1).
 #[cfg(feature = "rerun")]
 fn record(
     path: &Path,
     write: impl FnOnce(&Path) -> Result<(), cableloop::record::RecordError>,
-) -> Result<Option<PathBuf>, Failure> {
-    write(path).map_err(|e| Failure(1, e.to_string()))?;
-    Ok(Some(path.to_path_buf()))
+) -> Result<(), Failure> {
+    write(path).map_err(|e| Failure(1, e.to_string()))
 }
 
 fn run(

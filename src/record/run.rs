@@ -76,7 +76,7 @@ pub fn write_run_recording(
                 )?;
             }
         }
-        for (k, sample) in study.samples.iter().enumerate() {
+        for k in 0..study.samples.len() {
             rec.set_time_sequence("path", k as i64);
             let a = &track.answers[k];
             let settled = sim_track.map(|s| &s.samples[k]);
@@ -154,7 +154,6 @@ pub fn write_run_recording(
                     scalar(&format!("plots/thetap/sim/{d}"), tp)?;
                 }
             }
-            let _ = sample;
         }
         Ok(())
     })
