@@ -102,6 +102,37 @@ enum Command {
         #[arg(long)]
         no_rrd: bool,
     },
+    /// Maps the workspace: θn, θp, taut/stable, equilibria, Approach 2's error and the loop
+    /// capacity over a grid of positions of P; writes DIR/map.csv, map_*.png and map.rrd.
+    #[command(
+        after_help = "Example:\n  cableloop map scenes/cirp2018.toml --grid 201,121 --delta-t 20\n  \
+        cableloop map scenes/cirp2018.toml --region=-1.5,1.5,-0.3,1.6 --grid 1000,1000 --approach2-only\n\n\
+        Region, grid and δt default to the scene's [map] section (region: the path's bounding \
+        box grown by 0.4 m; grid 121 × 81; δt: the study's). Exit status: 0 done, 2 bad scene \
+        or arguments, 1 I/O."
+    )]
+    Map {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Output directory [default: out/<scene file stem>].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// X0,X1,Y0,Y1 in frame b [m] (write --region=-1.5,… for a negative X0).
+        #[arg(long, value_name = "X0,X1,Y0,Y1", allow_hyphen_values = true)]
+        region: Option<String>,
+        /// NX,NY grid points.
+        #[arg(long, value_name = "NX,NY")]
+        grid: Option<String>,
+        /// Loop tension difference [N]; repeat for more [default: the scene's map.delta_t].
+        #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true)]
+        delta_t: Vec<f64>,
+        /// Approach 2 only (θn2, θp2): no equilibria, stability or capacity.
+        #[arg(long)]
+        approach2_only: bool,
+        /// Do not write DIR/map.rrd.
+        #[arg(long)]
+        no_rrd: bool,
+    },
     /// Solves given positions of P: one JSON object per point and δt on stdout.
     #[command(
         after_help = "Example:\n  cableloop solve scenes/cirp2018.toml --at 0,1 --at=-1,0.65 --delta-t 0 --delta-t 20\n  \
@@ -177,6 +208,25 @@ fn main() -> ExitCode {
             sim,
             contact,
         } => solve(&scene, at, points, delta_t, sim, contact),
+        Command::Map {
+            scene,
+            out,
+            region,
+            grid,
+            delta_t,
+            approach2_only,
+            no_rrd,
+        } => map(
+            &scene,
+            out,
+            MapArgs {
+                region,
+                grid,
+                delta_t,
+                approach1: !approach2_only,
+                with_rrd: !no_rrd,
+            },
+        ),
     };
     match result {
         Ok(code) => ExitCode::from(code),
@@ -556,4 +606,93 @@ fn solve(
         .and_then(|_| stdout.flush())
         .map_err(|e| Failure(1, format!("stdout: {e}")))?;
     Ok(if all_ok { 0 } else { EXIT_SLACK })
+}
+
+/// Options of `cableloop map`.
+struct MapArgs {
+    region: Option<String>,
+    grid: Option<String>,
+    delta_t: Vec<f64>,
+    approach1: bool,
+    with_rrd: bool,
+}
+
+fn numbers<T: std::str::FromStr>(flag: &str, text: &str, n: usize) -> Result<Vec<T>, Failure> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != n {
+        return Err(bad(format!(
+            "{flag}: expected {n} comma-separated numbers, got `{text}`"
+        )));
+    }
+    parts
+        .iter()
+        .map(|p| {
+            p.parse::<T>()
+                .map_err(|_| bad(format!("{flag}: `{p}` is not a valid number")))
+        })
+        .collect()
+}
+
+fn map(scene_path: &Path, out: Option<PathBuf>, args: MapArgs) -> Result<u8, Failure> {
+    let scene = load(scene_path)?;
+    let mut settings = scene.map.clone();
+    if let Some(r) = &args.region {
+        let v: Vec<f64> = numbers("--region", r, 4)?;
+        settings.region = cableloop::scene::map_region("--region", [v[0], v[1], v[2], v[3]])
+            .map_err(|(f, p)| bad(format!("{f}: {p}")))?;
+    }
+    if let Some(g) = &args.grid {
+        let v: Vec<usize> = numbers("--grid", g, 2)?;
+        settings.grid = cableloop::scene::map_grid("--grid", [v[0], v[1]])
+            .map_err(|(f, p)| bad(format!("{f}: {p}")))?;
+    }
+    if let Some(d) = args.delta_t.iter().find(|d| !d.is_finite()) {
+        return Err(bad(format!("--delta-t: must be a finite number, got {d}")));
+    }
+    if !args.delta_t.is_empty() {
+        settings.delta_t = args.delta_t.clone();
+    }
+    if args.approach1 {
+        cableloop::solvers::capacity::check_architecture(&scene.robot).map_err(bad)?;
+    }
+    approach2::check_architecture(&scene.robot).map_err(bad)?;
+    let spec = study::MapSpec {
+        region: settings.region,
+        grid: settings.grid,
+        delta_t: settings.delta_t,
+        approach1: args.approach1,
+    };
+    let dir = out_dir(scene_path, out);
+    let progress = Progress::new(spec.grid[1] as u64, "map");
+    let cells = study::run_map(&scene.robot, &spec, &|| progress.inc());
+    progress.finish();
+    let csv = report::map_csv(&cells).map_err(|e| Failure(1, format!("map.csv: {e}")))?;
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
+    let path = dir.join("map.csv");
+    report::write_atomic(&path, &csv)
+        .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
+    let layers = report::map_layers(&spec, &cells);
+    let pngs =
+        report::write_map_figures(&dir, &scene, &spec, &layers).map_err(|e| Failure(1, e))?;
+    if args.with_rrd {
+        #[cfg(feature = "rerun")]
+        record(&dir.join("map.rrd"), |p| {
+            cableloop::record::write_map_recording(p, &scene, &spec, &layers)
+        })?;
+        #[cfg(not(feature = "rerun"))]
+        eprintln!("cableloop: note: built without the `rerun` feature; no map.rrd");
+    }
+    eprintln!(
+        "cableloop: wrote {} ({} rows), {} figure(s){}",
+        path.display(),
+        cells.len(),
+        pngs.len(),
+        if args.with_rrd && cfg!(feature = "rerun") {
+            ", map.rrd"
+        } else {
+            ""
+        }
+    );
+    Ok(0)
 }

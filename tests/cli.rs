@@ -501,3 +501,55 @@ fn simulate_writes_the_dynamic_run() {
     // At rest at the end, near the quasi-static answer at the measured P.
     assert!((f(last, "theta_deg") - f(last, "thetam1_deg")).abs() < 1.0);
 }
+
+#[test]
+fn map_writes_csv_figures_and_recording() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let r = cableloop(&[
+        "map",
+        SCENE,
+        "--grid",
+        "21,11",
+        "--delta-t",
+        "20",
+        "--out",
+        out,
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let csv = std::fs::read_to_string(dir.path().join("map.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 21 * 11);
+    assert!(!csv.contains("NaN"));
+    for name in ["thetap", "capacity", "a2_error", "equilibria"] {
+        assert!(
+            dir.path().join(format!("map_{name}.png")).exists(),
+            "{name}"
+        );
+    }
+    if cfg!(feature = "rerun") {
+        keep_recording(&dir.path().join("map.rrd"), "map");
+    }
+    for (args, message) in [
+        (vec!["--grid", "1,5"], "--grid: needs at least 2 × 2 points"),
+        (
+            vec!["--region=1,-1,0,1"],
+            "--region: needs x0 < x1 and y0 < y1",
+        ),
+        (
+            vec!["--region", "0,1,2"],
+            "--region: expected 4 comma-separated numbers",
+        ),
+    ] {
+        let mut all = vec!["map", SCENE, "--out", out];
+        all.extend(args);
+        let r = cableloop(&all);
+        assert_eq!(r.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(err.contains(message), "{err}");
+    }
+}

@@ -256,3 +256,30 @@ fn too_long_a_timestep_is_refused_by_the_simulation() {
     );
     assert!(err.contains("gear mesh"), "{err}");
 }
+
+#[test]
+fn map_rules_name_their_field() {
+    let base =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml"))
+            .unwrap();
+    for (section, expected) in [
+        (
+            "[map]\ngrid = [1, 10]\n",
+            "scenes/x.toml: map.grid: needs at least 2 × 2 points, got [1, 10]",
+        ),
+        (
+            "[map]\nregion = [0.0, 0.0, 0.0, 1.0]\n",
+            "scenes/x.toml: map.region: needs x0 < x1 and y0 < y1, got [0.0, 0.0, 0.0, 1.0]",
+        ),
+        (
+            "[map]\ndelta_t = []\n",
+            "scenes/x.toml: map.delta_t: must list at least one value",
+        ),
+    ] {
+        assert_eq!(error(&format!("{base}\n{section}")), expected);
+    }
+    let s = common::cirp2018();
+    assert_eq!(s.map.grid, [121, 81]);
+    assert_eq!(s.map.region, [-1.4, 1.4, -0.4, 1.4]);
+    assert_eq!(s.map.delta_t, s.study.delta_t);
+}

@@ -16,9 +16,11 @@
 mod blueprint;
 mod draw;
 mod dynamic;
+mod map;
 mod run;
 
 pub use dynamic::write_dynamic_recording;
+pub use map::write_map_recording;
 pub use run::write_run_recording;
 
 use std::path::Path;

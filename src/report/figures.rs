@@ -10,8 +10,8 @@ use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::Once;
 
-const FONT: &str = "sans-serif";
-const SIZE: (u32, u32) = (900, 560);
+pub(super) const FONT: &str = "sans-serif";
+pub(super) const SIZE: (u32, u32) = (900, 560);
 static FONT_ONCE: Once = Once::new();
 
 fn register_font() {
@@ -23,13 +23,16 @@ fn register_font() {
     });
 }
 
-type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
-type Failure = Box<dyn std::error::Error>;
+pub(super) type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+pub(super) type Failure = Box<dyn std::error::Error>;
 /// δt [N] and θp of Approach 1 and 2 along the path [deg].
 type Curves = (f64, Vec<Option<f64>>, Vec<Option<f64>>);
 
 /// Renders `draw` into `path` through a temporary file beside it.
-fn png(path: &Path, draw: impl FnOnce(&Area) -> Result<(), Failure>) -> Result<(), String> {
+pub(super) fn png(
+    path: &Path,
+    draw: impl FnOnce(&Area) -> Result<(), Failure>,
+) -> Result<(), String> {
     register_font();
     let fail = |e: String| format!("{}: {e}", path.display());
     let tmp = super::temp_beside(path, ".png").map_err(|e| fail(e.to_string()))?;

@@ -4,6 +4,7 @@
 mod atomic;
 mod dynamic;
 mod figures;
+mod map;
 mod results;
 pub mod sketch;
 mod solve_json;
@@ -12,6 +13,7 @@ mod summary;
 pub use atomic::{publish, temp_beside, write_atomic};
 pub use dynamic::dynamic_csv;
 pub use figures::write_figures;
+pub use map::{Layer, layer_rgb, map_csv, map_layers, ramp, value_range, write_map_figures};
 pub use results::results_csv;
 pub use solve_json::{query_json, query_lines};
 pub use summary::{SimPathRow, SimPose, SimSummary, Summary, summary, summary_markdown};

@@ -30,6 +30,23 @@ pub struct SceneFile {
     pub simulation: SimulationFile,
     #[serde(default)]
     pub dynamic: DynamicFile,
+    #[serde(default)]
+    pub map: MapFile,
+}
+
+/// The workspace map of `cableloop map`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapFile {
+    /// [x0, x1, y0, y1] in frame b [m]; default: the path's bounding box grown by 0.4 m.
+    #[serde(default)]
+    pub region: Option<[f64; 4]>,
+    /// [nx, ny] grid points; default [121, 81].
+    #[serde(default)]
+    pub grid: Option<[usize; 2]>,
+    /// δt values [N]; default: the study's.
+    #[serde(default)]
+    pub delta_t: Option<Vec<f64>>,
 }
 
 /// The moving platform taken as one rigid body (support, drum and end-effector together).

@@ -8,9 +8,11 @@
 mod file;
 mod validate;
 
+pub use validate::{map_grid, map_region};
+
 pub use file::{
-    CableFile, ContactModel, DynamicFile, EndEffectorFile, LoopFile, MechanismFile, PartFile,
-    PathFile, PlatformFile, SceneFile, SimulationFile, StudyFile, SupportFile,
+    CableFile, ContactModel, DynamicFile, EndEffectorFile, LoopFile, MapFile, MechanismFile,
+    PartFile, PathFile, PlatformFile, SceneFile, SimulationFile, StudyFile, SupportFile,
 };
 
 use crate::model::{Mechanism, Path, Robot};
@@ -55,6 +57,17 @@ pub struct Dynamic {
     pub body_damping: f64,
 }
 
+/// The workspace map, validated (see [`MapFile`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapSettings {
+    /// [x0, x1, y0, y1], frame b [m], x0 < x1, y0 < y1.
+    pub region: [f64; 4],
+    /// [nx, ny], each ≥ 2.
+    pub grid: [usize; 2],
+    /// [N]
+    pub delta_t: Vec<f64>,
+}
+
 /// A validated scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
@@ -65,6 +78,7 @@ pub struct Scene {
     pub mechanism: Option<Mechanism>,
     pub simulation: Simulation,
     pub dynamic: Dynamic,
+    pub map: MapSettings,
 }
 
 /// A scene that could not be read: the file, the field and the problem.

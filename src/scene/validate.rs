@@ -1,10 +1,11 @@
 //! Validation of a parsed scene: every rule names the field it checks.
 
-use super::{Dynamic, Scene, SceneFile, Simulation, Study};
+use super::{Dynamic, MapSettings, Scene, SceneFile, Simulation, Study};
 use crate::model::{Cable, CableLoop, Mechanism, Part, Path, Robot};
 use nalgebra::Vector2;
 
-type Invalid = (String, String);
+/// A field and what is wrong with it.
+pub type Invalid = (String, String);
 
 /// Tolerance for "the anchor lies on the drum" and "exit points are distinct" [m].
 const GEOMETRY_TOL: f64 = 1e-9;
@@ -236,6 +237,7 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
         mechanism,
         simulation: simulation(&raw.simulation)?,
         dynamic: dynamic(&raw.dynamic)?,
+        map: map(&raw.map, &raw.path.via, &raw.study.delta_t)?,
         robot,
         path: Path {
             via_b,
@@ -344,5 +346,59 @@ fn dynamic(d: &super::DynamicFile) -> Result<Dynamic, Invalid> {
         ee_turns: finite("dynamic.ee_turns", d.ee_turns)?,
         sample_rate: positive("dynamic.sample_rate", d.sample_rate)?,
         body_damping: non_negative("dynamic.body_damping", d.body_damping)?,
+    })
+}
+
+/// Checks a map region and grid (also used for the command line's overrides).
+pub fn map_region(field: &str, r: [f64; 4]) -> Result<[f64; 4], Invalid> {
+    for (k, v) in r.iter().enumerate() {
+        finite(&format!("{field}[{k}]"), *v)?;
+    }
+    if !(r[0] < r[1] && r[2] < r[3]) {
+        return fail(field, format!("needs x0 < x1 and y0 < y1, got {r:?}"));
+    }
+    Ok(r)
+}
+
+/// Checks a map grid.
+pub fn map_grid(field: &str, g: [usize; 2]) -> Result<[usize; 2], Invalid> {
+    if g[0] < 2 || g[1] < 2 {
+        return fail(field, format!("needs at least 2 × 2 points, got {g:?}"));
+    }
+    if g[0].saturating_mul(g[1]) > 25_000_000 {
+        return fail(
+            field,
+            format!("{} points is more than the 25 million allowed", g[0] * g[1]),
+        );
+    }
+    Ok(g)
+}
+
+fn map(m: &super::MapFile, via: &[[f64; 2]], study: &[f64]) -> Result<MapSettings, Invalid> {
+    let region = match m.region {
+        Some(r) => map_region("map.region", r)?,
+        None => {
+            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for v in via {
+                for k in 0..2 {
+                    lo[k] = lo[k].min(v[k]);
+                    hi[k] = hi[k].max(v[k]);
+                }
+            }
+            [lo[0] - 0.4, hi[0] + 0.4, lo[1] - 0.4, hi[1] + 0.4]
+        }
+    };
+    let grid = map_grid("map.grid", m.grid.unwrap_or([121, 81]))?;
+    let delta_t = m.delta_t.clone().unwrap_or_else(|| study.to_vec());
+    if delta_t.is_empty() {
+        return fail("map.delta_t", "must list at least one value");
+    }
+    for (k, d) in delta_t.iter().enumerate() {
+        finite(&format!("map.delta_t[{k}]"), *d)?;
+    }
+    Ok(MapSettings {
+        region,
+        grid,
+        delta_t,
     })
 }

@@ -6,11 +6,13 @@
 //!   every real root of the degree-6 polynomial in tan(θ/2).
 //! - [`paper_system`]: the paper's seven equations (16a–17c), solved by Levenberg–Marquardt,
 //!   an independent check of Approach 1.
+//! - [`capacity`]: the loop capacity, the largest δt before a cable goes slack.
 //! - [`branch`]: choosing the physical branch and following it along a path (Sec. 5).
 
 pub mod approach1;
 pub mod approach2;
 pub mod branch;
+pub mod capacity;
 mod halftan;
 pub mod paper_system;
 

@@ -2,11 +2,13 @@
 //! path study over every δt ([`path`]), and the same study in the simulation ([`sim_path`]).
 
 pub mod dynamic;
+pub mod map;
 pub mod path;
 pub mod pose;
 pub mod sim_path;
 
 pub use dynamic::{DynamicSample, run_dynamic_study};
+pub use map::{MapCell, MapSpec, run_map};
 pub use path::{PathStudy, Track, ViaResult, run_path_study};
 pub use pose::{
     PoseAnswer, PoseQuery, RawPose, parasitic, solve_point, solve_pose, solve_query, solve_raw,

@@ -1,0 +1,281 @@
+//! `map.csv` and the map heatmaps (PNG with a colour bar and the path drawn over it).
+
+use crate::scene::Scene;
+use crate::solvers::capacity::CapacityLimit;
+use crate::study::{MapCell, MapSpec};
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+fn num(v: Option<f64>) -> String {
+    v.filter(|x| x.is_finite())
+        .map(|x| x.to_string())
+        .unwrap_or_default()
+}
+
+/// Columns `x,y,delta_t,thetan1_deg,thetan2_deg,thetam1_deg,thetam2_deg,thetap1_deg,
+/// thetap2_deg,taut,stable,equilibria,theta2_minus_theta1_deg,capacity,capacity_limit`, one
+/// row per grid point and δt (rows of constant y, x growing, δt innermost). Approach 1's
+/// columns are empty in an Approach 2-only map.
+pub fn map_csv(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
+    use rayon::prelude::*;
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record([
+        "x",
+        "y",
+        "delta_t",
+        "thetan1_deg",
+        "thetan2_deg",
+        "thetam1_deg",
+        "thetam2_deg",
+        "thetap1_deg",
+        "thetap2_deg",
+        "taut",
+        "stable",
+        "equilibria",
+        "theta2_minus_theta1_deg",
+        "capacity",
+        "capacity_limit",
+    ])?;
+    let mut out = w
+        .into_inner()
+        .map_err(|e| csv::Error::from(e.into_error()))?;
+    // Rows formatted in parallel, in chunks, then joined in order.
+    let chunks: Vec<Vec<u8>> = cells.par_chunks(4096).map(rows).collect::<Result<_, _>>()?;
+    for c in chunks {
+        out.extend_from_slice(&c);
+    }
+    Ok(out)
+}
+
+fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(Vec::with_capacity(cells.len() * 200));
+    let deg = |v: Option<f64>| num(v.map(f64::to_degrees));
+    for c in cells {
+        w.write_record([
+            c.p_b.x.to_string(),
+            c.p_b.y.to_string(),
+            c.delta_t.to_string(),
+            deg(c.thetan1),
+            deg(c.thetan2),
+            deg(c.thetam1),
+            deg(c.thetam2),
+            deg(c.thetap1()),
+            deg(c.thetap2()),
+            c.taut.to_string(),
+            c.stable.to_string(),
+            c.equilibria.to_string(),
+            deg(c.theta2_minus_theta1()),
+            num(c.capacity),
+            match &c.capacity_limit {
+                Some(CapacityLimit::Slack(name)) => name.clone(),
+                Some(CapacityLimit::Fold) => "fold".into(),
+                Some(CapacityLimit::Unbounded) => "unbounded".into(),
+                None => String::new(),
+            },
+        ])?;
+    }
+    w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
+}
+
+/// One mapped quantity on the grid: values row by row (y growing), `None` where undefined.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layer {
+    /// File stem and entity name (`thetap`, `capacity`, …).
+    pub name: String,
+    pub title: String,
+    /// Colour bar label with unit.
+    pub unit: String,
+    pub values: Vec<Option<f64>>,
+}
+
+/// The layers drawn for the map's last δt.
+pub fn map_layers(spec: &MapSpec, cells: &[MapCell]) -> Vec<Layer> {
+    let nd = spec.delta_t.len();
+    let d = *spec.delta_t.last().unwrap_or(&0.0);
+    let at: Vec<&MapCell> = cells.iter().skip(nd - 1).step_by(nd).collect();
+    let deg = |v: Option<f64>| v.map(f64::to_degrees);
+    let mut layers = Vec::new();
+    if spec.approach1 {
+        let physical = |c: &MapCell, v: Option<f64>| v.filter(|_| c.taut && c.stable);
+        layers.push(Layer {
+            name: "thetap".into(),
+            title: format!(
+                "parasitic inclination θp1, δt = {d} N (grey: no taut stable equilibrium)"
+            ),
+            unit: "θp1 [°]".into(),
+            values: at.iter().map(|c| physical(c, deg(c.thetap1()))).collect(),
+        });
+        layers.push(Layer {
+            name: "capacity".into(),
+            title: "loop capacity: largest δt before a cable goes slack".into(),
+            unit: "capacity [N]".into(),
+            values: at.iter().map(|c| c.capacity).collect(),
+        });
+        layers.push(Layer {
+            name: "a2_error".into(),
+            title: format!("Approach 2 error θm2 − θm1, δt = {d} N"),
+            unit: "θm2 − θm1 [°]".into(),
+            values: at
+                .iter()
+                .map(|c| physical(c, deg(c.theta2_minus_theta1())))
+                .collect(),
+        });
+        layers.push(Layer {
+            name: "equilibria".into(),
+            title: format!("number of equilibria (Approach 1), δt = {d} N"),
+            unit: "equilibria".into(),
+            values: at.iter().map(|c| Some(c.equilibria as f64)).collect(),
+        });
+    } else {
+        layers.push(Layer {
+            name: "thetap".into(),
+            title: format!("parasitic inclination θp2 (Approach 2), δt = {d} N"),
+            unit: "θp2 [°]".into(),
+            values: at.iter().map(|c| deg(c.thetap2())).collect(),
+        });
+    }
+    layers
+}
+
+/// A colour from the viridis-like ramp for x ∈ [0, 1].
+pub fn ramp(x: f64) -> [u8; 3] {
+    const STOPS: [[f64; 3]; 5] = [
+        [68.0, 1.0, 84.0],
+        [59.0, 82.0, 139.0],
+        [33.0, 145.0, 140.0],
+        [94.0, 201.0, 98.0],
+        [253.0, 231.0, 37.0],
+    ];
+    let x = x.clamp(0.0, 1.0) * 4.0;
+    let k = (x.floor() as usize).min(3);
+    let u = x - k as f64;
+    let c = |i: usize| (STOPS[k][i] + (STOPS[k + 1][i] - STOPS[k][i]) * u) as u8;
+    [c(0), c(1), c(2)]
+}
+
+/// Grey for undefined cells.
+pub const UNDEFINED: [u8; 3] = [200, 200, 200];
+
+/// The range of a layer's defined values (a unit range when they are all equal).
+pub fn value_range(values: &[Option<f64>]) -> (f64, f64) {
+    let (lo, hi) = values
+        .iter()
+        .flatten()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    if !lo.is_finite() {
+        (0.0, 1.0)
+    } else if hi - lo < 1e-12 {
+        (lo - 0.5, hi + 0.5)
+    } else {
+        (lo, hi)
+    }
+}
+
+/// The layer as RGB pixels, top row first (y decreasing), `nx` × `ny`.
+pub fn layer_rgb(spec: &MapSpec, layer: &Layer) -> Vec<u8> {
+    let [nx, ny] = spec.grid;
+    let (lo, hi) = value_range(&layer.values);
+    let mut rgb = Vec::with_capacity(nx * ny * 3);
+    for j in (0..ny).rev() {
+        for i in 0..nx {
+            let c = match layer.values[j * nx + i] {
+                Some(v) if v.is_finite() => ramp((v - lo) / (hi - lo)),
+                _ => UNDEFINED,
+            };
+            rgb.extend_from_slice(&c);
+        }
+    }
+    rgb
+}
+
+/// Writes one PNG per layer, `map_<name>.png` in `dir`.
+pub fn write_map_figures(
+    dir: &Path,
+    scene: &Scene,
+    spec: &MapSpec,
+    layers: &[Layer],
+) -> Result<Vec<PathBuf>, String> {
+    let mut out = Vec::new();
+    for layer in layers {
+        let path = dir.join(format!("map_{}.png", layer.name));
+        super::figures::png(&path, |root| {
+            let (main, bar) = root.split_horizontally(super::figures::SIZE.0 - 130);
+            let [x0, x1, y0, y1] = spec.region;
+            let mut c = ChartBuilder::on(&main)
+                .caption(&layer.title, (super::figures::FONT, 18))
+                .margin(10)
+                .x_label_area_size(40)
+                .y_label_area_size(55)
+                .build_cartesian_2d(x0..x1, y0..y1)?;
+            c.configure_mesh()
+                .disable_mesh()
+                .x_desc("x [m], frame b")
+                .y_desc("y [m]")
+                .label_style((super::figures::FONT, 14))
+                .axis_desc_style((super::figures::FONT, 16))
+                .draw()?;
+            let [nx, ny] = spec.grid;
+            // At most 300 × 300 drawn cells (nearest grid point).
+            let (dx, dy) = (nx.min(300), ny.min(300));
+            let (lo, hi) = value_range(&layer.values);
+            let (wx, wy) = ((x1 - x0) / dx as f64, (y1 - y0) / dy as f64);
+            let mut rects = Vec::with_capacity(dx * dy);
+            for b in 0..dy {
+                for a in 0..dx {
+                    let i = ((a as f64 + 0.5) / dx as f64 * nx as f64) as usize;
+                    let j = ((b as f64 + 0.5) / dy as f64 * ny as f64) as usize;
+                    let rgb = match layer.values[j.min(ny - 1) * nx + i.min(nx - 1)] {
+                        Some(v) if v.is_finite() => ramp((v - lo) / (hi - lo)),
+                        _ => UNDEFINED,
+                    };
+                    let (xa, ya) = (x0 + a as f64 * wx, y0 + b as f64 * wy);
+                    rects.push(Rectangle::new(
+                        [(xa, ya), (xa + wx, ya + wy)],
+                        RGBColor(rgb[0], rgb[1], rgb[2]).filled(),
+                    ));
+                }
+            }
+            c.draw_series(rects)?;
+            let via: Vec<(f64, f64)> = scene.path.via_b.iter().map(|v| (v.x, v.y)).collect();
+            c.draw_series(LineSeries::new(via.clone(), WHITE.stroke_width(4)))?;
+            c.draw_series(LineSeries::new(via.clone(), BLACK.stroke_width(2)))?;
+            for (k, v) in via.iter().enumerate() {
+                c.draw_series([Text::new(
+                    scene.path.via_names[k].clone(),
+                    (v.0 + 0.02, v.1 + 0.03),
+                    (super::figures::FONT, 14).into_font(),
+                )])?;
+            }
+            let mut cb = ChartBuilder::on(&bar)
+                .margin_top(40)
+                .margin_bottom(50)
+                .margin_right(10)
+                .y_label_area_size(70)
+                .build_cartesian_2d(0.0..1.0, lo..hi)?;
+            cb.configure_mesh()
+                .disable_mesh()
+                .disable_x_axis()
+                .y_desc(&layer.unit)
+                .label_style((super::figures::FONT, 13))
+                .axis_desc_style((super::figures::FONT, 15))
+                .draw()?;
+            let steps = 100;
+            cb.draw_series((0..steps).map(|k| {
+                let (a, b) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
+                let rgb = ramp(a);
+                Rectangle::new(
+                    [(0.0, lo + (hi - lo) * a), (1.0, lo + (hi - lo) * b)],
+                    RGBColor(rgb[0], rgb[1], rgb[2]).filled(),
+                )
+            }))?;
+            Ok(())
+        })?;
+        out.push(path);
+    }
+    Ok(out)
+}

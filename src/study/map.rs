@@ -1,0 +1,144 @@
+//! Workspace maps: over a grid of positions of P, θn and θp of both approaches, whether the
+//! physical branch is taut and stable, how many equilibria there are, Approach 2's error and
+//! the loop capacity.
+
+use super::pose::solve_point;
+use crate::model::Robot;
+use crate::solvers::capacity::{CapacityLimit, loop_capacity};
+use crate::solvers::{angle_diff, approach2};
+use nalgebra::Vector2;
+use rayon::prelude::*;
+
+/// What to map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapSpec {
+    /// [x0, x1, y0, y1], frame b [m].
+    pub region: [f64; 4],
+    /// [nx, ny] grid points, both ends included.
+    pub grid: [usize; 2],
+    /// Loop tension differences [N].
+    pub delta_t: Vec<f64>,
+    /// Approach 1 (equilibria, stability, capacity) as well as Approach 2.
+    pub approach1: bool,
+}
+
+impl MapSpec {
+    /// Position of grid point (i, j), frame b [m].
+    pub fn point(&self, i: usize, j: usize) -> Vector2<f64> {
+        let [x0, x1, y0, y1] = self.region;
+        let f = |k: usize, n: usize| {
+            if n > 1 {
+                k as f64 / (n - 1) as f64
+            } else {
+                0.5
+            }
+        };
+        Vector2::new(
+            x0 + (x1 - x0) * f(i, self.grid[0]),
+            y0 + (y1 - y0) * f(j, self.grid[1]),
+        )
+    }
+}
+
+/// One grid point at one δt. Angles in rad; `None` where there is no answer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapCell {
+    pub p_b: Vector2<f64>,
+    pub delta_t: f64,
+    pub thetan1: Option<f64>,
+    pub thetan2: Option<f64>,
+    pub thetam1: Option<f64>,
+    pub thetam2: Option<f64>,
+    /// Approach 1's physical branch is taut (and `stable`).
+    pub taut: bool,
+    pub stable: bool,
+    /// Number of Approach 1 equilibria (0 in the Approach 2-only map).
+    pub equilibria: usize,
+    /// Loop capacity [N] and what limits it (with Approach 1 only).
+    pub capacity: Option<f64>,
+    pub capacity_limit: Option<CapacityLimit>,
+}
+
+impl MapCell {
+    pub fn thetap1(&self) -> Option<f64> {
+        Some(angle_diff(self.thetam1?, self.thetan1?))
+    }
+    pub fn thetap2(&self) -> Option<f64> {
+        Some(angle_diff(self.thetam2?, self.thetan2?))
+    }
+    pub fn theta2_minus_theta1(&self) -> Option<f64> {
+        Some(angle_diff(self.thetam2?, self.thetam1?))
+    }
+}
+
+fn cells_at(robot: &Robot, spec: &MapSpec, p_b: Vector2<f64>) -> Vec<MapCell> {
+    if spec.approach1 {
+        let queries = solve_point(robot, &p_b, &spec.delta_t).unwrap_or_default();
+        let natural = queries.first().map(|q| &q.natural);
+        let cap = natural
+            .and_then(|n| n.theta1())
+            .map(|tn| loop_capacity(robot, &p_b, tn));
+        queries
+            .iter()
+            .map(|q| {
+                let e = q.loaded.equilibrium();
+                MapCell {
+                    p_b,
+                    delta_t: q.loaded.delta_t,
+                    thetan1: q.natural.theta1(),
+                    thetan2: q.natural.theta2(),
+                    thetam1: q.loaded.theta1(),
+                    thetam2: q.loaded.theta2(),
+                    taut: e.is_some(),
+                    stable: e.is_some_and(|e| e.stable),
+                    equilibria: q.loaded.equilibria.len(),
+                    capacity: cap.as_ref().map(|c| c.delta_t),
+                    capacity_limit: cap.as_ref().map(|c| c.limit.clone()),
+                }
+            })
+            .collect()
+    } else {
+        let nearest = |d: f64, to: f64| {
+            approach2::solve(robot, &p_b, d)
+                .ok()
+                .and_then(|s| s.nearest(to).map(|k| s.roots[k].theta))
+        };
+        let thetan2 = nearest(0.0, 0.0);
+        spec.delta_t
+            .iter()
+            .map(|&d| MapCell {
+                p_b,
+                delta_t: d,
+                thetan1: None,
+                thetan2,
+                thetam1: None,
+                thetam2: if d == 0.0 {
+                    thetan2
+                } else {
+                    thetan2.and_then(|tn| nearest(d, tn))
+                },
+                taut: false,
+                stable: false,
+                equilibria: 0,
+                capacity: None,
+                capacity_limit: None,
+            })
+            .collect()
+    }
+}
+
+/// Maps the grid (in parallel); cells in row-major order (y outer, x inner), δt innermost.
+/// `progress` is called once per grid row.
+pub fn run_map(robot: &Robot, spec: &MapSpec, progress: &(dyn Fn() + Sync)) -> Vec<MapCell> {
+    let [nx, ny] = spec.grid;
+    (0..ny)
+        .into_par_iter()
+        .flat_map_iter(|j| {
+            let row: Vec<MapCell> = (0..nx)
+                .flat_map(|i| cells_at(robot, spec, spec.point(i, j)))
+                .collect();
+            progress();
+            row
+        })
+        .collect()
+}

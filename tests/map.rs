@@ -1,0 +1,68 @@
+//! Workspace maps: a grid cell is the pose solved on its own.
+
+mod common;
+
+use cableloop::solvers::capacity::loop_capacity;
+use cableloop::study::{MapSpec, run_map, solve_query};
+use nalgebra::Vector2;
+
+/// A 3 × 3 grid over [−1, 1] × [0, 1] holds V1, V4 and V7 (and six other points); each cell
+/// carries what `solve` and the capacity give at that point on its own, for δt = 0, 20, 40.
+#[test]
+fn map_cells_equal_the_pose_solved_alone() {
+    let scene = common::cirp2018();
+    let spec = MapSpec {
+        region: [-1.0, 1.0, 0.0, 1.0],
+        grid: [3, 3],
+        delta_t: vec![0.0, 20.0, 40.0],
+        approach1: true,
+    };
+    let cells = run_map(&scene.robot, &spec, &|| {});
+    assert_eq!(cells.len(), 3 * 3 * 3);
+    for (k, c) in cells.iter().enumerate() {
+        let (ij, d) = (k / 3, k % 3);
+        let p = spec.point(ij % 3, ij / 3);
+        assert_eq!(c.p_b, p);
+        assert_eq!(c.delta_t, spec.delta_t[d]);
+        let q = solve_query(&scene.robot, &p, c.delta_t).unwrap();
+        assert_eq!(c.thetan1, q.natural.theta1());
+        assert_eq!(c.thetam1, q.loaded.theta1());
+        assert_eq!(c.thetam2, q.loaded.theta2());
+        assert_eq!(c.taut, q.loaded.equilibrium().is_some());
+        assert_eq!(c.equilibria, q.loaded.equilibria.len());
+        let cap = loop_capacity(&scene.robot, &p, q.natural.theta1().unwrap());
+        assert_eq!(c.capacity, Some(cap.delta_t));
+        // Taut exactly below the capacity.
+        assert_eq!(c.taut, c.delta_t < cap.delta_t, "{c:?}");
+    }
+    // V7 = (1, 0) at δt = 40 N: slack, as along the path.
+    let v7 = cells
+        .iter()
+        .find(|c| c.p_b == Vector2::new(1.0, 0.0) && c.delta_t == 40.0)
+        .unwrap();
+    assert!(!v7.taut && v7.thetap1().is_none());
+}
+
+/// The Approach 2-only map gives Approach 2's θ and nothing of Approach 1.
+#[test]
+fn approach2_only_map() {
+    let scene = common::cirp2018();
+    let spec = MapSpec {
+        region: [-1.0, 1.0, 0.0, 1.0],
+        grid: [3, 3],
+        delta_t: vec![20.0],
+        approach1: false,
+    };
+    let cells = run_map(&scene.robot, &spec, &|| {});
+    for c in &cells {
+        let q = solve_query(&scene.robot, &c.p_b, 20.0).unwrap();
+        let (a, b) = (
+            c.thetap2().unwrap(),
+            cableloop::study::parasitic(&q.natural, &q.loaded)
+                .1
+                .unwrap(),
+        );
+        assert!((a - b).abs() < 1e-9, "{c:?}");
+        assert!(c.thetam1.is_none() && c.capacity.is_none());
+    }
+}
