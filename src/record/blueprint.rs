@@ -2,8 +2,8 @@
 
 use rerun::blueprint::components::PanelState;
 use rerun::blueprint::{
-    Blueprint, BlueprintPanel, Horizontal, SelectionPanel, Spatial2DView, TimePanel,
-    TimeSeriesView, Vertical,
+    Blueprint, BlueprintPanel, Grid, Horizontal, SelectionPanel, Spatial2DView, TextDocumentView,
+    TimePanel, TimeSeriesView, Vertical,
 };
 
 /// Side panels folded away, so the views get the window.
@@ -63,4 +63,23 @@ pub(crate) fn dynamic_blueprint() -> Blueprint {
         .with_column_shares([0.6, 0.4]),
     );
     panels(b, "sim_time")
+}
+
+/// `cableloop map`: one image view per layer, each above its colour-scale note.
+pub(crate) fn map_blueprint(layers: &[&str]) -> Blueprint {
+    let cells = layers.iter().map(|name| {
+        Vertical::new([
+            Spatial2DView::new(*name)
+                .with_origin(format!("/maps/{name}"))
+                .into(),
+            TextDocumentView::new(format!("{name}: scale"))
+                .with_origin(format!("/maps/{name}/scale"))
+                .into(),
+        ])
+        .with_row_shares([0.8, 0.2])
+        .into()
+    });
+    let b = Blueprint::new(Grid::new(cells));
+    b.with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
 }

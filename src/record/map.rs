@@ -1,6 +1,6 @@
 //! `DIR/map.rrd` of `cableloop map`: each map layer as an image, with the path over it.
 
-use super::{RecordError, save_atomic};
+use super::{RecordError, blueprint, save_atomic};
 use crate::report::{Layer, layer_rgb, value_range};
 use crate::scene::Scene;
 use crate::study::MapSpec;
@@ -25,6 +25,9 @@ pub fn write_map_recording(
     };
     let path_px: Vec<[f32; 2]> = scene.path.via_b.iter().map(|v| to_px(v.x, v.y)).collect();
     save_atomic(path, |rec| {
+        let names: Vec<&str> = layers.iter().map(|l| l.name.as_str()).collect();
+        blueprint::map_blueprint(&names)
+            .send(rec, rerun::blueprint::BlueprintActivation::default())?;
         for layer in layers {
             let base = format!("maps/{}", layer.name);
             rec.log_static(
