@@ -26,16 +26,7 @@ fn outputs(c: &mut Criterion) {
         })
     });
     g.bench_function("four figures", |b| {
-        b.iter(|| {
-            cableloop::report::write_figures(
-                dir.path(),
-                &scene,
-                &study,
-                Some(&sim),
-                study.display_delta_t(),
-            )
-            .unwrap()
-        })
+        b.iter(|| cableloop::report::write_figures(dir.path(), &scene, &study, Some(&sim)).unwrap())
     });
     g.finish();
 }

@@ -176,6 +176,14 @@ fn parse_point(s: &str) -> Result<[f64; 2], String> {
     Ok([num(x)?, num(y)?])
 }
 
+/// `--delta-t` values must be finite.
+fn check_deltas(deltas: &[f64]) -> Result<(), Failure> {
+    match deltas.iter().find(|d| !d.is_finite()) {
+        Some(d) => Err(bad(format!("--delta-t: must be a finite number, got {d}"))),
+        None => Ok(()),
+    }
+}
+
 /// A failure with its exit status and message.
 struct Failure(u8, String);
 
@@ -373,9 +381,8 @@ fn run(
         report::write_atomic(&path, bytes)
             .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
     }
-    let shown = study.display_delta_t();
-    let figures = report::write_figures(&dir, &scene, &study, sim.as_ref(), shown)
-        .map_err(|e| Failure(1, e))?;
+    let figures =
+        report::write_figures(&dir, &scene, &study, sim.as_ref()).map_err(|e| Failure(1, e))?;
     let mut written: Vec<String> = ["results.csv", "summary.json", "summary.md"]
         .map(String::from)
         .to_vec();
@@ -574,9 +581,7 @@ fn solve(
             "solve: give at least one --at X,Y or --points FILE.csv",
         ));
     }
-    if let Some(d) = delta_t.iter().find(|d| !d.is_finite()) {
-        return Err(bad(format!("--delta-t: must be a finite number, got {d}")));
-    }
+    check_deltas(&delta_t)?;
     let deltas = if delta_t.is_empty() {
         scene.study.delta_t.clone()
     } else {
@@ -646,9 +651,7 @@ fn map(scene_path: &Path, out: Option<PathBuf>, args: MapArgs) -> Result<u8, Fai
         settings.grid = cableloop::scene::map_grid("--grid", [v[0], v[1]])
             .map_err(|(f, p)| bad(format!("{f}: {p}")))?;
     }
-    if let Some(d) = args.delta_t.iter().find(|d| !d.is_finite()) {
-        return Err(bad(format!("--delta-t: must be a finite number, got {d}")));
-    }
+    check_deltas(&args.delta_t)?;
     if !args.delta_t.is_empty() {
         settings.delta_t = args.delta_t.clone();
     }

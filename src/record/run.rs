@@ -25,11 +25,7 @@ pub fn write_run_recording(
     let robot = &scene.robot;
     let ee_p = scene.mechanism.map(|m| m.end_effector.com_p);
     let shown = study.display_delta_t();
-    let j = study
-        .loaded
-        .iter()
-        .position(|t| t.delta_t == shown)
-        .unwrap_or(0);
+    let j = study.display_track();
     let track = &study.loaded[j];
     let sim_track = sim.map(|s| &s.loaded[j]);
     let t_max = track

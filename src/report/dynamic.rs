@@ -1,15 +1,9 @@
 //! `dynamic.csv`: one row per recorded instant of the dynamic run.
 
-use super::deg;
+use super::{deg, num};
 use crate::model::Robot;
 use crate::solvers::angle_diff;
 use crate::study::DynamicSample;
-
-fn num(v: Option<f64>) -> String {
-    v.filter(|x| x.is_finite())
-        .map(|x| x.to_string())
-        .unwrap_or_default()
-}
 
 /// Columns `time_s,s,px_cmd,py_cmd,px,py,theta_deg,thetan1_deg,thetam1_deg,thetap_sim_deg,
 /// ee_deg,psi_deg,psi_cmd_deg,phi_deg,gear_error_deg,t1..tn,dt_sim,kinetic_energy,slack`.

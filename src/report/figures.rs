@@ -77,18 +77,50 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(140, 86, 75),
 ];
 
+/// A chart of the figures: f64 axes on the bitmap backend.
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The two approaches' θ along the path: Approach 1 solid, Approach 2 dashed, labelled
+/// `<symbol>1 (Approach 1)` and `<symbol>2 (Approach 2)`.
+fn draw_approaches(
+    c: &mut Chart,
+    s: &[f64],
+    a1: &[Option<f64>],
+    a2: &[Option<f64>],
+    symbol: &str,
+) -> Result<(), Failure> {
+    c.draw_series(LineSeries::new(series(s, a1), C1.stroke_width(2)))?
+        .label(format!("{symbol}1 (Approach 1)"))
+        .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], C1.stroke_width(2)));
+    c.draw_series(DashedLineSeries::new(
+        series(s, a2),
+        8,
+        6,
+        C2.stroke_width(2),
+    ))?
+    .label(format!("{symbol}2 (Approach 2)"))
+    .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], C2.stroke_width(2)));
+    Ok(())
+}
+
+/// The legend, lower right, on a white box.
+fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, font_size: u32) -> Result<(), Failure> {
+    c.configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .label_font((FONT, font_size))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
 /// Marks the via points on a chart's x axis (s).
-fn via_marks<DB: DrawingBackend>(
-    chart: &mut ChartContext<
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
-    via: &[(String, f64)],
-    y: std::ops::Range<f64>,
-) -> Result<(), Failure>
-where
-    DB::ErrorType: 'static,
-{
+fn via_marks(c: &mut Chart, via: &[(String, f64)], y: std::ops::Range<f64>) -> Result<(), Failure> {
+    let chart = c;
     for (name, s) in via {
         chart.draw_series(LineSeries::new(
             [(*s, y.start), (*s, y.end)],
@@ -104,14 +136,15 @@ where
 }
 
 /// Writes `fig4_natural.png`, `fig5_loaded.png`, `fig6_parasitic.png` and `poses.png` into
-/// `dir`; returns their paths.
+/// `dir`; returns their paths. Fig. 5 and the poses are for the study's display δt
+/// ([`PathStudy::display_delta_t`]), as in the recording.
 pub fn write_figures(
     dir: &Path,
     scene: &Scene,
     study: &PathStudy,
     sim: Option<&SimStudy>,
-    shown_delta_t: f64,
 ) -> Result<Vec<PathBuf>, String> {
+    let shown_delta_t = study.display_delta_t();
     let s: Vec<f64> = study.samples.iter().map(|x| x.s).collect();
     let via: Vec<(String, f64)> = scene
         .path
@@ -149,23 +182,8 @@ pub fn write_figures(
             .axis_desc_style((FONT, 17))
             .draw()?;
         via_marks(&mut c, &via, y)?;
-        c.draw_series(LineSeries::new(series(&s, &n1), C1.stroke_width(2)))?
-            .label("θn1 (Approach 1)")
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], C1.stroke_width(2)));
-        c.draw_series(DashedLineSeries::new(
-            series(&s, &n2),
-            8,
-            6,
-            C2.stroke_width(2),
-        ))?
-        .label("θn2 (Approach 2)")
-        .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], C2.stroke_width(2)));
-        c.configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font((FONT, 16))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        draw_approaches(&mut c, &s, &n1, &n2, "θn")?;
+        legend(&mut c, 16)?;
         let y = range(diff.iter().flatten().copied(), 0.15);
         let mut c = ChartBuilder::on(&bottom)
             .margin(12)
@@ -184,11 +202,7 @@ pub fn write_figures(
     })?;
     written.push(fig4);
 
-    let j = study
-        .loaded
-        .iter()
-        .position(|t| t.delta_t == shown_delta_t)
-        .unwrap_or(0);
+    let j = study.display_track();
     let track = &study.loaded[j];
     let m1: Vec<Option<f64>> = track.answers.iter().map(|a| deg(a.theta1())).collect();
     let m2: Vec<Option<f64>> = track.answers.iter().map(|a| deg(a.theta2())).collect();
@@ -219,29 +233,14 @@ pub fn write_figures(
             .axis_desc_style((FONT, 17))
             .draw()?;
         via_marks(&mut c, &via, y)?;
-        c.draw_series(LineSeries::new(series(&s, &m1), C1.stroke_width(2)))?
-            .label("θm1 (Approach 1)")
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], C1.stroke_width(2)));
-        c.draw_series(DashedLineSeries::new(
-            series(&s, &m2),
-            8,
-            6,
-            C2.stroke_width(2),
-        ))?
-        .label("θm2 (Approach 2)")
-        .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], C2.stroke_width(2)));
+        draw_approaches(&mut c, &s, &m1, &m2, "θm")?;
         let every: Vec<(f64, f64)> = series(&s, &msim).into_iter().step_by(10).collect();
         if !every.is_empty() {
             c.draw_series(every.iter().map(|p| Circle::new(*p, 4, C3.stroke_width(2))))?
                 .label("θ simulated (rapier2d, every 10th sample)")
                 .legend(|(x, y)| Circle::new((x + 12, y), 4, C3.stroke_width(2)));
         }
-        c.configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font((FONT, 16))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut c, 16)?;
         Ok(())
     })?;
     written.push(fig5);
@@ -312,12 +311,7 @@ pub fn write_figures(
         ))?
         .label("dashed: Approach 2")
         .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], BLACK.stroke_width(1)));
-        c.configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font((FONT, 15))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut c, 15)?;
         Ok(())
     })?;
     written.push(fig6);

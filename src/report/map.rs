@@ -1,16 +1,11 @@
 //! `map.csv` and the map heatmaps (PNG with a colour bar and the path drawn over it).
 
+use super::num;
 use crate::scene::Scene;
 use crate::solvers::capacity::CapacityLimit;
 use crate::study::{MapCell, MapSpec};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
-
-fn num(v: Option<f64>) -> String {
-    v.filter(|x| x.is_finite())
-        .map(|x| x.to_string())
-        .unwrap_or_default()
-}
 
 /// Columns `x,y,delta_t,thetan1_deg,thetan2_deg,thetam1_deg,thetam2_deg,thetap1_deg,
 /// thetap2_deg,taut,stable,equilibria,theta2_minus_theta1_deg,capacity,capacity_limit`, one

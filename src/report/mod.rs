@@ -18,6 +18,14 @@ pub use results::results_csv;
 pub use solve_json::{query_json, query_lines};
 pub use summary::{SimPathRow, SimPose, SimSummary, Summary, summary, summary_markdown};
 
+/// A CSV cell: the number in Rust's shortest round-trip form, empty for `None` or a
+/// non-finite value (no NaN is ever written).
+pub(crate) fn num(v: Option<f64>) -> String {
+    v.filter(|x| x.is_finite())
+        .map(|x| x.to_string())
+        .unwrap_or_default()
+}
+
 /// Radians to degrees, keeping `None` as `None`.
 pub(crate) fn deg(v: Option<f64>) -> Option<f64> {
     v.map(f64::to_degrees)

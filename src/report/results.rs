@@ -1,15 +1,9 @@
 //! `results.csv`: one row per path sample and δt.
 
-use super::deg;
+use super::{deg, num};
 use crate::model::Robot;
 use crate::solvers::angle_diff;
 use crate::study::{PathStudy, SimStudy, parasitic};
-
-fn num(v: Option<f64>) -> String {
-    v.filter(|x| x.is_finite())
-        .map(|x| x.to_string())
-        .unwrap_or_default()
-}
 
 /// The CSV text: columns `s,px,py,delta_t,theta1_deg,theta2_deg,thetap1_deg,thetap2_deg,
 /// t1..tn,l1..ln,taut,stable,slack,equilibria`, grouped by δt in study order, then by s.

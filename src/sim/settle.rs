@@ -119,6 +119,17 @@ impl Settler {
             .collect()
     }
 
+    /// The winch lengths `rest` corrected for moving the MP from `from` to `to`: each changed
+    /// by the change of its cable's effective length, so the stretches stay as they were
+    /// (the warm start and the correction from P's error are this one rule).
+    fn moved_rest(&self, rest: &[f64], from: &Config, to: &Config) -> Vec<f64> {
+        let (now, before) = (self.world.lengths(to), self.world.lengths(from));
+        rest.iter()
+            .zip(now.iter().zip(&before))
+            .map(|(l, (a, b))| l + a - b)
+            .collect()
+    }
+
     /// Steps until settled or out of steps; returns whether it settled.
     fn run_until_settled(&mut self) -> Result<bool, SimError> {
         for _ in 0..self.settings.max_steps {
@@ -138,12 +149,7 @@ impl Settler {
         let (start, rest) = match self.warm.take() {
             Some((prev, prev_rest)) => {
                 let start = Config { p_b: *p_b, ..prev };
-                let (now, before) = (self.world.lengths(&start), self.world.lengths(&prev));
-                let rest = prev_rest
-                    .iter()
-                    .zip(now.iter().zip(&before))
-                    .map(|(l, (a, b))| l + a - b)
-                    .collect();
+                let rest = self.moved_rest(&prev_rest, &prev, &start);
                 (start, rest)
             }
             None => {
@@ -187,13 +193,7 @@ impl Settler {
                 p_b: *p_b,
                 ..measured
             };
-            let (now, before) = (self.world.lengths(&target), self.world.lengths(&measured));
-            let rest: Vec<f64> = self
-                .rest_lengths()
-                .iter()
-                .zip(now.iter().zip(&before))
-                .map(|(l, (a, b))| l + a - b)
-                .collect();
+            let rest = self.moved_rest(&self.rest_lengths(), &measured, &target);
             self.set_rest_lengths(&rest);
             self.world.place(&target);
             corrections += 1;

@@ -141,4 +141,13 @@ impl PathStudy {
             .or_else(|| self.loaded.iter().map(|t| t.delta_t).reduce(f64::min))
             .unwrap_or(0.0)
     }
+
+    /// Index in `loaded` of the track of [`Self::display_delta_t`].
+    pub fn display_track(&self) -> usize {
+        let shown = self.display_delta_t();
+        self.loaded
+            .iter()
+            .position(|t| t.delta_t == shown)
+            .unwrap_or(0)
+    }
 }

@@ -66,12 +66,7 @@ pub fn run_sim_study(
 ) -> Result<SimStudy, SimError> {
     let mechanism = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
     let started = Instant::now();
-    let mut deltas: Vec<f64> = vec![0.0];
-    for d in &scene.study.delta_t {
-        if !deltas.contains(d) {
-            deltas.push(*d);
-        }
-    }
+    let deltas = sim_deltas(scene);
     // Path order: samples and via points merged by arc length (a via point after the sample
     // at the same s).
     let via_s = scene.path.via_s();
@@ -154,11 +149,16 @@ pub fn run_sim_study(
 
 /// Number of poses [`run_sim_study`] settles (for a progress bar).
 pub fn sim_study_poses(scene: &Scene, samples: usize) -> usize {
+    sim_deltas(scene).len() * (samples + scene.path.via_b.len())
+}
+
+/// The δt tracks the simulation settles: 0 (for θ_p) and the study's, each once.
+fn sim_deltas(scene: &Scene) -> Vec<f64> {
     let mut deltas = vec![0.0];
     for d in &scene.study.delta_t {
         if !deltas.contains(d) {
             deltas.push(*d);
         }
     }
-    deltas.len() * (samples + scene.path.via_b.len())
+    deltas
 }
