@@ -9,6 +9,7 @@
 //! in frame p (the moving platform), `rot_bp` is ^bR_p. Angles are in radians inside the
 //! library and in degrees in the files it writes.
 
+pub mod convert;
 pub mod model;
 #[cfg(feature = "rerun")]
 pub mod record;

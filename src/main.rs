@@ -133,6 +133,28 @@ enum Command {
         #[arg(long)]
         no_rrd: bool,
     },
+    /// Model-based compensation: the motor commands for a desired end-effector orientation,
+    /// computed naively, with Approach 2 and with Approach 1, each run in the simulation;
+    /// writes DIR/compensation.csv and compensation.png.
+    #[command(
+        after_help = "Example:\n  cableloop compensate scenes/cirp2018.toml --out out/comp\n\n\
+        The desired orientation, the loads and the number of path samples come from the scene's \
+        [compensate] section (default: the end-effector held at 0°, the study's δt, 61 samples \
+        plus the via points). Each command is held in the simulation with no feedback until the \
+        MP settles; the end-effector's error is θ + ψ − ψd and P's error |P − p|. Needs the \
+        scene's [mechanism]. Exit status: 0 done, 2 bad scene or arguments, 1 the simulation \
+        failed or I/O."
+    )]
+    Compensate {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Output directory [default: out/<scene file stem>].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Cable–drum contact model of the simulation [default: the scene's].
+        #[arg(long, value_enum)]
+        contact: Option<Contact>,
+    },
     /// Solves given positions of P: one JSON object per point and δt on stdout.
     #[command(
         after_help = "Example:\n  cableloop solve scenes/cirp2018.toml --at 0,1 --at=-1,0.65 --delta-t 0 --delta-t 20\n  \
@@ -216,6 +238,11 @@ fn main() -> ExitCode {
             sim,
             contact,
         } => solve(&scene, at, points, delta_t, sim, contact),
+        Command::Compensate {
+            scene,
+            out,
+            contact,
+        } => compensate(&scene, out, contact),
         Command::Map {
             scene,
             out,
@@ -696,6 +723,54 @@ fn map(scene_path: &Path, out: Option<PathBuf>, args: MapArgs) -> Result<u8, Fai
         } else {
             ""
         }
+    );
+    Ok(0)
+}
+
+fn compensate(
+    scene_path: &Path,
+    out: Option<PathBuf>,
+    contact: Option<Contact>,
+) -> Result<u8, Failure> {
+    let scene = load(scene_path)?;
+    if scene.mechanism.is_none() {
+        return Err(sim_failure(SimError::NoMechanism));
+    }
+    let dir = out_dir(scene_path, out);
+    let progress = Progress::new(study::compensation_rows(&scene) as u64, "compensation");
+    let comp = study::run_compensation(&scene, contact_of(&scene, contact), &|| progress.inc())
+        .map_err(sim_failure)?;
+    progress.finish();
+    let names: Vec<String> = scene.robot.cables.iter().map(|c| c.name.clone()).collect();
+    let csv = report::compensation_csv(&comp, &names)
+        .map_err(|e| Failure(1, format!("compensation.csv: {e}")))?;
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
+    let path = dir.join("compensation.csv");
+    report::write_atomic(&path, &csv)
+        .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
+    let via: Vec<(String, f64)> = scene
+        .path
+        .via_names
+        .iter()
+        .cloned()
+        .zip(scene.path.via_s())
+        .collect();
+    let fig = report::write_compensation_figure(&dir, &comp, &via).map_err(|e| Failure(1, e))?;
+    println!("{}", report::compensation_table(&comp));
+    let failed = comp
+        .rows
+        .iter()
+        .filter(|r| report::compensation_status(r) != "ok")
+        .count();
+    if failed > 0 {
+        eprintln!("cableloop: {failed} row(s) of compensation.csv are not `ok` (column `status`)");
+    }
+    eprintln!(
+        "cableloop: wrote {} ({} rows) and {}",
+        path.display(),
+        comp.rows.len(),
+        fig.display()
     );
     Ok(0)
 }

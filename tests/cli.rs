@@ -259,7 +259,14 @@ fn unsupported_architecture_is_refused() {
 
 #[test]
 fn help_on_every_subcommand_has_an_example() {
-    for sub in [&["--help"][..], &["run", "--help"], &["solve", "--help"]] {
+    for sub in [
+        &["--help"][..],
+        &["run", "--help"],
+        &["solve", "--help"],
+        &["simulate", "--help"],
+        &["map", "--help"],
+        &["compensate", "--help"],
+    ] {
         let r = cableloop(sub);
         assert_eq!(r.status.code(), Some(0));
         let text = String::from_utf8_lossy(&r.stdout);
@@ -552,4 +559,76 @@ fn map_writes_csv_figures_and_recording() {
         let err = String::from_utf8_lossy(&r.stderr);
         assert!(err.contains(message), "{err}");
     }
+}
+
+#[test]
+fn compensate_writes_csv_and_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("small.toml");
+    let text = std::fs::read_to_string(SCENE)
+        .unwrap()
+        .replace("samples = 61 ", "samples = 3 ")
+        .replace(
+            "ee_orientation = [0.0, 0.0]",
+            "ee_orientation = [0.0, 30.0]\ndelta_t = [0.0, 40.0]",
+        );
+    std::fs::write(&scene, text).unwrap();
+    let out = dir.path().join("o");
+    let r = cableloop(&[
+        "compensate",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let csv = std::fs::read_to_string(out.join("compensation.csv")).unwrap();
+    let (header, rows) = csv_rows(&csv);
+    assert_eq!(
+        header[..7],
+        [
+            "s",
+            "px",
+            "py",
+            "delta_t",
+            "method",
+            "ee_error_deg",
+            "p_error_m"
+        ]
+        .map(String::from)
+    );
+    // 3 samples + 7 via points − 3 shared (s = 0, 0.5, 1), 2 δt, 3 methods.
+    assert_eq!(rows.len(), 7 * 2 * 3);
+    assert!(!csv.contains("NaN") && !csv.to_lowercase().contains("inf"));
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    // V7 at δt = 40 N: no taut equilibrium, so Approach 1 gives no command and says why.
+    let v7 = rows
+        .iter()
+        .find(|r| {
+            r[col("via")] == "V7" && r[col("delta_t")] == "40" && r[col("method")] == "approach1"
+        })
+        .unwrap();
+    assert!(v7[col("status")].contains("C1"), "{v7:?}");
+    assert!(v7[col("ee_error_deg")].is_empty());
+    assert!(out.join("compensation.png").exists());
+    let table = String::from_utf8_lossy(&r.stdout);
+    assert!(table.contains("| 40 | approach1 |"), "{table}");
+    // No [mechanism]: refused as bad input.
+    let bare = dir.path().join("bare.toml");
+    let text = std::fs::read_to_string(SCENE).unwrap();
+    let cut = text.find("[mechanism]").unwrap();
+    let end = text.find("[simulation]").unwrap();
+    std::fs::write(&bare, format!("{}{}", &text[..cut], &text[end..])).unwrap();
+    let r = cableloop(&[
+        "compensate",
+        bare.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("mechanism"));
 }

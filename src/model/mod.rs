@@ -1,6 +1,7 @@
 //! Geometry and statics of the robot (the paper's Sec. 3), free of any solver.
 
 mod geometry;
+pub mod interference;
 mod mechanism;
 mod path;
 mod robot;

@@ -14,7 +14,7 @@ pub(super) const FONT: &str = "sans-serif";
 pub(super) const SIZE: (u32, u32) = (900, 560);
 static FONT_ONCE: Once = Once::new();
 
-fn register_font() {
+pub(super) fn register_font() {
     FONT_ONCE.call_once(|| {
         // DejaVu Sans, bundled (assets/fonts, with its licence) so that figures do not depend
         // on the machine's fonts.
@@ -45,7 +45,7 @@ pub(super) fn png(
     super::publish(tmp, path).map_err(|e| fail(e.to_string()))
 }
 
-fn range(values: impl Iterator<Item = f64>, pad: f64) -> std::ops::Range<f64> {
+pub(super) fn range(values: impl Iterator<Item = f64>, pad: f64) -> std::ops::Range<f64> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
@@ -58,7 +58,7 @@ fn range(values: impl Iterator<Item = f64>, pad: f64) -> std::ops::Range<f64> {
     (lo - pad * span)..(hi + pad * span)
 }
 
-fn series(s: &[f64], v: &[Option<f64>]) -> Vec<(f64, f64)> {
+pub(super) fn series(s: &[f64], v: &[Option<f64>]) -> Vec<(f64, f64)> {
     s.iter()
         .zip(v)
         .filter_map(|(s, v)| v.filter(|x| x.is_finite()).map(|v| (*s, v)))
@@ -68,7 +68,7 @@ fn series(s: &[f64], v: &[Option<f64>]) -> Vec<(f64, f64)> {
 const C1: RGBColor = RGBColor(31, 119, 180);
 const C2: RGBColor = RGBColor(255, 127, 14);
 const C3: RGBColor = RGBColor(44, 160, 44);
-const PALETTE: [RGBColor; 6] = [
+pub(super) const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -78,7 +78,7 @@ const PALETTE: [RGBColor; 6] = [
 ];
 
 /// A chart of the figures: f64 axes on the bitmap backend.
-type Chart<'a, 'b> = ChartContext<
+pub(super) type Chart<'a, 'b> = ChartContext<
     'a,
     BitMapBackend<'b>,
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
@@ -108,7 +108,7 @@ fn draw_approaches(
 }
 
 /// The legend, lower right, on a white box.
-fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, font_size: u32) -> Result<(), Failure> {
+pub(super) fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, font_size: u32) -> Result<(), Failure> {
     c.configure_series_labels()
         .position(SeriesLabelPosition::LowerRight)
         .label_font((FONT, font_size))
@@ -119,7 +119,11 @@ fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, font_size: u32) -> Result<(), Failu
 }
 
 /// Marks the via points on a chart's x axis (s).
-fn via_marks(c: &mut Chart, via: &[(String, f64)], y: std::ops::Range<f64>) -> Result<(), Failure> {
+pub(super) fn via_marks(
+    c: &mut Chart,
+    via: &[(String, f64)],
+    y: std::ops::Range<f64>,
+) -> Result<(), Failure> {
     let chart = c;
     for (name, s) in via {
         chart.draw_series(LineSeries::new(

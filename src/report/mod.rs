@@ -2,6 +2,7 @@
 //! `cableloop solve`. Every file is written atomically ([`write_atomic`]).
 
 mod atomic;
+mod compensation;
 mod dynamic;
 mod figures;
 mod map;
@@ -11,6 +12,9 @@ mod solve_json;
 mod summary;
 
 pub use atomic::{publish, temp_beside, write_atomic};
+pub use compensation::{
+    compensation_csv, compensation_table, status as compensation_status, write_compensation_figure,
+};
 pub use dynamic::dynamic_csv;
 pub use figures::write_figures;
 pub use map::{Layer, layer_rgb, map_csv, map_layers, ramp, value_range, write_map_figures};

@@ -32,6 +32,105 @@ pub struct SceneFile {
     pub dynamic: DynamicFile,
     #[serde(default)]
     pub map: MapFile,
+    #[serde(default)]
+    pub compensate: CompensateFile,
+    #[serde(default)]
+    pub optimize: Option<OptimizeFile>,
+    #[serde(default)]
+    pub interference: Option<InterferenceFile>,
+}
+
+/// The model-based compensation of `cableloop compensate`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompensateFile {
+    /// Desired absolute end-effector orientation at the start and at the end of the path,
+    /// linear in arc length between them [deg]; default `[0, 0]` (held level).
+    #[serde(default)]
+    pub ee_orientation: Option<[f64; 2]>,
+    /// Loads, as loop tension differences δt [N]; default: the study's.
+    #[serde(default)]
+    pub delta_t: Option<Vec<f64>>,
+    /// Path samples, equally spaced in arc length, both ends included; default 61.
+    #[serde(default)]
+    pub samples: Option<usize>,
+}
+
+/// The design optimisation of `cableloop optimize`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptimizeFile {
+    /// The free design parameters and their bounds.
+    pub free: Vec<FreeFile>,
+    /// Design δt at which the worst |θp| is minimised [N]; default: the largest study δt.
+    #[serde(default)]
+    pub delta_t: Option<f64>,
+    /// Every tension at every path sample and every study δt must be at least this [N];
+    /// default 1.
+    #[serde(default)]
+    pub tension_margin: Option<f64>,
+    /// Path samples used by the objective; default 61.
+    #[serde(default)]
+    pub samples: Option<usize>,
+    /// Seed of the particle swarm's random numbers; default 2018.
+    #[serde(default)]
+    pub seed: Option<u64>,
+    /// Particles of the swarm; default 24.
+    #[serde(default)]
+    pub particles: Option<usize>,
+    /// Iterations of the swarm; default 40.
+    #[serde(default)]
+    pub iterations: Option<usize>,
+    /// Iterations of the Nelder–Mead polish; default 150.
+    #[serde(default)]
+    pub polish_iterations: Option<usize>,
+}
+
+/// One free design parameter.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FreeFile {
+    /// The scene field: `cables[i].exit`, `cables[i].anchor` (plain cables), `platform.com`,
+    /// `loops[j].drum_centre` (the strands' anchors move with it) or `loops[j].drum_radius`.
+    pub parameter: String,
+    /// Lower bound, one number per coordinate (2 for a point, 1 for a radius).
+    pub lower: Vec<f64>,
+    /// Upper bound, as `lower`.
+    pub upper: Vec<f64>,
+}
+
+/// Shapes of the MP's parts and the clearance the cables need.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InterferenceFile {
+    /// Smallest allowed distance from a cable to a shape it does not end on, and between two
+    /// cables [m]; default 0.005.
+    #[serde(default)]
+    pub clearance: Option<f64>,
+    #[serde(default)]
+    pub shapes: Vec<ShapeFile>,
+}
+
+/// One part's outline, in frame p (the end-effector's turns with the end-effector).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShapeFile {
+    /// Name used in reports (`C3×support`).
+    pub name: String,
+    /// `support` (default), `drum` or `end_effector`: the body the shape moves with.
+    #[serde(default)]
+    pub body: Option<String>,
+    /// A convex polygon, counter-clockwise or not, frame p at θ = 0 [m] …
+    #[serde(default)]
+    pub polygon: Option<Vec<[f64; 2]>>,
+    /// … or a disc: centre (frame p) and radius [m].
+    #[serde(default)]
+    pub centre: Option<[f64; 2]>,
+    #[serde(default)]
+    pub radius: Option<f64>,
+    /// Cables that end on this shape: checked only for entering it, not for clearance.
+    #[serde(default)]
+    pub attached: Vec<String>,
 }
 
 /// The workspace map of `cableloop map`.

@@ -8,13 +8,15 @@
 mod file;
 mod validate;
 
-pub use validate::{map_grid, map_region};
+pub use validate::{design_value, map_grid, map_region};
 
 pub use file::{
-    CableFile, ContactModel, DynamicFile, EndEffectorFile, LoopFile, MapFile, MechanismFile,
-    PartFile, PathFile, PlatformFile, SceneFile, SimulationFile, StudyFile, SupportFile,
+    CableFile, CompensateFile, ContactModel, DynamicFile, EndEffectorFile, FreeFile,
+    InterferenceFile, LoopFile, MapFile, MechanismFile, OptimizeFile, PartFile, PathFile,
+    PlatformFile, SceneFile, ShapeFile, SimulationFile, StudyFile, SupportFile,
 };
 
+use crate::model::interference::Interference;
 use crate::model::{Mechanism, Path, Robot};
 use std::fmt;
 
@@ -68,6 +70,75 @@ pub struct MapSettings {
     pub delta_t: Vec<f64>,
 }
 
+/// The compensation study, validated (see [`CompensateFile`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Compensate {
+    /// Desired end-effector orientation at s = 0 and s = 1 [rad].
+    pub ee_orientation: [f64; 2],
+    /// [N]
+    pub delta_t: Vec<f64>,
+    /// ≥ 2.
+    pub samples: usize,
+}
+
+impl Compensate {
+    /// The desired absolute end-effector orientation at normalised arc length `s` [rad].
+    pub fn ee_at(&self, s: f64) -> f64 {
+        self.ee_orientation[0] + (self.ee_orientation[1] - self.ee_orientation[0]) * s
+    }
+}
+
+/// A design parameter `cableloop optimize` may change.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DesignField {
+    /// `cables[i].exit`: A_i, frame b.
+    Exit(usize),
+    /// `cables[i].anchor` of a plain cable: B_i, frame p.
+    Anchor(usize),
+    /// `platform.com`: H, frame p.
+    Com,
+    /// `loops[j].drum_centre`, frame p (the strands' anchors move with it).
+    DrumCentre(usize),
+    /// `loops[j].drum_radius` (the strands' anchors stay on the rim, on the same side).
+    DrumRadius(usize),
+}
+
+impl DesignField {
+    /// Scalars this field contributes to the design vector.
+    pub fn dim(&self) -> usize {
+        match self {
+            Self::DrumRadius(_) => 1,
+            _ => 2,
+        }
+    }
+}
+
+/// One free parameter with its bounds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FreeParameter {
+    /// The scene field as written (`cables[2].anchor`).
+    pub name: String,
+    pub field: DesignField,
+    /// One bound per coordinate, lower ≤ upper; the scene's value lies between them.
+    pub lower: Vec<f64>,
+    pub upper: Vec<f64>,
+}
+
+/// The design optimisation, validated (see [`OptimizeFile`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Optimize {
+    pub free: Vec<FreeParameter>,
+    /// [N]
+    pub delta_t: f64,
+    /// [N]
+    pub tension_margin: f64,
+    pub samples: usize,
+    pub seed: u64,
+    pub particles: usize,
+    pub iterations: usize,
+    pub polish_iterations: usize,
+}
+
 /// A validated scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
@@ -79,6 +150,11 @@ pub struct Scene {
     pub simulation: Simulation,
     pub dynamic: Dynamic,
     pub map: MapSettings,
+    pub compensate: Compensate,
+    /// `None` without an `[optimize]` section.
+    pub optimize: Option<Optimize>,
+    /// `None` without an `[interference]` section (no checks then).
+    pub interference: Option<Interference>,
 }
 
 /// A scene that could not be read: the file, the field and the problem.
@@ -114,8 +190,12 @@ impl Scene {
 
     /// Parses and validates scene text; `file` names it in errors.
     pub fn from_toml(text: &str, file: &str) -> Result<Self, SceneError> {
-        let raw = parse(text, file)?;
-        validate::validate(&raw).map_err(|(field, problem)| SceneError {
+        Self::from_file(&parse(text, file)?, file)
+    }
+
+    /// Validates a parsed scene; `file` names it in errors.
+    pub fn from_file(raw: &SceneFile, file: &str) -> Result<Self, SceneError> {
+        validate::validate(raw).map_err(|(field, problem)| SceneError {
             file: file.to_string(),
             field,
             problem,

@@ -1,6 +1,10 @@
 //! Validation of a parsed scene: every rule names the field it checks.
 
-use super::{Dynamic, MapSettings, Scene, SceneFile, Simulation, Study};
+use super::{
+    Compensate, DesignField, Dynamic, FreeParameter, MapSettings, Optimize, Scene, SceneFile,
+    Simulation, Study,
+};
+use crate::model::interference::{self, Body, Interference, Outline, PartShape};
 use crate::model::{Cable, CableLoop, Mechanism, Part, Path, Robot};
 use nalgebra::Vector2;
 
@@ -233,7 +237,17 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
         Some(m) => Some(mechanism(m, &robot)?),
         None => None,
     };
+    let interference = match &raw.interference {
+        Some(i) => Some(interference(i, &robot, mechanism.as_ref())?),
+        None => None,
+    };
     Ok(Scene {
+        compensate: compensate(&raw.compensate, &raw.study.delta_t)?,
+        optimize: match &raw.optimize {
+            Some(o) => Some(optimize(o, raw, &raw.study.delta_t)?),
+            None => None,
+        },
+        interference,
         mechanism,
         simulation: simulation(&raw.simulation)?,
         dynamic: dynamic(&raw.dynamic)?,
@@ -400,5 +414,285 @@ fn map(m: &super::MapFile, via: &[[f64; 2]], study: &[f64]) -> Result<MapSetting
         region,
         grid,
         delta_t,
+    })
+}
+
+fn deltas(field: &str, d: &[f64]) -> Result<Vec<f64>, Invalid> {
+    if d.is_empty() {
+        return fail(field, "must list at least one value");
+    }
+    for (k, v) in d.iter().enumerate() {
+        finite(&format!("{field}[{k}]"), *v)?;
+    }
+    Ok(d.to_vec())
+}
+
+fn compensate(c: &super::CompensateFile, study: &[f64]) -> Result<Compensate, Invalid> {
+    let ee = c.ee_orientation.unwrap_or([0.0, 0.0]);
+    for (k, v) in ee.iter().enumerate() {
+        finite(&format!("compensate.ee_orientation[{k}]"), *v)?;
+    }
+    let samples = c.samples.unwrap_or(61);
+    if samples < 2 {
+        return fail("compensate.samples", format!("must be >= 2, got {samples}"));
+    }
+    Ok(Compensate {
+        ee_orientation: [ee[0].to_radians(), ee[1].to_radians()],
+        delta_t: deltas("compensate.delta_t", c.delta_t.as_deref().unwrap_or(study))?,
+        samples,
+    })
+}
+
+/// Reads `cables[2].anchor`-style field names.
+fn design_field(name: &str, raw: &SceneFile) -> Result<DesignField, String> {
+    let indexed = |prefix: &str| -> Option<(usize, String)> {
+        let rest = name.strip_prefix(prefix)?.strip_prefix('[')?;
+        let (index, tail) = rest.split_once(']')?;
+        Some((index.parse().ok()?, tail.strip_prefix('.')?.to_string()))
+    };
+    let known = "one of cables[i].exit, cables[i].anchor, platform.com, \
+                 loops[j].drum_centre, loops[j].drum_radius";
+    if name == "platform.com" {
+        return Ok(DesignField::Com);
+    }
+    if let Some((i, tail)) = indexed("cables") {
+        if i >= raw.cables.len() {
+            return Err(format!(
+                "`{name}`: the scene has {} cables",
+                raw.cables.len()
+            ));
+        }
+        return match tail.as_str() {
+            "exit" => Ok(DesignField::Exit(i)),
+            "anchor" => {
+                let strand = raw
+                    .loops
+                    .iter()
+                    .position(|l| l.strands.iter().any(|s| s == &raw.cables[i].name));
+                match strand {
+                    Some(j) => Err(format!(
+                        "`{name}` is a strand of loops[{j}] and must stay on the drum's rim; \
+                         free loops[{j}].drum_centre or loops[{j}].drum_radius instead"
+                    )),
+                    None => Ok(DesignField::Anchor(i)),
+                }
+            }
+            _ => Err(format!("`{name}` is not a design parameter ({known})")),
+        };
+    }
+    if let Some((j, tail)) = indexed("loops") {
+        if j >= raw.loops.len() {
+            return Err(format!("`{name}`: the scene has {} loops", raw.loops.len()));
+        }
+        return match tail.as_str() {
+            "drum_centre" => Ok(DesignField::DrumCentre(j)),
+            "drum_radius" => Ok(DesignField::DrumRadius(j)),
+            _ => Err(format!("`{name}` is not a design parameter ({known})")),
+        };
+    }
+    Err(format!("`{name}` is not a design parameter ({known})"))
+}
+
+/// The scene's current value of a design field.
+pub fn design_value(raw: &SceneFile, field: DesignField) -> Vec<f64> {
+    match field {
+        DesignField::Exit(i) => raw.cables[i].exit.to_vec(),
+        DesignField::Anchor(i) => raw.cables[i].anchor.to_vec(),
+        DesignField::Com => raw.platform.com.to_vec(),
+        DesignField::DrumCentre(j) => raw.loops[j].drum_centre.to_vec(),
+        DesignField::DrumRadius(j) => vec![raw.loops[j].drum_radius],
+    }
+}
+
+fn optimize(o: &super::OptimizeFile, raw: &SceneFile, study: &[f64]) -> Result<Optimize, Invalid> {
+    if o.free.is_empty() {
+        return fail("optimize.free", "must name at least one design parameter");
+    }
+    let mut free: Vec<FreeParameter> = Vec::with_capacity(o.free.len());
+    for (k, f) in o.free.iter().enumerate() {
+        let at = |name: &str| format!("optimize.free[{k}].{name}");
+        let field = design_field(f.parameter.trim(), raw).or_else(|e| fail(at("parameter"), e))?;
+        if let Some(j) = free.iter().position(|p| p.field == field) {
+            return fail(
+                at("parameter"),
+                format!("`{}` is already optimize.free[{j}]", f.parameter),
+            );
+        }
+        let dim = field.dim();
+        for (name, b) in [("lower", &f.lower), ("upper", &f.upper)] {
+            if b.len() != dim {
+                return fail(
+                    at(name),
+                    format!("`{}` needs {dim} number(s), got {}", f.parameter, b.len()),
+                );
+            }
+            for (c, v) in b.iter().enumerate() {
+                finite(&format!("{}[{c}]", at(name)), *v)?;
+            }
+        }
+        let value = design_value(raw, field);
+        for (c, ((lo, hi), v)) in f.lower.iter().zip(&f.upper).zip(&value).enumerate() {
+            if lo > hi {
+                return fail(
+                    at("lower"),
+                    format!("lower[{c}] = {lo} is above upper[{c}] = {hi}"),
+                );
+            }
+            if !(lo <= v && v <= hi) {
+                return fail(
+                    at("lower"),
+                    format!(
+                        "the scene's {}[{c}] = {v} lies outside [{lo}, {hi}]; the bounds must \
+                         contain the design to start from",
+                        f.parameter
+                    ),
+                );
+            }
+        }
+        if matches!(field, DesignField::DrumRadius(_)) && f.lower[0] <= 0.0 {
+            return fail(at("lower"), "a drum radius must stay > 0");
+        }
+        free.push(FreeParameter {
+            name: f.parameter.trim().to_string(),
+            field,
+            lower: f.lower.clone(),
+            upper: f.upper.clone(),
+        });
+    }
+    if free
+        .iter()
+        .all(|p| p.lower.iter().zip(&p.upper).all(|(l, u)| l == u))
+    {
+        return fail(
+            "optimize.free",
+            "every bound is closed (lower = upper): nothing is free",
+        );
+    }
+    let delta_t = match o.delta_t {
+        Some(d) => finite("optimize.delta_t", d)?,
+        None => study.iter().copied().fold(0.0, f64::max),
+    };
+    if delta_t == 0.0 {
+        return fail(
+            "optimize.delta_t",
+            "must not be 0: θp is zero there (give a design δt or a study δt ≠ 0)",
+        );
+    }
+    let at_least = |field: &str, v: Option<usize>, default: usize, min: usize| {
+        let v = v.unwrap_or(default);
+        if v < min {
+            fail(field, format!("must be >= {min}, got {v}"))
+        } else {
+            Ok(v)
+        }
+    };
+    Ok(Optimize {
+        free,
+        delta_t,
+        tension_margin: non_negative("optimize.tension_margin", o.tension_margin.unwrap_or(1.0))?,
+        samples: at_least("optimize.samples", o.samples, 61, 2)?,
+        seed: o.seed.unwrap_or(2018),
+        particles: at_least("optimize.particles", o.particles, 24, 2)?,
+        iterations: at_least("optimize.iterations", o.iterations, 40, 1)?,
+        polish_iterations: at_least("optimize.polish_iterations", o.polish_iterations, 150, 0)?,
+    })
+}
+
+fn interference(
+    i: &super::InterferenceFile,
+    robot: &Robot,
+    mechanism: Option<&Mechanism>,
+) -> Result<Interference, Invalid> {
+    let clearance = non_negative("interference.clearance", i.clearance.unwrap_or(0.005))?;
+    let mut shapes: Vec<PartShape> = Vec::with_capacity(i.shapes.len());
+    for (k, s) in i.shapes.iter().enumerate() {
+        let at = |name: &str| format!("interference.shapes[{k}].{name}");
+        if s.name.trim().is_empty() {
+            return fail(at("name"), "must not be empty");
+        }
+        if let Some(j) = shapes.iter().position(|o| o.name == s.name) {
+            return fail(
+                at("name"),
+                format!("`{}` is already interference.shapes[{j}]", s.name),
+            );
+        }
+        let body = match s.body.as_deref().unwrap_or("support") {
+            "support" => Body::Support,
+            "drum" if robot.loops.is_empty() => {
+                return fail(at("body"), "`drum` needs a [[loops]] entry (its axis)");
+            }
+            "drum" => Body::Drum,
+            "end_effector" if mechanism.is_none() => {
+                return fail(
+                    at("body"),
+                    "`end_effector` needs the [mechanism] section (its axis is \
+                     mechanism.end_effector.centre)",
+                );
+            }
+            "end_effector" => Body::EndEffector,
+            other => {
+                return fail(
+                    at("body"),
+                    format!("`{other}` is not a body: support, drum or end_effector"),
+                );
+            }
+        };
+        let outline = match (&s.polygon, s.centre, s.radius) {
+            (Some(v), None, None) => {
+                if v.len() < 3 {
+                    return fail(
+                        at("polygon"),
+                        format!("needs at least 3 vertices, got {}", v.len()),
+                    );
+                }
+                let pts = v
+                    .iter()
+                    .enumerate()
+                    .map(|(c, q)| point(&format!("{}[{c}]", at("polygon")), *q))
+                    .collect::<Result<Vec<_>, _>>()?;
+                if !interference::convex(&pts) {
+                    return fail(
+                        at("polygon"),
+                        "must be convex with every point a corner and a non-zero area \
+                         (split a concave part into several shapes)",
+                    );
+                }
+                Outline::Polygon(pts)
+            }
+            (None, Some(c), Some(r)) => Outline::Disc {
+                centre_p: point(&at("centre"), c)?,
+                radius: positive(&at("radius"), r)?,
+            },
+            _ => {
+                return fail(
+                    at("polygon"),
+                    "give either `polygon` or both `centre` and `radius`",
+                );
+            }
+        };
+        let mut attached = Vec::with_capacity(s.attached.len());
+        for (c, name) in s.attached.iter().enumerate() {
+            match robot.cables.iter().position(|x| &x.name == name) {
+                Some(idx) => attached.push(idx),
+                None => {
+                    return fail(
+                        format!("{}[{c}]", at("attached")),
+                        format!("no cable is named `{name}`"),
+                    );
+                }
+            }
+        }
+        shapes.push(PartShape {
+            name: s.name.clone(),
+            body,
+            outline,
+            attached,
+        });
+    }
+    Ok(Interference {
+        clearance,
+        shapes,
+        drum_axis_p: robot.loops.first().map_or(Vector2::zeros(), |l| l.c_p),
+        end_effector_axis_p: mechanism.map_or(Vector2::zeros(), |m| m.end_effector.com_p),
     })
 }

@@ -4,7 +4,7 @@
 //! [`crate::scene`] settings only — never on [`crate::solvers`]: no analytic θ can enter the
 //! simulation. [`crate::study`] compares the two afterwards.
 //!
-//! - [`convert`]: the one boundary between rapier's glam types and our nalgebra types;
+//! - [`BodyState`]: a rapier body read into nalgebra (through [`crate::convert`]);
 //! - [`cable`]: a cable as a tendon-like force element with its winch;
 //! - [`gear`]: the drum–end-effector gear coupling;
 //! - [`load`]: the load moment through which δt enters;
@@ -12,16 +12,16 @@
 //! - [`settle`]: the quasi-static study of one pose (settling and winch corrections);
 //! - [`dynamic`]: the timed run along the path.
 
+mod body_state;
 pub mod cable;
-pub mod convert;
 pub mod dynamic;
 pub mod gear;
 pub mod load;
 pub mod settle;
 pub mod world;
 
+pub use body_state::BodyState;
 pub use cable::{Attachment, CableElement, CableGeometry, Pull, Winch};
-pub use convert::BodyState;
 pub use dynamic::{DynamicRow, run_dynamic};
 
 pub use gear::{GearCoupling, GearTorques};

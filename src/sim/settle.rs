@@ -234,6 +234,50 @@ impl Settler {
 }
 
 impl Settler {
+    /// Settles the MP under the load of `delta_t` [N] with the winches held at `rest` [m]
+    /// (scene order) and no correction of any kind: what the robot does with these motor
+    /// commands. The MP starts at rest at `start`; the target reported is `start.p_b`. The warm
+    /// start of [`Self::settle`] is left as it was.
+    pub fn settle_commanded(
+        &mut self,
+        rest: &[f64],
+        start: &Config,
+        delta_t: f64,
+    ) -> Result<Settled, SimError> {
+        let (steps0, time0) = (self.world.steps(), self.world.time());
+        self.world.place(start);
+        self.set_rest_lengths(rest);
+        self.world.set_delta_t(delta_t);
+        self.world.set_body_damping(self.settings.settle_damping);
+        let quiet = self.run_until_settled()?;
+        let state = self.world.state();
+        let report = self.world.evaluate(&state);
+        let tensions = report.tensions();
+        let slack: Vec<String> = tensions
+            .iter()
+            .zip(&self.names)
+            .filter(|(t, _)| **t <= 0.0)
+            .map(|(_, n)| n.clone())
+            .collect();
+        let [s1, s2] = self.strands;
+        Ok(Settled {
+            target_b: start.p_b,
+            delta_t,
+            config: state.config,
+            delta_t_measured: tensions[s2] - tensions[s1],
+            tensions,
+            rest_lengths: rest.to_vec(),
+            steps: self.world.steps() - steps0,
+            sim_time: self.world.time() - time0,
+            corrections: 0,
+            kinetic_energy: report.kinetic_energy,
+            residual: report.residual_max(),
+            position_error: (state.config.p_b - start.p_b).norm(),
+            settled: quiet,
+            slack,
+        })
+    }
+
     /// Gives up the settler for its world (to go on from the settled state).
     pub fn into_world(self) -> SimWorld {
         self.world

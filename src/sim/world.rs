@@ -13,10 +13,11 @@
 //! end-effector turn without limit.
 
 use super::SimError;
+use super::body_state::BodyState;
 use super::cable::{Attachment, CableElement, Pull, Winch};
-use super::convert::{BodyState, pose, to_rapier};
 use super::gear::{GearCoupling, GearTorques};
 use super::load::LoadMoment;
+use crate::convert::{pose, to_glam};
 use crate::model::{Mechanism, Robot, cross, rot_bp};
 use crate::scene::{ContactModel, Simulation};
 use crate::solvers::wrap_angle;
@@ -217,7 +218,7 @@ impl SimWorld {
             RigidBodyBuilder::dynamic()
                 .can_sleep(false)
                 .additional_mass_properties(MassProperties::new(
-                    to_rapier(&(part.com_p - origin_p)),
+                    to_glam(&(part.com_p - origin_p)),
                     part.mass,
                     part.inertia,
                 ))
@@ -233,7 +234,7 @@ impl SimWorld {
             (end_effector, mechanism.end_effector.com_p),
         ] {
             let joint = RevoluteJointBuilder::new()
-                .local_anchor1(to_rapier(&axis_p))
+                .local_anchor1(to_glam(&axis_p))
                 .local_anchor2(Vector::ZERO)
                 .contacts_enabled(false);
             impulse_joints.insert(support, child, joint, true);
@@ -260,7 +261,7 @@ impl SimWorld {
             ccd: CCDSolver::new(),
             soft_bodies: SoftBodySet::new(),
             params,
-            gravity: to_rapier(&robot.g_b),
+            gravity: to_glam(&robot.g_b),
         };
         let mut world = Self {
             rapier,
@@ -366,7 +367,7 @@ impl SimWorld {
             drum: BodyState::read(&b[self.drum]),
             end_effector: BodyState::read(&b[self.end_effector]),
             config: Config {
-                p_b: super::convert::from_rapier(b[self.support].translation()),
+                p_b: crate::convert::from_glam(b[self.support].translation()),
                 theta: ts,
                 phi: td - ts,
                 psi: te - ts,
@@ -439,14 +440,14 @@ impl SimWorld {
             bodies[h].reset_torques(true);
         }
         for pull in &report.pulls {
-            let f = to_rapier(&(pull.geometry.u_b * pull.tension));
+            let f = to_glam(&(pull.geometry.u_b * pull.tension));
             if pull.on_drum {
                 // At the drum's own axis plus the exact couple, so that rapier's small joint
                 // error does not change the drum's moment.
                 bodies[d].add_force(f, true);
                 bodies[d].add_torque(pull.drum_couple, true);
             } else {
-                bodies[s].add_force_at_point(f, to_rapier(&pull.geometry.point_b), true);
+                bodies[s].add_force_at_point(f, to_glam(&pull.geometry.point_b), true);
                 if pull.drum_couple != 0.0 {
                     bodies[d].add_torque(pull.drum_couple, true);
                     bodies[s].add_torque(-pull.drum_couple, true);
@@ -505,8 +506,8 @@ impl SimWorld {
             .zip(parts)
             .map(|(&h, part)| {
                 let b = &self.rapier.bodies[h];
-                let com = super::convert::from_rapier(b.center_of_mass());
-                let v = super::convert::from_rapier(b.linvel());
+                let com = crate::convert::from_glam(b.center_of_mass());
+                let v = crate::convert::from_glam(b.linvel());
                 part.mass * cross(&com, &v) + part.inertia * b.angvel()
             })
             .sum()
@@ -514,7 +515,7 @@ impl SimWorld {
 
     /// Turns gravity off or on (for conservation tests).
     pub fn set_gravity(&mut self, g_b: Vector2<f64>) {
-        self.rapier.gravity = to_rapier(&g_b);
+        self.rapier.gravity = to_glam(&g_b);
         self.gravity_b = g_b;
     }
 
@@ -525,9 +526,9 @@ impl SimWorld {
             .enumerate()
         {
             let b = &mut self.rapier.bodies[h];
-            let r = super::convert::from_rapier(b.center_of_mass() - b.translation());
+            let r = crate::convert::from_glam(b.center_of_mass() - b.translation());
             let v_com = v_b[k] + Vector2::new(-omega[k] * r.y, omega[k] * r.x);
-            b.set_linvel(to_rapier(&v_com), true);
+            b.set_linvel(to_glam(&v_com), true);
             b.set_angvel(omega[k], true);
         }
     }
@@ -539,7 +540,7 @@ impl SimWorld {
         for h in [self.support, self.drum, self.end_effector] {
             let b = &self.rapier.bodies[h];
             m += b.mass();
-            mc += super::convert::from_rapier(b.center_of_mass()) * b.mass();
+            mc += crate::convert::from_glam(b.center_of_mass()) * b.mass();
         }
         (m, mc / m)
     }

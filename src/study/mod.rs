@@ -1,12 +1,14 @@
 //! Studies built on the solvers: one pose with its physical branch ([`pose`]) and the scene's
 //! path study over every δt ([`path`]), and the same study in the simulation ([`sim_path`]).
 
+pub mod compensate;
 pub mod dynamic;
 pub mod map;
 pub mod path;
 pub mod pose;
 pub mod sim_path;
 
+pub use compensate::{Compensation, CompensationRow, Method, compensation_rows, run_compensation};
 pub use dynamic::{DynamicSample, run_dynamic_study};
 pub use map::{MapCell, MapSpec, run_map};
 pub use path::{PathStudy, Track, ViaResult, run_path_study};

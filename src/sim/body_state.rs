@@ -1,28 +1,8 @@
-//! The one boundary between rapier2d's glam types and our nalgebra types.
-//!
-//! rapier2d 0.36 does its math in glam (`DVec2`, `DRot2`, `DPose2` via glamx); everything of
-//! ours — geometry, force elements, statics — is nalgebra. Values cross here and nowhere else.
+//! A rapier body's pose and velocity, read into nalgebra (through [`crate::convert`]).
 
+use crate::convert::from_glam;
 use nalgebra::Vector2;
-use rapier2d_f64::prelude::{Pose, RigidBody, Rotation, Vector};
-
-/// nalgebra → rapier.
-#[inline]
-pub fn to_rapier(v: &Vector2<f64>) -> Vector {
-    Vector::new(v.x, v.y)
-}
-
-/// rapier → nalgebra.
-#[inline]
-pub fn from_rapier(v: Vector) -> Vector2<f64> {
-    Vector2::new(v.x, v.y)
-}
-
-/// A rapier pose with its origin at `origin_b` (frame b) turned by `angle` [rad].
-#[inline]
-pub fn pose(origin_b: &Vector2<f64>, angle: f64) -> Pose {
-    Pose::from_parts(to_rapier(origin_b), Rotation::new(angle))
-}
+use rapier2d_f64::prelude::RigidBody;
 
 /// Pose and velocity of one rigid body, read from rapier; every vector in frame b.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,10 +23,10 @@ pub struct BodyState {
 impl BodyState {
     /// Reads a rapier body.
     pub fn read(body: &RigidBody) -> Self {
-        let origin_b = from_rapier(body.translation());
-        let com_b = from_rapier(body.center_of_mass());
+        let origin_b = from_glam(body.translation());
+        let com_b = from_glam(body.center_of_mass());
         let angvel = body.angvel();
-        let v_com = from_rapier(body.linvel());
+        let v_com = from_glam(body.linvel());
         // v_origin = v_com + ω × (origin − com).
         let r = origin_b - com_b;
         Self {

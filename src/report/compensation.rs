@@ -1,0 +1,243 @@
+//! `compensation.csv` and `compensation.png`: what each model's motor commands did in the
+//! simulation.
+
+use super::figures::{FONT, Failure, PALETTE, png};
+use super::num;
+use crate::study::compensate::Measured;
+use crate::study::{Compensation, CompensationRow, Method};
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Columns `s,px,py,delta_t,method,ee_error_deg,p_error_m,ee_desired_deg,theta_deg,via,L_C1..,status`:
+/// P's target in frame b [m], the load [N], the method (`naive`, `approach2`, `approach1`),
+/// the end-effector's absolute orientation error θ + ψ − ψ_d [deg] and |P − p| [m] measured in
+/// the simulation, the desired orientation, the support's settled θ, the via point's name at a via point, the
+/// commanded winch
+/// lengths [m], and `ok`, `unsettled`, `slack C1` or why the method gave no command (then the
+/// measured columns are empty).
+pub fn compensation_csv(comp: &Compensation, cables: &[String]) -> Result<Vec<u8>, csv::Error> {
+    let mut header: Vec<String> = [
+        "s",
+        "px",
+        "py",
+        "delta_t",
+        "method",
+        "ee_error_deg",
+        "p_error_m",
+        "ee_desired_deg",
+        "theta_deg",
+        "via",
+    ]
+    .map(String::from)
+    .to_vec();
+    header.extend(cables.iter().map(|c| format!("L_{c}")));
+    header.push("status".into());
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(&header)?;
+    for r in &comp.rows {
+        let m = r.outcome.as_ref().ok();
+        let mut row = vec![
+            num(Some(r.s)),
+            num(Some(r.p_b.x)),
+            num(Some(r.p_b.y)),
+            num(Some(r.delta_t)),
+            r.method.name().to_string(),
+            num(m.map(|m| m.ee_error.to_degrees())),
+            num(m.map(|m| m.p_error)),
+            num(Some(r.ee_desired.to_degrees())),
+            num(m.map(|m| m.theta.to_degrees())),
+            r.via.clone().unwrap_or_default(),
+        ];
+        match &r.rest_lengths {
+            Some(l) => row.extend(l.iter().map(|v| num(Some(*v)))),
+            None => row.extend(cables.iter().map(|_| String::new())),
+        }
+        row.push(status(r));
+        w.write_record(&row)?;
+    }
+    w.into_inner().map_err(|e| e.into_error().into())
+}
+
+/// `ok`, `unsettled`, `slack C1, C3`, or why there is no command.
+pub fn status(r: &CompensationRow) -> String {
+    match &r.outcome {
+        Err(why) => why.clone(),
+        Ok(m) if !m.slack.is_empty() => format!("slack {}", m.slack.join(", ")),
+        Ok(m) if !m.settled => "unsettled".into(),
+        Ok(_) => "ok".into(),
+    }
+}
+
+/// The largest load at which every method has a command and a taut, settled answer at every
+/// sample (else the smallest load): the one the figure shows.
+pub fn display_delta_t(comp: &Compensation) -> f64 {
+    let mut loads: Vec<f64> = comp.rows.iter().map(|r| r.delta_t).collect();
+    loads.sort_by(f64::total_cmp);
+    loads.dedup();
+    let clean = |d: f64| {
+        comp.rows
+            .iter()
+            .filter(|r| r.delta_t == d)
+            .all(|r| status(r) == "ok")
+    };
+    loads
+        .iter()
+        .rev()
+        .copied()
+        .find(|&d| clean(d))
+        .or(loads.first().copied())
+        .unwrap_or(0.0)
+}
+
+/// Smallest value drawn on the log axes (below the settling tolerance's effect); smaller
+/// errors are drawn on it.
+const FLOOR_DEG: f64 = 1e-8;
+const FLOOR_M: f64 = 1e-11;
+
+/// Writes `compensation.png` into `dir`: |EE error| and |P − p| along the path for each method
+/// at [`display_delta_t`], on log axes.
+pub fn write_compensation_figure(
+    dir: &Path,
+    comp: &Compensation,
+    via: &[(String, f64)],
+) -> Result<PathBuf, String> {
+    let path = dir.join("compensation.png");
+    let shown = display_delta_t(comp);
+    png(&path, |root| {
+        let (top, bottom) = root.split_vertically(280);
+        let curves = |pick: &dyn Fn(&CompensationRow) -> Option<f64>, floor: f64| {
+            Method::ALL.map(|m| {
+                comp.rows
+                    .iter()
+                    .filter(|r| r.method == m && r.delta_t == shown)
+                    .filter_map(|r| pick(r).map(|v| (r.s, v.abs().max(floor))))
+                    .collect::<Vec<_>>()
+            })
+        };
+        let ee = curves(
+            &|r| r.outcome.as_ref().ok().map(|m| m.ee_error.to_degrees()),
+            FLOOR_DEG,
+        );
+        let pe = curves(&|r| r.outcome.as_ref().ok().map(|m| m.p_error), FLOOR_M);
+        panel(
+            &top,
+            &format!(
+                "End-effector orientation error in the simulation, δt = {shown} N ({} contact)",
+                match comp.contact {
+                    crate::scene::ContactModel::Fixed => "fixed",
+                    crate::scene::ContactModel::Wrap => "wrap",
+                }
+            ),
+            "|θ + ψ − ψd| [deg]",
+            &ee,
+            FLOOR_DEG,
+            via,
+        )?;
+        panel(
+            &bottom,
+            "Position error of P",
+            "|P − p| [m]",
+            &pe,
+            FLOOR_M,
+            via,
+        )
+    })?;
+    Ok(path)
+}
+
+fn panel(
+    area: &super::figures::Area,
+    title: &str,
+    y_desc: &str,
+    curves: &[Vec<(f64, f64)>; 3],
+    floor: f64,
+    via: &[(String, f64)],
+) -> Result<(), Failure> {
+    let hi = curves
+        .iter()
+        .flatten()
+        .map(|p| p.1)
+        .fold(floor * 10.0, f64::max)
+        * 3.0;
+    let mut c = ChartBuilder::on(area)
+        .caption(title, (FONT, 17))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0f64..1f64, (floor..hi).log_scale())?;
+    c.configure_mesh()
+        .x_desc("s (normalised arc length)")
+        .y_desc(y_desc)
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .label_style((FONT, 13))
+        .axis_desc_style((FONT, 14))
+        .draw()?;
+    for (name, s) in via {
+        c.draw_series(LineSeries::new(
+            [(*s, floor), (*s, hi)],
+            RGBColor(200, 200, 200).stroke_width(1),
+        ))?;
+        c.draw_series([Text::new(
+            name.clone(),
+            (*s + 0.005, hi / 2.0),
+            (FONT, 13).into_font().color(&RGBColor(120, 120, 120)),
+        )])?;
+    }
+    for (k, m) in Method::ALL.iter().enumerate() {
+        let colour = PALETTE[k];
+        c.draw_series(LineSeries::new(
+            curves[k].iter().copied(),
+            colour.stroke_width(2),
+        ))?
+        .label(m.name())
+        .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2)));
+    }
+    c.configure_series_labels()
+        .position(SeriesLabelPosition::MiddleMiddle)
+        .label_font((FONT, 13))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
+/// The worst errors per load and method, as a Markdown table: max |EE error| along the path
+/// and at the via points [deg], max |P − p| [m], and the rows that are not `ok`.
+pub fn compensation_table(comp: &Compensation) -> String {
+    let mut loads: Vec<f64> = comp.rows.iter().map(|r| r.delta_t).collect();
+    loads.dedup();
+    let mut out = String::from(
+        "| δt [N] | method | max EE error, path [deg] | max EE error, via points [deg] | \
+         max P error [m] | rows not ok |\n|---|---|---|---|---|---|\n",
+    );
+    let fmt = |v: Option<f64>, prec: usize| match v {
+        Some(x) if x.is_finite() => format!("{x:.prec$e}"),
+        _ => "–".into(),
+    };
+    for d in loads {
+        for m in Method::ALL {
+            let rows: Vec<&CompensationRow> = comp
+                .rows
+                .iter()
+                .filter(|r| r.delta_t == d && r.method == m)
+                .collect();
+            let worst = |pick: &dyn Fn(&CompensationRow) -> bool,
+                         val: &dyn Fn(&Measured) -> f64| {
+                rows.iter()
+                    .filter(|r| pick(r) && status(r) == "ok")
+                    .filter_map(|r| r.outcome.as_ref().ok().map(val))
+                    .reduce(f64::max)
+            };
+            let ee = |x: &Measured| x.ee_error.to_degrees().abs();
+            out.push_str(&format!(
+                "| {d} | {} | {} | {} | {} | {} |\n",
+                m.name(),
+                fmt(worst(&|_| true, &ee), 2),
+                fmt(worst(&|r| r.via.is_some(), &ee), 2),
+                fmt(worst(&|_| true, &|x| x.p_error), 2),
+                rows.iter().filter(|r| status(r) != "ok").count(),
+            ));
+        }
+    }
+    out
+}

@@ -1,0 +1,98 @@
+//! Model-based compensation in the simulation: what each model's motor commands buy.
+//! Run with `cargo test --release` (the README's test command).
+
+mod common;
+
+use cableloop::scene::ContactModel;
+use cableloop::study::{Compensation, Method, run_compensation, solve_query};
+
+fn via_rows(comp: &Compensation, method: Method, delta_t: f64) -> Vec<(String, f64, f64)> {
+    comp.rows
+        .iter()
+        .filter(|r| r.method == method && r.delta_t == delta_t && r.via.is_some())
+        .map(|r| {
+            let m = r.outcome.as_ref().expect("a command at every via point");
+            assert!(m.settled && m.slack.is_empty(), "{r:?}");
+            (r.via.clone().unwrap(), m.ee_error.to_degrees(), m.p_error)
+        })
+        .collect()
+}
+
+/// The test: at the via points, Approach 1's commands (its θ, its tensions taken off as
+/// stretch, the gear's static deflection) leave the end-effector within 0.01° of the desired
+/// orientation, while the naive commands (θ = 0, rigid) leave an error of the size of
+/// θn + θp = θm1, the tilt they ignore. Measured here: naive / |θm1| = 1.4–1.8 (the naive strand
+/// lengths also turn the drum when the MP tilts, through the gear); Approach 1 ≈ 1e-6°.
+#[test]
+fn approach1_compensation_holds_the_end_effector_to_0_01_deg() {
+    let mut scene = common::cirp2018();
+    scene.compensate.samples = 2;
+    scene.compensate.delta_t = vec![0.0, 20.0];
+    let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
+    for dt in [0.0, 20.0] {
+        let a1 = via_rows(&comp, Method::Approach1, dt);
+        let naive = via_rows(&comp, Method::Naive, dt);
+        assert_eq!(a1.len(), 7);
+        for ((name, e1, p1), (_, e0, _)) in a1.iter().zip(&naive) {
+            assert!(e1.abs() < 0.01, "{name} δt {dt}: approach1 EE error {e1}°");
+            assert!(*p1 < 1e-6, "{name} δt {dt}: approach1 P error {p1} m");
+            let k = scene.path.via_names.iter().position(|n| n == name).unwrap();
+            let theta_m = solve_query(&scene.robot, &scene.path.via_b[k], dt)
+                .unwrap()
+                .loaded
+                .theta1()
+                .unwrap()
+                .to_degrees();
+            if theta_m.abs() < 1e-3 {
+                // V4 at δt = 0: level, nothing to compensate but the stretch.
+                continue;
+            }
+            let ratio = e0 / theta_m;
+            assert!(
+                (1.0..2.5).contains(&ratio),
+                "{name} δt {dt}: naive EE error {e0}° vs θm1 {theta_m}°"
+            );
+            assert!(e1.abs() * 100.0 < e0.abs(), "{name} δt {dt}");
+        }
+    }
+}
+
+/// Approach 2 knows θ (to its own error) but not the stretch: it lands between the two, and
+/// P misses by about the cables' stretch, t/k ≈ 100 N / 1e5 N/m = 1 mm.
+#[test]
+fn approach2_sits_between_naive_and_approach1() {
+    let mut scene = common::cirp2018();
+    scene.compensate.samples = 2;
+    scene.compensate.delta_t = vec![20.0];
+    let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
+    let a2 = via_rows(&comp, Method::Approach2, 20.0);
+    let a1 = via_rows(&comp, Method::Approach1, 20.0);
+    let naive = via_rows(&comp, Method::Naive, 20.0);
+    for ((r2, r1), r0) in a2.iter().zip(&a1).zip(&naive) {
+        assert!(r2.1.abs() > r1.1.abs() && r2.1.abs() < r0.1.abs(), "{r2:?}");
+        assert!((2e-4..3e-3).contains(&r2.2), "{}: P error {} m", r2.0, r2.2);
+    }
+}
+
+/// A desired orientation that turns: the end-effector ramps from 0° to 90° along the path and
+/// Approach 1 still holds it within 0.01° at every sample.
+#[test]
+fn a_ramp_is_followed() {
+    let mut scene = common::cirp2018();
+    scene.compensate.samples = 11;
+    scene.compensate.delta_t = vec![10.0];
+    scene.compensate.ee_orientation = [0.0, 90f64.to_radians()];
+    let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
+    let rows: Vec<_> = comp
+        .rows
+        .iter()
+        .filter(|r| r.method == Method::Approach1)
+        .collect();
+    // V1, V4 and V7 fall on the samples at s = 0, 0.5 and 1.
+    assert_eq!(rows.len(), 11 + 7 - 3, "samples and via points merged");
+    for r in rows {
+        let m = r.outcome.as_ref().unwrap();
+        assert!(m.ee_error.to_degrees().abs() < 0.01, "{r:?}");
+        assert!((r.ee_desired.to_degrees() - 90.0 * r.s).abs() < 1e-9);
+    }
+}
