@@ -155,6 +155,30 @@ enum Command {
         #[arg(long, value_enum)]
         contact: Option<Contact>,
     },
+    /// Design optimisation: the free parameters of the scene's [optimize] section chosen to
+    /// minimise the worst parasitic inclination; writes DIR/optimized.toml, optimize.csv,
+    /// optimize_trace.csv and two figures.
+    #[command(
+        after_help = "Example:\n  cableloop optimize scenes/cirp2018.toml --out out/opt\n  \
+        cableloop run out/opt/optimized.toml --out out/opt/run\n\n\
+        Minimises the worst |θp| along the path at the design δt (Approach 1) subject to every \
+        sample being taut and stable with every tension ≥ optimize.tension_margin for every \
+        study δt: a seeded particle swarm (argmin) over the bounds, then Nelder–Mead. The \
+        best design is re-checked in the simulation at the via points (needs [mechanism]; \
+        --no-sim skips it). DIR/optimized.toml is the input scene with the design fields \
+        rewritten, comments kept. Exit status: 0 done, 2 bad scene or arguments, 1 no feasible \
+        design, the simulation failed or I/O."
+    )]
+    Optimize {
+        /// Scene file (TOML) with an [optimize] section.
+        scene: PathBuf,
+        /// Output directory [default: out/<scene file stem>].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Skip the simulation's re-check of the design.
+        #[arg(long)]
+        no_sim: bool,
+    },
     /// Solves given positions of P: one JSON object per point and δt on stdout.
     #[command(
         after_help = "Example:\n  cableloop solve scenes/cirp2018.toml --at 0,1 --at=-1,0.65 --delta-t 0 --delta-t 20\n  \
@@ -243,6 +267,7 @@ fn main() -> ExitCode {
             out,
             contact,
         } => compensate(&scene, out, contact),
+        Command::Optimize { scene, out, no_sim } => optimize(&scene, out, !no_sim),
         Command::Map {
             scene,
             out,
@@ -274,6 +299,11 @@ fn main() -> ExitCode {
 
 fn load(scene: &Path) -> Result<Scene, Failure> {
     let s = Scene::load(scene).map_err(bad)?;
+    check_solvers(scene, s)
+}
+
+/// Approach 1 must handle the robot; Approach 2 not handling it is a note.
+fn check_solvers(scene: &Path, s: Scene) -> Result<Scene, Failure> {
     approach1::check_architecture(&s.robot)
         .map_err(|e| bad(format!("{}: {e}", scene.display())))?;
     if let Err(e) = approach2::check_architecture(&s.robot) {
@@ -771,6 +801,85 @@ fn compensate(
         path.display(),
         comp.rows.len(),
         fig.display()
+    );
+    Ok(0)
+}
+
+fn optimize(scene_path: &Path, out: Option<PathBuf>, with_sim: bool) -> Result<u8, Failure> {
+    let source = scene_path.display().to_string();
+    let text = std::fs::read_to_string(scene_path)
+        .map_err(|e| bad(format!("{source}: (file): cannot read: {e}")))?;
+    let raw = cableloop::scene::parse(&text, &source).map_err(bad)?;
+    let scene = check_solvers(scene_path, Scene::from_file(&raw, &source).map_err(bad)?)?;
+    let Some(opt) = scene.optimize.clone() else {
+        return Err(bad(format!(
+            "{source}: optimize: the scene has no [optimize] section (see the README's schema)"
+        )));
+    };
+    let dir = out_dir(scene_path, out);
+    // Swarm: particles × (iterations + 1); polish: about 2 per iteration.
+    let estimate = 1 + opt.particles * (opt.iterations + 1) + 2 * opt.polish_iterations;
+    let progress = Progress::new(estimate as u64, "optimising");
+    let result =
+        study::optimize::run_optimize(&raw, &scene, &|n| progress.set(n.min(estimate) as u64))
+            .map_err(|e| Failure(1, e.to_string()))?;
+    progress.finish();
+    let checks = if with_sim && scene.mechanism.is_some() {
+        let before =
+            study::optimize::sim_check(&result.before_scene, opt.delta_t).map_err(sim_failure)?;
+        let after =
+            study::optimize::sim_check(&result.after_scene, opt.delta_t).map_err(sim_failure)?;
+        Some((before, after))
+    } else {
+        if with_sim {
+            eprintln!("cableloop: note: the scene has no [mechanism]; no simulation re-check");
+        }
+        None
+    };
+    let sim = checks.as_ref().map(|(b, a)| (b, a));
+    let toml = report::optimized_toml(&text, &source, &raw, &result)
+        .map_err(|e| Failure(1, format!("optimized.toml: {e}")))?;
+    // The file must be a scene `cableloop run` accepts, with the design found.
+    let reread = Scene::from_toml(&toml, "optimized.toml")
+        .map_err(|e| Failure(1, format!("optimized.toml does not read back: {e}")))?;
+    if reread.robot != result.after_scene.robot {
+        return Err(Failure(
+            1,
+            "optimized.toml does not read back as the optimised robot".into(),
+        ));
+    }
+    let io = |p: &Path, e: std::io::Error| Failure(1, format!("{}: {e}", p.display()));
+    std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
+    let csv = report::optimize_csv(&opt, &result, sim)
+        .map_err(|e| Failure(1, format!("optimize.csv: {e}")))?;
+    let trace = report::optimize_trace_csv(&result)
+        .map_err(|e| Failure(1, format!("optimize_trace.csv: {e}")))?;
+    for (name, bytes) in [
+        ("optimized.toml", toml.as_bytes()),
+        ("optimize.csv", &csv[..]),
+        ("optimize_trace.csv", &trace[..]),
+    ] {
+        let path = dir.join(name);
+        report::write_atomic(&path, bytes).map_err(|e| io(&path, e))?;
+    }
+    let via: Vec<(String, f64)> = scene
+        .path
+        .via_names
+        .iter()
+        .cloned()
+        .zip(scene.path.via_s())
+        .collect();
+    let figs =
+        report::write_optimize_figures(&dir, &opt, &result, &via).map_err(|e| Failure(1, e))?;
+    println!("{}", report::optimize_table(&opt, &result, sim));
+    eprintln!(
+        "cableloop: {} evaluations; wrote {}, optimize.csv, optimize_trace.csv, {}",
+        result.trace.len(),
+        dir.join("optimized.toml").display(),
+        figs.iter()
+            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     Ok(0)
 }

@@ -266,6 +266,7 @@ fn help_on_every_subcommand_has_an_example() {
         &["simulate", "--help"],
         &["map", "--help"],
         &["compensate", "--help"],
+        &["optimize", "--help"],
     ] {
         let r = cableloop(sub);
         assert_eq!(r.status.code(), Some(0));
@@ -631,4 +632,70 @@ fn compensate_writes_csv_and_figure() {
     ]);
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains("mechanism"));
+}
+
+#[test]
+fn optimize_writes_a_scene_that_run_accepts() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("small.toml");
+    let text = std::fs::read_to_string(SCENE)
+        .unwrap()
+        .replace("iterations = 40 ", "iterations = 3 ")
+        .replace("polish_iterations = 150", "polish_iterations = 5");
+    std::fs::write(&scene, text).unwrap();
+    let out = dir.path().join("o");
+    let r = cableloop(&[
+        "optimize",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    for f in [
+        "optimized.toml",
+        "optimize.csv",
+        "optimize_trace.csv",
+        "optimize_thetap.png",
+        "optimize_trace.png",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let summary = std::fs::read_to_string(out.join("optimize.csv")).unwrap();
+    assert!(summary.starts_with("quantity,unit,before,after\n"));
+    assert!(summary.contains("worst |θp| at the via points (simulation),deg,"));
+    let trace = std::fs::read_to_string(out.join("optimize_trace.csv")).unwrap();
+    // The start, 24 particles × (3 + 1) swarm evaluations, then the polish.
+    assert!(trace.lines().count() > 1 + 1 + 24 * 4);
+    let run = cableloop(&[
+        "run",
+        out.join("optimized.toml").to_str().unwrap(),
+        "--no-sim",
+        "--no-rrd",
+        "--out",
+        dir.path().join("run").to_str().unwrap(),
+    ]);
+    assert_eq!(
+        run.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    // A scene without [optimize] is bad input.
+    let bare = dir.path().join("bare.toml");
+    let text = std::fs::read_to_string(SCENE).unwrap();
+    let cut = text.find("# `cableloop optimize`").unwrap();
+    std::fs::write(&bare, &text[..cut]).unwrap();
+    let r = cableloop(&[
+        "optimize",
+        bare.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("no [optimize] section"));
 }

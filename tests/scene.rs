@@ -283,3 +283,79 @@ fn map_rules_name_their_field() {
     assert_eq!(s.map.region, [-1.4, 1.4, -0.4, 1.4]);
     assert_eq!(s.map.delta_t, s.study.delta_t);
 }
+
+#[test]
+fn optimize_rules_name_their_field() {
+    for ((from, to), expected) in [
+        (
+            (
+                "parameter = \"cables[2].anchor\"",
+                "parameter = \"cables[0].anchor\"",
+            ),
+            "scenes/x.toml: optimize.free[0].parameter: `cables[0].anchor` is a strand of \
+             loops[0] and must stay on the drum's rim; free loops[0].drum_centre or \
+             loops[0].drum_radius instead",
+        ),
+        (
+            (
+                "parameter = \"cables[2].anchor\"",
+                "parameter = \"cables[7].exit\"",
+            ),
+            "scenes/x.toml: optimize.free[0].parameter: `cables[7].exit`: the scene has 3 cables",
+        ),
+        (
+            (
+                "parameter = \"cables[2].anchor\"",
+                "parameter = \"platform.mass\"",
+            ),
+            "scenes/x.toml: optimize.free[0].parameter: `platform.mass` is not a design \
+             parameter (one of cables[i].exit, cables[i].anchor, platform.com, \
+             loops[j].drum_centre, loops[j].drum_radius)",
+        ),
+        (
+            ("lower = [0.0, 0.0]", "lower = [0.3, 0.0]"),
+            "scenes/x.toml: optimize.free[0].lower: the scene's cables[2].anchor[0] = 0.25 lies \
+             outside [0.3, 0.5]; the bounds must contain the design to start from",
+        ),
+        (
+            ("lower = [0.0, 0.0]", "lower = [0.0]"),
+            "scenes/x.toml: optimize.free[0].lower: `cables[2].anchor` needs 2 number(s), got 1",
+        ),
+        (
+            ("delta_t = 20.0            # design", "delta_t = 0.0 #"),
+            "scenes/x.toml: optimize.delta_t: must not be 0: θp is zero there (give a design δt \
+             or a study δt ≠ 0)",
+        ),
+        (
+            ("particles = 24", "particles = 1"),
+            "scenes/x.toml: optimize.particles: must be >= 2, got 1",
+        ),
+    ] {
+        assert_eq!(error(&broken(from, to)), expected);
+    }
+    let s = common::cirp2018();
+    let o = s.optimize.unwrap();
+    assert_eq!((o.delta_t, o.tension_margin, o.seed), (20.0, 1.0, 2018));
+}
+
+#[test]
+fn compensate_rules_name_their_field() {
+    for ((from, to), expected) in [
+        (
+            ("samples = 61                  #", "samples = 1 #"),
+            "scenes/x.toml: compensate.samples: must be >= 2, got 1",
+        ),
+        (
+            (
+                "ee_orientation = [0.0, 0.0]",
+                "ee_orientation = [0.0, 0.0]\ndelta_t = []",
+            ),
+            "scenes/x.toml: compensate.delta_t: must list at least one value",
+        ),
+    ] {
+        assert_eq!(error(&broken(from, to)), expected);
+    }
+    let s = common::cirp2018();
+    assert_eq!(s.compensate.delta_t, s.study.delta_t);
+    assert_eq!(s.compensate.ee_orientation, [0.0, 0.0]);
+}

@@ -6,6 +6,7 @@ mod compensation;
 mod dynamic;
 mod figures;
 mod map;
+mod optimize;
 mod results;
 pub mod sketch;
 mod solve_json;
@@ -18,6 +19,9 @@ pub use compensation::{
 pub use dynamic::dynamic_csv;
 pub use figures::write_figures;
 pub use map::{Layer, layer_rgb, map_csv, map_layers, ramp, value_range, write_map_figures};
+pub use optimize::{
+    optimize_csv, optimize_table, optimize_trace_csv, optimized_toml, write_optimize_figures,
+};
 pub use results::results_csv;
 pub use solve_json::{query_json, query_lines};
 pub use summary::{SimPathRow, SimPose, SimSummary, Summary, summary, summary_markdown};

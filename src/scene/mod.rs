@@ -5,6 +5,7 @@
 //! assert_eq!(scene.robot.cables.len(), 3);
 //! ```
 
+pub mod design;
 mod file;
 mod validate;
 

@@ -4,6 +4,7 @@
 pub mod compensate;
 pub mod dynamic;
 pub mod map;
+pub mod optimize;
 pub mod path;
 pub mod pose;
 pub mod sim_path;

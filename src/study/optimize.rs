@@ -1,0 +1,411 @@
+//! Design optimisation (the paper's Sec. 8 future work): the free parameters of the scene's
+//! `[optimize]` section chosen to minimise the worst parasitic inclination along the path.
+//!
+//! **Objective** (Approach 1 on `optimize.samples` path samples): the worst |θp| at the design
+//! δt, in degrees, plus a penalty of 1 (degree) per newton of constraint violation. The
+//! constraints: at every sample and for δt = 0 and every study δt, the followed branch is taut
+//! and stable with every tension ≥ `tension_margin`. A sample with no physical equilibrium
+//! counts as a violation of margin + 10 N; a design the scene rules refuse (e.g. a loop whose
+//! strands would turn the drum the wrong way) costs [`REFUSED`].
+//!
+//! **Search**: argmin's particle swarm over the bounds (seeded, so runs are reproducible), then
+//! argmin's Nelder–Mead from the swarm's best, on the cost of the design clamped to the bounds
+//! plus a penalty for leaving them.
+
+use super::path::run_path_study;
+use super::pose::parasitic;
+use crate::scene::design::{apply, bounds, design_vector};
+use crate::scene::{Optimize, Scene, SceneFile};
+use crate::sim::{Settler, SimError};
+use crate::solvers::capacity;
+use argmin::core::{CostFunction, Executor, State};
+use argmin::solver::neldermead::NelderMead;
+use argmin::solver::particleswarm::ParticleSwarm;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use rand_xoshiro::rand_core::SeedableRng;
+use std::sync::Mutex;
+
+/// Cost of a design that the scene's rules refuse.
+pub const REFUSED: f64 = 1e4;
+/// Violation charged for a sample with no taut, stable equilibrium [N], on top of the margin.
+const NO_EQUILIBRIUM: f64 = 10.0;
+
+/// What a design does along the path (Approach 1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignMetrics {
+    /// Normalised arc length of each sample.
+    pub s: Vec<f64>,
+    /// θp at the design δt per sample [rad] (`None` where it has no physical equilibrium).
+    pub thetap: Vec<Option<f64>>,
+    /// Largest |θp| over the samples [rad]; `None` if some sample has none.
+    pub worst_thetap: Option<f64>,
+    /// Mean |θp| over the samples [rad].
+    pub mean_thetap: Option<f64>,
+    /// Smallest tension over every sample and every δt (0 and the study's) [N].
+    pub min_tension: Option<f64>,
+    /// Smallest loop capacity along the path [N] (see [`capacity`]); `None` when not computed
+    /// or not available for this robot.
+    pub min_capacity: Option<f64>,
+    /// (δt, sample) pairs with no taut, stable equilibrium.
+    pub infeasible: usize,
+    /// Σ of constraint shortfalls [N].
+    pub violation: f64,
+}
+
+impl DesignMetrics {
+    /// Every constraint holds.
+    pub fn feasible(&self) -> bool {
+        self.violation == 0.0
+    }
+
+    /// The objective [deg + 1/N · N].
+    pub fn cost(&self) -> f64 {
+        let worst = self
+            .worst_thetap
+            .map_or(90.0, |t| t.to_degrees().abs().min(90.0));
+        worst + self.violation
+    }
+}
+
+/// The scene the objective looks at: the optimisation's samples, and the design δt among the
+/// study's.
+pub fn objective_scene(scene: &Scene, opt: &Optimize) -> Scene {
+    let mut s = scene.clone();
+    s.path.samples = opt.samples;
+    if !s.study.delta_t.contains(&opt.delta_t) {
+        s.study.delta_t.push(opt.delta_t);
+    }
+    s
+}
+
+/// Evaluates a design (`scene` as [`objective_scene`] made it); `with_capacity` adds the loop
+/// capacity along the path (for the report, not the objective).
+pub fn evaluate(scene: &Scene, opt: &Optimize, with_capacity: bool) -> Option<DesignMetrics> {
+    let study = run_path_study(scene).ok()?;
+    let design = study.loaded.iter().position(|t| t.delta_t == opt.delta_t)?;
+    let thetap: Vec<Option<f64>> = study
+        .natural
+        .answers
+        .iter()
+        .zip(&study.loaded[design].answers)
+        .map(|(n, l)| parasitic(n, l).0)
+        .collect();
+    let worst_thetap = thetap
+        .iter()
+        .map(|t| t.map(f64::abs))
+        .collect::<Option<Vec<_>>>()
+        .map(|v| v.into_iter().fold(0.0, f64::max));
+    let mean_thetap = worst_thetap
+        .map(|_| thetap.iter().flatten().map(|t| t.abs()).sum::<f64>() / thetap.len() as f64);
+    let (mut violation, mut infeasible, mut min_tension) = (0.0, 0, f64::INFINITY);
+    for track in std::iter::once(&study.natural).chain(&study.loaded) {
+        for a in &track.answers {
+            match a.equilibrium() {
+                Some(e) => {
+                    let t = e.tensions.iter().copied().fold(f64::INFINITY, f64::min);
+                    min_tension = min_tension.min(t);
+                    violation += (opt.tension_margin - t).max(0.0);
+                }
+                None => {
+                    infeasible += 1;
+                    violation += opt.tension_margin + NO_EQUILIBRIUM;
+                }
+            }
+        }
+    }
+    let min_capacity = if with_capacity && capacity::check_architecture(&scene.robot).is_ok() {
+        study
+            .natural
+            .answers
+            .iter()
+            .map(|n| {
+                n.theta1()
+                    .map(|th| capacity::loop_capacity(&scene.robot, &n.p_b, th).delta_t)
+            })
+            .collect::<Option<Vec<_>>>()
+            .map(|v| v.into_iter().fold(f64::INFINITY, f64::min))
+    } else {
+        None
+    };
+    Some(DesignMetrics {
+        s: study.samples.iter().map(|s| s.s).collect(),
+        thetap,
+        worst_thetap,
+        mean_thetap,
+        min_tension: min_tension.is_finite().then_some(min_tension),
+        min_capacity,
+        infeasible,
+        violation,
+    })
+}
+
+/// Which search an evaluation belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    Swarm,
+    Polish,
+}
+
+impl Stage {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Swarm => "swarm",
+            Self::Polish => "polish",
+        }
+    }
+}
+
+/// One evaluation of the objective.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TraceRow {
+    pub evaluation: usize,
+    pub stage: Stage,
+    pub cost: f64,
+    /// Best cost so far.
+    pub best: f64,
+}
+
+/// Everything `cableloop optimize` reports.
+#[derive(Debug, Clone)]
+pub struct Optimized {
+    /// The design vectors (free coordinates only, in `[optimize] free` order).
+    pub x_before: Vec<f64>,
+    pub x_after: Vec<f64>,
+    /// The scene file with the best design applied.
+    pub file_after: SceneFile,
+    /// The scenes before and after (validated).
+    pub before_scene: Scene,
+    pub after_scene: Scene,
+    /// Metrics on the objective's samples, with the loop capacity.
+    pub before: DesignMetrics,
+    pub after: DesignMetrics,
+    pub trace: Vec<TraceRow>,
+}
+
+/// Why the optimisation could not run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OptimizeError {
+    #[error("the scene has no [optimize] section")]
+    NoSection,
+    #[error("the starting design cannot be evaluated (no branch along the path)")]
+    Start,
+    #[error("the optimiser failed: {0}")]
+    Solver(String),
+    #[error(
+        "no design within the bounds satisfies the constraints (best: {infeasible} \
+         (δt, sample) pair(s) without a taut, stable equilibrium, {violation:.3} N of tension \
+         margin missing); widen the bounds or lower optimize.tension_margin"
+    )]
+    Infeasible { infeasible: usize, violation: f64 },
+}
+
+struct Objective<'a> {
+    raw: &'a SceneFile,
+    opt: &'a Optimize,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    stage: Mutex<Stage>,
+    trace: Mutex<Vec<TraceRow>>,
+    progress: &'a (dyn Fn(usize) + Sync),
+}
+
+impl Objective<'_> {
+    /// Cost of the design `x` inside the bounds.
+    fn inside(&self, x: &[f64]) -> f64 {
+        let file = apply(self.raw, self.opt, x);
+        let Ok(scene) = Scene::from_file(&file, "(design)") else {
+            return REFUSED;
+        };
+        evaluate(&objective_scene(&scene, self.opt), self.opt, false).map_or(REFUSED, |m| m.cost())
+    }
+
+    fn record(&self, cost: f64) {
+        let stage = *self.stage.lock().unwrap_or_else(|e| e.into_inner());
+        let mut trace = self.trace.lock().unwrap_or_else(|e| e.into_inner());
+        let best = trace.last().map_or(cost, |r| r.best.min(cost));
+        let evaluation = trace.len() + 1;
+        (self.progress)(evaluation);
+        trace.push(TraceRow {
+            evaluation,
+            stage,
+            cost,
+            best,
+        });
+    }
+}
+
+/// The objective as argmin sees it (argmin takes its problem by value; the trace stays ours).
+struct Shared<'a, 'b>(&'a Objective<'b>);
+
+impl CostFunction for Shared<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+
+    fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        self.0.cost(x)
+    }
+}
+
+impl Objective<'_> {
+    fn cost(&self, x: &[f64]) -> Result<f64, argmin::core::Error> {
+        // Nelder–Mead does not know the bounds: clamp, and charge for the distance outside
+        // (relative to each coordinate's span).
+        let mut outside = 0.0;
+        let clamped: Vec<f64> = x
+            .iter()
+            .zip(self.lower.iter().zip(&self.upper))
+            .map(|(v, (lo, hi))| {
+                let c = v.clamp(*lo, *hi);
+                outside += (v - c).abs() / (hi - lo);
+                c
+            })
+            .collect();
+        let cost = self.inside(&clamped) + 100.0 * outside;
+        self.record(cost);
+        Ok(cost)
+    }
+}
+
+/// Runs the optimisation of the scene's `[optimize]` section. `raw` is the parsed scene file
+/// `scene` was validated from. `progress` gets the number of evaluations done so far (from any thread).
+pub fn run_optimize(
+    raw: &SceneFile,
+    scene: &Scene,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Optimized, OptimizeError> {
+    let opt = scene.optimize.as_ref().ok_or(OptimizeError::NoSection)?;
+    let (lower, upper) = bounds(opt);
+    let x_before = design_vector(opt, raw);
+    let objective = Objective {
+        raw,
+        opt,
+        lower: lower.clone(),
+        upper: upper.clone(),
+        stage: Mutex::new(Stage::Swarm),
+        trace: Mutex::new(Vec::new()),
+        progress,
+    };
+    let solver_err = |e: argmin::core::Error| OptimizeError::Solver(e.to_string());
+    // The starting design is evaluated first: it is part of the trace and of the best so far.
+    let start_cost = objective.cost(&x_before).map_err(solver_err)?;
+    let swarm = ParticleSwarm::new((lower.clone(), upper.clone()), opt.particles)
+        .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(opt.seed));
+    let result = Executor::new(Shared(&objective), swarm)
+        .configure(|s| s.max_iters(opt.iterations as u64))
+        .run()
+        .map_err(solver_err)?;
+    let state = result.state();
+    let mut best = (x_before.clone(), start_cost);
+    if let Some(p) = state.best_individual.as_ref()
+        && state.get_best_cost() < best.1
+    {
+        best = (p.position.clone(), state.get_best_cost());
+    }
+    if opt.polish_iterations > 0 {
+        *objective.stage.lock().unwrap_or_else(|e| e.into_inner()) = Stage::Polish;
+        let mut simplex = vec![best.0.clone()];
+        for k in 0..best.0.len() {
+            let mut v = best.0.clone();
+            let step = 0.05 * (upper[k] - lower[k]);
+            v[k] = if v[k] + step <= upper[k] {
+                v[k] + step
+            } else {
+                v[k] - step
+            };
+            simplex.push(v);
+        }
+        let nm = NelderMead::new(simplex)
+            .with_sd_tolerance(1e-7)
+            .map_err(solver_err)?;
+        let result = Executor::new(Shared(&objective), nm)
+            .configure(|s| s.max_iters(opt.polish_iterations as u64))
+            .run()
+            .map_err(solver_err)?;
+        let state = result.state();
+        if let Some(p) = state.get_best_param()
+            && state.get_best_cost() < best.1
+        {
+            best = (p.clone(), state.get_best_cost());
+        }
+    }
+    let x_after: Vec<f64> = best
+        .0
+        .iter()
+        .zip(lower.iter().zip(&upper))
+        .map(|(v, (lo, hi))| v.clamp(*lo, *hi))
+        .collect();
+    let file_after = apply(raw, opt, &x_after);
+    let after_scene = Scene::from_file(&file_after, "(optimised design)")
+        .map_err(|e| OptimizeError::Solver(format!("the best design is refused: {e}")))?;
+    let before = evaluate(&objective_scene(scene, opt), opt, true).ok_or(OptimizeError::Start)?;
+    let after =
+        evaluate(&objective_scene(&after_scene, opt), opt, true).ok_or(OptimizeError::Start)?;
+    if !after.feasible() {
+        return Err(OptimizeError::Infeasible {
+            infeasible: after.infeasible,
+            violation: after.violation,
+        });
+    }
+    let trace = objective
+        .trace
+        .into_inner()
+        .unwrap_or_else(|e| e.into_inner());
+    Ok(Optimized {
+        x_before,
+        x_after,
+        file_after,
+        before_scene: scene.clone(),
+        after_scene,
+        before,
+        after,
+        trace,
+    })
+}
+
+/// θp at the via points in the simulation, for the design δt.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimCheck {
+    /// Per via point: name, θp of the simulation and of Approach 1 [rad] (`None` if it did not
+    /// settle taut).
+    pub via: Vec<(String, Option<f64>, Option<f64>)>,
+}
+
+impl SimCheck {
+    /// Largest |θp| of the simulation over the via points [rad].
+    pub fn worst(&self) -> Option<f64> {
+        self.via
+            .iter()
+            .map(|v| v.1.map(f64::abs))
+            .collect::<Option<Vec<_>>>()
+            .map(|v| v.into_iter().fold(0.0, f64::max))
+    }
+
+    /// Largest |θp_sim − θp1| over the via points [rad].
+    pub fn gap(&self) -> Option<f64> {
+        self.via
+            .iter()
+            .map(|v| Some((v.1? - v.2?).abs()))
+            .collect::<Option<Vec<_>>>()
+            .map(|v| v.into_iter().fold(0.0, f64::max))
+    }
+}
+
+/// Settles every via point of `scene` at δt = 0 and at `delta_t` in the simulation (the scene's
+/// contact model) and compares θp with Approach 1.
+pub fn sim_check(scene: &Scene, delta_t: f64) -> Result<SimCheck, SimError> {
+    let mech = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
+    let contact = scene.simulation.contact;
+    let mut natural = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
+    let mut loaded = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
+    let mut via = Vec::with_capacity(scene.path.via_b.len());
+    for (p_b, name) in scene.path.via_b.iter().zip(&scene.path.via_names) {
+        let n = natural.settle(p_b, 0.0)?;
+        let m = loaded.settle(p_b, delta_t)?;
+        let sim =
+            (n.ok() && m.ok()).then(|| crate::solvers::angle_diff(m.config.theta, n.config.theta));
+        let q = super::pose::solve_query(&scene.robot, p_b, delta_t).ok();
+        let a1 = q.and_then(|q| parasitic(&q.natural, &q.loaded).0);
+        via.push((name.clone(), sim, a1));
+    }
+    Ok(SimCheck { via })
+}
