@@ -26,7 +26,7 @@ fn map(c: &mut Criterion) {
             approach1,
         };
         g.bench_function(name, |b| {
-            b.iter(|| run_map(&scene.robot, &spec, &|| {}).len())
+            b.iter(|| run_map(&scene.robot, &spec, None, &|| {}).len())
         });
     }
     g.finish();

@@ -1,5 +1,6 @@
 //! The `cableloop` command line: a thin layer over the library.
 
+use cableloop::model::interference::Checker;
 use cableloop::report;
 use cableloop::scene::{ContactModel, Scene};
 use cableloop::sim::{Settled, Settler, SimError};
@@ -359,6 +360,60 @@ impl Progress {
     }
 }
 
+/// The scene's interference checker, when it has `[interference]`.
+fn checker(scene: &Scene) -> Option<Checker> {
+    scene
+        .interference
+        .as_ref()
+        .map(|i| Checker::new(&scene.robot, i))
+}
+
+/// Warns on stderr about interfering samples of a run, analytic and simulated.
+fn warn_interference(check: &Checker, study: &study::PathStudy, sim: Option<&study::SimStudy>) {
+    let mut analytic = Vec::new();
+    for track in &study.loaded {
+        for a in &track.answers {
+            if let Some(th) = a.theta1() {
+                let list = check.check(&a.p_b, th, 0.0, 0.0);
+                if !list.is_empty() {
+                    analytic.push((track.delta_t, a.p_b, list));
+                }
+            }
+        }
+    }
+    if let Some((d, p, list)) = analytic.first() {
+        eprintln!(
+            "cableloop: warning: {} sample(s) interfere (column `interference`); first at \
+             δt = {d} N, P = ({:.3}, {:.3}): {}",
+            analytic.len(),
+            p.x,
+            p.y,
+            list.join(", ")
+        );
+    }
+    if let Some(sim) = sim {
+        let crossing: Vec<_> = sim
+            .loaded
+            .iter()
+            .flat_map(|t| t.samples.iter())
+            .filter_map(|r| {
+                let c = &r.config;
+                let list = check.check(&c.p_b, c.theta, c.phi, c.psi);
+                (!list.is_empty()).then_some((r.delta_t, list))
+            })
+            .collect();
+        if let Some((d, list)) = crossing.first() {
+            eprintln!(
+                "cableloop: warning: in the simulation a cable crosses a body or another cable \
+                 at {} settled pose(s) (column `sim_interference`; the simulation has no \
+                 contacts, so it passes through); first at δt = {d} N: {}",
+                crossing.len(),
+                list.join(", ")
+            );
+        }
+    }
+}
+
 fn sim_failure(e: SimError) -> Failure {
     match e {
         SimError::NoMechanism | SimError::Architecture(_) | SimError::TimestepTooLong { .. } => {
@@ -417,8 +472,12 @@ fn run(
     } else {
         None
     };
-    let csv = report::results_csv(&scene.robot, &study, sim.as_ref())
+    let check = checker(&scene);
+    let csv = report::results_csv(&scene.robot, &study, sim.as_ref(), check.as_ref())
         .map_err(|e| Failure(1, format!("results.csv: {e}")))?;
+    if let Some(k) = &check {
+        warn_interference(k, &study, sim.as_ref());
+    }
     let summary = report::summary(
         &scene_path.display().to_string(),
         &scene,
@@ -516,8 +575,27 @@ fn simulate(
     })
     .map_err(sim_failure)?;
     progress.finish();
-    let csv = report::dynamic_csv(&scene.robot, &samples)
+    let check = checker(&scene);
+    let csv = report::dynamic_csv(&scene.robot, &samples, check.as_ref())
         .map_err(|e| Failure(1, format!("dynamic.csv: {e}")))?;
+    if let Some(k) = &check {
+        let hits: Vec<(f64, Vec<String>)> = samples
+            .iter()
+            .filter_map(|d| {
+                let c = &d.row.config;
+                let list = k.check(&c.p_b, c.theta, c.phi, c.psi);
+                (!list.is_empty()).then_some((d.row.time, list))
+            })
+            .collect();
+        if let Some((t, list)) = hits.first() {
+            eprintln!(
+                "cableloop: warning: in {} row(s) of dynamic.csv a cable interferes (column \
+                 `interference`); first at t = {t:.2} s: {}",
+                hits.len(),
+                list.join(", ")
+            );
+        }
+    }
     std::fs::create_dir_all(&dir)
         .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
     let path = dir.join("dynamic.csv");
@@ -660,7 +738,8 @@ fn solve(
     } else {
         None
     };
-    let (text, all_ok) = report::query_lines(&scene.robot, &flat, sims.as_deref());
+    let check = checker(&scene);
+    let (text, all_ok) = report::query_lines(&scene.robot, &flat, sims.as_deref(), check.as_ref());
     use std::io::Write;
     let mut stdout = std::io::stdout().lock();
     stdout
@@ -724,7 +803,8 @@ fn map(scene_path: &Path, out: Option<PathBuf>, args: MapArgs) -> Result<u8, Fai
     };
     let dir = out_dir(scene_path, out);
     let progress = Progress::new(spec.grid[1] as u64, "map");
-    let cells = study::run_map(&scene.robot, &spec, &|| progress.inc());
+    let check = checker(&scene);
+    let cells = study::run_map(&scene.robot, &spec, check.as_ref(), &|| progress.inc());
     progress.finish();
     let csv = report::map_csv(&cells).map_err(|e| Failure(1, format!("map.csv: {e}")))?;
     std::fs::create_dir_all(&dir)

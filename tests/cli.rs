@@ -699,3 +699,63 @@ fn optimize_writes_a_scene_that_run_accepts() {
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains("no [optimize] section"));
 }
+
+/// A part in C3's way (a disc across its segment at V4): `run` flags it in results.csv, for
+/// Approach 1 and for the simulation, and says on stderr that the simulated cable passes
+/// through; `solve` names it in its JSON.
+#[test]
+fn interference_is_flagged_by_run_and_solve() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("bar.toml");
+    let text = std::fs::read_to_string(SCENE)
+        .unwrap()
+        .replace("samples = 301", "samples = 5")
+        .replace(
+            "[simulation]\ncontact",
+            "[[interference.shapes]]\nname = \"bar\"\ncentre = [1.125, 1.125]\nradius = 0.05\n\n\
+             [simulation]\ncontact",
+        );
+    std::fs::write(&scene, text).unwrap();
+    let out = dir.path().join("o");
+    let r = cableloop(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--no-rrd",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert!(stderr.contains("sample(s) interfere"), "{stderr}");
+    assert!(
+        stderr.contains("in the simulation a cable crosses a body"),
+        "{stderr}"
+    );
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let (header, rows) = csv_rows(&csv);
+    let (a, s) = (
+        header.iter().position(|h| h == "interference").unwrap(),
+        header.iter().position(|h| h == "sim_interference").unwrap(),
+    );
+    // The sample at s = 0.5 is V4, where the disc sits on C3.
+    let v4 = rows.iter().find(|r| r[0] == "0.5" && r[3] == "20").unwrap();
+    assert_eq!(v4[a], "C3×bar");
+    assert_eq!(v4[s], "C3×bar");
+    let first = rows.iter().find(|r| r[0] == "0").unwrap();
+    assert_eq!(first[a], "none");
+    let r = cableloop(&[
+        "solve",
+        scene.to_str().unwrap(),
+        "--at",
+        "0,1",
+        "--delta-t",
+        "20",
+    ]);
+    let line = &lines(&r)[0];
+    assert_eq!(line["interference"], serde_json::json!(["C3×bar"]));
+}

@@ -17,7 +17,7 @@ fn map_cells_equal_the_pose_solved_alone() {
         delta_t: vec![0.0, 20.0, 40.0],
         approach1: true,
     };
-    let cells = run_map(&scene.robot, &spec, &|| {});
+    let cells = run_map(&scene.robot, &spec, None, &|| {});
     assert_eq!(cells.len(), 3 * 3 * 3);
     for (k, c) in cells.iter().enumerate() {
         let (ij, d) = (k / 3, k % 3);
@@ -53,7 +53,7 @@ fn approach2_only_map() {
         delta_t: vec![20.0],
         approach1: false,
     };
-    let cells = run_map(&scene.robot, &spec, &|| {});
+    let cells = run_map(&scene.robot, &spec, None, &|| {});
     for c in &cells {
         let q = solve_query(&scene.robot, &c.p_b, 20.0).unwrap();
         let (a, b) = (
@@ -65,4 +65,40 @@ fn approach2_only_map() {
         assert!((a - b).abs() < 1e-9, "{c:?}");
         assert!(c.thetam1.is_none() && c.capacity.is_none());
     }
+}
+
+/// With the scene's shapes, a cell's interference is the checker's answer at that cell's θm1;
+/// across y = 2.5 … 2.75 (the strands turning level with their exits at y = 2.75, where they
+/// overlap) the column goes from free to `C1×C2`.
+#[test]
+fn map_cells_carry_the_interference() {
+    let scene = common::cirp2018();
+    let checker = cableloop::model::interference::Checker::new(
+        &scene.robot,
+        scene.interference.as_ref().unwrap(),
+    );
+    let spec = MapSpec {
+        region: [-0.5, 0.5, 2.0, 2.74],
+        grid: [3, 5],
+        delta_t: vec![20.0],
+        approach1: true,
+    };
+    let cells = run_map(&scene.robot, &spec, Some(&checker), &|| {});
+    let mut seen = (false, false);
+    for c in &cells {
+        let Some(th) = c.thetam1 else { continue };
+        let list = checker.check(&c.p_b, th, 0.0, 0.0);
+        assert_eq!(c.interference.as_ref(), Some(&list));
+        if list.is_empty() {
+            seen.0 = true;
+        } else {
+            assert_eq!(list, ["C1×C2"]);
+            seen.1 = true;
+        }
+    }
+    assert_eq!(
+        seen,
+        (true, true),
+        "both free and interfering cells in the band"
+    );
 }

@@ -2,6 +2,7 @@
 
 use super::{deg, num};
 use crate::model::Robot;
+use crate::model::interference::Checker;
 use crate::solvers::angle_diff;
 use crate::study::DynamicSample;
 
@@ -10,8 +11,13 @@ use crate::study::DynamicSample;
 /// θ is the support's orientation; ψ and φ the end-effector's and drum's rotations relative to
 /// it, unwrapped (ψ grows past 360° as the end-effector turns); `ee_deg` = θ + ψ, the
 /// end-effector's orientation in frame b. θ_n1 and θ_m1 are Approach 1 at the *measured* P
-/// (δt = 0 and the run's δt); θp_sim = θ − θ_n1.
-pub fn dynamic_csv(robot: &Robot, samples: &[DynamicSample]) -> Result<Vec<u8>, csv::Error> {
+/// (δt = 0 and the run's δt); θp_sim = θ − θ_n1. With the scene's `[interference]` shapes, a
+/// last column `interference` (`none` or the pairs) at the simulated configuration.
+pub fn dynamic_csv(
+    robot: &Robot,
+    samples: &[DynamicSample],
+    checker: Option<&Checker>,
+) -> Result<Vec<u8>, csv::Error> {
     let n = robot.cables.len();
     let mut header: Vec<String> = [
         "time_s",
@@ -34,6 +40,9 @@ pub fn dynamic_csv(robot: &Robot, samples: &[DynamicSample]) -> Result<Vec<u8>, 
     .to_vec();
     header.extend((1..=n).map(|i| format!("t{i}")));
     header.extend(["dt_sim", "kinetic_energy", "slack"].map(String::from));
+    if checker.is_some() {
+        header.push("interference".into());
+    }
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(&header)?;
     for d in samples {
@@ -67,6 +76,11 @@ pub fn dynamic_csv(robot: &Robot, samples: &[DynamicSample]) -> Result<Vec<u8>, 
             .map(|(_, c)| c.name.as_str())
             .collect();
         row.push(slack.join(";"));
+        if let Some(k) = checker {
+            row.push(super::results::interference_cell(
+                &k.check(&c.p_b, c.theta, c.phi, c.psi),
+            ));
+        }
         w.write_record(&row)?;
     }
     w.into_inner().map_err(|e| csv::Error::from(e.into_error()))

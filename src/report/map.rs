@@ -8,9 +8,10 @@ use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// Columns `x,y,delta_t,thetan1_deg,thetan2_deg,thetam1_deg,thetam2_deg,thetap1_deg,
-/// thetap2_deg,taut,stable,equilibria,theta2_minus_theta1_deg,capacity,capacity_limit`, one
+/// thetap2_deg,taut,stable,equilibria,theta2_minus_theta1_deg,capacity,capacity_limit,interference`, one
 /// row per grid point and δt (rows of constant y, x growing, δt innermost). Approach 1's
-/// columns are empty in an Approach 2-only map.
+/// columns are empty in an Approach 2-only map. `interference` is `none`, or the interfering
+/// pairs joined by `;` (`C3×support;C1×C2`), empty without shapes or without an equilibrium.
 pub fn map_csv(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
     use rayon::prelude::*;
     let mut w = csv::Writer::from_writer(Vec::new());
@@ -30,6 +31,7 @@ pub fn map_csv(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
         "theta2_minus_theta1_deg",
         "capacity",
         "capacity_limit",
+        "interference",
     ])?;
     let mut out = w
         .into_inner()
@@ -67,6 +69,11 @@ fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
                 Some(CapacityLimit::Slack(name)) => name.clone(),
                 Some(CapacityLimit::Fold) => "fold".into(),
                 Some(CapacityLimit::Unbounded) => "unbounded".into(),
+                None => String::new(),
+            },
+            match &c.interference {
+                Some(list) if list.is_empty() => "none".into(),
+                Some(list) => list.join(";"),
                 None => String::new(),
             },
         ])?;
@@ -123,6 +130,19 @@ pub fn map_layers(spec: &MapSpec, cells: &[MapCell]) -> Vec<Layer> {
             unit: "equilibria".into(),
             values: at.iter().map(|c| Some(c.equilibria as f64)).collect(),
         });
+        if at.iter().any(|c| c.interference.is_some()) {
+            layers.push(Layer {
+                name: "interference".into(),
+                title: format!(
+                    "cable interferences at δt = {d} N: 0 = free (grey: no equilibrium)"
+                ),
+                unit: "interferences".into(),
+                values: at
+                    .iter()
+                    .map(|c| c.interference.as_ref().map(|l| l.len() as f64))
+                    .collect(),
+            });
+        }
     } else {
         layers.push(Layer {
             name: "thetap".into(),

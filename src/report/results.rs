@@ -2,6 +2,7 @@
 
 use super::{deg, num};
 use crate::model::Robot;
+use crate::model::interference::Checker;
 use crate::solvers::angle_diff;
 use crate::study::{PathStudy, SimStudy, parasitic};
 
@@ -9,7 +10,9 @@ use crate::study::{PathStudy, SimStudy, parasitic};
 /// t1..tn,l1..ln,taut,stable,slack,equilibria`, grouped by δt in study order, then by s.
 /// θ in degrees, tensions in N, lengths in m. Where the branch has no taut, stable
 /// equilibrium, θ1, θp1 and the tensions are left empty, `taut` is false and `slack` names the
-/// cables (`C1;C3`).
+/// cables (`C1;C3`). With the scene's `[interference]` shapes, `interference` (at Approach 1's
+/// θ, drum and end-effector at their reference) and, with a simulation, `sim_interference` (at
+/// the settled configuration) say `none` or name the pairs (`C3×support;C1×C2`).
 ///
 /// With a simulation, the columns `theta_sim_deg,thetap_sim_deg,t1_sim..tn_sim,dt_sim,
 /// sim_steps,sim_settled,sim_slack` follow: the settled θ (left empty where the pose did not
@@ -19,6 +22,7 @@ pub fn results_csv(
     robot: &Robot,
     study: &PathStudy,
     sim: Option<&SimStudy>,
+    checker: Option<&Checker>,
 ) -> Result<Vec<u8>, csv::Error> {
     let n = robot.cables.len();
     let mut header: Vec<String> = [
@@ -41,6 +45,12 @@ pub fn results_csv(
         header.extend(["theta_sim_deg", "thetap_sim_deg"].map(String::from));
         header.extend((1..=n).map(|i| format!("t{i}_sim")));
         header.extend(["dt_sim", "sim_steps", "sim_settled", "sim_slack"].map(String::from));
+    }
+    if checker.is_some() {
+        header.push("interference".into());
+        if sim.is_some() {
+            header.push("sim_interference".into());
+        }
     }
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(&header)?;
@@ -81,8 +91,29 @@ pub fn results_csv(
                 row.push(r.settled.to_string());
                 row.push(r.slack.join(";"));
             }
+            if let Some(check) = checker {
+                row.push(match a.theta1() {
+                    Some(th) => interference_cell(&check.check(&a.p_b, th, 0.0, 0.0)),
+                    None => String::new(),
+                });
+                if let Some(sim) = sim {
+                    let c = &sim.loaded[j].samples[k].config;
+                    row.push(interference_cell(
+                        &check.check(&c.p_b, c.theta, c.phi, c.psi),
+                    ));
+                }
+            }
             w.write_record(&row)?;
         }
     }
     w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
+}
+
+/// `none`, or the interfering pairs joined by `;`.
+pub(crate) fn interference_cell(list: &[String]) -> String {
+    if list.is_empty() {
+        "none".into()
+    } else {
+        list.join(";")
+    }
 }

@@ -3,6 +3,7 @@
 use super::SimPose;
 use super::deg;
 use crate::model::Robot;
+use crate::model::interference::Checker;
 use crate::sim::Settled;
 use crate::solvers::approach1::Equilibrium;
 use crate::study::{PoseAnswer, PoseQuery, parasitic};
@@ -71,6 +72,13 @@ struct QueryJson<'a> {
     parasitic: Option<PairJson>,
     #[serde(skip_serializing_if = "Option::is_none")]
     sim: Option<SimPose>,
+    /// With the scene's `[interference]` shapes: at Approach 1's θ (drum and end-effector at
+    /// their reference); `null` without that equilibrium.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    interference: Option<Option<Vec<String>>>,
+    /// The same at the simulation's settled configuration (with its φ and ψ).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sim_interference: Option<Vec<String>>,
 }
 
 fn approach1_json<'a>(robot: &'a Robot, a: &'a PoseAnswer) -> Approach1Json<'a> {
@@ -97,7 +105,12 @@ fn approach2_json(a: &PoseAnswer) -> Option<Approach2Json> {
     })
 }
 
-fn query<'a>(robot: &'a Robot, q: &'a PoseQuery, sim: Option<&Settled>) -> QueryJson<'a> {
+fn query<'a>(
+    robot: &'a Robot,
+    q: &'a PoseQuery,
+    sim: Option<&Settled>,
+    checker: Option<&Checker>,
+) -> QueryJson<'a> {
     let a = &q.loaded;
     QueryJson {
         p: [a.p_b.x, a.p_b.y],
@@ -116,13 +129,23 @@ fn query<'a>(robot: &'a Robot, q: &'a PoseQuery, sim: Option<&Settled>) -> Query
             }
         }),
         sim: sim.map(|r| SimPose::new(r, None, a.theta1())),
+        interference: checker.map(|k| a.theta1().map(|th| k.check(&a.p_b, th, 0.0, 0.0))),
+        sim_interference: checker.zip(sim).map(|(k, r)| {
+            let c = &r.config;
+            k.check(&c.p_b, c.theta, c.phi, c.psi)
+        }),
     }
 }
 
 /// One JSON object for a query (see the README's `cableloop solve`). `parasitic` appears when
 /// δt ≠ 0; `natural` carries θ_n of both approaches. Non-finite numbers become `null`.
-pub fn query_json(robot: &Robot, q: &PoseQuery, sim: Option<&Settled>) -> String {
-    serde_json::to_string(&query(robot, q, sim))
+pub fn query_json(
+    robot: &Robot,
+    q: &PoseQuery,
+    sim: Option<&Settled>,
+    checker: Option<&Checker>,
+) -> String {
+    serde_json::to_string(&query(robot, q, sim, checker))
         .unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
 }
 
@@ -132,6 +155,7 @@ pub fn query_lines(
     robot: &Robot,
     queries: &[PoseQuery],
     sims: Option<&[Settled]>,
+    checker: Option<&Checker>,
 ) -> (String, bool) {
     use rayon::prelude::*;
     let all_ok = queries.iter().all(|q| q.loaded.equilibrium().is_some())
@@ -143,7 +167,7 @@ pub fn query_lines(
             let mut out = String::with_capacity(chunk.len() * 1400);
             for (k, q) in chunk.iter().enumerate() {
                 let sim = sims.and_then(|s| s.get(c * 256 + k));
-                out.push_str(&query_json(robot, q, sim));
+                out.push_str(&query_json(robot, q, sim, checker));
                 out.push('\n');
             }
             out

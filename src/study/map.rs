@@ -1,9 +1,10 @@
 //! Workspace maps: over a grid of positions of P, θn and θp of both approaches, whether the
 //! physical branch is taut and stable, how many equilibria there are, Approach 2's error and
-//! the loop capacity.
+//! the loop capacity, and where the cables interfere with the MP's parts or each other.
 
 use super::pose::solve_point;
 use crate::model::Robot;
+use crate::model::interference::Checker;
 use crate::solvers::capacity::{CapacityLimit, loop_capacity};
 use crate::solvers::{angle_diff, approach2};
 use nalgebra::Vector2;
@@ -21,6 +22,9 @@ pub struct MapSpec {
     /// Approach 1 (equilibria, stability, capacity) as well as Approach 2.
     pub approach1: bool,
 }
+
+/// The interference checker a map uses (`None`: the scene has no `[interference]`).
+pub type MapChecker<'a> = Option<&'a Checker>;
 
 impl MapSpec {
     /// Position of grid point (i, j), frame b [m].
@@ -57,6 +61,9 @@ pub struct MapCell {
     /// Loop capacity [N] and what limits it (with Approach 1 only).
     pub capacity: Option<f64>,
     pub capacity_limit: Option<CapacityLimit>,
+    /// Interferences at Approach 1's loaded equilibrium (drum and end-effector at their
+    /// reference); `None` without shapes or without that equilibrium.
+    pub interference: Option<Vec<String>>,
 }
 
 impl MapCell {
@@ -71,7 +78,7 @@ impl MapCell {
     }
 }
 
-fn cells_at(robot: &Robot, spec: &MapSpec, p_b: Vector2<f64>) -> Vec<MapCell> {
+fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64>) -> Vec<MapCell> {
     if spec.approach1 {
         let queries = solve_point(robot, &p_b, &spec.delta_t).unwrap_or_default();
         let natural = queries.first().map(|q| &q.natural);
@@ -94,6 +101,9 @@ fn cells_at(robot: &Robot, spec: &MapSpec, p_b: Vector2<f64>) -> Vec<MapCell> {
                     equilibria: q.loaded.equilibria.len(),
                     capacity: cap.as_ref().map(|c| c.delta_t),
                     capacity_limit: cap.as_ref().map(|c| c.limit.clone()),
+                    interference: checker
+                        .zip(q.loaded.theta1())
+                        .map(|(k, th)| k.check(&p_b, th, 0.0, 0.0)),
                 }
             })
             .collect()
@@ -122,6 +132,7 @@ fn cells_at(robot: &Robot, spec: &MapSpec, p_b: Vector2<f64>) -> Vec<MapCell> {
                 equilibria: 0,
                 capacity: None,
                 capacity_limit: None,
+                interference: None,
             })
             .collect()
     }
@@ -129,13 +140,18 @@ fn cells_at(robot: &Robot, spec: &MapSpec, p_b: Vector2<f64>) -> Vec<MapCell> {
 
 /// Maps the grid (in parallel); cells in row-major order (y outer, x inner), δt innermost.
 /// `progress` is called once per grid row.
-pub fn run_map(robot: &Robot, spec: &MapSpec, progress: &(dyn Fn() + Sync)) -> Vec<MapCell> {
+pub fn run_map(
+    robot: &Robot,
+    spec: &MapSpec,
+    checker: MapChecker,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<MapCell> {
     let [nx, ny] = spec.grid;
     (0..ny)
         .into_par_iter()
         .flat_map_iter(|j| {
             let row: Vec<MapCell> = (0..nx)
-                .flat_map(|i| cells_at(robot, spec, spec.point(i, j)))
+                .flat_map(|i| cells_at(robot, spec, checker, spec.point(i, j)))
                 .collect();
             progress();
             row

@@ -1,0 +1,184 @@
+//! Cable interference with parry2d, against geometry worked out by hand.
+
+mod common;
+
+use cableloop::model::interference::{Checker, segment_distance};
+use cableloop::scene::Scene;
+use nalgebra::Vector2;
+
+fn with_shapes(extra: &str) -> Scene {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml"))
+            .unwrap()
+            .replace(
+                "[simulation]\ncontact",
+                &format!("{extra}\n[simulation]\ncontact"),
+            );
+    Scene::from_toml(&text, "x").unwrap()
+}
+
+fn checker(scene: &Scene) -> Checker {
+    Checker::new(&scene.robot, scene.interference.as_ref().unwrap())
+}
+
+/// Table 1 along its path: nothing interferes at the via points (the MP tilts at most 11°).
+#[test]
+fn the_path_is_free() {
+    let scene = common::cirp2018();
+    let k = checker(&scene);
+    for p in &scene.path.via_b {
+        let q = cableloop::study::solve_query(&scene.robot, p, 20.0).unwrap();
+        let th = q.loaded.theta1().unwrap();
+        assert_eq!(k.check(p, th, 0.0, 0.0), Vec::<String>::new(), "{p:?}");
+    }
+}
+
+/// C3 leaves the support's top edge at B_3 = (0.25, 0.25)_p. With P = (0, 1) and the MP turned
+/// by θ, the cable enters the plate when it points inside the top edge, i.e. when
+/// n(θ)·(A_3 − B_3(θ)) > 0 with the inward normal n(θ) = (sin θ, −cos θ). Since
+/// n·R(θ) b_3 = (0, −1)·b_3 = −0.25 and A_3 − P = (2, 2): 2 sin θ − 2 cos θ + 0.25 = 0, so
+/// θc = π/4 − asin(0.125/√2) = 0.69694 rad (39.93°). Bisected on the checker's answer.
+#[test]
+fn c3_enters_the_support_past_the_hand_derived_tilt() {
+    let scene = common::cirp2018();
+    let k = checker(&scene);
+    let p = Vector2::new(0.0, 1.0);
+    let hit = |th: f64| {
+        k.check(&p, th, 0.0, 0.0)
+            .contains(&"C3×support".to_string())
+    };
+    assert!(!hit(0.0) && !hit(0.6) && hit(0.8) && hit(1.2));
+    let (mut lo, mut hi) = (0.6, 0.8);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if hit(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let expected = std::f64::consts::FRAC_PI_4 - (0.125 / 2f64.sqrt()).asin();
+    assert!((lo - expected).abs() < 1e-6, "{lo} vs {expected}");
+}
+
+/// A disc beside C3's segment at V4 (B_3 = (0.25, 1.25), A_3 = (2, 3), midpoint (1.125, 2.125)
+/// in frame b, the line's unit normal (−1, 1)/√2): with radius 0.01 and its centre d off the
+/// line, the clearance is d − 0.01; flagged below 0.005, i.e. for d < 0.015.
+#[test]
+fn clearance_to_a_part_the_cable_does_not_end_on() {
+    for (d, flagged) in [
+        (0.0, true),
+        (0.012, true),
+        (0.014, true),
+        (0.016, false),
+        (0.03, false),
+    ] {
+        let (cx, cy) = (1.125 - d / 2f64.sqrt(), 1.125 + d / 2f64.sqrt());
+        let scene = with_shapes(&format!(
+            "[[interference.shapes]]\nname = \"bar\"\ncentre = [{cx}, {cy}]\nradius = 0.01\n"
+        ));
+        let list = checker(&scene).check(&Vector2::new(0.0, 1.0), 0.0, 0.0, 0.0);
+        assert_eq!(
+            list.contains(&"C3×bar".to_string()),
+            flagged,
+            "d = {d}: {list:?}"
+        );
+    }
+}
+
+/// The strands run level with their exits when B_1, B_2 are at the exits' height: with
+/// P = (0, 2.75) and θ = 0, A_1, A_2, B_1, B_2 all lie on y = 3, the two strands overlap and
+/// their distance is 0. Segment–segment distance itself: (0,0)–(1,0) and (0.5,0.1)–(0.5,1) are
+/// 0.1 apart, and two parallel segments 0.06 apart are 0.06 apart.
+#[test]
+fn cable_cable_distance() {
+    let v = Vector2::new;
+    assert!(
+        (segment_distance(&v(0.0, 0.0), &v(1.0, 0.0), &v(0.5, 0.1), &v(0.5, 1.0)) - 0.1).abs()
+            < 1e-12
+    );
+    assert!(
+        (segment_distance(&v(0.0, 0.0), &v(1.0, 2.0), &v(0.06, 0.0), &v(1.06, 2.0))
+            - 0.06 * 2.0 / 5f64.sqrt())
+        .abs()
+            < 1e-12
+    );
+    let scene = common::cirp2018();
+    let k = checker(&scene);
+    assert!(
+        k.check(&v(0.0, 2.75), 0.0, 0.0, 0.0)
+            .contains(&"C1×C2".to_string())
+    );
+    assert!(
+        !k.check(&v(0.0, 1.0), 0.0, 0.0, 0.0)
+            .contains(&"C1×C2".to_string())
+    );
+}
+
+/// A polygon on the end-effector turns with it: a bar from the EE's axis (−0.25, 0.1)_p up to
+/// (−0.25, 0.5)_p crosses C1 and C2 (which leave the top edge at y = 0.25 upward); turned by
+/// ψ = ±90° it lies flat below the top edge and is clear of them. The strands never count
+/// against the drum, which they wind on.
+#[test]
+fn an_end_effector_shape_turns_with_psi() {
+    let scene = with_shapes(
+        "[[interference.shapes]]\nname = \"pointer\"\nbody = \"end_effector\"\n\
+         polygon = [[-0.26, 0.1], [-0.24, 0.1], [-0.24, 0.5], [-0.26, 0.5]]\n",
+    );
+    let k = checker(&scene);
+    let p = Vector2::new(0.0, 1.0);
+    let up = k.check(&p, 0.0, 0.0, 0.0);
+    assert!(
+        up.contains(&"C1×pointer".to_string()) || up.contains(&"C2×pointer".to_string()),
+        "{up:?}"
+    );
+    for psi in [std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2] {
+        let flat = k.check(&p, 0.0, 0.0, psi);
+        assert!(
+            !flat.iter().any(|s| s.contains("pointer")),
+            "ψ = {psi}: {flat:?}"
+        );
+    }
+    assert!(!up.iter().any(|s| s.ends_with("×drum")));
+}
+
+#[test]
+fn interference_rules_name_their_field() {
+    let err = |extra: &str| {
+        let text =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml"))
+                .unwrap()
+                .replace(
+                    "[simulation]\ncontact",
+                    &format!("{extra}\n[simulation]\ncontact"),
+                );
+        Scene::from_toml(&text, "x").unwrap_err().to_string()
+    };
+    assert_eq!(
+        err(
+            "[[interference.shapes]]\nname = \"l\"\npolygon = [[0.0, 0.0], [1.0, 0.0], [0.2, 0.2], [0.0, 1.0]]\n"
+        ),
+        "x: interference.shapes[3].polygon: must be convex with every point a corner and a \
+         non-zero area (split a concave part into several shapes)"
+    );
+    assert_eq!(
+        err("[[interference.shapes]]\nname = \"l\"\ncentre = [0.0, 0.0]\n"),
+        "x: interference.shapes[3].polygon: give either `polygon` or both `centre` and `radius`"
+    );
+    assert_eq!(
+        err(
+            "[[interference.shapes]]\nname = \"l\"\ncentre = [0.0, 0.0]\nradius = 0.1\nattached = [\"C9\"]\n"
+        ),
+        "x: interference.shapes[3].attached[0]: no cable is named `C9`"
+    );
+    assert_eq!(
+        err(
+            "[[interference.shapes]]\nname = \"l\"\nbody = \"arm\"\ncentre = [0.0, 0.0]\nradius = 0.1\n"
+        ),
+        "x: interference.shapes[3].body: `arm` is not a body: support, drum or end_effector"
+    );
+    assert_eq!(
+        err("[[interference.shapes]]\nname = \"drum\"\ncentre = [0.0, 0.0]\nradius = 0.1\n"),
+        "x: interference.shapes[3].name: `drum` is already interference.shapes[1]"
+    );
+}
