@@ -12,10 +12,10 @@ const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml")
 
 /// The test, on the default scene's documented bounded set (C3's anchor b_3 and the
 /// drum centre, each within ±0.25 m of Table 1). The worst |θp| at δt = 20 N falls by a factor
-/// it measures (≥ 2 asserted; 2.28 measured: 0.347° → 0.152°), and the optimised design is
+/// it measures (≥ 1.4 asserted; 1.46 measured: 0.347° → 0.237°), and the optimised design is
 /// re-checked on the full 301-sample path, not the objective's 61: every sample taut and
 /// stable for every study δt with every tension ≥ the 1 N margin — which Table 1 itself fails
-/// (C1 slack near V7 at 40 N).
+/// (C1 slack near V7 at 40 N) — and |θn| ≤ 12° everywhere.
 #[test]
 fn optimiser_lowers_the_worst_thetap_within_the_constraints() {
     let text = std::fs::read_to_string(SCENE).unwrap();
@@ -40,9 +40,17 @@ fn optimiser_lowers_the_worst_thetap_within_the_constraints() {
     let (after, study) = worst(&r.after_scene);
     let factor = before / after;
     assert!(
-        factor >= 2.0,
+        factor >= 1.4,
         "worst θp {before} → {after} rad: factor {factor}"
     );
+    let limit = opt.max_natural_inclination.unwrap();
+    for a in &study.natural.answers {
+        assert!(
+            a.theta1().unwrap().abs() <= limit + 1e-3_f64.to_radians(),
+            "{:?}",
+            a.p_b
+        );
+    }
     for track in std::iter::once(&study.natural).chain(&study.loaded) {
         for a in &track.answers {
             let e = a.equilibrium().unwrap_or_else(|| {

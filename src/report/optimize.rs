@@ -61,6 +61,12 @@ fn lines(opt: &Optimize, r: &Optimized, sim: Option<(&SimCheck, &SimCheck)>) -> 
             d(a.mean_thetap),
         ),
         line(
+            "worst |θn| (Approach 1)",
+            "deg",
+            d(b.worst_thetan),
+            d(a.worst_thetan),
+        ),
+        line(
             "minimum tension, every δt",
             "N",
             b.min_tension,
@@ -72,6 +78,12 @@ fn lines(opt: &Optimize, r: &Optimized, sim: Option<(&SimCheck, &SimCheck)>) -> 
             "",
             Some(b.infeasible as f64),
             Some(a.infeasible as f64),
+        ),
+        line(
+            "(δt, sample) pairs with a cable interfering",
+            "",
+            Some(b.interfering as f64),
+            Some(a.interfering as f64),
         ),
         line("objective", "", Some(b.cost()), Some(a.cost())),
     ];
@@ -123,8 +135,11 @@ pub fn optimize_table(
     r: &Optimized,
     sim: Option<(&SimCheck, &SimCheck)>,
 ) -> String {
+    let limit = opt.max_natural_inclination.map_or(String::new(), |l| {
+        format!(", |θn| ≤ {:.1}°", l.to_degrees())
+    });
     let mut out = format!(
-        "design δt = {} N, tension margin {} N\n\n| quantity | unit | before | after |\n|---|---|---|---|\n",
+        "design δt = {} N, tension margin {} N{limit}\n\n| quantity | unit | before | after |\n|---|---|---|---|\n",
         opt.delta_t, opt.tension_margin
     );
     let f = |v: Option<f64>| match v {

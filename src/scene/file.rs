@@ -69,6 +69,9 @@ pub struct OptimizeFile {
     /// default 1.
     #[serde(default)]
     pub tension_margin: Option<f64>,
+    /// Largest allowed natural inclination |θn| at any path sample [deg]; default: no limit.
+    #[serde(default)]
+    pub max_natural_inclination: Option<f64>,
     /// Path samples used by the objective; default 61.
     #[serde(default)]
     pub samples: Option<usize>,

@@ -133,6 +133,8 @@ pub struct Optimize {
     pub delta_t: f64,
     /// [N]
     pub tension_margin: f64,
+    /// Largest allowed |θn| [rad], if any.
+    pub max_natural_inclination: Option<f64>,
     pub samples: usize,
     pub seed: u64,
     pub particles: usize,

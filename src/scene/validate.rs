@@ -590,6 +590,10 @@ fn optimize(o: &super::OptimizeFile, raw: &SceneFile, study: &[f64]) -> Result<O
         free,
         delta_t,
         tension_margin: non_negative("optimize.tension_margin", o.tension_margin.unwrap_or(1.0))?,
+        max_natural_inclination: match o.max_natural_inclination {
+            Some(v) => Some(positive("optimize.max_natural_inclination", v)?.to_radians()),
+            None => None,
+        },
         samples: at_least("optimize.samples", o.samples, 61, 2)?,
         seed: o.seed.unwrap_or(2018),
         particles: at_least("optimize.particles", o.particles, 24, 2)?,

@@ -4,9 +4,14 @@
 //! **Objective** (Approach 1 on `optimize.samples` path samples): the worst |θp| at the design
 //! δt, in degrees, plus a penalty of 1 (degree) per newton of constraint violation. The
 //! constraints: at every sample and for δt = 0 and every study δt, the followed branch is taut
-//! and stable with every tension ≥ `tension_margin`. A sample with no physical equilibrium
-//! counts as a violation of margin + 10 N; a design the scene rules refuse (e.g. a loop whose
-//! strands would turn the drum the wrong way) costs [`REFUSED`].
+//! and stable with every tension ≥ `tension_margin`; and, with `max_natural_inclination`, the
+//! natural inclination |θn| at every sample below it (a design that hangs the MP steeply tilted
+//! is no answer even if its θp is small); and, with the scene's `[interference]` shapes, no
+//! cable interfering at any (δt, sample). A sample with no physical equilibrium counts as a
+//! violation of margin + 10 N, each degree of |θn| over the limit and each interfering
+//! (δt, sample) as 1 N; a design the
+//! scene rules refuse (e.g. a loop whose strands would turn the drum the wrong way) costs
+//! [`REFUSED`].
 //!
 //! **Search**: argmin's particle swarm over the bounds (seeded, so runs are reproducible), then
 //! argmin's Nelder–Mead from the swarm's best, on the cost of the design clamped to the bounds
@@ -14,6 +19,7 @@
 
 use super::path::run_path_study;
 use super::pose::parasitic;
+use crate::model::interference::Checker;
 use crate::scene::design::{apply, bounds, design_vector};
 use crate::scene::{Optimize, Scene, SceneFile};
 use crate::sim::{Settler, SimError};
@@ -29,6 +35,8 @@ use std::sync::Mutex;
 pub const REFUSED: f64 = 1e4;
 /// Violation charged for a sample with no taut, stable equilibrium [N], on top of the margin.
 const NO_EQUILIBRIUM: f64 = 10.0;
+/// Violation charged for a (δt, sample) pair where a cable interferes [N].
+const INTERFERING: f64 = 1.0;
 
 /// What a design does along the path (Approach 1).
 #[derive(Debug, Clone, PartialEq)]
@@ -48,7 +56,11 @@ pub struct DesignMetrics {
     pub min_capacity: Option<f64>,
     /// (δt, sample) pairs with no taut, stable equilibrium.
     pub infeasible: usize,
-    /// Σ of constraint shortfalls [N].
+    /// (δt, sample) pairs where a cable interferes (with the scene's `[interference]`).
+    pub interfering: usize,
+    /// Largest |θn| over the samples [rad].
+    pub worst_thetan: Option<f64>,
+    /// Σ of constraint shortfalls [N, and deg of |θn| over its limit].
     pub violation: f64,
 }
 
@@ -98,6 +110,18 @@ pub fn evaluate(scene: &Scene, opt: &Optimize, with_capacity: bool) -> Option<De
     let mean_thetap = worst_thetap
         .map(|_| thetap.iter().flatten().map(|t| t.abs()).sum::<f64>() / thetap.len() as f64);
     let (mut violation, mut infeasible, mut min_tension) = (0.0, 0, f64::INFINITY);
+    let checker = scene
+        .interference
+        .as_ref()
+        .map(|i| Checker::new(&scene.robot, i));
+    let mut interfering = 0;
+    let thetan: Vec<Option<f64>> = study.natural.answers.iter().map(|a| a.theta1()).collect();
+    let worst_thetan = thetan.iter().flatten().map(|t| t.abs()).reduce(f64::max);
+    if let Some(limit) = opt.max_natural_inclination {
+        for t in thetan.iter().flatten() {
+            violation += (t.abs() - limit).max(0.0).to_degrees();
+        }
+    }
     for track in std::iter::once(&study.natural).chain(&study.loaded) {
         for a in &track.answers {
             match a.equilibrium() {
@@ -105,6 +129,12 @@ pub fn evaluate(scene: &Scene, opt: &Optimize, with_capacity: bool) -> Option<De
                     let t = e.tensions.iter().copied().fold(f64::INFINITY, f64::min);
                     min_tension = min_tension.min(t);
                     violation += (opt.tension_margin - t).max(0.0);
+                    if let Some(k) = &checker
+                        && !k.check(&a.p_b, e.theta, 0.0, 0.0).is_empty()
+                    {
+                        interfering += 1;
+                        violation += INTERFERING;
+                    }
                 }
                 None => {
                     infeasible += 1;
@@ -135,6 +165,8 @@ pub fn evaluate(scene: &Scene, opt: &Optimize, with_capacity: bool) -> Option<De
         min_tension: min_tension.is_finite().then_some(min_tension),
         min_capacity,
         infeasible,
+        interfering,
+        worst_thetan,
         violation,
     })
 }
@@ -193,8 +225,9 @@ pub enum OptimizeError {
     Solver(String),
     #[error(
         "no design within the bounds satisfies the constraints (best: {infeasible} \
-         (δt, sample) pair(s) without a taut, stable equilibrium, {violation:.3} N of tension \
-         margin missing); widen the bounds or lower optimize.tension_margin"
+         (δt, sample) pair(s) without a taut, stable equilibrium, violation {violation:.3} (N of \
+         tension margin, degrees of θn over its limit)); widen the bounds, or lower \
+         optimize.tension_margin or raise optimize.max_natural_inclination"
     )]
     Infeasible { infeasible: usize, violation: f64 },
 }
