@@ -368,49 +368,32 @@ fn checker(scene: &Scene) -> Option<Checker> {
         .map(|i| Checker::new(&scene.robot, i))
 }
 
-/// Warns on stderr about interfering samples of a run, analytic and simulated.
-fn warn_interference(check: &Checker, study: &study::PathStudy, sim: Option<&study::SimStudy>) {
-    let mut analytic = Vec::new();
-    for track in &study.loaded {
-        for a in &track.answers {
-            if let Some(th) = a.theta1() {
-                let list = check.check(&a.p_b, th, 0.0, 0.0);
-                if !list.is_empty() {
-                    analytic.push((track.delta_t, a.p_b, list));
-                }
-            }
-        }
-    }
-    if let Some((d, p, list)) = analytic.first() {
+/// Warns on stderr about the first interfering pose of a run, analytic and simulated.
+fn warn_interference(i: &study::PathInterference, study: &study::PathStudy) {
+    let at = |k: usize| {
+        let p = study.samples[k].p_b;
+        format!("P = ({:.3}, {:.3})", p.x, p.y)
+    };
+    let analytic = i.analytic_hits(study);
+    if let Some((d, k, list)) = analytic.first() {
         eprintln!(
             "cableloop: warning: {} sample(s) interfere (column `interference`); first at \
-             δt = {d} N, P = ({:.3}, {:.3}): {}",
+             δt = {d} N, {}: {}",
             analytic.len(),
-            p.x,
-            p.y,
+            at(*k),
             list.join(", ")
         );
     }
-    if let Some(sim) = sim {
-        let crossing: Vec<_> = sim
-            .loaded
-            .iter()
-            .flat_map(|t| t.samples.iter())
-            .filter_map(|r| {
-                let c = &r.config;
-                let list = check.check(&c.p_b, c.theta, c.phi, c.psi);
-                (!list.is_empty()).then_some((r.delta_t, list))
-            })
-            .collect();
-        if let Some((d, list)) = crossing.first() {
-            eprintln!(
-                "cableloop: warning: in the simulation a cable crosses a body or another cable \
-                 at {} settled pose(s) (column `sim_interference`; the simulation has no \
-                 contacts, so it passes through); first at δt = {d} N: {}",
-                crossing.len(),
-                list.join(", ")
-            );
-        }
+    let sim = i.sim_hits(study);
+    if let Some((d, k, list)) = sim.first() {
+        eprintln!(
+            "cableloop: warning: in the simulation a cable crosses a body or another cable at \
+             {} settled pose(s) (column `sim_interference`; the simulation has no contacts, so \
+             it passes through); first at δt = {d} N, {}: {}",
+            sim.len(),
+            at(*k),
+            list.join(", ")
+        );
     }
 }
 
@@ -472,11 +455,11 @@ fn run(
     } else {
         None
     };
-    let check = checker(&scene);
-    let csv = report::results_csv(&scene.robot, &study, sim.as_ref(), check.as_ref())
+    let interference = checker(&scene).map(|k| study::path_interference(&k, &study, sim.as_ref()));
+    let csv = report::results_csv(&scene.robot, &study, sim.as_ref(), interference.as_ref())
         .map_err(|e| Failure(1, format!("results.csv: {e}")))?;
-    if let Some(k) = &check {
-        warn_interference(k, &study, sim.as_ref());
+    if let Some(i) = &interference {
+        warn_interference(i, &study);
     }
     let summary = report::summary(
         &scene_path.display().to_string(),
@@ -575,24 +558,19 @@ fn simulate(
     })
     .map_err(sim_failure)?;
     progress.finish();
-    let check = checker(&scene);
-    let csv = report::dynamic_csv(&scene.robot, &samples, check.as_ref())
+    let interference = checker(&scene).map(|k| study::dynamic_interference(&k, &samples));
+    let csv = report::dynamic_csv(&scene.robot, &samples, interference.as_deref())
         .map_err(|e| Failure(1, format!("dynamic.csv: {e}")))?;
-    if let Some(k) = &check {
-        let hits: Vec<(f64, Vec<String>)> = samples
-            .iter()
-            .filter_map(|d| {
-                let c = &d.row.config;
-                let list = k.check(&c.p_b, c.theta, c.phi, c.psi);
-                (!list.is_empty()).then_some((d.row.time, list))
-            })
-            .collect();
-        if let Some((t, list)) = hits.first() {
+    if let Some(rows) = &interference {
+        let hits: Vec<usize> = (0..rows.len()).filter(|&k| !rows[k].is_empty()).collect();
+        if let Some(&k) = hits.first() {
             eprintln!(
-                "cableloop: warning: in {} row(s) of dynamic.csv a cable interferes (column \
-                 `interference`); first at t = {t:.2} s: {}",
+                "cableloop: warning: in {} row(s) of dynamic.csv a cable crosses a body or \
+                 another cable (column `interference`; the simulation has no contacts, so it \
+                 passes through); first at t = {:.2} s: {}",
                 hits.len(),
-                list.join(", ")
+                samples[k].row.time,
+                rows[k].join(", ")
             );
         }
     }

@@ -2,7 +2,6 @@
 
 use super::{deg, num};
 use crate::model::Robot;
-use crate::model::interference::Checker;
 use crate::solvers::angle_diff;
 use crate::study::DynamicSample;
 
@@ -16,7 +15,7 @@ use crate::study::DynamicSample;
 pub fn dynamic_csv(
     robot: &Robot,
     samples: &[DynamicSample],
-    checker: Option<&Checker>,
+    interference: Option<&[Vec<String>]>,
 ) -> Result<Vec<u8>, csv::Error> {
     let n = robot.cables.len();
     let mut header: Vec<String> = [
@@ -40,12 +39,12 @@ pub fn dynamic_csv(
     .to_vec();
     header.extend((1..=n).map(|i| format!("t{i}")));
     header.extend(["dt_sim", "kinetic_energy", "slack"].map(String::from));
-    if checker.is_some() {
+    if interference.is_some() {
         header.push("interference".into());
     }
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(&header)?;
-    for d in samples {
+    for (row_index, d) in samples.iter().enumerate() {
         let r = &d.row;
         let c = &r.config;
         let mut row = vec![
@@ -76,10 +75,8 @@ pub fn dynamic_csv(
             .map(|(_, c)| c.name.as_str())
             .collect();
         row.push(slack.join(";"));
-        if let Some(k) = checker {
-            row.push(super::results::interference_cell(
-                &k.check(&c.p_b, c.theta, c.phi, c.psi),
-            ));
+        if let Some(i) = interference {
+            row.push(super::results::interference_cell(&i[row_index]));
         }
         w.write_record(&row)?;
     }

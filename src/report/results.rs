@@ -2,9 +2,8 @@
 
 use super::{deg, num};
 use crate::model::Robot;
-use crate::model::interference::Checker;
 use crate::solvers::angle_diff;
-use crate::study::{PathStudy, SimStudy, parasitic};
+use crate::study::{PathInterference, PathStudy, SimStudy, parasitic};
 
 /// The CSV text: columns `s,px,py,delta_t,theta1_deg,theta2_deg,thetap1_deg,thetap2_deg,
 /// t1..tn,l1..ln,taut,stable,slack,equilibria`, grouped by δt in study order, then by s.
@@ -22,7 +21,7 @@ pub fn results_csv(
     robot: &Robot,
     study: &PathStudy,
     sim: Option<&SimStudy>,
-    checker: Option<&Checker>,
+    interference: Option<&PathInterference>,
 ) -> Result<Vec<u8>, csv::Error> {
     let n = robot.cables.len();
     let mut header: Vec<String> = [
@@ -46,9 +45,9 @@ pub fn results_csv(
         header.extend((1..=n).map(|i| format!("t{i}_sim")));
         header.extend(["dt_sim", "sim_steps", "sim_settled", "sim_slack"].map(String::from));
     }
-    if checker.is_some() {
+    if let Some(i) = interference {
         header.push("interference".into());
-        if sim.is_some() {
+        if i.sim.is_some() {
             header.push("sim_interference".into());
         }
     }
@@ -91,16 +90,15 @@ pub fn results_csv(
                 row.push(r.settled.to_string());
                 row.push(r.slack.join(";"));
             }
-            if let Some(check) = checker {
-                row.push(match a.theta1() {
-                    Some(th) => interference_cell(&check.check(&a.p_b, th, 0.0, 0.0)),
-                    None => String::new(),
-                });
-                if let Some(sim) = sim {
-                    let c = &sim.loaded[j].samples[k].config;
-                    row.push(interference_cell(
-                        &check.check(&c.p_b, c.theta, c.phi, c.psi),
-                    ));
+            if let Some(i) = interference {
+                row.push(
+                    i.analytic[j][k]
+                        .as_deref()
+                        .map(interference_cell)
+                        .unwrap_or_default(),
+                );
+                if let Some(sim) = &i.sim {
+                    row.push(interference_cell(&sim[j][k]));
                 }
             }
             w.write_record(&row)?;

@@ -3,6 +3,7 @@
 
 pub mod compensate;
 pub mod dynamic;
+pub mod interference;
 pub mod map;
 pub mod optimize;
 pub mod path;
@@ -11,6 +12,7 @@ pub mod sim_path;
 
 pub use compensate::{Compensation, CompensationRow, Method, compensation_rows, run_compensation};
 pub use dynamic::{DynamicSample, run_dynamic_study};
+pub use interference::{PathInterference, dynamic_interference, path_interference};
 pub use map::{MapCell, MapSpec, run_map};
 pub use path::{PathStudy, Track, ViaResult, run_path_study};
 pub use pose::{
