@@ -784,23 +784,30 @@ fn map(scene_path: &Path, out: Option<PathBuf>, args: MapArgs) -> Result<u8, Fai
     let check = checker(&scene);
     let cells = study::run_map(&scene.robot, &spec, check.as_ref(), &|| progress.inc());
     progress.finish();
-    let csv = report::map_csv(&cells).map_err(|e| Failure(1, format!("map.csv: {e}")))?;
     std::fs::create_dir_all(&dir)
         .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
     let path = dir.join("map.csv");
-    report::write_atomic(&path, &csv)
-        .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
-    let layers = report::map_layers(&spec, &cells);
-    let pngs =
-        report::write_map_figures(&dir, &scene, &spec, &layers).map_err(|e| Failure(1, e))?;
-    if args.with_rrd {
-        #[cfg(feature = "rerun")]
-        record(&dir.join("map.rrd"), |p| {
-            cableloop::record::write_map_recording(p, &scene, &spec, &layers)
-        })?;
-        #[cfg(not(feature = "rerun"))]
-        eprintln!("cableloop: note: built without the `rerun` feature; no map.rrd");
-    }
+    // The CSV (formatting, then a synced write that mostly waits on the disk) and the figures
+    // and recording run side by side.
+    let (written, pngs) = rayon::join(
+        || report::write_map_csv(&path, &cells).map_err(|e| Failure(1, e)),
+        || {
+            let layers = report::map_layers(&spec, &cells);
+            let pngs = report::write_map_figures(&dir, &scene, &spec, &layers)
+                .map_err(|e| Failure(1, e))?;
+            if args.with_rrd {
+                #[cfg(feature = "rerun")]
+                record(&dir.join("map.rrd"), |p| {
+                    cableloop::record::write_map_recording(p, &scene, &spec, &layers)
+                })?;
+                #[cfg(not(feature = "rerun"))]
+                eprintln!("cableloop: note: built without the `rerun` feature; no map.rrd");
+            }
+            Ok::<_, Failure>(pngs)
+        },
+    );
+    written?;
+    let pngs = pngs?;
     eprintln!(
         "cableloop: wrote {} ({} rows), {} figure(s){}",
         path.display(),

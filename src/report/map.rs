@@ -7,41 +7,56 @@ use crate::study::{MapCell, MapSpec};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
-/// Columns `x,y,delta_t,thetan1_deg,thetan2_deg,thetam1_deg,thetam2_deg,thetap1_deg,
-/// thetap2_deg,taut,stable,equilibria,theta2_minus_theta1_deg,capacity,capacity_limit,interference`, one
-/// row per grid point and δt (rows of constant y, x growing, δt innermost). Approach 1's
-/// columns are empty in an Approach 2-only map. `interference` is `none`, or the interfering
-/// pairs joined by `;` (`C3×support;C1×C2`), empty without shapes or without an equilibrium.
-pub fn map_csv(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
+/// Writes `map.csv` to `path` atomically, in batches formatted in parallel and written in
+/// order (memory stays bounded however large the grid). Columns `x,y,delta_t,thetan1_deg,
+/// thetan2_deg,thetam1_deg,thetam2_deg,thetap1_deg,thetap2_deg,taut,stable,equilibria,
+/// theta2_minus_theta1_deg,capacity,capacity_limit,interference`, one row per grid point and δt
+/// (rows of constant y, x growing, δt innermost). Approach 1's columns are empty in an
+/// Approach 2-only map. `interference` is `none`, or the interfering pairs joined by `;`
+/// (`C3×support;C1×C2`), empty without shapes or without an equilibrium.
+pub fn write_map_csv(path: &Path, cells: &[MapCell]) -> Result<(), String> {
     use rayon::prelude::*;
-    let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record([
-        "x",
-        "y",
-        "delta_t",
-        "thetan1_deg",
-        "thetan2_deg",
-        "thetam1_deg",
-        "thetam2_deg",
-        "thetap1_deg",
-        "thetap2_deg",
-        "taut",
-        "stable",
-        "equilibria",
-        "theta2_minus_theta1_deg",
-        "capacity",
-        "capacity_limit",
-        "interference",
-    ])?;
-    let mut out = w
-        .into_inner()
-        .map_err(|e| csv::Error::from(e.into_error()))?;
-    // Rows formatted in parallel, in chunks, then joined in order.
-    let chunks: Vec<Vec<u8>> = cells.par_chunks(4096).map(rows).collect::<Result<_, _>>()?;
-    for c in chunks {
-        out.extend_from_slice(&c);
+    use std::io::Write;
+    let fail = |e: String| format!("{}: {e}", path.display());
+    let tmp = super::temp_beside(path, ".csv").map_err(|e| fail(e.to_string()))?;
+    {
+        let mut out = std::io::BufWriter::with_capacity(1 << 20, tmp.as_file());
+        let mut w = csv::Writer::from_writer(Vec::new());
+        w.write_record([
+            "x",
+            "y",
+            "delta_t",
+            "thetan1_deg",
+            "thetan2_deg",
+            "thetam1_deg",
+            "thetam2_deg",
+            "thetap1_deg",
+            "thetap2_deg",
+            "taut",
+            "stable",
+            "equilibria",
+            "theta2_minus_theta1_deg",
+            "capacity",
+            "capacity_limit",
+            "interference",
+        ])
+        .map_err(|e| fail(e.to_string()))?;
+        let header = w.into_inner().map_err(|e| fail(e.to_string()))?;
+        out.write_all(&header).map_err(|e| fail(e.to_string()))?;
+        const CHUNK: usize = 4096;
+        for batch in cells.chunks(CHUNK * 64) {
+            let chunks: Vec<Vec<u8>> = batch
+                .par_chunks(CHUNK)
+                .map(rows)
+                .collect::<Result<_, _>>()
+                .map_err(|e| fail(e.to_string()))?;
+            for c in chunks {
+                out.write_all(&c).map_err(|e| fail(e.to_string()))?;
+            }
+        }
+        out.flush().map_err(|e| fail(e.to_string()))?;
     }
-    Ok(out)
+    super::publish(tmp, path).map_err(|e| fail(e.to_string()))
 }
 
 fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {

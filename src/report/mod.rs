@@ -18,7 +18,7 @@ pub use compensation::{
 };
 pub use dynamic::dynamic_csv;
 pub use figures::write_figures;
-pub use map::{Layer, layer_rgb, map_csv, map_layers, ramp, value_range, write_map_figures};
+pub use map::{Layer, layer_rgb, map_layers, ramp, value_range, write_map_csv, write_map_figures};
 pub use optimize::{
     optimize_csv, optimize_table, optimize_trace_csv, optimized_toml, write_optimize_figures,
 };
