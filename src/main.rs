@@ -413,6 +413,20 @@ fn out_dir(scene_path: &Path, out: Option<PathBuf>) -> PathBuf {
     })
 }
 
+/// Creates the output directory; a failure is an I/O failure (exit status 1).
+fn make_dir(dir: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))
+}
+
+/// Writes `dir/name` atomically; returns its path.
+fn write_out(dir: &Path, name: &str, bytes: &[u8]) -> Result<PathBuf, Failure> {
+    let path = dir.join(name);
+    report::write_atomic(&path, bytes)
+        .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
+    Ok(path)
+}
+
 fn contact_of(scene: &Scene, contact: Option<Contact>) -> ContactModel {
     contact.map_or(scene.simulation.contact, ContactModel::from)
 }
@@ -469,16 +483,13 @@ fn run(
     );
     let json = serde_json::to_vec_pretty(&summary).map_err(|e| Failure(1, e.to_string()))?;
     let md = report::summary_markdown(&summary);
-    std::fs::create_dir_all(&dir)
-        .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
+    make_dir(&dir)?;
     for (name, bytes) in [
         ("results.csv", csv.as_slice()),
         ("summary.json", json.as_slice()),
         ("summary.md", md.as_bytes()),
     ] {
-        let path = dir.join(name);
-        report::write_atomic(&path, bytes)
-            .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
+        write_out(&dir, name, bytes)?;
     }
     let figures =
         report::write_figures(&dir, &scene, &study, sim.as_ref()).map_err(|e| Failure(1, e))?;
@@ -574,11 +585,8 @@ fn simulate(
             );
         }
     }
-    std::fs::create_dir_all(&dir)
-        .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
-    let path = dir.join("dynamic.csv");
-    report::write_atomic(&path, &csv)
-        .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
+    make_dir(&dir)?;
+    let path = write_out(&dir, "dynamic.csv", &csv)?;
     if with_rrd {
         #[cfg(feature = "rerun")]
         {
@@ -784,8 +792,7 @@ fn map(scene_path: &Path, out: Option<PathBuf>, args: MapArgs) -> Result<u8, Fai
     let check = checker(&scene);
     let cells = study::run_map(&scene.robot, &spec, check.as_ref(), &|| progress.inc());
     progress.finish();
-    std::fs::create_dir_all(&dir)
-        .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
+    make_dir(&dir)?;
     let path = dir.join("map.csv");
     // The CSV (formatting, then a synced write that mostly waits on the disk) and the figures
     // and recording run side by side.
@@ -839,18 +846,9 @@ fn compensate(
     let names: Vec<String> = scene.robot.cables.iter().map(|c| c.name.clone()).collect();
     let csv = report::compensation_csv(&comp, &names)
         .map_err(|e| Failure(1, format!("compensation.csv: {e}")))?;
-    std::fs::create_dir_all(&dir)
-        .map_err(|e| Failure(1, format!("{}: cannot create: {e}", dir.display())))?;
-    let path = dir.join("compensation.csv");
-    report::write_atomic(&path, &csv)
-        .map_err(|e| Failure(1, format!("{}: {e}", path.display())))?;
-    let via: Vec<(String, f64)> = scene
-        .path
-        .via_names
-        .iter()
-        .cloned()
-        .zip(scene.path.via_s())
-        .collect();
+    make_dir(&dir)?;
+    let path = write_out(&dir, "compensation.csv", &csv)?;
+    let via = scene.path.via_labels();
     let fig = report::write_compensation_figure(&dir, &comp, &via).map_err(|e| Failure(1, e))?;
     println!("{}", report::compensation_table(&comp));
     let failed = comp
@@ -913,8 +911,7 @@ fn optimize(scene_path: &Path, out: Option<PathBuf>, with_sim: bool) -> Result<u
             "optimized.toml does not read back as the optimised robot".into(),
         ));
     }
-    let io = |p: &Path, e: std::io::Error| Failure(1, format!("{}: {e}", p.display()));
-    std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
+    make_dir(&dir)?;
     let csv = report::optimize_csv(&opt, &result, sim)
         .map_err(|e| Failure(1, format!("optimize.csv: {e}")))?;
     let trace = report::optimize_trace_csv(&result)
@@ -924,16 +921,9 @@ fn optimize(scene_path: &Path, out: Option<PathBuf>, with_sim: bool) -> Result<u
         ("optimize.csv", &csv[..]),
         ("optimize_trace.csv", &trace[..]),
     ] {
-        let path = dir.join(name);
-        report::write_atomic(&path, bytes).map_err(|e| io(&path, e))?;
+        write_out(&dir, name, bytes)?;
     }
-    let via: Vec<(String, f64)> = scene
-        .path
-        .via_names
-        .iter()
-        .cloned()
-        .zip(scene.path.via_s())
-        .collect();
+    let via = scene.path.via_labels();
     let figs =
         report::write_optimize_figures(&dir, &opt, &result, &via).map_err(|e| Failure(1, e))?;
     println!("{}", report::optimize_table(&opt, &result, sim));

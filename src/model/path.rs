@@ -44,6 +44,11 @@ impl Path {
         acc.iter().map(|a| a / total).collect()
     }
 
+    /// Each via point's name with its normalised arc length (the marks of the figures).
+    pub fn via_labels(&self) -> Vec<(String, f64)> {
+        self.via_names.iter().cloned().zip(self.via_s()).collect()
+    }
+
     /// The point at normalised arc length `s` ∈ [0, 1] (clamped).
     pub fn point_at(&self, s: f64) -> Vector2<f64> {
         self.point_on(&self.cumulative(), s)

@@ -150,13 +150,7 @@ pub fn write_figures(
 ) -> Result<Vec<PathBuf>, String> {
     let shown_delta_t = study.display_delta_t();
     let s: Vec<f64> = study.samples.iter().map(|x| x.s).collect();
-    let via: Vec<(String, f64)> = scene
-        .path
-        .via_names
-        .iter()
-        .cloned()
-        .zip(scene.path.via_s())
-        .collect();
+    let via = scene.path.via_labels();
     let deg = |v: Option<f64>| v.map(f64::to_degrees);
     let nat = &study.natural.answers;
     let n1: Vec<Option<f64>> = nat.iter().map(|a| deg(a.theta1())).collect();

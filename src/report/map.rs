@@ -86,11 +86,10 @@ fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
                 Some(CapacityLimit::Unbounded) => "unbounded".into(),
                 None => String::new(),
             },
-            match &c.interference {
-                Some(list) if list.is_empty() => "none".into(),
-                Some(list) => list.join(";"),
-                None => String::new(),
-            },
+            c.interference
+                .as_deref()
+                .map(super::results::interference_cell)
+                .unwrap_or_default(),
         ])?;
     }
     w.into_inner().map_err(|e| csv::Error::from(e.into_error()))

@@ -162,19 +162,15 @@ impl Settler {
                 (start, self.world.lengths(&start))
             }
         };
-        self.world.place(&start);
-        self.set_rest_lengths(&rest);
-        self.world.set_delta_t(delta_t);
-        self.world.set_body_damping(self.settings.settle_damping);
+        self.begin(&start, &rest, delta_t);
         let mut corrections = 0;
         let mut quiet;
-        let mut error;
         let mut slack_settles = 0;
         loop {
             quiet = self.run_until_settled()?;
             let state = self.world.state();
             let measured = state.config;
-            error = (measured.p_b - p_b).norm();
+            let error = (measured.p_b - p_b).norm();
             // A cable that stays slack after a correction will not come back by more of them.
             let slack = self
                 .world
@@ -198,6 +194,41 @@ impl Settler {
             self.world.place(&target);
             corrections += 1;
         }
+        let out = self.read_out(
+            p_b,
+            delta_t,
+            (steps0, time0),
+            corrections,
+            quiet,
+            Some(self.settings.position_tolerance),
+        );
+        if out.ok() {
+            self.warm = Some((out.config, out.rest_lengths.clone()));
+            self.theta_ref = out.config.theta;
+        }
+        Ok(out)
+    }
+
+    /// Puts the MP at rest at `start` with the winches at `rest`, under the load of `delta_t`,
+    /// with the settling damping on.
+    fn begin(&mut self, start: &Config, rest: &[f64], delta_t: f64) {
+        self.world.place(start);
+        self.set_rest_lengths(rest);
+        self.world.set_delta_t(delta_t);
+        self.world.set_body_damping(self.settings.settle_damping);
+    }
+
+    /// The [`Settled`] record of the world as it is now: steps counted `since` (steps, time),
+    /// settled when `quiet` and, if a tolerance is given, |P − target| below it.
+    fn read_out(
+        &self,
+        target_b: &Vector2<f64>,
+        delta_t: f64,
+        since: (usize, f64),
+        corrections: usize,
+        quiet: bool,
+        position_tolerance: Option<f64>,
+    ) -> Settled {
         let state = self.world.state();
         let report = self.world.evaluate(&state);
         let tensions = report.tensions();
@@ -207,29 +238,24 @@ impl Settler {
             .filter(|(t, _)| **t <= 0.0)
             .map(|(_, n)| n.clone())
             .collect();
-        let settled = quiet && error < self.settings.position_tolerance;
-        let rest_lengths = self.rest_lengths();
-        if settled && slack.is_empty() {
-            self.warm = Some((state.config, rest_lengths.clone()));
-            self.theta_ref = state.config.theta;
-        }
+        let position_error = (state.config.p_b - target_b).norm();
         let [s1, s2] = self.strands;
-        Ok(Settled {
-            target_b: *p_b,
+        Settled {
+            target_b: *target_b,
             delta_t,
             config: state.config,
             delta_t_measured: tensions[s2] - tensions[s1],
             tensions,
-            rest_lengths,
-            steps: self.world.steps() - steps0,
-            sim_time: self.world.time() - time0,
+            rest_lengths: self.rest_lengths(),
+            steps: self.world.steps() - since.0,
+            sim_time: self.world.time() - since.1,
             corrections,
             kinetic_energy: report.kinetic_energy,
             residual: report.residual_max(),
-            position_error: error,
-            settled,
+            position_error,
+            settled: quiet && position_tolerance.is_none_or(|tol| position_error < tol),
             slack,
-        })
+        }
     }
 }
 
@@ -244,38 +270,10 @@ impl Settler {
         start: &Config,
         delta_t: f64,
     ) -> Result<Settled, SimError> {
-        let (steps0, time0) = (self.world.steps(), self.world.time());
-        self.world.place(start);
-        self.set_rest_lengths(rest);
-        self.world.set_delta_t(delta_t);
-        self.world.set_body_damping(self.settings.settle_damping);
+        let since = (self.world.steps(), self.world.time());
+        self.begin(start, rest, delta_t);
         let quiet = self.run_until_settled()?;
-        let state = self.world.state();
-        let report = self.world.evaluate(&state);
-        let tensions = report.tensions();
-        let slack: Vec<String> = tensions
-            .iter()
-            .zip(&self.names)
-            .filter(|(t, _)| **t <= 0.0)
-            .map(|(_, n)| n.clone())
-            .collect();
-        let [s1, s2] = self.strands;
-        Ok(Settled {
-            target_b: start.p_b,
-            delta_t,
-            config: state.config,
-            delta_t_measured: tensions[s2] - tensions[s1],
-            tensions,
-            rest_lengths: rest.to_vec(),
-            steps: self.world.steps() - steps0,
-            sim_time: self.world.time() - time0,
-            corrections: 0,
-            kinetic_energy: report.kinetic_energy,
-            residual: report.residual_max(),
-            position_error: (state.config.p_b - start.p_b).norm(),
-            settled: quiet,
-            slack,
-        })
+        Ok(self.read_out(&start.p_b, delta_t, since, 0, quiet, None))
     }
 
     /// Gives up the settler for its world (to go on from the settled state).
