@@ -1,7 +1,9 @@
 //! Speed targets of the analytic core (README, "Performance"):
 //! Approach 2 ≤ 2 µs per pose, Approach 1 (all equilibria, with stability) ≤ 50 µs per pose,
-//! `cableloop solve` over 10,000 poses ≤ 1 s wall, the default `cableloop run` ≤ 1 s.
+//! the drum model within 2× Approach 1, `cableloop solve` over 10,000 poses (both statics
+//! models) ≤ 1 s wall, the default `cableloop run` ≤ 1 s.
 
+use cableloop::model::ContactModel;
 use cableloop::scene::Scene;
 use cableloop::solvers::{approach1, approach2};
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -34,6 +36,15 @@ fn per_pose(c: &mut Criterion) {
             black_box(approach1::solve(&scene.robot, &poses[k], black_box(20.0)).unwrap())
         })
     });
+    c.bench_function("drum_model_all_equilibria_with_stability_per_pose", |b| {
+        b.iter(|| {
+            k = (k + 1) % poses.len();
+            black_box(
+                approach1::solve_with(&scene.robot, ContactModel::Wrap, &poses[k], black_box(20.0))
+                    .unwrap(),
+            )
+        })
+    });
 }
 
 fn cli(c: &mut Criterion) {
@@ -54,14 +65,19 @@ fn cli(c: &mut Criterion) {
     std::fs::write(&pts, text).unwrap();
     let mut g = c.benchmark_group("cli");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
+    // stdout to a file, as a user would (`> poses.jsonl`): read through a pipe by this process
+    // instead, the 111 MB of JSON cost the bench a core of its own.
+    let jsonl = dir.path().join("poses.jsonl");
     g.bench_function("solve_10000_poses_study_delta_t", |b| {
         b.iter(|| {
-            let out = Command::new(exe)
+            let file = std::fs::File::create(&jsonl).unwrap();
+            let status = Command::new(exe)
                 .args(["solve", SCENE, "--points", pts.to_str().unwrap()])
-                .output()
+                .stdout(file)
+                .status()
                 .unwrap();
-            assert!(out.status.code().is_some_and(|c| c == 0 || c == 3));
-            black_box(out.stdout.len())
+            assert!(status.code().is_some_and(|c| c == 0 || c == 3));
+            black_box(std::fs::metadata(&jsonl).unwrap().len())
         })
     });
     g.bench_function("run_default_scene_analytic", |b| {

@@ -20,7 +20,11 @@ fn design(c: &mut Criterion) {
     g.sample_size(20).measurement_time(Duration::from_secs(10));
     let eval = objective_scene(&scene, &opt);
     g.bench_function("objective, one design (61 samples x 5 delta_t + 0)", |b| {
-        b.iter(|| evaluate(&eval, &opt, false).unwrap().violation)
+        b.iter(|| {
+            evaluate(&eval, &opt, cableloop::model::ContactModel::Fixed, false)
+                .unwrap()
+                .violation
+        })
     });
     let checker = Checker::new(&scene.robot, scene.interference.as_ref().unwrap());
     let p = Vector2::new(0.3, 0.8);
@@ -41,7 +45,14 @@ fn design(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(60));
     g.bench_function(
         "optimize, the default [optimize] (about 1,200 evaluations)",
-        |b| b.iter(|| run_optimize(&raw, &scene, &|_| {}).unwrap().trace.len()),
+        |b| {
+            b.iter(|| {
+                run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {})
+                    .unwrap()
+                    .trace
+                    .len()
+            })
+        },
     );
     g.finish();
 }

@@ -24,6 +24,7 @@ fn map(c: &mut Criterion) {
             grid,
             delta_t: vec![20.0],
             approach1,
+            contact: scene.simulation.contact,
         };
         g.bench_function(name, |b| {
             b.iter(|| run_map(&scene.robot, &spec, None, &|| {}).len())

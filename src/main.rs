@@ -5,7 +5,7 @@ use cableloop::report;
 use cableloop::scene::{ContactModel, Scene};
 use cableloop::sim::{Settled, Settler, SimError};
 use cableloop::solvers::{approach1, approach2};
-use cableloop::study::{self, PoseQuery};
+use cableloop::study::{self, Models};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use nalgebra::Vector2;
@@ -32,12 +32,13 @@ struct Cli {
     command: Command,
 }
 
-/// The cable–drum contact model of the simulation (overrides the scene's `simulation.contact`).
+/// The cable–drum contact model (overrides the scene's `simulation.contact`): of the
+/// simulation, and of the statics of `map`, `optimize` and `compensate`.
 #[derive(Clone, Copy, ValueEnum)]
 enum Contact {
     /// The paper's assumption: strands pull at the anchor points B_i.
     Fixed,
-    /// Strands leave the drum tangentially; length = free segment + wrapped arc.
+    /// The physical drum: strands leave it tangentially; length = free segment + wrapped arc.
     Wrap,
 }
 
@@ -130,6 +131,10 @@ enum Command {
         /// Approach 2 only (θn2, θp2): no equilibria, stability or capacity.
         #[arg(long)]
         approach2_only: bool,
+        /// Statics model of Approach 1 and the capacity: the paper's anchors or the drum
+        /// [default: the scene's simulation.contact].
+        #[arg(long, value_enum)]
+        contact: Option<Contact>,
         /// Do not write DIR/map.rrd.
         #[arg(long)]
         no_rrd: bool,
@@ -152,7 +157,8 @@ enum Command {
         /// Output directory [default: out/<scene file stem>].
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
-        /// Cable–drum contact model of the simulation [default: the scene's].
+        /// Cable–drum contact model of the simulation and of Approach 1's commands
+        /// [default: the scene's].
         #[arg(long, value_enum)]
         contact: Option<Contact>,
     },
@@ -179,6 +185,10 @@ enum Command {
         /// Skip the simulation's re-check of the design.
         #[arg(long)]
         no_sim: bool,
+        /// Statics model of the objective (and contact of the re-check): the paper's anchors or
+        /// the drum [default: the scene's simulation.contact].
+        #[arg(long, value_enum)]
+        contact: Option<Contact>,
     },
     /// Solves given positions of P: one JSON object per point and δt on stdout.
     #[command(
@@ -268,7 +278,12 @@ fn main() -> ExitCode {
             out,
             contact,
         } => compensate(&scene, out, contact),
-        Command::Optimize { scene, out, no_sim } => optimize(&scene, out, !no_sim),
+        Command::Optimize {
+            scene,
+            out,
+            no_sim,
+            contact,
+        } => optimize(&scene, out, !no_sim, contact),
         Command::Map {
             scene,
             out,
@@ -276,6 +291,7 @@ fn main() -> ExitCode {
             grid,
             delta_t,
             approach2_only,
+            contact,
             no_rrd,
         } => map(
             &scene,
@@ -285,6 +301,7 @@ fn main() -> ExitCode {
                 grid,
                 delta_t,
                 approach1: !approach2_only,
+                contact,
                 with_rrd: !no_rrd,
             },
         ),
@@ -449,7 +466,8 @@ fn run(
 ) -> Result<u8, Failure> {
     let scene = load(scene_path)?;
     let dir = out_dir(scene_path, out);
-    let study = study::run_path_study(&scene).map_err(bad)?;
+    let study = study::run_path_study(&scene, Models::PAPER).map_err(bad)?;
+    let drum = study::run_path_study(&scene, Models::approach1(ContactModel::Wrap)).map_err(bad)?;
     let sim = if with_sim && scene.mechanism.is_none() {
         eprintln!(
             "cableloop: note: {}; the simulation columns stay out",
@@ -470,8 +488,14 @@ fn run(
         None
     };
     let interference = checker(&scene).map(|k| study::path_interference(&k, &study, sim.as_ref()));
-    let csv = report::results_csv(&scene.robot, &study, sim.as_ref(), interference.as_ref())
-        .map_err(|e| Failure(1, format!("results.csv: {e}")))?;
+    let csv = report::results_csv(
+        &scene.robot,
+        &study,
+        &drum,
+        sim.as_ref(),
+        interference.as_ref(),
+    )
+    .map_err(|e| Failure(1, format!("results.csv: {e}")))?;
     if let Some(i) = &interference {
         warn_interference(i, &study);
     }
@@ -479,6 +503,7 @@ fn run(
         &scene_path.display().to_string(),
         &scene,
         &study,
+        &drum,
         sim.as_ref(),
     );
     let json = serde_json::to_vec_pretty(&summary).map_err(|e| Failure(1, e.to_string()))?;
@@ -491,8 +516,8 @@ fn run(
     ] {
         write_out(&dir, name, bytes)?;
     }
-    let figures =
-        report::write_figures(&dir, &scene, &study, sim.as_ref()).map_err(|e| Failure(1, e))?;
+    let figures = report::write_figures(&dir, &scene, &study, &drum, sim.as_ref())
+        .map_err(|e| Failure(1, e))?;
     let mut written: Vec<String> = ["results.csv", "summary.json", "summary.md"]
         .map(String::from)
         .to_vec();
@@ -506,7 +531,7 @@ fn run(
         {
             let path = dir.join("recording.rrd");
             record(&path, |p| {
-                cableloop::record::write_run_recording(p, &scene, &study, sim.as_ref())
+                cableloop::record::write_run_recording(p, &scene, &study, &drum, sim.as_ref())
             })?;
             written.push("recording.rrd".into());
         }
@@ -564,13 +589,14 @@ fn simulate(
     }
     let dir = out_dir(scene_path, out);
     let progress = Progress::new(1000, "dynamic run");
-    let samples = study::run_dynamic_study(&scene, contact_of(&scene, contact), &|f| {
+    let dynamic = study::run_dynamic_study(&scene, contact_of(&scene, contact), &|f| {
         progress.set((f * 1000.0) as u64)
     })
     .map_err(sim_failure)?;
     progress.finish();
-    let interference = checker(&scene).map(|k| study::dynamic_interference(&k, &samples));
-    let csv = report::dynamic_csv(&scene.robot, &samples, interference.as_deref())
+    let samples = &dynamic.samples;
+    let interference = checker(&scene).map(|k| study::dynamic_interference(&k, samples));
+    let csv = report::dynamic_csv(&scene.robot, &dynamic, interference.as_deref())
         .map_err(|e| Failure(1, format!("dynamic.csv: {e}")))?;
     if let Some(rows) = &interference {
         let hits: Vec<usize> = (0..rows.len()).filter(|&k| !rows[k].is_empty()).collect();
@@ -592,7 +618,7 @@ fn simulate(
         {
             let rrd = dir.join("dynamic.rrd");
             record(&rrd, |p| {
-                cableloop::record::write_dynamic_recording(p, &scene, &samples)
+                cableloop::record::write_dynamic_recording(p, &scene, &dynamic)
             })?;
             eprintln!("cableloop: wrote {}", rrd.display());
         }
@@ -708,12 +734,6 @@ fn solve(
     } else {
         delta_t
     };
-    let queries: Vec<Vec<PoseQuery>> = all
-        .par_iter()
-        .map(|p| study::solve_point(&scene.robot, &Vector2::new(p[0], p[1]), &deltas))
-        .collect::<Result<_, _>>()
-        .map_err(bad)?;
-    let flat: Vec<PoseQuery> = queries.into_iter().flatten().collect();
     let sims = if with_sim {
         Some(solve_sim(
             &scene,
@@ -725,12 +745,58 @@ fn solve(
         None
     };
     let check = checker(&scene);
-    let (text, all_ok) = report::query_lines(&scene.robot, &flat, sims.as_deref(), check.as_ref());
+    // Solved and printed in ordered batches of points, each batch in parallel (both statics
+    // models and the JSON of a point in one task): the output streams out and memory stays
+    // bounded however many points there are.
+    const BATCH: usize = 2048;
+    let drum = Models::approach1(ContactModel::Wrap);
     use std::io::Write;
-    let mut stdout = std::io::stdout().lock();
+    let mut stdout = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout());
+    let mut all_ok = true;
+    let batch = |b: usize, pts: &[[f64; 2]]| -> Result<Vec<(String, bool)>, Failure> {
+        pts.par_iter()
+            .enumerate()
+            .map(|(k, p)| {
+                let p_b = Vector2::new(p[0], p[1]);
+                let queries = study::solve_point(&scene.robot, Models::PAPER, &p_b, &deltas)?;
+                let drums = study::solve_point(&scene.robot, drum, &p_b, &deltas)?;
+                let start = (b * BATCH + k) * deltas.len();
+                let sims = sims.as_deref().map(|s| &s[start..start + deltas.len()]);
+                Ok(report::point_lines(
+                    &scene.robot,
+                    &queries,
+                    &drums,
+                    sims,
+                    check.as_ref(),
+                ))
+            })
+            .collect::<Result<_, cableloop::solvers::ArchitectureError>>()
+            .map_err(bad)
+    };
+    let mut write = |lines: Vec<(String, bool)>| -> Result<(), Failure> {
+        for (text, ok) in lines {
+            all_ok &= ok;
+            stdout
+                .write_all(text.as_bytes())
+                .map_err(|e| Failure(1, format!("stdout: {e}")))?;
+        }
+        Ok(())
+    };
+    // Each batch is written while the next is solved.
+    let mut pending: Option<Vec<(String, bool)>> = None;
+    for (b, pts) in all.chunks(BATCH).enumerate() {
+        let (written, next) = rayon::join(
+            || pending.take().map_or(Ok(()), &mut write),
+            || batch(b, pts),
+        );
+        written?;
+        pending = Some(next?);
+    }
+    if let Some(last) = pending {
+        write(last)?;
+    }
     stdout
-        .write_all(text.as_bytes())
-        .and_then(|_| stdout.flush())
+        .flush()
         .map_err(|e| Failure(1, format!("stdout: {e}")))?;
     Ok(if all_ok { 0 } else { EXIT_SLACK })
 }
@@ -741,6 +807,7 @@ struct MapArgs {
     grid: Option<String>,
     delta_t: Vec<f64>,
     approach1: bool,
+    contact: Option<Contact>,
     with_rrd: bool,
 }
 
@@ -786,6 +853,7 @@ fn map(scene_path: &Path, out: Option<PathBuf>, args: MapArgs) -> Result<u8, Fai
         grid: settings.grid,
         delta_t: settings.delta_t,
         approach1: args.approach1,
+        contact: contact_of(&scene, args.contact),
     };
     let dir = out_dir(scene_path, out);
     let progress = Progress::new(spec.grid[1] as u64, "map");
@@ -797,7 +865,7 @@ fn map(scene_path: &Path, out: Option<PathBuf>, args: MapArgs) -> Result<u8, Fai
     // The CSV (formatting, then a synced write that mostly waits on the disk) and the figures
     // and recording run side by side.
     let (written, pngs) = rayon::join(
-        || report::write_map_csv(&path, &cells).map_err(|e| Failure(1, e)),
+        || report::write_map_csv(&path, &cells, spec.contact).map_err(|e| Failure(1, e)),
         || {
             let layers = report::map_layers(&spec, &cells);
             let pngs = report::write_map_figures(&dir, &scene, &spec, &layers)
@@ -868,7 +936,12 @@ fn compensate(
     Ok(0)
 }
 
-fn optimize(scene_path: &Path, out: Option<PathBuf>, with_sim: bool) -> Result<u8, Failure> {
+fn optimize(
+    scene_path: &Path,
+    out: Option<PathBuf>,
+    with_sim: bool,
+    contact: Option<Contact>,
+) -> Result<u8, Failure> {
     let source = scene_path.display().to_string();
     let text = std::fs::read_to_string(scene_path)
         .map_err(|e| bad(format!("{source}: (file): cannot read: {e}")))?;
@@ -883,15 +956,17 @@ fn optimize(scene_path: &Path, out: Option<PathBuf>, with_sim: bool) -> Result<u
     // Swarm: particles × (iterations + 1); polish: about 2 per iteration.
     let estimate = 1 + opt.particles * (opt.iterations + 1) + 2 * opt.polish_iterations;
     let progress = Progress::new(estimate as u64, "optimising");
-    let result =
-        study::optimize::run_optimize(&raw, &scene, &|n| progress.set(n.min(estimate) as u64))
-            .map_err(|e| Failure(1, e.to_string()))?;
+    let contact = contact_of(&scene, contact);
+    let result = study::optimize::run_optimize(&raw, &scene, contact, &|n| {
+        progress.set(n.min(estimate) as u64)
+    })
+    .map_err(|e| Failure(1, e.to_string()))?;
     progress.finish();
     let checks = if with_sim && scene.mechanism.is_some() {
-        let before =
-            study::optimize::sim_check(&result.before_scene, opt.delta_t).map_err(sim_failure)?;
-        let after =
-            study::optimize::sim_check(&result.after_scene, opt.delta_t).map_err(sim_failure)?;
+        let before = study::optimize::sim_check(&result.before_scene, contact, opt.delta_t)
+            .map_err(sim_failure)?;
+        let after = study::optimize::sim_check(&result.after_scene, contact, opt.delta_t)
+            .map_err(sim_failure)?;
         Some((before, after))
     } else {
         if with_sim {

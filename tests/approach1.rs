@@ -2,7 +2,7 @@
 
 mod common;
 
-use cableloop::model::{Robot, rot_bp, stability, static_residual};
+use cableloop::model::{ContactModel, Robot, rot_bp, stability, static_residual};
 use cableloop::solvers::{angle_diff, approach1, paper_system};
 use nalgebra::{DVector, Vector2};
 use proptest::prelude::*;
@@ -63,7 +63,15 @@ fn residual_below_1e_10_at_every_path_sample() {
                 assert!(!eqs.is_empty());
                 for e in &eqs {
                     assert!(e.residual < 1e-10, "{} at s={} δt={d}", e.residual, s.s);
-                    let r = static_residual(&scene.robot, &s.p_b, e.theta, &e.tensions, d);
+                    let r = static_residual(
+                        &scene.robot,
+                        ContactModel::Fixed,
+                        &s.p_b,
+                        e.theta,
+                        &e.tensions,
+                        d,
+                    )
+                    .unwrap();
                     assert!(r < 1e-10);
                     assert!(balance(&scene.robot, &s.p_b, e.theta, &e.tensions, d) < 1e-10);
                 }
@@ -140,38 +148,12 @@ fn hessian_matches_finite_differences_of_the_potential() {
                 q[0] = p_b.x;
                 q[1] = p_b.y;
                 q[2] = e.theta;
-                let v = |q: &DVector<f64>| stability::potential(robot, q, &rest, &m_fr);
-                // The gradient vanishes at the equilibrium.
-                let hstep = 1e-6;
-                for a in 0..n {
-                    let mut qp = q.clone();
-                    let mut qm = q.clone();
-                    qp[a] += hstep;
-                    qm[a] -= hstep;
-                    let g = (v(&qp) - v(&qm)) / (2.0 * hstep);
-                    assert!(g.abs() < 1e-4, "∂V/∂q{a} = {g}");
-                }
-                let h = stability::hessian(robot, &p_b, e.theta, &e.tensions);
-                let step = 1e-4;
-                for a in 0..n {
-                    for b in 0..n {
-                        let f = |da: f64, db: f64| {
-                            let mut x = q.clone();
-                            x[a] += da;
-                            x[b] += db;
-                            v(&x)
-                        };
-                        let fd = (f(step, step) - f(step, -step) - f(-step, step)
-                            + f(-step, -step))
-                            / (4.0 * step * step);
-                        let scale = h[(a, b)].abs().max(1.0);
-                        assert!(
-                            (fd - h[(a, b)]).abs() < 1e-4 * scale.max(1e3),
-                            "H[{a},{b}] = {} vs FD {fd}",
-                            h[(a, b)]
-                        );
-                    }
-                }
+                let v = |q: &DVector<f64>| {
+                    stability::potential(robot, ContactModel::Fixed, q, &rest, &m_fr).unwrap()
+                };
+                let h = stability::hessian(robot, ContactModel::Fixed, &p_b, e.theta, &e.tensions)
+                    .unwrap();
+                common::assert_stationary_with_hessian(v, &q, &h, &format!("θ = {}", e.theta));
             }
         }
     }
@@ -316,20 +298,8 @@ proptest! {
     #[test]
     fn bracketing_misses_no_root((robot, p_b, d) in random_design()) {
         let eqs = approach1::solve(&robot, &p_b, d).unwrap();
-        let n = 20_000;
-        let mut prev: Option<(f64, f64)> = None;
-        for k in 0..=n {
-            let theta = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * (k as f64 + 0.5) / n as f64;
-            let g = det_moment(&robot, &p_b, theta, d);
-            if let Some((t0, g0)) = prev
-                && g0 * g < 0.0
-            {
-                let mid = 0.5 * (t0 + theta);
-                let near = eqs.iter().any(|e| angle_diff(e.theta, mid).abs() < 1e-3);
-                prop_assert!(near, "root near θ = {mid} missed; found {:?}",
-                    eqs.iter().map(|e| e.theta).collect::<Vec<_>>());
-            }
-            prev = Some((theta, g));
-        }
+        let found: Vec<f64> = eqs.iter().map(|e| e.theta).collect();
+        let missed = common::missed_root(&found, |t| Some(det_moment(&robot, &p_b, t, d)), 20_000);
+        prop_assert!(missed.is_none(), "root near θ = {missed:?} missed; found {found:?}");
     }
 }

@@ -14,18 +14,30 @@ fn capacity_is_where_approach1_goes_slack() {
     let scene = common::cirp2018();
     let robot = &scene.robot;
     for (k, v) in scene.path.via_b.iter().enumerate() {
-        let theta_n = solve_query(robot, v, 0.0)
+        let theta_n = solve_query(robot, cableloop::study::Models::PAPER, v, 0.0)
             .unwrap()
             .natural
             .theta1()
             .unwrap();
-        let cap = loop_capacity(robot, v, theta_n);
+        let cap = loop_capacity(robot, cableloop::model::ContactModel::Fixed, v, theta_n);
         let name = format!("V{}", k + 1);
         let CapacityLimit::Slack(cable) = &cap.limit else {
             panic!("{name}: {cap:?}");
         };
-        let below = solve_query(robot, v, cap.delta_t * 0.995).unwrap();
-        let above = solve_query(robot, v, cap.delta_t * 1.005).unwrap();
+        let below = solve_query(
+            robot,
+            cableloop::study::Models::PAPER,
+            v,
+            cap.delta_t * 0.995,
+        )
+        .unwrap();
+        let above = solve_query(
+            robot,
+            cableloop::study::Models::PAPER,
+            v,
+            cap.delta_t * 1.005,
+        )
+        .unwrap();
         let e = below
             .loaded
             .equilibrium()

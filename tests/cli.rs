@@ -759,3 +759,43 @@ fn interference_is_flagged_by_run_and_solve() {
     let line = &lines(&r)[0];
     assert_eq!(line["interference"], serde_json::json!(["C3×bar"]));
 }
+
+/// The drum model in `solve`'s JSON, and a drum that swallows an exit refused as bad input with
+/// nothing written.
+#[test]
+fn solve_reports_the_drum_model_and_a_bad_drum_is_refused() {
+    let r = cableloop(&["solve", SCENE, "--at", "0,1", "--delta-t", "20"]);
+    assert_eq!(r.status.code(), Some(0));
+    let v = &lines(&r)[0];
+    let w = &v["approach1_wrap"];
+    assert_eq!(w["taut"], true);
+    assert_eq!(w["stable"], true);
+    assert_eq!(w["tensions"].as_array().unwrap().len(), 3);
+    assert!(w["equilibria"].as_array().unwrap().len() >= 2);
+    // The loop still carries δt, and θ is the drum model's, not the paper's.
+    let t = w["tensions"].as_array().unwrap();
+    assert!((t[1].as_f64().unwrap() - t[0].as_f64().unwrap() - 20.0).abs() < 1e-9);
+    let (a1, a1w) = (
+        v["approach1"]["theta_deg"].as_f64().unwrap(),
+        w["theta_deg"].as_f64().unwrap(),
+    );
+    assert!((a1w - a1).abs() > 0.05, "{a1} vs {a1w}");
+    let pw = v["parasitic"]["approach1_wrap_deg"].as_f64().unwrap();
+    let nw = v["natural"]["approach1_wrap_deg"].as_f64().unwrap();
+    assert!((pw - (a1w - nw)).abs() < 1e-9);
+
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("big.toml");
+    let text = std::fs::read_to_string(SCENE)
+        .unwrap()
+        .replacen("anchor = [-0.28, 0.25]", "anchor = [-3.25, 0.25]", 1)
+        .replacen("anchor = [-0.22, 0.25]", "anchor = [2.75, 0.25]", 1)
+        .replacen("drum_radius = 0.03", "drum_radius = 3.0", 1);
+    std::fs::write(&bad, text).unwrap();
+    let out = dir.path().join("never");
+    assert_bad_input(
+        &["run", bad.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        "big.toml: loops[0].drum_radius:",
+    );
+    assert!(!out.exists(), "a bad scene wrote output");
+}

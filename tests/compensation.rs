@@ -37,12 +37,17 @@ fn approach1_compensation_holds_the_end_effector_to_0_01_deg() {
             assert!(e1.abs() < 0.01, "{name} δt {dt}: approach1 EE error {e1}°");
             assert!(*p1 < 1e-6, "{name} δt {dt}: approach1 P error {p1} m");
             let k = scene.path.via_names.iter().position(|n| n == name).unwrap();
-            let theta_m = solve_query(&scene.robot, &scene.path.via_b[k], dt)
-                .unwrap()
-                .loaded
-                .theta1()
-                .unwrap()
-                .to_degrees();
+            let theta_m = solve_query(
+                &scene.robot,
+                cableloop::study::Models::PAPER,
+                &scene.path.via_b[k],
+                dt,
+            )
+            .unwrap()
+            .loaded
+            .theta1()
+            .unwrap()
+            .to_degrees();
             if theta_m.abs() < 1e-3 {
                 // V4 at δt = 0: level, nothing to compensate but the stretch.
                 continue;
@@ -95,4 +100,54 @@ fn a_ramp_is_followed() {
         assert!(m.ee_error.to_degrees().abs() < 0.01, "{r:?}");
         assert!((r.ee_desired.to_degrees() - 90.0 * r.s).abs() < 1e-9);
     }
+}
+
+/// The target for the drum model: in the simulation of the real drum (`wrap`), the
+/// commands computed with the drum model (θ, tensions and strand lengths of the tangent-point
+/// statics) hold the end-effector within 0.001° at every via point and every study δt where
+/// the model has a taut equilibrium (measured ≤ 8.3e-7°, the settling tolerance). The same
+/// commands computed with the paper's fixed anchors leave 0.05° and more at δt ≥ 20 N in the
+/// same simulation (measured 0.19° at 20 N): the test would fail with the wrong model.
+#[test]
+fn drum_model_commands_hold_the_end_effector_in_the_wrap_simulation() {
+    use cableloop::study::run_compensation_with;
+    let mut scene = common::cirp2018();
+    scene.compensate.samples = 2;
+    let deltas = scene.study.delta_t.clone();
+    scene.compensate.delta_t = deltas.clone();
+    let wrap = ContactModel::Wrap;
+    let comp = run_compensation(&scene, wrap, &|| {}).unwrap();
+    let paper = run_compensation_with(&scene, wrap, ContactModel::Fixed, &|| {}).unwrap();
+    let mut worst_paper_20 = 0.0f64;
+    for &dt in &deltas {
+        for (r, f) in comp.rows.iter().zip(&paper.rows) {
+            if r.method != Method::Approach1 || r.delta_t != dt || r.via.is_none() {
+                continue;
+            }
+            let Ok(m) = &r.outcome else {
+                // No taut equilibrium of the drum model here (V7 at 40 N): no command.
+                assert!(dt == 40.0, "{r:?}");
+                continue;
+            };
+            assert!(m.settled && m.slack.is_empty(), "{r:?}");
+            let e = m.ee_error.to_degrees().abs();
+            assert!(e <= 1e-3, "{:?} δt {dt}: drum-model EE error {e}°", r.via);
+            assert!(
+                m.p_error < 1e-6,
+                "{:?} δt {dt}: P error {}",
+                r.via,
+                m.p_error
+            );
+            if dt >= 20.0
+                && let Ok(fm) = &f.outcome
+            {
+                worst_paper_20 = worst_paper_20.max(fm.ee_error.to_degrees().abs());
+            }
+        }
+    }
+    assert!(
+        worst_paper_20 > 0.05,
+        "the paper's model left only {worst_paper_20}° in the wrap simulation"
+    );
+    assert_eq!(Method::Approach1.name(wrap), "approach1_wrap");
 }

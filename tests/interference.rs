@@ -27,7 +27,9 @@ fn the_path_is_free() {
     let scene = common::cirp2018();
     let k = checker(&scene);
     for p in &scene.path.via_b {
-        let q = cableloop::study::solve_query(&scene.robot, p, 20.0).unwrap();
+        let q =
+            cableloop::study::solve_query(&scene.robot, cableloop::study::Models::PAPER, p, 20.0)
+                .unwrap();
         let th = q.loaded.theta1().unwrap();
         assert_eq!(k.check(p, th, 0.0, 0.0), Vec::<String>::new(), "{p:?}");
     }

@@ -16,6 +16,7 @@ fn map_cells_equal_the_pose_solved_alone() {
         grid: [3, 3],
         delta_t: vec![0.0, 20.0, 40.0],
         approach1: true,
+        contact: cableloop::model::ContactModel::Fixed,
     };
     let cells = run_map(&scene.robot, &spec, None, &|| {});
     assert_eq!(cells.len(), 3 * 3 * 3);
@@ -24,13 +25,18 @@ fn map_cells_equal_the_pose_solved_alone() {
         let p = spec.point(ij % 3, ij / 3);
         assert_eq!(c.p_b, p);
         assert_eq!(c.delta_t, spec.delta_t[d]);
-        let q = solve_query(&scene.robot, &p, c.delta_t).unwrap();
+        let q = solve_query(&scene.robot, cableloop::study::Models::PAPER, &p, c.delta_t).unwrap();
         assert_eq!(c.thetan1, q.natural.theta1());
         assert_eq!(c.thetam1, q.loaded.theta1());
         assert_eq!(c.thetam2, q.loaded.theta2());
         assert_eq!(c.taut, q.loaded.equilibrium().is_some());
         assert_eq!(c.equilibria, q.loaded.equilibria.len());
-        let cap = loop_capacity(&scene.robot, &p, q.natural.theta1().unwrap());
+        let cap = loop_capacity(
+            &scene.robot,
+            cableloop::model::ContactModel::Fixed,
+            &p,
+            q.natural.theta1().unwrap(),
+        );
         assert_eq!(c.capacity, Some(cap.delta_t));
         // Taut exactly below the capacity.
         assert_eq!(c.taut, c.delta_t < cap.delta_t, "{c:?}");
@@ -52,10 +58,11 @@ fn approach2_only_map() {
         grid: [3, 3],
         delta_t: vec![20.0],
         approach1: false,
+        contact: cableloop::model::ContactModel::Fixed,
     };
     let cells = run_map(&scene.robot, &spec, None, &|| {});
     for c in &cells {
-        let q = solve_query(&scene.robot, &c.p_b, 20.0).unwrap();
+        let q = solve_query(&scene.robot, cableloop::study::Models::PAPER, &c.p_b, 20.0).unwrap();
         let (a, b) = (
             c.thetap2().unwrap(),
             cableloop::study::parasitic(&q.natural, &q.loaded)
@@ -82,6 +89,7 @@ fn map_cells_carry_the_interference() {
         grid: [3, 5],
         delta_t: vec![20.0],
         approach1: true,
+        contact: cableloop::model::ContactModel::Fixed,
     };
     let cells = run_map(&scene.robot, &spec, Some(&checker), &|| {});
     let mut seen = (false, false);

@@ -22,9 +22,9 @@ fn optimiser_lowers_the_worst_thetap_within_the_constraints() {
     let raw = parse(&text, SCENE).unwrap();
     let scene = Scene::from_file(&raw, SCENE).unwrap();
     let opt = scene.optimize.clone().unwrap();
-    let r = run_optimize(&raw, &scene, &|_| {}).unwrap();
+    let r = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {}).unwrap();
     let worst = |s: &Scene| {
-        let study = run_path_study(s).unwrap();
+        let study = run_path_study(s, cableloop::study::Models::PAPER).unwrap();
         let track = study
             .loaded
             .iter()
@@ -90,8 +90,8 @@ fn a_seed_makes_it_reproducible() {
         );
     let raw = parse(&text, "small").unwrap();
     let scene = Scene::from_file(&raw, "small").unwrap();
-    let a = run_optimize(&raw, &scene, &|_| {}).unwrap();
-    let b = run_optimize(&raw, &scene, &|_| {}).unwrap();
+    let a = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {}).unwrap();
+    let b = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {}).unwrap();
     assert_eq!(a.x_after, b.x_after);
     assert_eq!(a.trace.len(), b.trace.len());
 }
@@ -106,7 +106,7 @@ fn optimized_toml_reads_back() {
         .replace("polish_iterations = 150", "polish_iterations = 0");
     let raw = parse(&text, "s").unwrap();
     let scene = Scene::from_file(&raw, "s").unwrap();
-    let r = run_optimize(&raw, &scene, &|_| {}).unwrap();
+    let r = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {}).unwrap();
     let out = cableloop::report::optimized_toml(&text, "s", &raw, &r).unwrap();
     let back = Scene::from_toml(&out, "optimized.toml").unwrap();
     assert_eq!(back.robot, r.after_scene.robot);
@@ -144,4 +144,31 @@ fn drum_radius_keeps_the_strands_on_the_rim() {
     // Table 1: b_1 = c − (r, 0), b_2 = c + (r, 0).
     assert!((s.robot.cables[0].b_p - (l.c_p - nalgebra::Vector2::new(0.05, 0.0))).norm() < 1e-12);
     assert!((s.robot.cables[1].b_p - (l.c_p + nalgebra::Vector2::new(0.05, 0.0))).norm() < 1e-12);
+}
+
+/// With the drum model (`wrap`) the optimiser minimises the physical θp: on the default bounded
+/// set it falls by at least a quarter (measured 0.410° → 0.297°, factor 1.38), and the
+/// simulation of the real drum — which the objective never runs — confirms it at the via
+/// points: its worst θp falls as much, and equals the drum model's within 1e-4° (measured
+/// ≤ 4e-7°) before and after.
+#[test]
+fn optimiser_with_the_drum_model_lowers_the_physical_thetap() {
+    use cableloop::model::ContactModel;
+    use cableloop::study::optimize::sim_check;
+    let text = std::fs::read_to_string(SCENE).unwrap();
+    let raw = parse(&text, SCENE).unwrap();
+    let scene = Scene::from_file(&raw, SCENE).unwrap();
+    let opt = scene.optimize.clone().unwrap();
+    let r = run_optimize(&raw, &scene, ContactModel::Wrap, &|_| {}).unwrap();
+    assert_eq!(r.contact, ContactModel::Wrap);
+    let before = sim_check(&r.before_scene, ContactModel::Wrap, opt.delta_t).unwrap();
+    let after = sim_check(&r.after_scene, ContactModel::Wrap, opt.delta_t).unwrap();
+    let (wb, wa) = (before.worst().unwrap(), after.worst().unwrap());
+    assert!(wb / wa >= 1.25, "simulated worst θp {wb} → {wa} rad");
+    for c in [&before, &after] {
+        assert!(c.gap().unwrap() < 1e-4_f64.to_radians(), "{c:?}");
+    }
+    let objective = r.after.worst_thetap.unwrap();
+    assert!(r.before.worst_thetap.unwrap() / objective >= 1.25);
+    assert!(r.after.feasible());
 }

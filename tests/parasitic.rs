@@ -10,7 +10,7 @@ use cableloop::study::run_path_study;
 #[test]
 fn parasitic_inclination_grows_with_delta_t_at_every_via_point() {
     let scene = common::cirp2018();
-    let study = run_path_study(&scene).unwrap();
+    let study = run_path_study(&scene, cableloop::study::Models::PAPER).unwrap();
     for v in &study.via {
         let mut prev = (0.0, 0.0);
         for a in &v.loaded {
@@ -47,7 +47,7 @@ fn parasitic_inclination_grows_with_delta_t_at_every_via_point() {
 #[test]
 fn natural_inclinations_of_both_approaches_agree_along_the_path() {
     let scene = common::cirp2018();
-    let study = run_path_study(&scene).unwrap();
+    let study = run_path_study(&scene, cableloop::study::Models::PAPER).unwrap();
     let mut worst: f64 = 0.0;
     for a in &study.natural.answers {
         let d = cableloop::solvers::angle_diff(a.theta1().unwrap(), a.theta2().unwrap());
@@ -62,13 +62,23 @@ fn natural_inclinations_of_both_approaches_agree_along_the_path() {
 #[test]
 fn slack_pose_is_reported_not_answered() {
     let scene = common::cirp2018();
-    let q = cableloop::study::solve_query(&scene.robot, &nalgebra::Vector2::new(1.0, 0.0), 40.0)
-        .unwrap();
+    let q = cableloop::study::solve_query(
+        &scene.robot,
+        cableloop::study::Models::PAPER,
+        &nalgebra::Vector2::new(1.0, 0.0),
+        40.0,
+    )
+    .unwrap();
     assert!(q.loaded.theta1().is_none());
     assert_eq!(q.loaded.slack, vec!["C1".to_string()]);
     // The branch continues on the other side of the limit: 20 N is taut.
-    let q = cableloop::study::solve_query(&scene.robot, &nalgebra::Vector2::new(1.0, 0.0), 20.0)
-        .unwrap();
+    let q = cableloop::study::solve_query(
+        &scene.robot,
+        cableloop::study::Models::PAPER,
+        &nalgebra::Vector2::new(1.0, 0.0),
+        20.0,
+    )
+    .unwrap();
     assert!(q.loaded.theta1().is_some() && q.loaded.slack.is_empty());
 }
 
@@ -77,7 +87,7 @@ fn slack_pose_is_reported_not_answered() {
 #[test]
 fn branches_are_followed_continuously() {
     let scene = common::cirp2018();
-    let study = run_path_study(&scene).unwrap();
+    let study = run_path_study(&scene, cableloop::study::Models::PAPER).unwrap();
     for track in std::iter::once(&study.natural).chain(&study.loaded) {
         let thetas: Vec<f64> = track.answers.iter().filter_map(|a| a.theta1()).collect();
         for w in thetas.windows(2) {

@@ -61,11 +61,16 @@ def main() -> None:
           column(at, "theta1_deg"))
     check("plots/theta/approach2", series(rrd, "/plots/theta/approach2", "path"),
           column(at, "theta2_deg"))
+    check("plots/theta/approach1_wrap", series(rrd, "/plots/theta/approach1_wrap", "path"),
+          column(at, "theta1_wrap_deg"))
     for d in sorted({float(r["delta_t"]) for r in rows} - {0.0}):
         name = ("dt%g" % d).replace(".", "_")
         at_d = [r for r in rows if float(r["delta_t"]) == d]
         check(f"plots/thetap/approach1/{name}",
               series(rrd, f"/plots/thetap/approach1/{name}", "path"), column(at_d, "thetap1_deg"))
+        check(f"plots/thetap/approach1_wrap/{name}",
+              series(rrd, f"/plots/thetap/approach1_wrap/{name}", "path"),
+              column(at_d, "thetap1_wrap_deg"))
     dyn = out / "dynamic.rrd"
     drows = list(csv.DictReader(open(out / "dynamic.csv")))
     logged = series(dyn, "/plots/theta/sim", "sim_time")

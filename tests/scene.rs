@@ -359,3 +359,60 @@ fn compensate_rules_name_their_field() {
     assert_eq!(s.compensate.delta_t, s.study.delta_t);
     assert_eq!(s.compensate.ee_orientation, [0.0, 0.0]);
 }
+
+/// The scene with several replacements made.
+fn edited(pairs: &[(&str, &str)]) -> String {
+    let mut text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml"))
+            .unwrap();
+    for (from, to) in pairs {
+        assert!(text.contains(from), "test setup: `{from}` not in the scene");
+        text = text.replacen(from, to, 1);
+    }
+    text
+}
+
+/// The drum model's two rules. A drum of radius 3 m (anchors on its rim, diametrically
+/// opposite, the first strand still turning it clockwise): with P at V1 = (−1, 0) the drum
+/// centre is at (−1.25, 0.25), 2.86 m from A1 = (−2.03, 3) — inside the drum, so no tangent
+/// line. And an anchor on the line from the drum centre to its exit (at V1, MP level): the
+/// side it is wound on cannot be read.
+#[test]
+fn drum_model_rules_name_their_field() {
+    let big = edited(&[
+        ("anchor = [-0.28, 0.25]", "anchor = [-3.25, 0.25]"),
+        ("anchor = [-0.22, 0.25]", "anchor = [2.75, 0.25]"),
+        ("drum_radius = 0.03", "drum_radius = 3.0"),
+    ]);
+    let msg = error(&big);
+    assert!(
+        msg.contains(
+            "scenes/x.toml: loops[0].drum_radius: 3 m puts the exit of strand `C1` inside the drum"
+        ),
+        "{msg}"
+    );
+    let in_line = edited(&[
+        (
+            "anchor = [-0.28, 0.25]",
+            "anchor = [-0.2581861728355575, 0.27886150679202976]",
+        ),
+        (
+            "anchor = [-0.22, 0.25]",
+            "anchor = [-0.24181382716444247, 0.22113849320797024]",
+        ),
+    ]);
+    let msg = error(&in_line);
+    assert!(
+        msg.contains("cables[0].anchor: the side strand `C1` is wound on cannot be read"),
+        "{msg}"
+    );
+}
+
+/// A scene that does not name its contact model gets the physical one, the drum; the paper's
+/// scene names `fixed`.
+#[test]
+fn the_schema_default_contact_is_the_drum() {
+    use cableloop::scene::ContactModel;
+    assert_eq!(common::other().simulation.contact, ContactModel::Wrap);
+    assert_eq!(common::cirp2018().simulation.contact, ContactModel::Fixed);
+}

@@ -19,7 +19,7 @@ fn settler(scene: &Scene, contact: ContactModel) -> Settler {
 }
 
 fn a1(scene: &Scene, p: &Vector2<f64>, dt: f64) -> PoseQuery {
-    solve_query(&scene.robot, p, dt).unwrap()
+    solve_query(&scene.robot, cableloop::study::Models::PAPER, p, dt).unwrap()
 }
 
 /// The three rapier bodies carry Table 1's totals: m = 12 kg and ^p h = (0, −0.3) m, read back

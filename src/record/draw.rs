@@ -19,6 +19,7 @@ pub(crate) const COM: [u8; 4] = [220, 70, 70, 255];
 pub(crate) const ICR: [u8; 4] = [255, 120, 200, 255];
 pub(crate) const GHOST1: [u8; 4] = [90, 170, 255, 160];
 pub(crate) const GHOST2: [u8; 4] = [255, 150, 60, 160];
+pub(crate) const GHOST_WRAP: [u8; 4] = [80, 220, 140, 160];
 pub(crate) const SLACK: [u8; 4] = [120, 120, 120, 255];
 
 /// Tension colour: blue at 0, through green, to red at `t_max`.

@@ -4,7 +4,7 @@ use super::draw::{self, xy};
 use super::{RecordError, blueprint, save_atomic};
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
-use crate::study::DynamicSample;
+use crate::study::DynamicStudy;
 use rerun::{Color, Points2D, Scalars, SeriesLines};
 use std::path::Path;
 
@@ -12,8 +12,10 @@ use std::path::Path;
 pub fn write_dynamic_recording(
     path: &Path,
     scene: &Scene,
-    samples: &[DynamicSample],
+    dynamic: &DynamicStudy,
 ) -> Result<(), RecordError> {
+    let samples = &dynamic.samples;
+    let model = dynamic.contact.statics_name();
     let robot = &scene.robot;
     let ee_p = scene.mechanism.map(|m| m.end_effector.com_p);
     let t_max = samples
@@ -29,9 +31,12 @@ pub fn write_dynamic_recording(
         series("plots/theta/sim", "θ simulated [°]")?;
         series(
             "plots/theta/approach1_quasi_static",
-            "θm1 at the measured P [°]",
+            &format!("θm1 at the measured P ({model}) [°]"),
         )?;
-        series("plots/theta/approach1_natural", "θn1 at the measured P [°]")?;
+        series(
+            "plots/theta/approach1_natural",
+            &format!("θn1 at the measured P ({model}) [°]"),
+        )?;
         for (i, c) in robot.cables.iter().enumerate() {
             series(
                 &format!("plots/tension/t{}", i + 1),
@@ -41,7 +46,7 @@ pub fn write_dynamic_recording(
         series("plots/tension/delta_t", "δt measured [N]")?;
         series("plots/ee/psi", "ψ measured [°]")?;
         series("plots/ee/psi_cmd", "ψ commanded [°]")?;
-        for d in samples {
+        for d in samples.iter() {
             let r = &d.row;
             let c = &r.config;
             rec.set_duration_secs("sim_time", r.time);

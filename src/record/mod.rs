@@ -7,7 +7,8 @@
 //!   (V1..Vn, labelled) — static;
 //! - `world/mp/{support,drum,end_effector,com,icr}` — the simulated MP (or Approach 1's when
 //!   there is no simulation), `world/cables/<name>` — coloured by tension and labelled with it;
-//! - `world/ghosts/{approach1,approach2}` — the analytic poses' support outlines;
+//! - `world/ghosts/{approach1,approach2,approach1_wrap}` — the analytic poses' support
+//!   outlines (the paper's two approaches and the drum model);
 //! - `plots/...` — scalars on the same timeline.
 //!
 //! Timelines: `path` (the sample index along the path) for `cableloop run`, `sim_time` (seconds

@@ -1,7 +1,7 @@
 //! `DIR/recording.rrd` of `cableloop run`: the path study, one sample per step of the `path`
 //! timeline.
 
-use super::draw::{self, GHOST1, GHOST2, ICR, xy};
+use super::draw::{self, GHOST_WRAP, GHOST1, GHOST2, ICR, xy};
 use super::{RecordError, blueprint, save_atomic};
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
@@ -15,11 +15,13 @@ fn dt_name(d: f64) -> String {
     format!("dt{d}").replace('.', "_")
 }
 
-/// Writes the recording of a path study (and its simulation, when it ran).
+/// Writes the recording of a path study, with the drum model (`drum`) beside the paper's two
+/// approaches (and the simulation, when it ran).
 pub fn write_run_recording(
     path: &Path,
     scene: &Scene,
     study: &PathStudy,
+    drum: &PathStudy,
     sim: Option<&SimStudy>,
 ) -> Result<(), RecordError> {
     let robot = &scene.robot;
@@ -27,6 +29,7 @@ pub fn write_run_recording(
     let shown = study.display_delta_t();
     let j = study.display_track();
     let track = &study.loaded[j];
+    let track_w = &drum.loaded[j];
     let sim_track = sim.map(|s| &s.loaded[j]);
     let t_max = track
         .answers
@@ -44,6 +47,7 @@ pub fn write_run_recording(
         series(rec, "plots/theta/sim", "θ simulated [°]")?;
         series(rec, "plots/theta/approach1", "θ Approach 1 [°]")?;
         series(rec, "plots/theta/approach2", "θ Approach 2 [°]")?;
+        series(rec, "plots/theta/approach1_wrap", "θ drum model (wrap) [°]")?;
         for (i, c) in robot.cables.iter().enumerate() {
             series(
                 rec,
@@ -64,6 +68,11 @@ pub fn write_run_recording(
                 &format!("plots/thetap/approach2/{d}"),
                 &format!("θp2, δt = {} N [°]", t.delta_t),
             )?;
+            series(
+                rec,
+                &format!("plots/thetap/approach1_wrap/{d}"),
+                &format!("θp1 wrap, δt = {} N [°]", t.delta_t),
+            )?;
             if sim.is_some() {
                 series(
                     rec,
@@ -75,8 +84,10 @@ pub fn write_run_recording(
         for k in 0..study.samples.len() {
             rec.set_time_sequence("path", k as i64);
             let a = &track.answers[k];
+            let w = &track_w.answers[k];
             let settled = sim_track.map(|s| &s.samples[k]);
-            // The drawn MP: the simulation's settled pose, else Approach 1's.
+            // The drawn MP: the simulation's settled pose, else Approach 1's; each cable drawn
+            // to where it pulls (B_i, or the tangent point under `wrap`).
             let pose = match settled {
                 Some(r) => Some((r.config.p_b, r.config.theta, r.config.phi, r.config.psi)),
                 None => a.branch_equilibrium().map(|e| (a.p_b, e.theta, 0.0, 0.0)),
@@ -84,13 +95,23 @@ pub fn write_run_recording(
             if let Some((p, theta, phi, psi)) = pose {
                 let s = sketch(robot, ee_p, &p, theta, phi, psi);
                 draw::log_mp(rec, "world/mp", &s)?;
+                let contact = sim.map_or(crate::model::ContactModel::Fixed, |x| x.contact);
+                let rot = crate::model::rot_bp(theta);
                 for (i, c) in robot.cables.iter().enumerate() {
                     let tension = match settled {
                         Some(r) => Some(r.tensions[i]),
                         None => a.equilibrium().map(|e| e.tensions[i]),
                     };
-                    draw::log_cable(rec, &c.name, &c.a_b, &s.anchors[i], tension, t_max)?;
+                    let to = robot
+                        .anchor(contact, i)
+                        .line(&c.a_b, &p, &rot)
+                        .map_or(s.anchors[i], |l| l.at_b);
+                    draw::log_cable(rec, &c.name, &c.a_b, &to, tension, t_max)?;
                 }
+            }
+            if let Some(e) = w.branch_equilibrium() {
+                let s = sketch(robot, ee_p, &w.p_b, e.theta, 0.0, 0.0);
+                draw::log_ghost(rec, "world/ghosts/approach1_wrap", &s, GHOST_WRAP)?;
             }
             if let Some(e) = a.branch_equilibrium() {
                 let s = sketch(robot, ee_p, &a.p_b, e.theta, 0.0, 0.0);
@@ -115,6 +136,10 @@ pub fn write_run_recording(
             };
             scalar("plots/theta/approach1", a.theta1().map(f64::to_degrees))?;
             scalar("plots/theta/approach2", a.theta2().map(f64::to_degrees))?;
+            scalar(
+                "plots/theta/approach1_wrap",
+                w.theta1().map(f64::to_degrees),
+            )?;
             if let Some(r) = settled {
                 scalar(
                     "plots/theta/sim",
@@ -142,6 +167,15 @@ pub fn write_run_recording(
                 scalar(
                     &format!("plots/thetap/approach2/{d}"),
                     p2.map(f64::to_degrees),
+                )?;
+                let pw = drum
+                    .loaded
+                    .iter()
+                    .find(|x| x.delta_t == t.delta_t)
+                    .and_then(|x| parasitic(&drum.natural.answers[k], &x.answers[k]).0);
+                scalar(
+                    &format!("plots/thetap/approach1_wrap/{d}"),
+                    pw.map(f64::to_degrees),
                 )?;
                 if let Some(s) = sim {
                     let (r, n) = (&s.loaded[jj].samples[k], &s.natural.samples[k]);

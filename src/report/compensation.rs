@@ -41,7 +41,7 @@ pub fn compensation_csv(comp: &Compensation, cables: &[String]) -> Result<Vec<u8
             num(Some(r.p_b.x)),
             num(Some(r.p_b.y)),
             num(Some(r.delta_t)),
-            r.method.name().to_string(),
+            r.method.name(comp.contact).to_string(),
             num(m.map(|m| m.ee_error.to_degrees())),
             num(m.map(|m| m.p_error)),
             num(Some(r.ee_desired.to_degrees())),
@@ -123,15 +123,13 @@ pub fn write_compensation_figure(
             &top,
             &format!(
                 "End-effector orientation error in the simulation, δt = {shown} N ({} contact)",
-                match comp.contact {
-                    crate::scene::ContactModel::Fixed => "fixed",
-                    crate::scene::ContactModel::Wrap => "wrap",
-                }
+                comp.contact
             ),
             "|θ + ψ − ψd| [deg]",
             &ee,
             FLOOR_DEG,
             via,
+            comp.contact,
         )?;
         panel(
             &bottom,
@@ -140,6 +138,7 @@ pub fn write_compensation_figure(
             &pe,
             FLOOR_M,
             via,
+            comp.contact,
         )
     })?;
     Ok(path)
@@ -152,6 +151,7 @@ fn panel(
     curves: &[Vec<(f64, f64)>; 3],
     floor: f64,
     via: &[(String, f64)],
+    contact: crate::scene::ContactModel,
 ) -> Result<(), Failure> {
     let hi = curves
         .iter()
@@ -189,7 +189,7 @@ fn panel(
             curves[k].iter().copied(),
             colour.stroke_width(2),
         ))?
-        .label(m.name())
+        .label(m.name(contact))
         .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2)));
     }
     c.configure_series_labels()
@@ -231,7 +231,7 @@ pub fn compensation_table(comp: &Compensation) -> String {
             let ee = |x: &Measured| x.ee_error.to_degrees().abs();
             out.push_str(&format!(
                 "| {d} | {} | {} | {} | {} | {} |\n",
-                m.name(),
+                m.name(comp.contact),
                 fmt(worst(&|_| true, &ee), 2),
                 fmt(worst(&|r| r.via.is_some(), &ee), 2),
                 fmt(worst(&|_| true, &|x| x.p_error), 2),

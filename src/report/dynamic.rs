@@ -3,20 +3,24 @@
 use super::{deg, num};
 use crate::model::Robot;
 use crate::solvers::angle_diff;
-use crate::study::DynamicSample;
+use crate::study::DynamicStudy;
 
 /// Columns `time_s,s,px_cmd,py_cmd,px,py,theta_deg,thetan1_deg,thetam1_deg,thetap_sim_deg,
 /// ee_deg,psi_deg,psi_cmd_deg,phi_deg,gear_error_deg,t1..tn,dt_sim,kinetic_energy,slack`.
 /// θ is the support's orientation; ψ and φ the end-effector's and drum's rotations relative to
 /// it, unwrapped (ψ grows past 360° as the end-effector turns); `ee_deg` = θ + ψ, the
 /// end-effector's orientation in frame b. θ_n1 and θ_m1 are Approach 1 at the *measured* P
-/// (δt = 0 and the run's δt); θp_sim = θ − θ_n1. With the scene's `[interference]` shapes, a
-/// last column `interference` (`none` or the pairs) at the simulated configuration.
+/// (δt = 0 and the run's δt) of the statics model matching the run's contact: the paper's for
+/// `fixed`, the drum model's for `wrap`, whose columns are then `thetan1_wrap_deg` and
+/// `thetam1_wrap_deg`; θp_sim = θ − θ_n1. With the scene's `[interference]` shapes, a last
+/// column `interference` (`none` or the pairs) at the simulated configuration.
 pub fn dynamic_csv(
     robot: &Robot,
-    samples: &[DynamicSample],
+    dynamic: &DynamicStudy,
     interference: Option<&[Vec<String>]>,
 ) -> Result<Vec<u8>, csv::Error> {
+    let samples = &dynamic.samples;
+    let suffix = dynamic.contact.suffix();
     let n = robot.cables.len();
     let mut header: Vec<String> = [
         "time_s",
@@ -37,6 +41,8 @@ pub fn dynamic_csv(
     ]
     .map(String::from)
     .to_vec();
+    header[7] = format!("thetan1{suffix}_deg");
+    header[8] = format!("thetam1{suffix}_deg");
     header.extend((1..=n).map(|i| format!("t{i}")));
     header.extend(["dt_sim", "kinetic_energy", "slack"].map(String::from));
     if interference.is_some() {

@@ -25,8 +25,22 @@ pub(super) fn register_font() {
 
 pub(super) type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
 pub(super) type Failure = Box<dyn std::error::Error>;
-/// δt [N] and θp of Approach 1 and 2 along the path [deg].
-type Curves = (f64, Vec<Option<f64>>, Vec<Option<f64>>);
+/// δt [N] and θp of Approach 1, Approach 2 and the drum model along the path [deg].
+type Curves = (f64, Vec<Option<f64>>, Vec<Option<f64>>, Vec<Option<f64>>);
+
+/// Dash and gap of the drum model's dotted curves [px].
+const DOT: (u32, u32) = (2, 4);
+
+/// A legend sample of a dotted curve: four short dashes along 24 px.
+fn dotted_sample<'a>(
+    x: i32,
+    y: i32,
+    colour: RGBColor,
+) -> impl IntoDynElement<'a, BitMapBackend<'a>, (i32, i32)> {
+    let style = colour.stroke_width(2);
+    let dash = |k: i32| PathElement::new([(6 * k, 0), (6 * k + 3, 0)], style);
+    EmptyElement::at((x, y)) + dash(0) + dash(1) + dash(2) + dash(3)
+}
 
 /// Renders `draw` into `path` through a temporary file beside it.
 pub(super) fn png(
@@ -68,6 +82,7 @@ pub(super) fn series(s: &[f64], v: &[Option<f64>]) -> Vec<(f64, f64)> {
 const C1: RGBColor = RGBColor(31, 119, 180);
 const C2: RGBColor = RGBColor(255, 127, 14);
 const C3: RGBColor = RGBColor(44, 160, 44);
+const C4: RGBColor = RGBColor(148, 103, 189);
 pub(super) const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -141,11 +156,13 @@ pub(super) fn via_marks(
 
 /// Writes `fig4_natural.png`, `fig5_loaded.png`, `fig6_parasitic.png` and `poses.png` into
 /// `dir`; returns their paths. Fig. 5 and the poses are for the study's display δt
-/// ([`PathStudy::display_delta_t`]), as in the recording.
+/// ([`PathStudy::display_delta_t`]), as in the recording. Figs. 5 and 6 draw the drum model
+/// (`drum`) beside the paper's two approaches.
 pub fn write_figures(
     dir: &Path,
     scene: &Scene,
     study: &PathStudy,
+    drum: &PathStudy,
     sim: Option<&SimStudy>,
 ) -> Result<Vec<PathBuf>, String> {
     let shown_delta_t = study.display_delta_t();
@@ -204,6 +221,11 @@ pub fn write_figures(
     let track = &study.loaded[j];
     let m1: Vec<Option<f64>> = track.answers.iter().map(|a| deg(a.theta1())).collect();
     let m2: Vec<Option<f64>> = track.answers.iter().map(|a| deg(a.theta2())).collect();
+    let mw: Vec<Option<f64>> = drum.loaded[j]
+        .answers
+        .iter()
+        .map(|a| deg(a.theta1()))
+        .collect();
     let msim: Vec<Option<f64>> = match sim {
         Some(sm) => sm.loaded[j]
             .samples
@@ -214,7 +236,15 @@ pub fn write_figures(
     };
     let fig5 = dir.join("fig5_loaded.png");
     png(&fig5, |root| {
-        let y = range(m1.iter().chain(&m2).chain(&msim).flatten().copied(), 0.08);
+        let y = range(
+            m1.iter()
+                .chain(&m2)
+                .chain(&mw)
+                .chain(&msim)
+                .flatten()
+                .copied(),
+            0.08,
+        );
         let mut c = ChartBuilder::on(root)
             .caption(
                 format!("Fig. 5 — MP orientation θm along the path, δt = {shown_delta_t} N"),
@@ -232,6 +262,14 @@ pub fn write_figures(
             .draw()?;
         via_marks(&mut c, &via, y)?;
         draw_approaches(&mut c, &s, &m1, &m2, "θm")?;
+        c.draw_series(DashedLineSeries::new(
+            series(&s, &mw),
+            DOT.0,
+            DOT.1,
+            C4.stroke_width(3),
+        ))?
+        .label("θm1 wrap (drum model)")
+        .legend(|(x, y)| dotted_sample(x, y, C4));
         let every: Vec<(f64, f64)> = series(&s, &msim).into_iter().step_by(10).collect();
         if !every.is_empty() {
             c.draw_series(every.iter().map(|p| Circle::new(*p, 4, C3.stroke_width(2))))?
@@ -258,14 +296,26 @@ pub fn write_figures(
                     (deg(p1), deg(p2))
                 })
                 .unzip();
-            (t.delta_t, p1, p2)
+            let pw = drum
+                .loaded
+                .iter()
+                .find(|w| w.delta_t == t.delta_t)
+                .map(|w| {
+                    w.answers
+                        .iter()
+                        .zip(&drum.natural.answers)
+                        .map(|(a, n)| deg(parasitic(n, a).0))
+                        .collect()
+                })
+                .unwrap_or_default();
+            (t.delta_t, p1, p2, pw)
         })
         .collect();
     png(&fig6, |root| {
         // Room below 0 for the legend.
         let top = curves
             .iter()
-            .flat_map(|(_, a, b)| a.iter().chain(b))
+            .flat_map(|(_, a, b, w)| a.iter().chain(b).chain(w))
             .flatten()
             .copied()
             .fold(0.0, f64::max);
@@ -287,7 +337,7 @@ pub fn write_figures(
             .y_label_formatter(&|v| format!("{:.1}", if v.abs() < 1e-9 { 0.0 } else { *v }))
             .draw()?;
         via_marks(&mut c, &via, y.clone())?;
-        for (k, (d, p1, p2)) in curves.iter().enumerate() {
+        for (k, (d, p1, p2, pw)) in curves.iter().enumerate() {
             let color = PALETTE[k % PALETTE.len()];
             c.draw_series(LineSeries::new(series(&s, p1), color.stroke_width(2)))?
                 .label(format!("δt = {d} N, Approach 1"))
@@ -300,6 +350,12 @@ pub fn write_figures(
                 5,
                 color.stroke_width(1),
             ))?;
+            c.draw_series(DashedLineSeries::new(
+                series(&s, pw),
+                DOT.0,
+                DOT.1,
+                color.stroke_width(2),
+            ))?;
         }
         c.draw_series(DashedLineSeries::new(
             [(0.0, y.end), (0.0, y.end)],
@@ -309,6 +365,14 @@ pub fn write_figures(
         ))?
         .label("dashed: Approach 2")
         .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], BLACK.stroke_width(1)));
+        c.draw_series(DashedLineSeries::new(
+            [(0.0, y.end), (0.0, y.end)],
+            DOT.0,
+            DOT.1,
+            BLACK.stroke_width(2),
+        ))?
+        .label("dotted: drum model (Approach 1, wrap)")
+        .legend(|(x, y)| dotted_sample(x, y, BLACK));
         legend(&mut c, 15)?;
         Ok(())
     })?;

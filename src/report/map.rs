@@ -1,6 +1,7 @@
 //! `map.csv` and the map heatmaps (PNG with a colour bar and the path drawn over it).
 
 use super::num;
+use crate::model::ContactModel;
 use crate::scene::Scene;
 use crate::solvers::capacity::CapacityLimit;
 use crate::study::{MapCell, MapSpec};
@@ -13,8 +14,11 @@ use std::path::{Path, PathBuf};
 /// theta2_minus_theta1_deg,capacity,capacity_limit,interference`, one row per grid point and δt
 /// (rows of constant y, x growing, δt innermost). Approach 1's columns are empty in an
 /// Approach 2-only map. `interference` is `none`, or the interfering pairs joined by `;`
-/// (`C3×support;C1×C2`), empty without shapes or without an equilibrium.
-pub fn write_map_csv(path: &Path, cells: &[MapCell]) -> Result<(), String> {
+/// (`C3×support;C1×C2`), empty without shapes or without an equilibrium. Under the drum model
+/// (`contact` = `wrap`) every column computed by Approach 1 carries the suffix `_wrap`
+/// (`thetan1_wrap_deg`, `taut_wrap`, `capacity_wrap`, …), as in `results.csv`, so the file
+/// says which statics model gave it.
+pub fn write_map_csv(path: &Path, cells: &[MapCell], contact: ContactModel) -> Result<(), String> {
     use rayon::prelude::*;
     use std::io::Write;
     let fail = |e: String| format!("{}: {e}", path.display());
@@ -22,25 +26,8 @@ pub fn write_map_csv(path: &Path, cells: &[MapCell]) -> Result<(), String> {
     {
         let mut out = std::io::BufWriter::with_capacity(1 << 20, tmp.as_file());
         let mut w = csv::Writer::from_writer(Vec::new());
-        w.write_record([
-            "x",
-            "y",
-            "delta_t",
-            "thetan1_deg",
-            "thetan2_deg",
-            "thetam1_deg",
-            "thetam2_deg",
-            "thetap1_deg",
-            "thetap2_deg",
-            "taut",
-            "stable",
-            "equilibria",
-            "theta2_minus_theta1_deg",
-            "capacity",
-            "capacity_limit",
-            "interference",
-        ])
-        .map_err(|e| fail(e.to_string()))?;
+        w.write_record(header(contact))
+            .map_err(|e| fail(e.to_string()))?;
         let header = w.into_inner().map_err(|e| fail(e.to_string()))?;
         out.write_all(&header).map_err(|e| fail(e.to_string()))?;
         const CHUNK: usize = 4096;
@@ -57,6 +44,29 @@ pub fn write_map_csv(path: &Path, cells: &[MapCell]) -> Result<(), String> {
         out.flush().map_err(|e| fail(e.to_string()))?;
     }
     super::publish(tmp, path).map_err(|e| fail(e.to_string()))
+}
+
+/// The header of `map.csv` for Approach 1 under `contact`.
+fn header(contact: ContactModel) -> Vec<String> {
+    let w = contact.suffix();
+    vec![
+        "x".into(),
+        "y".into(),
+        "delta_t".into(),
+        format!("thetan1{w}_deg"),
+        "thetan2_deg".into(),
+        format!("thetam1{w}_deg"),
+        "thetam2_deg".into(),
+        format!("thetap1{w}_deg"),
+        "thetap2_deg".into(),
+        format!("taut{w}"),
+        format!("stable{w}"),
+        format!("equilibria{w}"),
+        format!("theta2_minus_theta1{w}_deg"),
+        format!("capacity{w}"),
+        format!("capacity_limit{w}"),
+        format!("interference{w}"),
+    ]
 }
 
 fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
@@ -113,25 +123,30 @@ pub fn map_layers(spec: &MapSpec, cells: &[MapCell]) -> Vec<Layer> {
     let at: Vec<&MapCell> = cells.iter().skip(nd - 1).step_by(nd).collect();
     let deg = |v: Option<f64>| v.map(f64::to_degrees);
     let mut layers = Vec::new();
+    // The drum model says so in every title; the paper's model keeps the paper's names.
+    let (tag, model) = match spec.contact {
+        ContactModel::Fixed => ("", "Approach 1"),
+        ContactModel::Wrap => (" (drum model)", "drum model"),
+    };
     if spec.approach1 {
         let physical = |c: &MapCell, v: Option<f64>| v.filter(|_| c.taut && c.stable);
         layers.push(Layer {
             name: "thetap".into(),
             title: format!(
-                "parasitic inclination θp1, δt = {d} N (grey: no taut stable equilibrium)"
+                "parasitic inclination θp1{tag}, δt = {d} N (grey: no taut stable equilibrium)"
             ),
             unit: "θp1 [°]".into(),
             values: at.iter().map(|c| physical(c, deg(c.thetap1()))).collect(),
         });
         layers.push(Layer {
             name: "capacity".into(),
-            title: "loop capacity: largest δt before a cable goes slack".into(),
+            title: format!("loop capacity{tag}: largest δt before a cable goes slack"),
             unit: "capacity [N]".into(),
             values: at.iter().map(|c| c.capacity).collect(),
         });
         layers.push(Layer {
             name: "a2_error".into(),
-            title: format!("Approach 2 error θm2 − θm1, δt = {d} N"),
+            title: format!("Approach 2 error θm2 − θm1{tag}, δt = {d} N"),
             unit: "θm2 − θm1 [°]".into(),
             values: at
                 .iter()
@@ -140,7 +155,7 @@ pub fn map_layers(spec: &MapSpec, cells: &[MapCell]) -> Vec<Layer> {
         });
         layers.push(Layer {
             name: "equilibria".into(),
-            title: format!("number of equilibria (Approach 1), δt = {d} N"),
+            title: format!("number of equilibria ({model}), δt = {d} N"),
             unit: "equilibria".into(),
             values: at.iter().map(|c| Some(c.equilibria as f64)).collect(),
         });
@@ -148,7 +163,7 @@ pub fn map_layers(spec: &MapSpec, cells: &[MapCell]) -> Vec<Layer> {
             layers.push(Layer {
                 name: "interference".into(),
                 title: format!(
-                    "cable interferences at δt = {d} N: 0 = free (grey: no equilibrium)"
+                    "cable interferences{tag} at δt = {d} N: 0 = free (grey: no equilibrium)"
                 ),
                 unit: "interferences".into(),
                 values: at

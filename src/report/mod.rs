@@ -23,7 +23,7 @@ pub use optimize::{
     optimize_csv, optimize_table, optimize_trace_csv, optimized_toml, write_optimize_figures,
 };
 pub use results::results_csv;
-pub use solve_json::{query_json, query_lines};
+pub use solve_json::{point_lines, query_json};
 pub use summary::{SimPathRow, SimPose, SimSummary, Summary, summary, summary_markdown};
 
 /// A CSV cell: the number in Rust's shortest round-trip form, empty for `None` or a

@@ -24,9 +24,10 @@ pub fn optimized_toml(
     };
     Ok(format!(
         "# Written by `cableloop optimize {source}`: the design fields of [optimize] free set to\n\
-         # the best design found (worst |θp| {} → {} at the design δt, Approach 1).\n{body}",
+         # the best design found (worst |θp| {} → {} at the design δt, {}).\n{body}",
         deg(&result.before),
-        deg(&result.after)
+        deg(&result.after),
+        result.contact.statics_name()
     ))
 }
 
@@ -47,21 +48,22 @@ fn lines(opt: &Optimize, r: &Optimized, sim: Option<(&SimCheck, &SimCheck)>) -> 
         after,
     };
     let (b, a) = (&r.before, &r.after);
+    let model = r.contact.statics_name();
     let mut out = vec![
         line(
-            "worst |θp| (Approach 1)",
+            &format!("worst |θp| ({model})"),
             "deg",
             d(b.worst_thetap),
             d(a.worst_thetap),
         ),
         line(
-            "mean |θp| (Approach 1)",
+            &format!("mean |θp| ({model})"),
             "deg",
             d(b.mean_thetap),
             d(a.mean_thetap),
         ),
         line(
-            "worst |θn| (Approach 1)",
+            &format!("worst |θn| ({model})"),
             "deg",
             d(b.worst_thetan),
             d(a.worst_thetan),
@@ -194,8 +196,9 @@ pub fn write_optimize_figures(
         let mut c = ChartBuilder::on(root)
             .caption(
                 format!(
-                    "Parasitic inclination θp along the path, δt = {} N (Approach 1)",
-                    opt.delta_t
+                    "Parasitic inclination θp along the path, δt = {} N ({})",
+                    opt.delta_t,
+                    r.contact.statics_name()
                 ),
                 (FONT, 20),
             )

@@ -13,6 +13,10 @@ use crate::study::{PathInterference, PathStudy, SimStudy, parasitic};
 /// θ, drum and end-effector at their reference) and, with a simulation, `sim_interference` (at
 /// the settled configuration) say `none` or name the pairs (`C3×support;C1×C2`).
 ///
+/// The drum model (`drum`, Approach 1 with the strands leaving the drum at their tangent
+/// points) follows the paper's columns: `theta1_wrap_deg,thetap1_wrap_deg,t1_wrap..tn_wrap,
+/// taut_wrap,stable_wrap`, empty and `false` in the same way where its branch is not taut.
+///
 /// With a simulation, the columns `theta_sim_deg,thetap_sim_deg,t1_sim..tn_sim,dt_sim,
 /// sim_steps,sim_settled,sim_slack` follow: the settled θ (left empty where the pose did not
 /// settle or a cable went slack), θ_p of the simulation (θ_sim − θ_sim at δt = 0), the
@@ -20,6 +24,7 @@ use crate::study::{PathInterference, PathStudy, SimStudy, parasitic};
 pub fn results_csv(
     robot: &Robot,
     study: &PathStudy,
+    drum: &PathStudy,
     sim: Option<&SimStudy>,
     interference: Option<&PathInterference>,
 ) -> Result<Vec<u8>, csv::Error> {
@@ -40,6 +45,9 @@ pub fn results_csv(
     header.extend((1..=n).map(|i| format!("t{i}")));
     header.extend((1..=n).map(|i| format!("l{i}")));
     header.extend(["taut", "stable", "slack", "equilibria"].map(String::from));
+    header.extend(["theta1_wrap_deg", "thetap1_wrap_deg"].map(String::from));
+    header.extend((1..=n).map(|i| format!("t{i}_wrap")));
+    header.extend(["taut_wrap", "stable_wrap"].map(String::from));
     if sim.is_some() {
         header.extend(["theta_sim_deg", "thetap_sim_deg"].map(String::from));
         header.extend((1..=n).map(|i| format!("t{i}_sim")));
@@ -75,6 +83,17 @@ pub fn results_csv(
             row.push(shown.is_some_and(|e| e.stable).to_string());
             row.push(a.slack.join(";"));
             row.push(a.equilibria.len().to_string());
+            let dw = &drum.loaded[j].answers[k];
+            let we = dw.equilibrium();
+            row.push(num(deg(dw.theta1())));
+            row.push(num(deg(parasitic(&drum.natural.answers[k], dw).0)));
+            row.extend((0..n).map(|i| num(we.map(|e| e.tensions[i]))));
+            row.push(we.is_some().to_string());
+            row.push(
+                dw.branch_equilibrium()
+                    .is_some_and(|e| e.stable)
+                    .to_string(),
+            );
             if let Some(sim) = sim {
                 let r = &sim.loaded[j].samples[k];
                 let n0 = &sim.natural.samples[k];

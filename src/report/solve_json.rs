@@ -45,6 +45,9 @@ struct Approach1Json<'a> {
     slack: &'a [String],
     equilibria: Vec<EquilibriumJson<'a>>,
     cables: Vec<&'a str>,
+    /// Drum model: strands with no tangent line for some orientation at this P.
+    #[serde(skip_serializing_if = "<[String]>::is_empty")]
+    no_tangent: &'a [String],
 }
 
 #[derive(Serialize)]
@@ -59,6 +62,7 @@ struct Approach2Json {
 struct PairJson {
     approach1_deg: Option<f64>,
     approach2_deg: Option<f64>,
+    approach1_wrap_deg: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -66,6 +70,8 @@ struct QueryJson<'a> {
     p: [f64; 2],
     delta_t: f64,
     approach1: Approach1Json<'a>,
+    /// The drum model: Approach 1 with the strands leaving the drum at their tangent points.
+    approach1_wrap: Approach1Json<'a>,
     approach2: Option<Approach2Json>,
     natural: PairJson,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -93,6 +99,7 @@ fn approach1_json<'a>(robot: &'a Robot, a: &'a PoseAnswer) -> Approach1Json<'a> 
         slack: &a.slack,
         equilibria: a.equilibria.iter().map(EquilibriumJson::from).collect(),
         cables: robot.cables.iter().map(|c| c.name.as_str()).collect(),
+        no_tangent: &a.no_tangent,
     }
 }
 
@@ -108,27 +115,32 @@ fn approach2_json(a: &PoseAnswer) -> Option<Approach2Json> {
 fn query<'a>(
     robot: &'a Robot,
     q: &'a PoseQuery,
+    drum: &'a PoseQuery,
     sim: Option<&Settled>,
     checker: Option<&Checker>,
 ) -> QueryJson<'a> {
     let a = &q.loaded;
+    let w = &drum.loaded;
     QueryJson {
         p: [a.p_b.x, a.p_b.y],
         delta_t: a.delta_t,
         approach1: approach1_json(robot, a),
+        approach1_wrap: approach1_json(robot, w),
         approach2: approach2_json(a),
         natural: PairJson {
             approach1_deg: deg(q.natural.theta1()),
             approach2_deg: deg(q.natural.theta2()),
+            approach1_wrap_deg: deg(drum.natural.theta1()),
         },
         parasitic: (a.delta_t != 0.0).then(|| {
             let (p1, p2) = parasitic(&q.natural, a);
             PairJson {
                 approach1_deg: deg(p1),
                 approach2_deg: deg(p2),
+                approach1_wrap_deg: deg(parasitic(&drum.natural, w).0),
             }
         }),
-        sim: sim.map(|r| SimPose::new(r, None, a.theta1())),
+        sim: sim.map(|r| SimPose::new(r, None, a.theta1(), w.theta1())),
         interference: checker.map(|k| a.theta1().map(|th| k.check(&a.p_b, th, 0.0, 0.0))),
         sim_interference: checker.zip(sim).map(|(k, r)| {
             let c = &r.config;
@@ -137,41 +149,38 @@ fn query<'a>(
     }
 }
 
-/// One JSON object for a query (see the README's `cableloop solve`). `parasitic` appears when
-/// δt ≠ 0; `natural` carries θ_n of both approaches. Non-finite numbers become `null`.
+/// One JSON object for a query (see the README's `cableloop solve`): `q` of the paper's
+/// approaches, `drum` of the drum model at the same point and δt. `parasitic` appears when
+/// δt ≠ 0; `natural` carries θ_n of every model. Non-finite numbers become `null`.
 pub fn query_json(
     robot: &Robot,
     q: &PoseQuery,
+    drum: &PoseQuery,
     sim: Option<&Settled>,
     checker: Option<&Checker>,
 ) -> String {
-    serde_json::to_string(&query(robot, q, sim, checker))
+    serde_json::to_string(&query(robot, q, drum, sim, checker))
         .unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
 }
 
-/// Every query as one line of JSON text each (built in parallel), and whether all were taut
-/// and stable (and, with `sims` — one per query — settled with every cable taut).
-pub fn query_lines(
+/// The JSON lines of one point: `queries` (the paper's approaches, one per δt) and `drums`
+/// (the drum model, the same δt), `sims` (one per δt) when the simulation ran; and whether all
+/// were taut and stable in both statics models (and settled with every cable taut).
+pub fn point_lines(
     robot: &Robot,
     queries: &[PoseQuery],
+    drums: &[PoseQuery],
     sims: Option<&[Settled]>,
     checker: Option<&Checker>,
 ) -> (String, bool) {
-    use rayon::prelude::*;
-    let all_ok = queries.iter().all(|q| q.loaded.equilibrium().is_some())
+    let ok = queries.iter().all(|q| q.loaded.equilibrium().is_some())
+        && drums.iter().all(|q| q.loaded.equilibrium().is_some())
         && sims.is_none_or(|s| s.iter().all(Settled::ok));
-    let chunks: Vec<String> = queries
-        .par_chunks(256)
-        .enumerate()
-        .map(|(c, chunk)| {
-            let mut out = String::with_capacity(chunk.len() * 1400);
-            for (k, q) in chunk.iter().enumerate() {
-                let sim = sims.and_then(|s| s.get(c * 256 + k));
-                out.push_str(&query_json(robot, q, sim, checker));
-                out.push('\n');
-            }
-            out
-        })
-        .collect();
-    (chunks.concat(), all_ok)
+    let mut out = String::with_capacity(queries.len() * 2048);
+    for (k, (q, w)) in queries.iter().zip(drums).enumerate() {
+        let sim = sims.and_then(|s| s.get(k));
+        out.push_str(&query_json(robot, q, w, sim, checker));
+        out.push('\n');
+    }
+    (out, ok)
 }

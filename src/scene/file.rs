@@ -5,6 +5,7 @@
 //! [`super::Study`]. Units are SI throughout (m, kg, N, N/m, m/s²); the README's schema table
 //! lists every field with its unit and frame.
 
+pub use crate::model::ContactModel;
 use serde::Deserialize;
 
 /// A whole scene file.
@@ -277,23 +278,13 @@ pub struct MechanismFile {
     pub gear_damping: f64,
 }
 
-/// How a loop strand meets the drum in the simulation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum ContactModel {
-    /// The paper's assumption: the strand pulls at B_i, fixed in the support frame, and its
-    /// length changes by ∓r·φ as the drum turns.
-    #[default]
-    Fixed,
-    /// The strand leaves the drum tangentially at the tangent point of each step; its length
-    /// is the free segment plus the wrapped arc.
-    Wrap,
-}
-
 /// Settings of the rapier2d simulation and of its quasi-static settling.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SimulationFile {
+    /// How loop strands meet the drum: `wrap` (default: the physical drum, strands leaving at
+    /// their tangent points) or `fixed` (the paper's anchor points). The statics-based tools
+    /// (`map`, `optimize`, `compensate`) take the same model by default.
     pub contact: ContactModel,
     /// Time step [s].
     pub timestep: f64,
@@ -315,7 +306,7 @@ pub struct SimulationFile {
 impl Default for SimulationFile {
     fn default() -> Self {
         Self {
-            contact: ContactModel::Fixed,
+            contact: ContactModel::Wrap,
             timestep: 1e-3,
             settle_damping: 10.0,
             settle_kinetic_energy: 1e-12,

@@ -139,6 +139,25 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
                 ),
             );
         }
+        // The drum model needs a tangent line from every exit: an exit inside the drum circle
+        // at a via point (MP level) means the radius is not that of a drum the strand leaves.
+        for (k, v) in raw.path.via.iter().enumerate() {
+            let c_b = Vector2::new(v[0], v[1]) + c_p;
+            for &i in &strands {
+                let d = (cables[i].a_b - c_b).norm();
+                if d <= radius {
+                    return fail(
+                        f("drum_radius"),
+                        format!(
+                            "{radius} m puts the exit of strand `{}` inside the drum ({d} m from \
+                             its centre with P at path.via[{k}] and the MP level): no tangent \
+                             line leaves the drum for it",
+                            cables[i].name
+                        ),
+                    );
+                }
+            }
+        }
         // Eq. (9)–(12) take the loop's moment on the drum as r (t_second − t_first): the first
         // strand must pull the drum clockwise and the second counter-clockwise. Checked with
         // the MP level (θ = 0) at the first via point.
@@ -150,6 +169,21 @@ pub(super) fn validate(raw: &SceneFile) -> Result<Scene, Invalid> {
                 let pull = c.a_b - p_b - c.b_p;
                 let turn = arm.x * pull.y - arm.y * pull.x;
                 let wanted = if side == 0 { -1.0 } else { 1.0 };
+                // The strand is wound on the side its anchor is on; with the anchor, the drum
+                // centre and the exit in line there is no side to read (|sin| of the angle
+                // between the anchor's radius and the pull below 1e-9).
+                if turn.abs() <= 1e-9 * arm.norm() * pull.norm() {
+                    return fail(
+                        format!("cables[{i}].anchor"),
+                        format!(
+                            "the side strand `{}` is wound on cannot be read from its anchor: \
+                             the anchor, the drum centre and the exit are in line (at \
+                             path.via[0] with the MP level); move the anchor round the rim to \
+                             the side the strand leaves the drum",
+                            c.name
+                        ),
+                    );
+                }
                 if turn * wanted <= 0.0 {
                     return fail(
                         f("strands"),

@@ -7,10 +7,12 @@
 //! solve), and the drum's row then says which δt that θ belongs to: δt(θ) = t_second − t_first.
 //! The physical branch is this curve from θ_n (where δt = 0) in the direction where δt grows;
 //! the capacity is δt where the first tension reaches 0 along it, or the curve's maximum if it
-//! turns back first (a fold: beyond it the branch has no equilibrium).
+//! turns back first (a fold: beyond it the branch has no equilibrium). The same holds for
+//! either contact model of the strands: under `wrap` the moment row carries the drum model's
+//! lines of action (see [`crate::model::anchor`]).
 
 use super::ArchitectureError;
-use crate::model::{Robot, external_wrench, wrench_matrix};
+use crate::model::{ContactModel, Robot, external_wrench, wrench_matrix};
 use nalgebra::{Matrix3, Vector2, Vector3};
 
 /// What ends the branch.
@@ -36,8 +38,13 @@ pub struct Capacity {
 }
 
 /// Tensions balancing force and moment at θ, and δt(θ).
-fn balance(robot: &Robot, p_b: &Vector2<f64>, theta: f64) -> Option<(Vector3<f64>, f64)> {
-    let w = wrench_matrix(robot, p_b, theta);
+fn balance(
+    robot: &Robot,
+    contact: ContactModel,
+    p_b: &Vector2<f64>,
+    theta: f64,
+) -> Option<(Vector3<f64>, f64)> {
+    let w = wrench_matrix(robot, contact, p_b, theta)?;
     let we = external_wrench(robot, theta, &[0.0]);
     let m = Matrix3::from_fn(|r, c| w[(r, c)]);
     let t = m.lu().solve(&Vector3::new(-we[0], -we[1], -we[2]))?;
@@ -60,15 +67,21 @@ pub fn check_architecture(robot: &Robot) -> Result<(), ArchitectureError> {
     Ok(())
 }
 
-/// The loop capacity at `p_b`, following the branch from the natural inclination `theta_n`
-/// [rad] (Approach 1's θ at δt = 0).
-pub fn loop_capacity(robot: &Robot, p_b: &Vector2<f64>, theta_n: f64) -> Capacity {
+/// The loop capacity at `p_b` under `contact`, following the branch from the natural
+/// inclination `theta_n` [rad] (the same model's θ at δt = 0).
+pub fn loop_capacity(
+    robot: &Robot,
+    contact: ContactModel,
+    p_b: &Vector2<f64>,
+    theta_n: f64,
+) -> Capacity {
+    let balance = |p: &Vector2<f64>, theta: f64| balance(robot, contact, p, theta);
     let unbounded = |theta: f64, delta_t: f64| Capacity {
         delta_t,
         theta,
         limit: CapacityLimit::Unbounded,
     };
-    let Some((t0, d0)) = balance(robot, p_b, theta_n) else {
+    let Some((t0, d0)) = balance(p_b, theta_n) else {
         return unbounded(theta_n, 0.0);
     };
     if t0.min() <= 0.0 {
@@ -80,10 +93,7 @@ pub fn loop_capacity(robot: &Robot, p_b: &Vector2<f64>, theta_n: f64) -> Capacit
         };
     }
     let eps = 1e-6;
-    let slope = match (
-        balance(robot, p_b, theta_n + eps),
-        balance(robot, p_b, theta_n - eps),
-    ) {
+    let slope = match (balance(p_b, theta_n + eps), balance(p_b, theta_n - eps)) {
         (Some((_, a)), Some((_, b))) => (a - b) / (2.0 * eps),
         _ => return unbounded(theta_n, d0),
     };
@@ -92,7 +102,7 @@ pub fn loop_capacity(robot: &Robot, p_b: &Vector2<f64>, theta_n: f64) -> Capacit
     let mut h = 2e-3;
     while (th_prev - theta_n).abs() < std::f64::consts::FRAC_PI_2 {
         let th = th_prev + dir * h;
-        let Some((t, d)) = balance(robot, p_b, th) else {
+        let Some((t, d)) = balance(p_b, th) else {
             return unbounded(th_prev, d_prev);
         };
         if t.min() <= 0.0 {
@@ -100,12 +110,12 @@ pub fn loop_capacity(robot: &Robot, p_b: &Vector2<f64>, theta_n: f64) -> Capacit
             let (mut a, mut b) = (th_prev, th);
             for _ in 0..60 {
                 let m = 0.5 * (a + b);
-                match balance(robot, p_b, m) {
+                match balance(p_b, m) {
                     Some((tm, _)) if tm.min() > 0.0 => a = m,
                     _ => b = m,
                 }
             }
-            let (ta, da) = balance(robot, p_b, a).unwrap_or((t, d));
+            let (ta, da) = balance(p_b, a).unwrap_or((t, d));
             return Capacity {
                 delta_t: da,
                 theta: a,
@@ -116,7 +126,7 @@ pub fn loop_capacity(robot: &Robot, p_b: &Vector2<f64>, theta_n: f64) -> Capacit
             // Past the maximum of δt(θ): golden-section search on [th_prev − h, th].
             let (mut a, mut b) = (th_prev - dir * h, th);
             let g = 0.5 * (5f64.sqrt() - 1.0);
-            let f = |x: f64| balance(robot, p_b, x).map_or(f64::NEG_INFINITY, |(_, d)| d);
+            let f = |x: f64| balance(p_b, x).map_or(f64::NEG_INFINITY, |(_, d)| d);
             for _ in 0..80 {
                 let (c, e) = (b - g * (b - a), a + g * (b - a));
                 if f(c) > f(e) {

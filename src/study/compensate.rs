@@ -12,7 +12,10 @@
 //!   L_i = ℓ_i(p, θ₂, φ) — Approach 2 gives no tensions, so it has no stretch to correct;
 //! - **approach1**: θ = θ₁ and the tensions t_i of Approach 1, the gear's static deflection
 //!   e = τ_L / k_g under the load torque τ_L, so φ = (ψ_d − θ₁ − e)/n, and each cable's stretch
-//!   taken off: L_i = ℓ_i(p, θ₁, φ) − t_i / k_i.
+//!   taken off: L_i = ℓ_i(p, θ₁, φ) − t_i / k_i. Approach 1's statics model is the contact
+//!   model of the simulation the commands are run in: the paper's fixed anchors, or the drum
+//!   (`approach1_wrap`), whose θ₁, tensions and strand lengths (free segment plus wrapped arc)
+//!   are those of the physical drum.
 //!
 //! Each command is then held in the simulation with no correction until the MP settles, and the
 //! end-effector's orientation error and P's position error are measured. Every run starts from
@@ -20,7 +23,7 @@
 //! end-effector at the naive angles (φ = ψ_d / n, ψ = ψ_d); so the simulation, not the start,
 //! decides where each command puts the MP.
 
-use super::pose::solve_query;
+use super::pose::{Models, solve_query};
 use crate::scene::{ContactModel, Scene};
 use crate::sim::{Config, LoadMoment, Settler, SimError};
 use crate::solvers::angle_diff;
@@ -39,12 +42,14 @@ impl Method {
     /// All three, in the order of the report.
     pub const ALL: [Method; 3] = [Method::Naive, Method::Approach2, Method::Approach1];
 
-    /// Name in compensation.csv.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Self::Naive => "naive",
-            Self::Approach2 => "approach2",
-            Self::Approach1 => "approach1",
+    /// Name in compensation.csv: `naive`, `approach2`, and `approach1` or, with the drum model
+    /// (`contact` = `wrap`), `approach1_wrap`.
+    pub fn name(&self, contact: ContactModel) -> &'static str {
+        match (self, contact) {
+            (Self::Naive, _) => "naive",
+            (Self::Approach2, _) => "approach2",
+            (Self::Approach1, ContactModel::Fixed) => "approach1",
+            (Self::Approach1, ContactModel::Wrap) => "approach1_wrap",
         }
     }
 }
@@ -89,12 +94,15 @@ pub struct CompensationRow {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Compensation {
     pub rows: Vec<CompensationRow>,
+    /// The simulation's contact model, and the statics model of the `approach1` method.
     pub contact: ContactModel,
 }
 
-/// Computes one method's commands and the configuration it predicts.
+/// Computes one method's commands and the configuration it predicts; Approach 1 under the
+/// contact model `contact` (the simulation's).
 fn command(
     scene: &Scene,
+    contact: ContactModel,
     settler: &Settler,
     p_b: &Vector2<f64>,
     delta_t: f64,
@@ -120,7 +128,8 @@ fn command(
     if method == Method::Naive {
         return Ok(rigid(0.0));
     }
-    let query = solve_query(&scene.robot, p_b, delta_t).map_err(|e| e.to_string())?;
+    let query = solve_query(&scene.robot, Models::with_approach2(contact), p_b, delta_t)
+        .map_err(|e| e.to_string())?;
     let loaded = &query.loaded;
     let why = || {
         if loaded.slack.is_empty() {
@@ -159,11 +168,24 @@ fn command(
 }
 
 /// Runs the compensation study of the scene's `[compensate]` section: every sample, every
-/// load, every method, each command settled in the simulation. `progress` is called once per
-/// row (from any thread).
+/// load, every method, each command settled in the simulation under `contact`, Approach 1's
+/// commands computed with the same contact model. `progress` is called once per row (from any
+/// thread).
 pub fn run_compensation(
     scene: &Scene,
     contact: ContactModel,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Compensation, SimError> {
+    run_compensation_with(scene, contact, contact, progress)
+}
+
+/// [`run_compensation`] with Approach 1's commands computed under `statics` while the
+/// simulation runs under `contact` (to measure what the wrong model costs: the paper's anchors
+/// in a simulation of the real drum). The report names the methods by `contact`.
+pub fn run_compensation_with(
+    scene: &Scene,
+    contact: ContactModel,
+    statics: ContactModel,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Compensation, SimError> {
     let mech = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
@@ -196,7 +218,7 @@ pub fn run_compensation(
             let mut rows = Vec::with_capacity(stops.len());
             for (s, p_b, via) in &stops {
                 let ee_desired = settings.ee_at(*s);
-                let cmd = command(scene, &settler, p_b, delta_t, ee_desired, method);
+                let cmd = command(scene, statics, &settler, p_b, delta_t, ee_desired, method);
                 let (rest_lengths, outcome) = match cmd {
                     Ok((rest, _predicted)) => {
                         let n = mech.gear_ratio;

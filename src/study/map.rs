@@ -2,9 +2,9 @@
 //! physical branch is taut and stable, how many equilibria there are, Approach 2's error and
 //! the loop capacity, and where the cables interfere with the MP's parts or each other.
 
-use super::pose::solve_point;
-use crate::model::Robot;
+use super::pose::{Models, solve_point};
 use crate::model::interference::Checker;
+use crate::model::{ContactModel, Robot};
 use crate::solvers::capacity::{CapacityLimit, loop_capacity};
 use crate::solvers::{angle_diff, approach2};
 use nalgebra::Vector2;
@@ -21,6 +21,8 @@ pub struct MapSpec {
     pub delta_t: Vec<f64>,
     /// Approach 1 (equilibria, stability, capacity) as well as Approach 2.
     pub approach1: bool,
+    /// Approach 1's statics model (and the capacity's): the paper's anchors or the drum.
+    pub contact: ContactModel,
 }
 
 /// The interference checker a map uses (`None`: the scene has no `[interference]`).
@@ -80,11 +82,12 @@ impl MapCell {
 
 fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64>) -> Vec<MapCell> {
     if spec.approach1 {
-        let queries = solve_point(robot, &p_b, &spec.delta_t).unwrap_or_default();
+        let models = Models::with_approach2(spec.contact);
+        let queries = solve_point(robot, models, &p_b, &spec.delta_t).unwrap_or_default();
         let natural = queries.first().map(|q| &q.natural);
         let cap = natural
             .and_then(|n| n.theta1())
-            .map(|tn| loop_capacity(robot, &p_b, tn));
+            .map(|tn| loop_capacity(robot, spec.contact, &p_b, tn));
         queries
             .iter()
             .map(|q| {
@@ -102,8 +105,8 @@ fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64
                     capacity: cap.as_ref().map(|c| c.delta_t),
                     capacity_limit: cap.as_ref().map(|c| c.limit.clone()),
                     interference: checker
-                        .zip(q.loaded.theta1())
-                        .map(|(k, th)| k.check(&p_b, th, 0.0, 0.0)),
+                        .zip(e)
+                        .map(|(k, e)| k.check(&p_b, e.theta, 0.0, 0.0)),
                 }
             })
             .collect()

@@ -10,12 +10,16 @@ pub mod path;
 pub mod pose;
 pub mod sim_path;
 
-pub use compensate::{Compensation, CompensationRow, Method, compensation_rows, run_compensation};
-pub use dynamic::{DynamicSample, run_dynamic_study};
+pub use compensate::{
+    Compensation, CompensationRow, Method, compensation_rows, run_compensation,
+    run_compensation_with,
+};
+pub use dynamic::{DynamicSample, DynamicStudy, run_dynamic_study};
 pub use interference::{PathInterference, dynamic_interference, path_interference};
 pub use map::{MapCell, MapSpec, run_map};
 pub use path::{PathStudy, Track, ViaResult, run_path_study};
 pub use pose::{
-    PoseAnswer, PoseQuery, RawPose, parasitic, solve_point, solve_pose, solve_query, solve_raw,
+    Models, PoseAnswer, PoseQuery, RawPose, parasitic, solve_point, solve_pose, solve_query,
+    solve_raw,
 };
 pub use sim_path::{SimStudy, SimTrack, run_sim_study, sim_study_poses};

@@ -1,7 +1,8 @@
 //! Design optimisation (the paper's Sec. 8 future work): the free parameters of the scene's
 //! `[optimize]` section chosen to minimise the worst parasitic inclination along the path.
 //!
-//! **Objective** (Approach 1 on `optimize.samples` path samples): the worst |θp| at the design
+//! **Objective** (Approach 1 on `optimize.samples` path samples, under the contact model asked
+//! for — the drum model by default, so that the physical θp is minimised): the worst |θp| at the design
 //! δt, in degrees, plus a penalty of 1 (degree) per newton of constraint violation. The
 //! constraints: at every sample and for δt = 0 and every study δt, the followed branch is taut
 //! and stable with every tension ≥ `tension_margin`; and, with `max_natural_inclination`, the
@@ -18,7 +19,8 @@
 //! plus a penalty for leaving them.
 
 use super::path::run_path_study;
-use super::pose::parasitic;
+use super::pose::{Models, parasitic};
+use crate::model::ContactModel;
 use crate::model::interference::Checker;
 use crate::scene::design::{apply, bounds, design_vector};
 use crate::scene::{Optimize, Scene, SceneFile};
@@ -90,10 +92,15 @@ pub fn objective_scene(scene: &Scene, opt: &Optimize) -> Scene {
     s
 }
 
-/// Evaluates a design (`scene` as [`objective_scene`] made it); `with_capacity` adds the loop
-/// capacity along the path (for the report, not the objective).
-pub fn evaluate(scene: &Scene, opt: &Optimize, with_capacity: bool) -> Option<DesignMetrics> {
-    let study = run_path_study(scene).ok()?;
+/// Evaluates a design (`scene` as [`objective_scene`] made it) with Approach 1 under `contact`;
+/// `with_capacity` adds the loop capacity along the path (for the report, not the objective).
+pub fn evaluate(
+    scene: &Scene,
+    opt: &Optimize,
+    contact: ContactModel,
+    with_capacity: bool,
+) -> Option<DesignMetrics> {
+    let study = run_path_study(scene, Models::approach1(contact)).ok()?;
     let design = study.loaded.iter().position(|t| t.delta_t == opt.delta_t)?;
     let thetap: Vec<Option<f64>> = study
         .natural
@@ -150,7 +157,7 @@ pub fn evaluate(scene: &Scene, opt: &Optimize, with_capacity: bool) -> Option<De
             .iter()
             .map(|n| {
                 n.theta1()
-                    .map(|th| capacity::loop_capacity(&scene.robot, &n.p_b, th).delta_t)
+                    .map(|th| capacity::loop_capacity(&scene.robot, contact, &n.p_b, th).delta_t)
             })
             .collect::<Option<Vec<_>>>()
             .map(|v| v.into_iter().fold(f64::INFINITY, f64::min))
@@ -200,6 +207,8 @@ pub struct TraceRow {
 /// Everything `cableloop optimize` reports.
 #[derive(Debug, Clone)]
 pub struct Optimized {
+    /// The statics model the objective used.
+    pub contact: ContactModel,
     /// The design vectors (free coordinates only, in `[optimize] free` order).
     pub x_before: Vec<f64>,
     pub x_after: Vec<f64>,
@@ -235,6 +244,7 @@ pub enum OptimizeError {
 struct Objective<'a> {
     raw: &'a SceneFile,
     opt: &'a Optimize,
+    contact: ContactModel,
     lower: Vec<f64>,
     upper: Vec<f64>,
     stage: Mutex<Stage>,
@@ -249,7 +259,13 @@ impl Objective<'_> {
         let Ok(scene) = Scene::from_file(&file, "(design)") else {
             return REFUSED;
         };
-        evaluate(&objective_scene(&scene, self.opt), self.opt, false).map_or(REFUSED, |m| m.cost())
+        evaluate(
+            &objective_scene(&scene, self.opt),
+            self.opt,
+            self.contact,
+            false,
+        )
+        .map_or(REFUSED, |m| m.cost())
     }
 
     fn record(&self, cost: f64) {
@@ -299,11 +315,13 @@ impl Objective<'_> {
     }
 }
 
-/// Runs the optimisation of the scene's `[optimize]` section. `raw` is the parsed scene file
-/// `scene` was validated from. `progress` gets the number of evaluations done so far (from any thread).
+/// Runs the optimisation of the scene's `[optimize]` section with Approach 1 under `contact`.
+/// `raw` is the parsed scene file `scene` was validated from. `progress` gets the number of
+/// evaluations done so far (from any thread).
 pub fn run_optimize(
     raw: &SceneFile,
     scene: &Scene,
+    contact: ContactModel,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Optimized, OptimizeError> {
     let opt = scene.optimize.as_ref().ok_or(OptimizeError::NoSection)?;
@@ -312,6 +330,7 @@ pub fn run_optimize(
     let objective = Objective {
         raw,
         opt,
+        contact,
         lower: lower.clone(),
         upper: upper.clone(),
         stage: Mutex::new(Stage::Swarm),
@@ -370,9 +389,10 @@ pub fn run_optimize(
     let file_after = apply(raw, opt, &x_after);
     let after_scene = Scene::from_file(&file_after, "(optimised design)")
         .map_err(|e| OptimizeError::Solver(format!("the best design is refused: {e}")))?;
-    let before = evaluate(&objective_scene(scene, opt), opt, true).ok_or(OptimizeError::Start)?;
-    let after =
-        evaluate(&objective_scene(&after_scene, opt), opt, true).ok_or(OptimizeError::Start)?;
+    let before =
+        evaluate(&objective_scene(scene, opt), opt, contact, true).ok_or(OptimizeError::Start)?;
+    let after = evaluate(&objective_scene(&after_scene, opt), opt, contact, true)
+        .ok_or(OptimizeError::Start)?;
     if !after.feasible() {
         return Err(OptimizeError::Infeasible {
             infeasible: after.infeasible,
@@ -384,6 +404,7 @@ pub fn run_optimize(
         .into_inner()
         .unwrap_or_else(|e| e.into_inner());
     Ok(Optimized {
+        contact,
         x_before,
         x_after,
         file_after,
@@ -423,11 +444,10 @@ impl SimCheck {
     }
 }
 
-/// Settles every via point of `scene` at δt = 0 and at `delta_t` in the simulation (the scene's
-/// contact model) and compares θp with Approach 1.
-pub fn sim_check(scene: &Scene, delta_t: f64) -> Result<SimCheck, SimError> {
+/// Settles every via point of `scene` at δt = 0 and at `delta_t` in the simulation under
+/// `contact` and compares θp with Approach 1 of the same contact model.
+pub fn sim_check(scene: &Scene, contact: ContactModel, delta_t: f64) -> Result<SimCheck, SimError> {
     let mech = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
-    let contact = scene.simulation.contact;
     let mut natural = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
     let mut loaded = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
     let mut via = Vec::with_capacity(scene.path.via_b.len());
@@ -436,7 +456,8 @@ pub fn sim_check(scene: &Scene, delta_t: f64) -> Result<SimCheck, SimError> {
         let m = loaded.settle(p_b, delta_t)?;
         let sim =
             (n.ok() && m.ok()).then(|| crate::solvers::angle_diff(m.config.theta, n.config.theta));
-        let q = super::pose::solve_query(&scene.robot, p_b, delta_t).ok();
+        let q =
+            super::pose::solve_query(&scene.robot, Models::approach1(contact), p_b, delta_t).ok();
         let a1 = q.and_then(|q| parasitic(&q.natural, &q.loaded).0);
         via.push((name.clone(), sim, a1));
     }

@@ -1,7 +1,9 @@
-//! The scene's study: every path sample for every δt, each branch followed continuously.
+//! The scene's study: every path sample for every δt, each branch followed continuously, for
+//! one statics model of Approach 1 (`cableloop run` makes two: the paper's, with Approach 2,
+//! and the drum model).
 
-use super::pose::{PoseAnswer, RawPose, solve_pose, solve_raw};
-use crate::model::PathSample;
+use super::pose::{Models, PoseAnswer, RawPose, solve_pose, solve_raw};
+use crate::model::{ContactModel, PathSample};
 use crate::scene::Scene;
 use crate::solvers::ArchitectureError;
 use rayon::prelude::*;
@@ -26,9 +28,11 @@ pub struct ViaResult {
     pub loaded: Vec<PoseAnswer>,
 }
 
-/// Everything `cableloop run` computes analytically.
+/// The path study of one statics model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathStudy {
+    /// Approach 1's statics model.
+    pub contact: ContactModel,
     pub samples: Vec<PathSample>,
     /// δt = 0, the natural inclination θ_n.
     pub natural: Track,
@@ -54,6 +58,7 @@ fn follow(scene: &Scene, raw: &[RawPose], col: usize, natural: Option<&Track>) -
         }
         let a = PoseAnswer::select(
             &scene.robot,
+            r.contact,
             r.p_b,
             delta_t,
             r.equilibria[col].clone(),
@@ -78,15 +83,16 @@ fn nearest_sample(samples: &[PathSample], s: f64) -> usize {
         .unwrap_or(0)
 }
 
-/// Runs the scene's study: δt = 0 and every study δt along the path, and every via point.
-/// The solves run in parallel over the samples; the branches are then followed in order.
-pub fn run_path_study(scene: &Scene) -> Result<PathStudy, ArchitectureError> {
+/// Runs the scene's study with `models`: δt = 0 and every study δt along the path, and every
+/// via point. The solves run in parallel over the samples; the branches are then followed in
+/// order.
+pub fn run_path_study(scene: &Scene, models: Models) -> Result<PathStudy, ArchitectureError> {
     let samples = scene.path.sample();
     let mut deltas = vec![0.0];
     deltas.extend(scene.study.delta_t.iter().copied());
     let raw = samples
         .par_iter()
-        .map(|s| solve_raw(&scene.robot, &s.p_b, &deltas))
+        .map(|s| solve_raw(&scene.robot, models, &s.p_b, &deltas))
         .collect::<Result<Vec<_>, _>>()?;
     let natural = follow(scene, &raw, 0, None);
     let loaded: Vec<Track> = (1..deltas.len())
@@ -107,11 +113,18 @@ pub fn run_path_study(scene: &Scene) -> Result<PathStudy, ArchitectureError> {
             (a.theta1().unwrap_or(fallback), a.theta2())
         };
         let (r1, r2) = pick(&natural, 0.0);
-        let nat = solve_pose(&scene.robot, p_b, 0.0, r1, r2)?;
+        let nat = solve_pose(&scene.robot, models, p_b, 0.0, r1, r2)?;
         let mut per_dt = Vec::with_capacity(loaded.len());
         for track in &loaded {
             let (r1, r2) = pick(track, nat.theta1().unwrap_or(0.0));
-            per_dt.push(solve_pose(&scene.robot, p_b, track.delta_t, r1, r2)?);
+            per_dt.push(solve_pose(
+                &scene.robot,
+                models,
+                p_b,
+                track.delta_t,
+                r1,
+                r2,
+            )?);
         }
         via.push(ViaResult {
             name: scene.path.via_names[k].clone(),
@@ -121,6 +134,7 @@ pub fn run_path_study(scene: &Scene) -> Result<PathStudy, ArchitectureError> {
         });
     }
     Ok(PathStudy {
+        contact: models.contact,
         samples,
         natural,
         loaded,

@@ -1,17 +1,24 @@
-//! One pose: every equilibrium (Approach 1), every root (Approach 2), and the physical branch.
+//! One pose: every equilibrium (Approach 1, with fixed anchors or on the drum), every root
+//! (Approach 2), and the physical branch.
 
-use crate::model::Robot;
+use crate::model::{ContactModel, Robot};
 use crate::solvers::approach1::{self, Equilibrium};
 use crate::solvers::{ArchitectureError, angle_diff, approach2, branch};
 use nalgebra::Vector2;
 
-/// Both approaches at one position of P and one δt, with the branch chosen.
+/// Approach 1 (under one contact model) and Approach 2 at one position of P and one δt, with
+/// the branch chosen.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PoseAnswer {
     /// Position of P, frame b [m].
     pub p_b: Vector2<f64>,
     /// Loop tension difference [N].
     pub delta_t: f64,
+    /// The statics model of `equilibria`: the paper's fixed anchors, or the drum (`wrap`).
+    pub contact: ContactModel,
+    /// Strands with no tangent line for some orientation at this P (drum model only; see
+    /// [`Robot::no_tangent`]): the model has no equilibrium at those orientations.
+    pub no_tangent: Vec<String>,
     /// Every equilibrium of Approach 1, sorted by θ.
     pub equilibria: Vec<Equilibrium>,
     /// Index in `equilibria` of the physical (taut, stable) one on the followed branch.
@@ -62,25 +69,68 @@ impl PoseAnswer {
 pub struct RawPose {
     pub p_b: Vector2<f64>,
     pub deltas: Vec<f64>,
+    /// The statics model of `equilibria`.
+    pub contact: ContactModel,
     /// Approach 1's equilibria, one list per δt.
     pub equilibria: Vec<Vec<Equilibrium>>,
-    /// Approach 2's roots, one per δt; `None` when the robot is not one Approach 2 handles.
+    /// Approach 2's roots, one per δt; `None` when the robot is not one Approach 2 handles or
+    /// it was not asked for.
     pub approach2: Vec<Option<approach2::Solution>>,
 }
 
-/// Solves one position for every δt in `deltas` with both approaches.
+/// Which answers to compute at a pose.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Models {
+    /// The statics model of Approach 1.
+    pub contact: ContactModel,
+    /// Approach 2 as well (it does not depend on the contact model).
+    pub approach2: bool,
+}
+
+impl Models {
+    /// The paper's two approaches: Approach 1 with fixed anchors and Approach 2.
+    pub const PAPER: Models = Models {
+        contact: ContactModel::Fixed,
+        approach2: true,
+    };
+
+    /// Approach 1 under `contact`, with Approach 2 beside it.
+    pub fn with_approach2(contact: ContactModel) -> Self {
+        Self {
+            contact,
+            approach2: true,
+        }
+    }
+
+    /// Approach 1 under `contact` alone.
+    pub fn approach1(contact: ContactModel) -> Self {
+        Self {
+            contact,
+            approach2: false,
+        }
+    }
+}
+
+/// Solves one position for every δt in `deltas` with the models asked for.
 pub fn solve_raw(
     robot: &Robot,
+    models: Models,
     p_b: &Vector2<f64>,
     deltas: &[f64],
 ) -> Result<RawPose, ArchitectureError> {
     Ok(RawPose {
         p_b: *p_b,
         deltas: deltas.to_vec(),
-        equilibria: approach1::solve_many(robot, p_b, deltas)?,
+        contact: models.contact,
+        equilibria: approach1::solve_many_with(robot, models.contact, p_b, deltas)?,
         approach2: deltas
             .iter()
-            .map(|&d| approach2::solve(robot, p_b, d).ok())
+            .map(|&d| {
+                models
+                    .approach2
+                    .then(|| approach2::solve(robot, p_b, d).ok())
+                    .flatten()
+            })
             .collect(),
     })
 }
@@ -89,8 +139,10 @@ impl PoseAnswer {
     /// Chooses the branch. `reference1` picks Approach 1's physical equilibrium (the nearest);
     /// Approach 2's root is the one nearest to Approach 1's θ, or to `reference2` (else
     /// `reference1`) where Approach 1 has no physical equilibrium.
+    #[allow(clippy::too_many_arguments)]
     pub fn select(
         robot: &Robot,
+        contact: ContactModel,
         p_b: Vector2<f64>,
         delta_t: f64,
         equilibria: Vec<Equilibrium>,
@@ -110,9 +162,16 @@ impl PoseAnswer {
             .unwrap_or_default();
         let target2 = chosen.map(|e| e.theta).or(reference2).unwrap_or(reference1);
         let root2 = approach2.as_ref().and_then(|sol| sol.nearest(target2));
+        let no_tangent = robot
+            .no_tangent(contact, &p_b)
+            .into_iter()
+            .map(|i| robot.cables[i].name.clone())
+            .collect();
         Self {
             p_b,
             delta_t,
+            contact,
+            no_tangent,
             equilibria,
             physical,
             would_be,
@@ -126,14 +185,16 @@ impl PoseAnswer {
 /// Solves one pose and chooses the branch (see [`PoseAnswer::select`]).
 pub fn solve_pose(
     robot: &Robot,
+    models: Models,
     p_b: &Vector2<f64>,
     delta_t: f64,
     reference1: f64,
     reference2: Option<f64>,
 ) -> Result<PoseAnswer, ArchitectureError> {
-    let mut raw = solve_raw(robot, p_b, &[delta_t])?;
+    let mut raw = solve_raw(robot, models, p_b, &[delta_t])?;
     Ok(PoseAnswer::select(
         robot,
+        models.contact,
         *p_b,
         delta_t,
         raw.equilibria.pop().unwrap_or_default(),
@@ -163,16 +224,18 @@ pub struct PoseQuery {
 /// branch nearest that θ_n): one query per δt, in order.
 pub fn solve_point(
     robot: &Robot,
+    models: Models,
     p_b: &Vector2<f64>,
     deltas: &[f64],
 ) -> Result<Vec<PoseQuery>, ArchitectureError> {
     let mut all = vec![0.0];
     all.extend_from_slice(deltas);
-    let raw = solve_raw(robot, p_b, &all)?;
+    let raw = solve_raw(robot, models, p_b, &all)?;
     let mut eqs = raw.equilibria.into_iter();
     let mut a2s = raw.approach2.into_iter();
     let natural = PoseAnswer::select(
         robot,
+        models.contact,
         *p_b,
         0.0,
         eqs.next().unwrap_or_default(),
@@ -188,7 +251,7 @@ pub fn solve_point(
             let loaded = if d == 0.0 {
                 natural.clone()
             } else {
-                PoseAnswer::select(robot, *p_b, d, e, a2, r1, r2)
+                PoseAnswer::select(robot, models.contact, *p_b, d, e, a2, r1, r2)
             };
             PoseQuery {
                 natural: natural.clone(),
@@ -201,9 +264,10 @@ pub fn solve_point(
 /// [`solve_point`] for one δt.
 pub fn solve_query(
     robot: &Robot,
+    models: Models,
     p_b: &Vector2<f64>,
     delta_t: f64,
 ) -> Result<PoseQuery, ArchitectureError> {
-    let mut q = solve_point(robot, p_b, &[delta_t])?;
+    let mut q = solve_point(robot, models, p_b, &[delta_t])?;
     Ok(q.remove(0))
 }

@@ -50,3 +50,70 @@ delta_t = [0.0, 3.0, 12.0]
 pub fn other() -> Scene {
     Scene::from_toml(OTHER_ROBOT, "other.toml").unwrap()
 }
+
+/// Checks that `v` is stationary at `q` (central differences with step 1e-6: every
+/// |∂V/∂q_a| < 1e-4) and that `h` is its Hessian there (central second differences with step
+/// 1e-4, to 1e-4 of the entry's size, or 0.1 for entries below 1e3).
+pub fn assert_stationary_with_hessian(
+    v: impl Fn(&nalgebra::DVector<f64>) -> f64,
+    q: &nalgebra::DVector<f64>,
+    h: &nalgebra::DMatrix<f64>,
+    what: &str,
+) {
+    let n = q.len();
+    let hstep = 1e-6;
+    for a in 0..n {
+        let (mut qp, mut qm) = (q.clone(), q.clone());
+        qp[a] += hstep;
+        qm[a] -= hstep;
+        let g = (v(&qp) - v(&qm)) / (2.0 * hstep);
+        assert!(g.abs() < 1e-4, "{what}: ∂V/∂q{a} = {g}");
+    }
+    let step = 1e-4;
+    for a in 0..n {
+        for b in 0..n {
+            let f = |da: f64, db: f64| {
+                let mut x = q.clone();
+                x[a] += da;
+                x[b] += db;
+                v(&x)
+            };
+            let fd = (f(step, step) - f(step, -step) - f(-step, step) + f(-step, -step))
+                / (4.0 * step * step);
+            let scale = h[(a, b)].abs().max(1.0);
+            assert!(
+                (fd - h[(a, b)]).abs() < 1e-4 * scale.max(1e3),
+                "{what}: H[{a},{b}] = {} vs FD {fd}",
+                h[(a, b)]
+            );
+        }
+    }
+}
+
+/// Scans `g` on `n` points over (−π, π] (cell midpoints) and returns the middle of the first
+/// sign change that no θ of `found` lies within 1e-3 rad of; `None` when every root was found.
+/// Where `g` is undefined (`None`) the scan restarts.
+pub fn missed_root(found: &[f64], g: impl Fn(f64) -> Option<f64>, n: usize) -> Option<f64> {
+    use std::f64::consts::PI;
+    let mut prev: Option<(f64, f64)> = None;
+    for k in 0..=n {
+        let theta = -PI + 2.0 * PI * (k as f64 + 0.5) / n as f64;
+        let Some(value) = g(theta) else {
+            prev = None;
+            continue;
+        };
+        if let Some((t0, g0)) = prev
+            && g0 * value < 0.0
+        {
+            let mid = 0.5 * (t0 + theta);
+            if !found
+                .iter()
+                .any(|t| cableloop::solvers::angle_diff(*t, mid).abs() < 1e-3)
+            {
+                return Some(mid);
+            }
+        }
+        prev = Some((theta, value));
+    }
+    None
+}

@@ -1,0 +1,203 @@
+//! Where, and along which line, each cable pulls on the MP: the statics' view of a cable for
+//! one [`ContactModel`].
+//!
+//! **Point anchors** (plain cables, and loop strands under the paper's `fixed` model): the
+//! cable pulls at B_i, fixed in frame p, along u_i = (A_i − B_i)/l_i (Eq. 1–3); its moment about
+//! P per unit tension is (R b_i) × u_i.
+//!
+//! **Drum strands** (`wrap`, the physical drum): the strand is the tangent line from its exit
+//! A_i to the drum circle (centre C = P + R c, radius r) on the side it is wound. With
+//! d = |A − C|, n = (A − C)/d, s = √(d² − r²) the free (straight) length, and σ = +1 for the
+//! loop's first strand, −1 for the second ([`crate::model::CableLoop`]):
+//!
+//! - tangent point T − C = (r/d)(r n + σ s E n): |T − C|² = (r²/d²)(r² + s²) = r², and
+//!   (T − C)·(A − T) = (T − C)·(A − C) − r² = (r/d)·r·d − r² = 0, so A T is tangent at T;
+//! - direction u = (A − T)/s = (s n − σ r E n)/d (|u|² = (s² + r²)/d² = 1);
+//! - moment of a unit tension about C: (T − C) × u = (r/d²)(r n + σ s E n) × (s n − σ r E n)
+//!   = (r/d²)(−σ r² − σ s²) = −σ r, exactly: the first strand turns the drum clockwise, the
+//!   second counter-clockwise, and the loop's moment on the drum is r (t_2 − t_1) = r δt
+//!   whatever the pose (with fixed anchors it is r times the cosine of the angle between the
+//!   strand and the rim's tangent at B_i);
+//! - its moment about P: (T − P) × u = (R c) × u − σ r.
+//!
+//! The strand's effective length (what its winch and the drum's rotation φ hold) is the free
+//! segment plus the wrapped arc: ℓ = s − σ r Δγ + σ r φ, Δγ being the angle from the strand's
+//! anchor direction B_i − C (turning with the support) to T − C. By the envelope property of the
+//! tangent line, ∂ℓ/∂C = −u and ∂ℓ/∂θ|_C = σ r, so the generalised force of a tension t on θ is
+//! t [(R c) × u − σ r], the moment above: the potential and the statics agree. Its second
+//! derivative in C is (I − u uᵀ)/s, the point anchor's (I − u uᵀ)/l with the free length:
+//! [`crate::model::stability`] uses both through [`LineOfAction`].
+
+use super::{ContactModel, Robot, cross, perp, rot_bp};
+use nalgebra::{Matrix2, Vector2};
+
+/// How one cable is attached, as the statics of one contact model sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Anchor {
+    /// Pulls at a point fixed in frame p (B_i).
+    Point {
+        /// ^p b_i [m].
+        b_p: Vector2<f64>,
+    },
+    /// A loop strand leaving its drum at the tangent point (`wrap`).
+    Drum {
+        /// Drum centre ^p c [m].
+        c_p: Vector2<f64>,
+        /// r [m].
+        radius: f64,
+        /// +1 for the loop's first strand, −1 for the second.
+        sigma: f64,
+        /// Angle of B_i − C in frame p [rad]: where Δγ of the wrapped arc is counted from.
+        gamma_p: f64,
+    },
+}
+
+/// One cable's line of action at a pose; every vector in frame b.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LineOfAction {
+    /// The MP point the line is tied to, relative to P: R b_i for a point anchor, R c (the drum
+    /// centre) for a drum strand [m].
+    pub pivot_b: Vector2<f64>,
+    /// Where the force acts (B_i or the tangent point T_i), frame b [m].
+    pub at_b: Vector2<f64>,
+    /// Unit vector from `at_b` towards A_i: the direction of the tension on the MP.
+    pub u_b: Vector2<f64>,
+    /// Straight length from `at_b` to A_i: l_i, or the free tangent segment s_i [m].
+    pub free_length: f64,
+    /// Moment about the pivot of a unit tension: 0, or −σ r for a drum strand [m].
+    pub couple: f64,
+}
+
+impl LineOfAction {
+    /// Moment about P of a unit tension [m]: (R b) × u, or (R c) × u − σ r.
+    #[inline]
+    pub fn arm(&self) -> f64 {
+        cross(&self.pivot_b, &self.u_b) + self.couple
+    }
+}
+
+impl Anchor {
+    /// The line of action with P at `p_b` and the support turned by `rot` (^bR_p), for a cable
+    /// leaving the frame at `a_b`. `None` when it has none: a point anchor on its exit, or a
+    /// drum strand whose exit is within the drum radius of the drum centre (no tangent line).
+    #[inline]
+    pub fn line(
+        &self,
+        a_b: &Vector2<f64>,
+        p_b: &Vector2<f64>,
+        rot: &Matrix2<f64>,
+    ) -> Option<LineOfAction> {
+        match *self {
+            Anchor::Point { b_p } => {
+                let pivot_b = rot * b_p;
+                let at_b = p_b + pivot_b;
+                let d = a_b - at_b;
+                let l = d.norm();
+                (l > 0.0).then(|| LineOfAction {
+                    pivot_b,
+                    at_b,
+                    u_b: d / l,
+                    free_length: l,
+                    couple: 0.0,
+                })
+            }
+            Anchor::Drum {
+                c_p, radius, sigma, ..
+            } => {
+                let pivot_b = rot * c_p;
+                let c_b = p_b + pivot_b;
+                let v = a_b - c_b;
+                let d2 = v.norm_squared();
+                let s2 = d2 - radius * radius;
+                // Also refuses NaN: no tangent line unless the exit is strictly outside.
+                if s2.is_nan() || s2 <= 0.0 {
+                    return None;
+                }
+                let (d, s) = (d2.sqrt(), s2.sqrt());
+                let n = v / d;
+                let en = perp(&n);
+                Some(LineOfAction {
+                    pivot_b,
+                    at_b: c_b + (n * radius + en * (sigma * s)) * (radius / d),
+                    u_b: (n * s - en * (sigma * radius)) / d,
+                    free_length: s,
+                    couple: -sigma * radius,
+                })
+            }
+        }
+    }
+
+    /// The cable's effective length at P = `p_b`, orientation θ and drum rotation φ [m], the
+    /// length the potential's spring stretches: l (point anchor; a `fixed` strand adds its
+    /// ±r φ in [`crate::model::stability`]) or s − σ r Δγ + σ r φ (drum strand). `None` where
+    /// [`Self::line`] is.
+    pub fn effective_length(
+        &self,
+        a_b: &Vector2<f64>,
+        p_b: &Vector2<f64>,
+        theta: f64,
+        phi: f64,
+    ) -> Option<f64> {
+        let line = self.line(a_b, p_b, &rot_bp(theta))?;
+        match *self {
+            Anchor::Point { .. } => Some(line.free_length),
+            Anchor::Drum {
+                radius,
+                sigma,
+                gamma_p,
+                ..
+            } => {
+                let tc = line.at_b - p_b - line.pivot_b;
+                let (s, c) = (theta + gamma_p).sin_cos();
+                let bc = Vector2::new(c, s);
+                let d_gamma = cross(&bc, &tc).atan2(bc.dot(&tc));
+                Some(line.free_length - sigma * radius * d_gamma + sigma * radius * phi)
+            }
+        }
+    }
+}
+
+impl Robot {
+    /// Each cable's [`Anchor`] under the contact model `contact`, in scene order.
+    pub fn anchors(&self, contact: ContactModel) -> Vec<Anchor> {
+        (0..self.cables.len())
+            .map(|i| self.anchor(contact, i))
+            .collect()
+    }
+
+    /// Cable `i`'s [`Anchor`] under `contact`.
+    pub fn anchor(&self, contact: ContactModel, i: usize) -> Anchor {
+        let b_p = self.cables[i].b_p;
+        match (contact, self.loop_of(i)) {
+            (ContactModel::Wrap, Some((j, side))) => {
+                let l = &self.loops[j];
+                let arm = b_p - l.c_p;
+                Anchor::Drum {
+                    c_p: l.c_p,
+                    radius: l.radius,
+                    sigma: if side == 0 { 1.0 } else { -1.0 },
+                    gamma_p: arm.y.atan2(arm.x),
+                }
+            }
+            _ => Anchor::Point { b_p },
+        }
+    }
+
+    /// The strands whose exit comes within the drum radius of their drum's centre for some
+    /// orientation of the MP with P at `p_b` (they have no tangent line there; the drum model
+    /// is undefined at those orientations). The drum centre circles P at |c| as θ turns, so
+    /// this is | |A − P| − |c| | ≤ r, exactly. Empty under `fixed`.
+    pub fn no_tangent(&self, contact: ContactModel, p_b: &Vector2<f64>) -> Vec<usize> {
+        if contact == ContactModel::Fixed {
+            return Vec::new();
+        }
+        (0..self.cables.len())
+            .filter(|&i| {
+                self.loop_of(i).is_some_and(|(j, _)| {
+                    let l = &self.loops[j];
+                    ((self.cables[i].a_b - p_b).norm() - l.c_p.norm()).abs() <= l.radius
+                })
+            })
+            .collect()
+    }
+}
