@@ -32,8 +32,8 @@ fn design(c: &mut Criterion) {
         b.iter(|| checker.check(&p, 0.05, 0.3, -0.15).len())
     });
     let mut small = scene.clone();
-    small.compensate.samples = 2;
-    small.compensate.delta_t = vec![20.0];
+    small.compensate.samples = cableloop::scene::values::Count::new(2).unwrap();
+    small.compensate.delta_t = Some(cableloop::scene::DeltaTs::new(vec![20.0]).unwrap());
     g.bench_function("compensation, 7 via points x 3 methods at 20 N", |b| {
         b.iter(|| {
             run_compensation(&small, ContactModel::Fixed, &|| {})
@@ -47,7 +47,7 @@ fn design(c: &mut Criterion) {
         "optimize, the default [optimize] (about 1,200 evaluations)",
         |b| {
             b.iter(|| {
-                run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {})
+                run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|| {})
                     .unwrap()
                     .trace
                     .len()

@@ -20,7 +20,7 @@ fn map(c: &mut Criterion) {
         ),
     ] {
         let spec = MapSpec {
-            region: scene.map.region,
+            region: scene.map_region().bounds(),
             grid,
             delta_t: vec![20.0],
             approach1,

@@ -2,19 +2,31 @@
 //!
 //! The reference is Lessanibahri, Cardou & Caro, *Parasitic Inclinations in Cable-Driven
 //! Parallel Robots using Cable Loops*, CIRP Design 2018. Data flows one way:
-//! [`scene`] (input) → [`model`] (geometry, statics) → [`solvers`] (Approaches 1 and 2) →
-//! [`study`] (branches, paths) → [`report`] (files) → the `cableloop` CLI.
+//! [`scene`] (input) → [`model`] (geometry, contact models, statics, stability) →
+//! [`solvers`] (Approaches 1 and 2, the drum model, the loop capacity) and, beside them and
+//! blind to them, [`sim`] (the rapier2d simulation) → [`study`] (branches, paths, maps,
+//! design, compensation) → [`report`] (files) and [`record`] (Rerun recordings) → the
+//! `cableloop` CLI (`src/cli`, one module per command). [`convert`] is the one place where
+//! glam (rapier's math) meets our nalgebra types; [`Error`] is the one error type of the
+//! crate's callers, and decides the exit status.
 //!
 //! Frames are part of a name: `a_b` is point A in frame b (the fixed frame), `b_p` is point B
 //! in frame p (the moving platform), `rot_bp` is ^bR_p. Angles are in radians inside the
 //! library and in degrees in the files it writes.
 
 pub mod convert;
+pub mod error;
 pub mod model;
-#[cfg(feature = "rerun")]
 pub mod record;
 pub mod report;
 pub mod scene;
 pub mod sim;
 pub mod solvers;
 pub mod study;
+
+pub use error::Error;
+
+/// How long work reports that it is getting on: called once per unit of work done (a settled
+/// pose, a map row, a recorded instant, an evaluation of the objective), from any thread. Each
+/// study says what its unit is and how many there are.
+pub type Progress<'a> = &'a (dyn Fn() + Sync);

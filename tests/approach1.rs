@@ -2,8 +2,9 @@
 
 mod common;
 
+use cableloop::model::angle_diff;
 use cableloop::model::{ContactModel, Robot, rot_bp, stability, static_residual};
-use cableloop::solvers::{angle_diff, approach1, paper_system};
+use cableloop::solvers::{approach1, paper_system};
 use nalgebra::{DVector, Vector2};
 use proptest::prelude::*;
 

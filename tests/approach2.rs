@@ -3,9 +3,10 @@
 
 mod common;
 
+use cableloop::model::angle_diff;
 use cableloop::model::{Robot, cross, rot_bp};
 use cableloop::scene::Scene;
-use cableloop::solvers::{angle_diff, approach2};
+use cableloop::solvers::approach2;
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
 
@@ -70,7 +71,7 @@ fn direct_roots(robot: &Robot, p_b: &Vector2<f64>, d: f64) -> Vec<f64> {
         }
         let r = 0.5 * (a + b);
         if f(r).is_some_and(|v| v.abs() < 1e-6) {
-            out.push(cableloop::solvers::wrap_angle(r));
+            out.push(cableloop::model::wrap_angle(r));
         }
     }
     out

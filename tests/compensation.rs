@@ -26,8 +26,7 @@ fn via_rows(comp: &Compensation, method: Method, delta_t: f64) -> Vec<(String, f
 #[test]
 fn approach1_compensation_holds_the_end_effector_to_0_01_deg() {
     let mut scene = common::cirp2018();
-    scene.compensate.samples = 2;
-    scene.compensate.delta_t = vec![0.0, 20.0];
+    common::set_compensate(&mut scene, 2, &[0.0, 20.0], [0.0, 0.0]);
     let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
     for dt in [0.0, 20.0] {
         let a1 = via_rows(&comp, Method::Approach1, dt);
@@ -67,8 +66,7 @@ fn approach1_compensation_holds_the_end_effector_to_0_01_deg() {
 #[test]
 fn approach2_sits_between_naive_and_approach1() {
     let mut scene = common::cirp2018();
-    scene.compensate.samples = 2;
-    scene.compensate.delta_t = vec![20.0];
+    common::set_compensate(&mut scene, 2, &[20.0], [0.0, 0.0]);
     let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
     let a2 = via_rows(&comp, Method::Approach2, 20.0);
     let a1 = via_rows(&comp, Method::Approach1, 20.0);
@@ -84,9 +82,7 @@ fn approach2_sits_between_naive_and_approach1() {
 #[test]
 fn a_ramp_is_followed() {
     let mut scene = common::cirp2018();
-    scene.compensate.samples = 11;
-    scene.compensate.delta_t = vec![10.0];
-    scene.compensate.ee_orientation = [0.0, 90f64.to_radians()];
+    common::set_compensate(&mut scene, 11, &[10.0], [0.0, 90.0]);
     let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
     let rows: Vec<_> = comp
         .rows
@@ -112,9 +108,8 @@ fn a_ramp_is_followed() {
 fn drum_model_commands_hold_the_end_effector_in_the_wrap_simulation() {
     use cableloop::study::run_compensation_with;
     let mut scene = common::cirp2018();
-    scene.compensate.samples = 2;
-    let deltas = scene.study.delta_t.clone();
-    scene.compensate.delta_t = deltas.clone();
+    let deltas = scene.study.delta_t.to_vec();
+    common::set_compensate(&mut scene, 2, &deltas, [0.0, 0.0]);
     let wrap = ContactModel::Wrap;
     let comp = run_compensation(&scene, wrap, &|| {}).unwrap();
     let paper = run_compensation_with(&scene, wrap, ContactModel::Fixed, &|| {}).unwrap();

@@ -5,10 +5,11 @@
 
 mod common;
 
+use cableloop::model::angle_diff;
 use cableloop::model::{Anchor, ContactModel, Robot, cross, rot_bp, stability};
 use cableloop::scene::Scene;
 use cableloop::sim::Settler;
-use cableloop::solvers::{angle_diff, approach1};
+use cableloop::solvers::approach1;
 use cableloop::study::{Models, solve_query};
 use nalgebra::{DVector, Matrix2, Vector2};
 use proptest::prelude::*;

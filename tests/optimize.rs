@@ -22,7 +22,7 @@ fn optimiser_lowers_the_worst_thetap_within_the_constraints() {
     let raw = parse(&text, SCENE).unwrap();
     let scene = Scene::from_file(&raw, SCENE).unwrap();
     let opt = scene.optimize.clone().unwrap();
-    let r = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {}).unwrap();
+    let r = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|| {}).unwrap();
     let worst = |s: &Scene| {
         let study = run_path_study(s, cableloop::study::Models::PAPER).unwrap();
         let track = study
@@ -90,8 +90,8 @@ fn a_seed_makes_it_reproducible() {
         );
     let raw = parse(&text, "small").unwrap();
     let scene = Scene::from_file(&raw, "small").unwrap();
-    let a = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {}).unwrap();
-    let b = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {}).unwrap();
+    let a = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|| {}).unwrap();
+    let b = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|| {}).unwrap();
     assert_eq!(a.x_after, b.x_after);
     assert_eq!(a.trace.len(), b.trace.len());
 }
@@ -106,7 +106,7 @@ fn optimized_toml_reads_back() {
         .replace("polish_iterations = 150", "polish_iterations = 0");
     let raw = parse(&text, "s").unwrap();
     let scene = Scene::from_file(&raw, "s").unwrap();
-    let r = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|_| {}).unwrap();
+    let r = run_optimize(&raw, &scene, cableloop::model::ContactModel::Fixed, &|| {}).unwrap();
     let out = cableloop::report::optimized_toml(&text, "s", &raw, &r).unwrap();
     let back = Scene::from_toml(&out, "optimized.toml").unwrap();
     assert_eq!(back.robot, r.after_scene.robot);
@@ -159,7 +159,7 @@ fn optimiser_with_the_drum_model_lowers_the_physical_thetap() {
     let raw = parse(&text, SCENE).unwrap();
     let scene = Scene::from_file(&raw, SCENE).unwrap();
     let opt = scene.optimize.clone().unwrap();
-    let r = run_optimize(&raw, &scene, ContactModel::Wrap, &|_| {}).unwrap();
+    let r = run_optimize(&raw, &scene, ContactModel::Wrap, &|| {}).unwrap();
     assert_eq!(r.contact, ContactModel::Wrap);
     let before = sim_check(&r.before_scene, ContactModel::Wrap, opt.delta_t).unwrap();
     let after = sim_check(&r.after_scene, ContactModel::Wrap, opt.delta_t).unwrap();

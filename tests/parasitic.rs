@@ -50,7 +50,7 @@ fn natural_inclinations_of_both_approaches_agree_along_the_path() {
     let study = run_path_study(&scene, cableloop::study::Models::PAPER).unwrap();
     let mut worst: f64 = 0.0;
     for a in &study.natural.answers {
-        let d = cableloop::solvers::angle_diff(a.theta1().unwrap(), a.theta2().unwrap());
+        let d = cableloop::model::angle_diff(a.theta1().unwrap(), a.theta2().unwrap());
         worst = worst.max(d.abs());
     }
     eprintln!("max |θn1 − θn2| = {:.6}°", worst.to_degrees());

@@ -26,7 +26,7 @@ fn the_default_scene_is_table_1() {
     assert_eq!(s.robot.loops[0].radius, 0.03);
     assert_eq!(s.path.via_b.len(), 7);
     assert_eq!(s.path.samples, 301);
-    assert_eq!(s.study.delta_t, vec![0.0, 5.0, 10.0, 20.0, 40.0]);
+    assert_eq!(&*s.study.delta_t, &[0.0, 5.0, 10.0, 20.0, 40.0]);
 }
 
 #[test]
@@ -279,9 +279,9 @@ fn map_rules_name_their_field() {
         assert_eq!(error(&format!("{base}\n{section}")), expected);
     }
     let s = common::cirp2018();
-    assert_eq!(s.map.grid, [121, 81]);
-    assert_eq!(s.map.region, [-1.4, 1.4, -0.4, 1.4]);
-    assert_eq!(s.map.delta_t, s.study.delta_t);
+    assert_eq!(s.map.grid.size(), [121, 81]);
+    assert_eq!(s.map_region().bounds(), [-1.4, 1.4, -0.4, 1.4]);
+    assert_eq!(s.map_delta_t(), &s.study.delta_t);
 }
 
 #[test]
@@ -356,8 +356,11 @@ fn compensate_rules_name_their_field() {
         assert_eq!(error(&broken(from, to)), expected);
     }
     let s = common::cirp2018();
-    assert_eq!(s.compensate.delta_t, s.study.delta_t);
-    assert_eq!(s.compensate.ee_orientation, [0.0, 0.0]);
+    assert_eq!(s.compensate_delta_t(), &s.study.delta_t);
+    assert_eq!(
+        [s.compensate.ee_at(0.0), s.compensate.ee_at(1.0)],
+        [0.0, 0.0]
+    );
 }
 
 /// The scene with several replacements made.

@@ -3,10 +3,10 @@
 
 mod common;
 
+use cableloop::model::angle_diff;
 use cableloop::model::{cross, rot_bp};
 use cableloop::scene::{ContactModel, Scene};
 use cableloop::sim::{Config, Settled, Settler, SimWorld};
-use cableloop::solvers::angle_diff;
 use cableloop::study::{PoseQuery, solve_query};
 use nalgebra::Vector2;
 
@@ -192,7 +192,8 @@ fn gap_to_rigid_model_shrinks_as_stiffness_grows() {
         for c in &mut scene.robot.cables {
             c.stiffness = k;
         }
-        scene.simulation.max_corrections = 0;
+        // No correction of P: any |P − p| below 1 m counts as reached.
+        scene.simulation.position_tolerance = cableloop::scene::values::Positive::new(1.0).unwrap();
         let theta1 = a1(&scene, &v4, 0.0).loaded.theta1().unwrap();
         let mut s = settler(&scene, ContactModel::Fixed);
         let mut r = s.settle(&v4, 0.0).unwrap();

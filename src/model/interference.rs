@@ -21,12 +21,29 @@ use parry2d_f64::math::Pose;
 use parry2d_f64::query;
 use parry2d_f64::shape::{Ball, ConvexPolygon, Segment, Shape};
 
-/// The body a shape moves with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The body a shape moves with; read by its name in scene files (`support`, the default,
+/// `drum` or `end_effector`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
+#[serde(try_from = "String")]
 pub enum Body {
+    #[default]
     Support,
     Drum,
     EndEffector,
+}
+
+impl TryFrom<String> for Body {
+    type Error = String;
+    fn try_from(name: String) -> Result<Self, String> {
+        match name.as_str() {
+            "support" => Ok(Self::Support),
+            "drum" => Ok(Self::Drum),
+            "end_effector" => Ok(Self::EndEffector),
+            other => Err(format!(
+                "`{other}` is not a body: support, drum or end_effector"
+            )),
+        }
+    }
 }
 
 /// A part's outline, frame p at the reference configuration [m].

@@ -1,13 +1,15 @@
 //! Geometry and statics of the robot (the paper's Sec. 3), free of any solver.
 //!
-//! - [`geometry`]: loop closure, Eq. (1)–(3);
+//! - `angle`: wrapping angles to (−π, π];
+//! - `geometry`: loop closure, Eq. (1)–(3);
 //! - [`anchor`]: each cable's line of action under a [`ContactModel`] (B_i fixed, or the
 //!   tangent point on the drum);
-//! - [`statics`]: the wrench matrix and Eq. (11);
+//! - `statics`: the wrench matrix and Eq. (11);
 //! - [`stability`]: the potential energy and its Hessian;
 //! - the robot, its path, the mechanism's parts, and [`interference`] with parry2d.
 
 pub mod anchor;
+mod angle;
 mod contact;
 mod geometry;
 pub mod interference;
@@ -18,6 +20,7 @@ pub mod stability;
 mod statics;
 
 pub use anchor::{Anchor, LineOfAction};
+pub use angle::{angle_diff, wrap_angle};
 pub use contact::ContactModel;
 pub use geometry::{CableGeometry, anchor_b, loop_closure, rot_bp};
 pub use mechanism::{Mechanism, Part};

@@ -14,16 +14,34 @@
 //! Timelines: `path` (the sample index along the path) for `cableloop run`, `sim_time` (seconds
 //! of simulated time) for `cableloop simulate`.
 
+//!
+//! Built without the `rerun` feature the module keeps its functions, which then write nothing
+//! and return [`RecordError::NotBuilt`] (`disabled`), so that callers need no `cfg` of their
+//! own.
+
+#[cfg(feature = "rerun")]
 mod blueprint;
+#[cfg(not(feature = "rerun"))]
+mod disabled;
+#[cfg(feature = "rerun")]
 mod draw;
+#[cfg(feature = "rerun")]
 mod dynamic;
+#[cfg(feature = "rerun")]
 mod map;
+#[cfg(feature = "rerun")]
 mod run;
 
+#[cfg(not(feature = "rerun"))]
+pub use disabled::{write_dynamic_recording, write_map_recording, write_run_recording};
+#[cfg(feature = "rerun")]
 pub use dynamic::write_dynamic_recording;
+#[cfg(feature = "rerun")]
 pub use map::write_map_recording;
+#[cfg(feature = "rerun")]
 pub use run::write_run_recording;
 
+#[cfg(feature = "rerun")]
 use std::path::Path;
 
 /// A recording that could not be written.
@@ -31,11 +49,16 @@ use std::path::Path;
 pub enum RecordError {
     #[error("{path}: {message}")]
     Write { path: String, message: String },
+    /// The crate was built without the `rerun` feature: no recordings at all.
+    #[error("built without the `rerun` feature")]
+    NotBuilt,
 }
 
 /// Application id of every cableloop recording.
+#[cfg(feature = "rerun")]
 pub const APPLICATION_ID: &str = "cableloop";
 
+#[cfg(feature = "rerun")]
 /// Writes a recording atomically: into a temporary file beside `path`, flushed, then renamed,
 /// so that an interrupted run never leaves a truncated recording at `path`.
 pub(crate) fn save_atomic(

@@ -3,9 +3,9 @@
 
 use super::draw::{self, GHOST_WRAP, GHOST1, GHOST2, ICR, xy};
 use super::{RecordError, blueprint, save_atomic};
+use crate::model::angle_diff;
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
-use crate::solvers::angle_diff;
 use crate::study::{PathStudy, SimStudy, parasitic};
 use rerun::{Points2D, Scalars, SeriesLines};
 use std::path::Path;

@@ -39,3 +39,20 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     tmp.write_all(bytes)?;
     publish(tmp, path)
 }
+
+/// Creates the output directory `dir` (and its parents).
+pub fn make_dir(dir: &Path) -> Result<(), super::ReportError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| super::ReportError::new(dir.display(), format!("cannot create: {e}")))
+}
+
+/// Writes `dir/name` atomically ([`write_atomic`]); returns its path.
+pub fn write_file(
+    dir: &Path,
+    name: &str,
+    bytes: &[u8],
+) -> Result<std::path::PathBuf, super::ReportError> {
+    let path = dir.join(name);
+    write_atomic(&path, bytes).map_err(|e| super::ReportError::new(path.display(), e))?;
+    Ok(path)
+}

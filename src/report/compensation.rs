@@ -1,10 +1,11 @@
 //! `compensation.csv` and `compensation.png`: what each model's motor commands did in the
 //! simulation.
 
-use super::figures::{FONT, Failure, PALETTE, png};
+use super::ReportError;
+use super::figures::{Drawn, FONT, PALETTE, png};
 use super::num;
 use crate::study::compensate::Measured;
-use crate::study::{Compensation, CompensationRow, Method};
+use crate::study::{Compensation, CompensationRow, Method, Status};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -15,7 +16,11 @@ use std::path::{Path, PathBuf};
 /// commanded winch
 /// lengths [m], and `ok`, `unsettled`, `slack C1` or why the method gave no command (then the
 /// measured columns are empty).
-pub fn compensation_csv(comp: &Compensation, cables: &[String]) -> Result<Vec<u8>, csv::Error> {
+pub fn compensation_csv(comp: &Compensation, cables: &[String]) -> Result<Vec<u8>, ReportError> {
+    compensation_rows(comp, cables).map_err(|e| ReportError::new("compensation.csv", e))
+}
+
+fn compensation_rows(comp: &Compensation, cables: &[String]) -> Result<Vec<u8>, csv::Error> {
     let mut header: Vec<String> = [
         "s",
         "px",
@@ -52,20 +57,10 @@ pub fn compensation_csv(comp: &Compensation, cables: &[String]) -> Result<Vec<u8
             Some(l) => row.extend(l.iter().map(|v| num(Some(*v)))),
             None => row.extend(cables.iter().map(|_| String::new())),
         }
-        row.push(status(r));
+        row.push(r.status().to_string());
         w.write_record(&row)?;
     }
     w.into_inner().map_err(|e| e.into_error().into())
-}
-
-/// `ok`, `unsettled`, `slack C1, C3`, or why there is no command.
-pub fn status(r: &CompensationRow) -> String {
-    match &r.outcome {
-        Err(why) => why.clone(),
-        Ok(m) if !m.slack.is_empty() => format!("slack {}", m.slack.join(", ")),
-        Ok(m) if !m.settled => "unsettled".into(),
-        Ok(_) => "ok".into(),
-    }
 }
 
 /// The largest load at which every method has a command and a taut, settled answer at every
@@ -78,7 +73,7 @@ pub fn display_delta_t(comp: &Compensation) -> f64 {
         comp.rows
             .iter()
             .filter(|r| r.delta_t == d)
-            .all(|r| status(r) == "ok")
+            .all(|r| r.status() == Status::Ok)
     };
     loads
         .iter()
@@ -100,7 +95,7 @@ pub fn write_compensation_figure(
     dir: &Path,
     comp: &Compensation,
     via: &[(String, f64)],
-) -> Result<PathBuf, String> {
+) -> Result<PathBuf, ReportError> {
     let path = dir.join("compensation.png");
     let shown = display_delta_t(comp);
     png(&path, |root| {
@@ -152,7 +147,7 @@ fn panel(
     floor: f64,
     via: &[(String, f64)],
     contact: crate::scene::ContactModel,
-) -> Result<(), Failure> {
+) -> Drawn {
     let hi = curves
         .iter()
         .flatten()
@@ -224,7 +219,7 @@ pub fn compensation_table(comp: &Compensation) -> String {
             let worst = |pick: &dyn Fn(&CompensationRow) -> bool,
                          val: &dyn Fn(&Measured) -> f64| {
                 rows.iter()
-                    .filter(|r| pick(r) && status(r) == "ok")
+                    .filter(|r| pick(r) && r.status() == Status::Ok)
                     .filter_map(|r| r.outcome.as_ref().ok().map(val))
                     .reduce(f64::max)
             };
@@ -235,7 +230,7 @@ pub fn compensation_table(comp: &Compensation) -> String {
                 fmt(worst(&|_| true, &ee), 2),
                 fmt(worst(&|r| r.via.is_some(), &ee), 2),
                 fmt(worst(&|_| true, &|x| x.p_error), 2),
-                rows.iter().filter(|r| status(r) != "ok").count(),
+                rows.iter().filter(|r| r.status() != Status::Ok).count(),
             ));
         }
     }

@@ -1,8 +1,8 @@
 //! `dynamic.csv`: one row per recorded instant of the dynamic run.
 
-use super::{deg, num};
+use super::{ReportError, deg, num};
 use crate::model::Robot;
-use crate::solvers::angle_diff;
+use crate::model::angle_diff;
 use crate::study::DynamicStudy;
 
 /// Columns `time_s,s,px_cmd,py_cmd,px,py,theta_deg,thetan1_deg,thetam1_deg,thetap_sim_deg,
@@ -15,6 +15,14 @@ use crate::study::DynamicStudy;
 /// `thetam1_wrap_deg`; θp_sim = θ − θ_n1. With the scene's `[interference]` shapes, a last
 /// column `interference` (`none` or the pairs) at the simulated configuration.
 pub fn dynamic_csv(
+    robot: &Robot,
+    dynamic: &DynamicStudy,
+    interference: Option<&[Vec<String>]>,
+) -> Result<Vec<u8>, ReportError> {
+    rows(robot, dynamic, interference).map_err(|e| ReportError::new("dynamic.csv", e))
+}
+
+fn rows(
     robot: &Robot,
     dynamic: &DynamicStudy,
     interference: Option<&[Vec<String>]>,

@@ -1,9 +1,10 @@
 //! PNG figures with plotters: the paper's Figs. 4–6 reproduced, and the robot at the via
 //! points. Written atomically (a temporary PNG beside the target, then renamed).
 
+use super::ReportError;
 use super::sketch::sketch;
+use crate::model::angle_diff;
 use crate::scene::Scene;
-use crate::solvers::angle_diff;
 use crate::study::{PathStudy, SimStudy, parasitic};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -24,7 +25,19 @@ pub(super) fn register_font() {
 }
 
 pub(super) type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
-pub(super) type Failure = Box<dyn std::error::Error>;
+/// Why a drawing failed (plotters' errors, whatever their backend type), for [`png`] to name
+/// the file. Not itself a `std::error::Error`, so that any error converts into it with `?`.
+#[derive(Debug)]
+pub(super) struct DrawError(String);
+
+impl<E: std::error::Error> From<E> for DrawError {
+    fn from(e: E) -> Self {
+        Self(e.to_string())
+    }
+}
+
+/// What a drawing step returns.
+pub(super) type Drawn = Result<(), DrawError>;
 /// δt [N] and θp of Approach 1, Approach 2 and the drum model along the path [deg].
 type Curves = (f64, Vec<Option<f64>>, Vec<Option<f64>>, Vec<Option<f64>>);
 
@@ -43,17 +56,14 @@ fn dotted_sample<'a>(
 }
 
 /// Renders `draw` into `path` through a temporary file beside it.
-pub(super) fn png(
-    path: &Path,
-    draw: impl FnOnce(&Area) -> Result<(), Failure>,
-) -> Result<(), String> {
+pub(super) fn png(path: &Path, draw: impl FnOnce(&Area) -> Drawn) -> Result<(), ReportError> {
     register_font();
-    let fail = |e: String| format!("{}: {e}", path.display());
+    let fail = |e: String| ReportError::new(path.display(), e);
     let tmp = super::temp_beside(path, ".png").map_err(|e| fail(e.to_string()))?;
     {
         let root = BitMapBackend::new(tmp.path(), SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(|e| fail(e.to_string()))?;
-        draw(&root).map_err(|e| fail(e.to_string()))?;
+        draw(&root).map_err(|e| fail(e.0))?;
         root.present().map_err(|e| fail(e.to_string()))?;
     }
     super::publish(tmp, path).map_err(|e| fail(e.to_string()))
@@ -107,7 +117,7 @@ fn draw_approaches(
     a1: &[Option<f64>],
     a2: &[Option<f64>],
     symbol: &str,
-) -> Result<(), Failure> {
+) -> Drawn {
     c.draw_series(LineSeries::new(series(s, a1), C1.stroke_width(2)))?
         .label(format!("{symbol}1 (Approach 1)"))
         .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], C1.stroke_width(2)));
@@ -123,7 +133,7 @@ fn draw_approaches(
 }
 
 /// The legend, lower right, on a white box.
-pub(super) fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, font_size: u32) -> Result<(), Failure> {
+pub(super) fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, font_size: u32) -> Drawn {
     c.configure_series_labels()
         .position(SeriesLabelPosition::LowerRight)
         .label_font((FONT, font_size))
@@ -134,11 +144,7 @@ pub(super) fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, font_size: u32) -> Resul
 }
 
 /// Marks the via points on a chart's x axis (s).
-pub(super) fn via_marks(
-    c: &mut Chart,
-    via: &[(String, f64)],
-    y: std::ops::Range<f64>,
-) -> Result<(), Failure> {
+pub(super) fn via_marks(c: &mut Chart, via: &[(String, f64)], y: std::ops::Range<f64>) -> Drawn {
     let chart = c;
     for (name, s) in via {
         chart.draw_series(LineSeries::new(
@@ -164,7 +170,7 @@ pub fn write_figures(
     study: &PathStudy,
     drum: &PathStudy,
     sim: Option<&SimStudy>,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>, ReportError> {
     let shown_delta_t = study.display_delta_t();
     let s: Vec<f64> = study.samples.iter().map(|x| x.s).collect();
     let via = scene.path.via_labels();

@@ -1,6 +1,6 @@
 //! `map.csv` and the map heatmaps (PNG with a colour bar and the path drawn over it).
 
-use super::num;
+use super::{ReportError, num};
 use crate::model::ContactModel;
 use crate::scene::Scene;
 use crate::solvers::capacity::CapacityLimit;
@@ -18,10 +18,14 @@ use std::path::{Path, PathBuf};
 /// (`contact` = `wrap`) every column computed by Approach 1 carries the suffix `_wrap`
 /// (`thetan1_wrap_deg`, `taut_wrap`, `capacity_wrap`, …), as in `results.csv`, so the file
 /// says which statics model gave it.
-pub fn write_map_csv(path: &Path, cells: &[MapCell], contact: ContactModel) -> Result<(), String> {
+pub fn write_map_csv(
+    path: &Path,
+    cells: &[MapCell],
+    contact: ContactModel,
+) -> Result<(), ReportError> {
     use rayon::prelude::*;
     use std::io::Write;
-    let fail = |e: String| format!("{}: {e}", path.display());
+    let fail = |e: String| ReportError::new(path.display(), e);
     let tmp = super::temp_beside(path, ".csv").map_err(|e| fail(e.to_string()))?;
     {
         let mut out = std::io::BufWriter::with_capacity(1 << 20, tmp.as_file());
@@ -243,7 +247,7 @@ pub fn write_map_figures(
     scene: &Scene,
     spec: &MapSpec,
     layers: &[Layer],
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>, ReportError> {
     let mut out = Vec::new();
     for layer in layers {
         let path = dir.join(format!("map_{}.png", layer.name));

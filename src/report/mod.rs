@@ -1,9 +1,20 @@
-//! Output files: `results.csv`, `summary.json`, `summary.md` and the JSON lines of
-//! `cableloop solve`. Every file is written atomically ([`write_atomic`]).
+//! Output files, every one written atomically ([`write_atomic`]):
+//!
+//! - `results`: `results.csv` of `cableloop run`;
+//! - `summary`: `summary.json` and `summary.md`;
+//! - `solve_json`: the JSON lines of `cableloop solve`;
+//! - `dynamic`: `dynamic.csv` of `cableloop simulate`;
+//! - `map`: `map.csv` and the map heatmaps;
+//! - `compensation`, `optimize`: the files of `cableloop compensate` and `optimize`;
+//! - `figures`: the paper's Figs. 4–6 and the poses (plotters); [`sketch`]: the robot's
+//!   drawing geometry, shared with the recordings;
+//! - `warnings`: what the commands say on stderr about interference;
+//! - [`ReportError`]: an output that could not be made.
 
 mod atomic;
 mod compensation;
 mod dynamic;
+mod error;
 mod figures;
 mod map;
 mod optimize;
@@ -11,12 +22,12 @@ mod results;
 pub mod sketch;
 mod solve_json;
 mod summary;
+mod warnings;
 
-pub use atomic::{publish, temp_beside, write_atomic};
-pub use compensation::{
-    compensation_csv, compensation_table, status as compensation_status, write_compensation_figure,
-};
+pub use atomic::{make_dir, publish, temp_beside, write_atomic, write_file};
+pub use compensation::{compensation_csv, compensation_table, write_compensation_figure};
 pub use dynamic::dynamic_csv;
+pub use error::ReportError;
 pub use figures::write_figures;
 pub use map::{Layer, layer_rgb, map_layers, ramp, value_range, write_map_csv, write_map_figures};
 pub use optimize::{
@@ -24,7 +35,10 @@ pub use optimize::{
 };
 pub use results::results_csv;
 pub use solve_json::{point_lines, query_json};
-pub use summary::{SimPathRow, SimPose, SimSummary, Summary, summary, summary_markdown};
+pub use summary::{
+    SimPathRow, SimPose, SimSummary, Summary, summary, summary_json, summary_markdown,
+};
+pub use warnings::{dynamic_interference_warning, path_interference_warnings};
 
 /// A CSV cell: the number in Rust's shortest round-trip form, empty for `None` or a
 /// non-finite value (no NaN is ever written).

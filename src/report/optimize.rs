@@ -1,7 +1,8 @@
 //! What `cableloop optimize` writes: `optimized.toml`, `optimize.csv` (before/after),
 //! `optimize_trace.csv` and the figures `optimize_thetap.png`, `optimize_trace.png`.
 
-use super::figures::{FONT, Failure, PALETTE, legend, png, range, series};
+use super::ReportError;
+use super::figures::{Drawn, FONT, PALETTE, legend, png, range, series};
 use super::num;
 use crate::scene::design::coordinates;
 use crate::scene::{Optimize, SceneFile};
@@ -16,8 +17,9 @@ pub fn optimized_toml(
     source: &str,
     before: &SceneFile,
     result: &Optimized,
-) -> Result<String, String> {
-    let body = crate::scene::design::rewrite(text, before, &result.file_after)?;
+) -> Result<String, ReportError> {
+    let body = crate::scene::design::rewrite(text, before, &result.file_after)
+        .map_err(|e| ReportError::new("optimized.toml", e))?;
     let deg = |m: &DesignMetrics| {
         m.worst_thetap
             .map_or("–".into(), |t| format!("{:.4}°", t.to_degrees()))
@@ -122,6 +124,14 @@ pub fn optimize_csv(
     opt: &Optimize,
     r: &Optimized,
     sim: Option<(&SimCheck, &SimCheck)>,
+) -> Result<Vec<u8>, ReportError> {
+    optimize_rows(opt, r, sim).map_err(|e| ReportError::new("optimize.csv", e))
+}
+
+fn optimize_rows(
+    opt: &Optimize,
+    r: &Optimized,
+    sim: Option<(&SimCheck, &SimCheck)>,
 ) -> Result<Vec<u8>, csv::Error> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(["quantity", "unit", "before", "after"])?;
@@ -164,7 +174,11 @@ pub fn optimize_table(
 
 /// `optimize_trace.csv`: `evaluation,stage,cost,best_cost` (stage `swarm` or `polish`; the
 /// first evaluation is the starting design).
-pub fn optimize_trace_csv(r: &Optimized) -> Result<Vec<u8>, csv::Error> {
+pub fn optimize_trace_csv(r: &Optimized) -> Result<Vec<u8>, ReportError> {
+    trace_rows(r).map_err(|e| ReportError::new("optimize_trace.csv", e))
+}
+
+fn trace_rows(r: &Optimized) -> Result<Vec<u8>, csv::Error> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(["evaluation", "stage", "cost", "best_cost"])?;
     for t in &r.trace {
@@ -185,7 +199,7 @@ pub fn write_optimize_figures(
     opt: &Optimize,
     r: &Optimized,
     via: &[(String, f64)],
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>, ReportError> {
     let thetap = dir.join("optimize_thetap.png");
     png(&thetap, |root| {
         let deg = |m: &DesignMetrics| -> Vec<Option<f64>> {
@@ -232,7 +246,7 @@ pub fn write_optimize_figures(
     Ok(vec![thetap, trace])
 }
 
-fn trace_chart(root: &super::figures::Area, r: &Optimized) -> Result<(), Failure> {
+fn trace_chart(root: &super::figures::Area, r: &Optimized) -> Drawn {
     let n = r.trace.len().max(2) as f64;
     let lo = r
         .trace

@@ -1,8 +1,8 @@
 //! `results.csv`: one row per path sample and δt.
 
-use super::{deg, num};
+use super::{ReportError, deg, num};
 use crate::model::Robot;
-use crate::solvers::angle_diff;
+use crate::model::angle_diff;
 use crate::study::{PathInterference, PathStudy, SimStudy, parasitic};
 
 /// The CSV text: columns `s,px,py,delta_t,theta1_deg,theta2_deg,thetap1_deg,thetap2_deg,
@@ -22,6 +22,16 @@ use crate::study::{PathInterference, PathStudy, SimStudy, parasitic};
 /// settle or a cable went slack), θ_p of the simulation (θ_sim − θ_sim at δt = 0), the
 /// measured tensions and δt = t_second − t_first, the steps spent, and the slack cables.
 pub fn results_csv(
+    robot: &Robot,
+    study: &PathStudy,
+    drum: &PathStudy,
+    sim: Option<&SimStudy>,
+    interference: Option<&PathInterference>,
+) -> Result<Vec<u8>, ReportError> {
+    rows(robot, study, drum, sim, interference).map_err(|e| ReportError::new("results.csv", e))
+}
+
+fn rows(
     robot: &Robot,
     study: &PathStudy,
     drum: &PathStudy,

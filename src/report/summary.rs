@@ -2,9 +2,9 @@
 //! the paper's two approaches and of the drum model (`_wrap`).
 
 use super::deg;
+use crate::model::angle_diff;
 use crate::scene::Scene;
 use crate::sim::Settled;
-use crate::solvers::angle_diff;
 use crate::study::{PathStudy, PoseAnswer, SimStudy, parasitic};
 use serde::Serialize;
 
@@ -361,7 +361,7 @@ pub fn summary(
         cables: scene.robot.cables.iter().map(|c| c.name.clone()).collect(),
         path_length_m: scene.path.length(),
         samples: study.samples.len(),
-        delta_t: scene.study.delta_t.clone(),
+        delta_t: scene.study.delta_t.to_vec(),
         max_abs_thetan1_minus_thetan2_deg: max_abs(
             nat.iter().map(|a| diff(a.theta1(), a.theta2())),
         ),
@@ -369,6 +369,11 @@ pub fn summary(
         path,
         simulation,
     }
+}
+
+/// `summary.json`: the summary as pretty-printed JSON.
+pub fn summary_json(s: &Summary) -> Result<Vec<u8>, super::ReportError> {
+    serde_json::to_vec_pretty(s).map_err(|e| super::ReportError::new("summary.json", e))
 }
 
 fn cell(v: Option<f64>) -> String {

@@ -12,6 +12,7 @@
 //!   so that the parts still add up to `platform.com` (`mechanism.support.com`).
 
 use super::{DesignField, Optimize, SceneFile};
+use crate::model::interference::Body;
 use toml_edit::{Array, DocumentMut, Item, Value};
 
 /// One free coordinate: index into [`Optimize::free`] and the coordinate within it.
@@ -150,7 +151,7 @@ fn move_shapes(out: &mut SceneFile, d: [f64; 2]) {
         return;
     };
     for s in i.shapes.iter_mut() {
-        if matches!(s.body.as_deref(), Some("drum" | "end_effector")) {
+        if matches!(s.body, Body::Drum | Body::EndEffector) {
             if let Some(c) = s.centre.as_mut() {
                 add(c, d);
             }
@@ -277,4 +278,18 @@ pub fn rewrite(text: &str, before: &SceneFile, after: &SceneFile) -> Result<Stri
         }
     }
     Ok(doc.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tidy;
+
+    #[test]
+    fn tidy_rounds_noise_away() {
+        assert_eq!(tidy(-0.33749999999999997), -0.3375);
+        assert_eq!(tidy(0.1 + 0.2), 0.3);
+        assert_eq!(tidy(-1e-14), 0.0);
+        assert!(tidy(-1e-14).is_sign_positive());
+        assert_eq!(tidy(0.186_123_456_789_4), 0.186_123_456_789);
+    }
 }

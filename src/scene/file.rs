@@ -1,11 +1,15 @@
 //! The scene file as written on disk (TOML, read with serde).
 //!
-//! These types mirror the file one to one; nothing here is validated yet. [`super::Scene::load`]
-//! turns them into the checked [`crate::model::Robot`], [`crate::model::Path`] and
-//! [`super::Study`]. Units are SI throughout (m, kg, N, N/m, m/s²); the README's schema table
-//! lists every field with its unit and frame.
+//! These types mirror the file one to one. The sections whose rules span several fields (the
+//! robot: platform, cables and loops; the path; the mechanism; `[optimize]`;
+//! `[interference]`) are checked after reading, by [`super::Scene::from_file`], into
+//! [`crate::model::Robot`], [`crate::model::Path`] and the other checked types; the sections
+//! whose every rule concerns one field ([`super::settings`]) are checked while they are read.
+//! Units are SI throughout (m, kg, N, N/m, m/s²); the README's schema table lists every field
+//! with its unit and frame.
 
-pub use crate::model::ContactModel;
+use super::settings::{Compensate, Dynamic, Map, Simulation, Study};
+use crate::model::interference::Body;
 use serde::Deserialize;
 
 /// A whole scene file.
@@ -23,38 +27,22 @@ pub struct SceneFile {
     pub loops: Vec<LoopFile>,
     pub path: PathFile,
     #[serde(default)]
-    pub study: StudyFile,
+    pub study: Study,
     /// The MP's parts for the simulation; without it the simulation is not available.
     #[serde(default)]
     pub mechanism: Option<MechanismFile>,
     #[serde(default)]
-    pub simulation: SimulationFile,
+    pub simulation: Simulation,
     #[serde(default)]
-    pub dynamic: DynamicFile,
+    pub dynamic: Dynamic,
     #[serde(default)]
-    pub map: MapFile,
+    pub map: Map,
     #[serde(default)]
-    pub compensate: CompensateFile,
+    pub compensate: Compensate,
     #[serde(default)]
     pub optimize: Option<OptimizeFile>,
     #[serde(default)]
     pub interference: Option<InterferenceFile>,
-}
-
-/// The model-based compensation of `cableloop compensate`.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CompensateFile {
-    /// Desired absolute end-effector orientation at the start and at the end of the path,
-    /// linear in arc length between them [deg]; default `[0, 0]` (held level).
-    #[serde(default)]
-    pub ee_orientation: Option<[f64; 2]>,
-    /// Loads, as loop tension differences δt [N]; default: the study's.
-    #[serde(default)]
-    pub delta_t: Option<Vec<f64>>,
-    /// Path samples, equally spaced in arc length, both ends included; default 61.
-    #[serde(default)]
-    pub samples: Option<usize>,
 }
 
 /// The design optimisation of `cableloop optimize`.
@@ -123,7 +111,7 @@ pub struct ShapeFile {
     pub name: String,
     /// `support` (default), `drum` or `end_effector`: the body the shape moves with.
     #[serde(default)]
-    pub body: Option<String>,
+    pub body: Body,
     /// A convex polygon, counter-clockwise or not, frame p at θ = 0 [m] …
     #[serde(default)]
     pub polygon: Option<Vec<[f64; 2]>>,
@@ -135,21 +123,6 @@ pub struct ShapeFile {
     /// Cables that end on this shape: checked only for entering it, not for clearance.
     #[serde(default)]
     pub attached: Vec<String>,
-}
-
-/// The workspace map of `cableloop map`.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MapFile {
-    /// [x0, x1, y0, y1] in frame b [m]; default: the path's bounding box grown by 0.4 m.
-    #[serde(default)]
-    pub region: Option<[f64; 4]>,
-    /// [nx, ny] grid points; default [121, 81].
-    #[serde(default)]
-    pub grid: Option<[usize; 2]>,
-    /// δt values [N]; default: the study's.
-    #[serde(default)]
-    pub delta_t: Option<Vec<f64>>,
 }
 
 /// The moving platform taken as one rigid body (support, drum and end-effector together).
@@ -211,23 +184,6 @@ pub struct PathFile {
     pub samples: usize,
 }
 
-/// What `cableloop run` computes.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct StudyFile {
-    /// Loop tension differences δt = t2 − t1 to study [N].
-    #[serde(default = "default_delta_t")]
-    pub delta_t: Vec<f64>,
-}
-
-impl Default for StudyFile {
-    fn default() -> Self {
-        Self {
-            delta_t: default_delta_t(),
-        }
-    }
-}
-
 /// Inertial data of one part of the MP.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -278,75 +234,6 @@ pub struct MechanismFile {
     pub gear_damping: f64,
 }
 
-/// Settings of the rapier2d simulation and of its quasi-static settling.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SimulationFile {
-    /// How loop strands meet the drum: `wrap` (default: the physical drum, strands leaving at
-    /// their tangent points) or `fixed` (the paper's anchor points). The statics-based tools
-    /// (`map`, `optimize`, `compensate`) take the same model by default.
-    pub contact: ContactModel,
-    /// Time step [s].
-    pub timestep: f64,
-    /// Extra linear and angular damping of every body while settling [1/s] (rapier's body
-    /// damping: proportional to velocity, so it does not move the equilibrium).
-    pub settle_damping: f64,
-    /// Settled when the kinetic energy is below this [J] …
-    pub settle_kinetic_energy: f64,
-    /// … and every component of the residual wrench is below this [N, N·m].
-    pub settle_residual: f64,
-    /// Steps allowed per settling (each winch correction settles again).
-    pub max_steps: usize,
-    /// Required |P − p| after the winch corrections [m].
-    pub position_tolerance: f64,
-    /// Winch corrections allowed per pose.
-    pub max_corrections: usize,
-}
-
-impl Default for SimulationFile {
-    fn default() -> Self {
-        Self {
-            contact: ContactModel::Wrap,
-            timestep: 1e-3,
-            settle_damping: 10.0,
-            settle_kinetic_energy: 1e-12,
-            settle_residual: 1e-6,
-            max_steps: 20_000,
-            position_tolerance: 1e-6,
-            max_corrections: 12,
-        }
-    }
-}
-
-/// The timed run of `cableloop simulate`.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct DynamicFile {
-    /// Time for P to travel the whole path [s].
-    pub duration: f64,
-    /// Loop tension difference the load moment imposes [N].
-    pub delta_t: f64,
-    /// End-effector turns out and back, relative to the support.
-    pub ee_turns: f64,
-    /// Rows per simulated second written to dynamic.csv [Hz].
-    pub sample_rate: f64,
-    /// Body damping during the run [1/s]; default 0.5. The cables' damping cannot reach the
-    /// MP's pendulum mode (it does not stretch them), so this stands for air and joint losses.
-    pub body_damping: f64,
-}
-
-impl Default for DynamicFile {
-    fn default() -> Self {
-        Self {
-            duration: 30.0,
-            delta_t: 20.0,
-            ee_turns: 2.0,
-            sample_rate: 100.0,
-            body_damping: 0.5,
-        }
-    }
-}
-
 fn default_damping() -> f64 {
     1000.0
 }
@@ -367,7 +254,4 @@ fn default_stiffness() -> f64 {
 }
 fn default_samples() -> usize {
     301
-}
-fn default_delta_t() -> Vec<f64> {
-    vec![0.0]
 }

@@ -4,143 +4,38 @@
 //! let scene = cableloop::scene::Scene::load("scenes/cirp2018.toml").unwrap();
 //! assert_eq!(scene.robot.cables.len(), 3);
 //! ```
+//!
+//! - [`file`]: the file as written (serde), for the sections checked after reading;
+//! - [`settings`]: the sections checked while they are read ([`Study`], [`Simulation`],
+//!   [`Dynamic`], [`Map`], [`Compensate`]), one type each;
+//! - [`values`]: the value types that check themselves (finite, positive, counts, loads,
+//!   map regions and grids);
+//! - the rules of the robot (`robot`), the path (`path`), the mechanism (`mechanism`),
+//!   [`optimize`] and `interference`, each naming the field it checks;
+//! - [`design`]: design vectors applied to a scene and written back into its text.
 
+mod check;
 pub mod design;
 mod file;
-mod validate;
-
-pub use validate::{design_value, map_grid, map_region};
+mod interference;
+mod mechanism;
+pub mod optimize;
+mod path;
+mod robot;
+pub mod settings;
+pub mod values;
 
 pub use file::{
-    CableFile, CompensateFile, ContactModel, DynamicFile, EndEffectorFile, FreeFile,
-    InterferenceFile, LoopFile, MapFile, MechanismFile, OptimizeFile, PartFile, PathFile,
-    PlatformFile, SceneFile, ShapeFile, SimulationFile, StudyFile, SupportFile,
+    CableFile, EndEffectorFile, FreeFile, InterferenceFile, LoopFile, MechanismFile, OptimizeFile,
+    PartFile, PathFile, PlatformFile, SceneFile, ShapeFile, SupportFile,
 };
+pub use optimize::{DesignField, FreeParameter, Optimize, design_value};
+pub use settings::{Compensate, Dynamic, Map, Simulation, Study};
+pub use values::{DeltaTs, Grid, Region};
 
+pub use crate::model::ContactModel;
 use crate::model::interference::Interference;
 use crate::model::{Mechanism, Path, Robot};
-use std::fmt;
-
-/// What a scene asks `cableloop run` to compute.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Study {
-    /// Loop tension differences δt = t2 − t1 [N], in the order given.
-    pub delta_t: Vec<f64>,
-}
-
-/// Settings of the simulation, validated (see [`SimulationFile`] for each field).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Simulation {
-    pub contact: ContactModel,
-    /// [s]
-    pub timestep: f64,
-    /// [1/s]
-    pub settle_damping: f64,
-    /// [J]
-    pub settle_kinetic_energy: f64,
-    /// [N, N·m]
-    pub settle_residual: f64,
-    pub max_steps: usize,
-    /// [m]
-    pub position_tolerance: f64,
-    pub max_corrections: usize,
-}
-
-/// The dynamic run, validated (see [`DynamicFile`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dynamic {
-    /// [s]
-    pub duration: f64,
-    /// [N]
-    pub delta_t: f64,
-    pub ee_turns: f64,
-    /// [Hz]
-    pub sample_rate: f64,
-    /// [1/s]
-    pub body_damping: f64,
-}
-
-/// The workspace map, validated (see [`MapFile`]).
-#[derive(Debug, Clone, PartialEq)]
-pub struct MapSettings {
-    /// [x0, x1, y0, y1], frame b [m], x0 < x1, y0 < y1.
-    pub region: [f64; 4],
-    /// [nx, ny], each ≥ 2.
-    pub grid: [usize; 2],
-    /// [N]
-    pub delta_t: Vec<f64>,
-}
-
-/// The compensation study, validated (see [`CompensateFile`]).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Compensate {
-    /// Desired end-effector orientation at s = 0 and s = 1 [rad].
-    pub ee_orientation: [f64; 2],
-    /// [N]
-    pub delta_t: Vec<f64>,
-    /// ≥ 2.
-    pub samples: usize,
-}
-
-impl Compensate {
-    /// The desired absolute end-effector orientation at normalised arc length `s` [rad].
-    pub fn ee_at(&self, s: f64) -> f64 {
-        self.ee_orientation[0] + (self.ee_orientation[1] - self.ee_orientation[0]) * s
-    }
-}
-
-/// A design parameter `cableloop optimize` may change.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DesignField {
-    /// `cables[i].exit`: A_i, frame b.
-    Exit(usize),
-    /// `cables[i].anchor` of a plain cable: B_i, frame p.
-    Anchor(usize),
-    /// `platform.com`: H, frame p.
-    Com,
-    /// `loops[j].drum_centre`, frame p (the strands' anchors move with it).
-    DrumCentre(usize),
-    /// `loops[j].drum_radius` (the strands' anchors stay on the rim, on the same side).
-    DrumRadius(usize),
-}
-
-impl DesignField {
-    /// Scalars this field contributes to the design vector.
-    pub fn dim(&self) -> usize {
-        match self {
-            Self::DrumRadius(_) => 1,
-            _ => 2,
-        }
-    }
-}
-
-/// One free parameter with its bounds.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FreeParameter {
-    /// The scene field as written (`cables[2].anchor`).
-    pub name: String,
-    pub field: DesignField,
-    /// One bound per coordinate, lower ≤ upper; the scene's value lies between them.
-    pub lower: Vec<f64>,
-    pub upper: Vec<f64>,
-}
-
-/// The design optimisation, validated (see [`OptimizeFile`]).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Optimize {
-    pub free: Vec<FreeParameter>,
-    /// [N]
-    pub delta_t: f64,
-    /// [N]
-    pub tension_margin: f64,
-    /// Largest allowed |θn| [rad], if any.
-    pub max_natural_inclination: Option<f64>,
-    pub samples: usize,
-    pub seed: u64,
-    pub particles: usize,
-    pub iterations: usize,
-    pub polish_iterations: usize,
-}
 
 /// A validated scene.
 #[derive(Debug, Clone, PartialEq)]
@@ -152,7 +47,7 @@ pub struct Scene {
     pub mechanism: Option<Mechanism>,
     pub simulation: Simulation,
     pub dynamic: Dynamic,
-    pub map: MapSettings,
+    pub map: Map,
     pub compensate: Compensate,
     /// `None` without an `[optimize]` section.
     pub optimize: Option<Optimize>,
@@ -161,7 +56,8 @@ pub struct Scene {
 }
 
 /// A scene that could not be read: the file, the field and the problem.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{file}: {field}: {problem}")]
 pub struct SceneError {
     pub file: String,
     /// Dotted path of the offending field (`platform.mass`, `cables[2].exit`), or a position
@@ -170,13 +66,23 @@ pub struct SceneError {
     pub problem: String,
 }
 
-impl fmt::Display for SceneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}: {}", self.file, self.field, self.problem)
+impl SceneError {
+    /// A problem at `field`, its file not named yet.
+    pub(crate) fn at(field: impl Into<String>, problem: impl Into<String>) -> Self {
+        Self {
+            file: String::new(),
+            field: field.into(),
+            problem: problem.into(),
+        }
+    }
+
+    fn in_file(self, file: &str) -> Self {
+        Self {
+            file: file.to_string(),
+            ..self
+        }
     }
 }
-
-impl std::error::Error for SceneError {}
 
 impl Scene {
     /// Reads and validates a scene file.
@@ -198,12 +104,73 @@ impl Scene {
 
     /// Validates a parsed scene; `file` names it in errors.
     pub fn from_file(raw: &SceneFile, file: &str) -> Result<Self, SceneError> {
-        validate::validate(raw).map_err(|(field, problem)| SceneError {
-            file: file.to_string(),
-            field,
-            problem,
+        validate(raw).map_err(|e| e.in_file(file))
+    }
+
+    /// The map's region: the scene's `map.region`, or the path's bounding box grown by 0.4 m.
+    pub fn map_region(&self) -> Region {
+        self.map.region.unwrap_or_else(|| {
+            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for v in &self.path.via_b {
+                for k in 0..2 {
+                    lo[k] = lo[k].min(v[k]);
+                    hi[k] = hi[k].max(v[k]);
+                }
+            }
+            Region::new([lo[0] - 0.4, hi[0] + 0.4, lo[1] - 0.4, hi[1] + 0.4])
+                .expect("a validated path spans a region")
         })
     }
+
+    /// The map's loads: the scene's `map.delta_t`, or the study's [N].
+    pub fn map_delta_t(&self) -> &DeltaTs {
+        self.map.delta_t.as_ref().unwrap_or(&self.study.delta_t)
+    }
+
+    /// The compensation's loads: the scene's `compensate.delta_t`, or the study's [N].
+    pub fn compensate_delta_t(&self) -> &DeltaTs {
+        self.compensate
+            .delta_t
+            .as_ref()
+            .unwrap_or(&self.study.delta_t)
+    }
+
+    /// The interference checker of the scene's `[interference]` section, if it has one.
+    pub fn interference_checker(&self) -> Option<crate::model::interference::Checker> {
+        self.interference
+            .as_ref()
+            .map(|i| crate::model::interference::Checker::new(&self.robot, i))
+    }
+}
+
+/// Validates a parsed scene: the robot, the path, then the sections that depend on them.
+fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
+    let robot = robot::robot(raw)?;
+    let path = path::path(&raw.path)?;
+    let mechanism = match &raw.mechanism {
+        Some(m) => Some(mechanism::mechanism(m, &robot)?),
+        None => None,
+    };
+    let interference = match &raw.interference {
+        Some(i) => Some(interference::interference(i, &robot, mechanism.as_ref())?),
+        None => None,
+    };
+    let optimize = match &raw.optimize {
+        Some(o) => Some(optimize::optimize(o, raw, &raw.study.delta_t)?),
+        None => None,
+    };
+    Ok(Scene {
+        robot,
+        path,
+        study: raw.study.clone(),
+        mechanism,
+        simulation: raw.simulation,
+        dynamic: raw.dynamic,
+        map: raw.map.clone(),
+        compensate: raw.compensate.clone(),
+        optimize,
+        interference,
+    })
 }
 
 /// Parses scene text into the unvalidated [`SceneFile`], naming the field on failure.
@@ -218,12 +185,19 @@ pub fn parse(text: &str, file: &str) -> Result<SceneFile, SceneError> {
     serde_path_to_error::deserialize(de).map_err(|e| {
         let field = e.path().to_string();
         let inner = e.into_inner();
-        let field = if field == "." || field.is_empty() {
-            position(text, inner.span())
-        } else {
+        let message = inner.message();
+        let field = if field != "." && !field.is_empty() {
             field
+        } else if let Some(name) = message
+            .strip_prefix("missing field `")
+            .and_then(|m| m.strip_suffix('`'))
+        {
+            // A top-level field missing: name it rather than the start of the file.
+            name.to_string()
+        } else {
+            position(text, inner.span())
         };
-        err(field, inner.message().to_string())
+        err(field, message.to_string())
     })
 }
 
@@ -236,5 +210,36 @@ fn position(text: &str, span: Option<std::ops::Range<usize>>) -> String {
             format!("line {line}, column {column}")
         }
         None => "(document)".into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn positions_and_missing_fields() {
+        assert_eq!(position("a\nbc\nd", Some(4..5)), "line 2, column 3");
+        assert_eq!(position("abc", None), "(document)");
+        // A missing top-level field is named, a missing nested one names its table.
+        let e = parse("[path]\nvia = []\n", "x.toml").unwrap_err();
+        assert_eq!(
+            (e.field.as_str(), e.problem.as_str()),
+            ("platform", "missing field `platform`")
+        );
+        let e = parse("[platform]\ncom = [0.0, 0.0]\n", "x.toml").unwrap_err();
+        assert_eq!(e.field, "platform");
+        assert_eq!(e.problem, "missing field `mass`");
+        // A one-field rule is checked while reading.
+        let e = parse(
+            "[platform]\nmass = 1\ncom = [0.0, 0.0]\n[[cables]]\nname = \"a\"\nexit = [0, 1]\n\
+             anchor = [0, 0]\n[path]\nvia = [[0, 0], [1, 0]]\n[simulation]\ntimestep = -1\n",
+            "x.toml",
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "x.toml: simulation.timestep: must be > 0, got -1"
+        );
     }
 }

@@ -82,7 +82,16 @@ pub fn ee_law(tau: f64, turns: f64) -> f64 {
     TAU * turns * 0.5 * (1.0 - (TAU * tau).cos())
 }
 
-/// Runs the dynamic mode. `progress` is called with the fraction done, now and then.
+/// Units of work [`run_dynamic`] reports to its progress: each pose of the feed-forward table,
+/// then each recorded instant.
+pub fn progress_units(dynamic: &Dynamic, dt: f64) -> usize {
+    let steps = (dynamic.duration.get() / dt).round() as usize;
+    let every = ((1.0 / (dynamic.sample_rate.get() * dt)).round() as usize).max(1);
+    FEEDFORWARD_POINTS + steps / every + 1
+}
+
+/// Runs the dynamic mode; `progress` is called once per feed-forward pose and once per
+/// recorded instant ([`progress_units`]).
 #[allow(clippy::too_many_arguments)]
 pub fn run_dynamic(
     robot: &Robot,
@@ -91,7 +100,7 @@ pub fn run_dynamic(
     dynamic: &Dynamic,
     path: &Path,
     contact: ContactModel,
-    progress: &dyn Fn(f64),
+    progress: crate::Progress,
 ) -> Result<(Vec<DynamicRow>, super::Settled), SimError> {
     // The feed-forward table, settled from the end back to the start so that the settler is
     // left at the start pose.
@@ -100,7 +109,7 @@ pub fn run_dynamic(
     let mut start = None;
     for j in (0..FEEDFORWARD_POINTS).rev() {
         let s = j as f64 / (FEEDFORWARD_POINTS - 1) as f64;
-        let settled = settler.settle(&path.point_at(s), dynamic.delta_t)?;
+        let settled = settler.settle(&path.point_at(s), dynamic.delta_t.get())?;
         if !settled.ok() {
             return Err(SimError::Unsettled {
                 what: format!(
@@ -111,12 +120,12 @@ pub fn run_dynamic(
             });
         }
         table[j] = settled.rest_lengths.clone();
-        progress(0.0);
+        progress();
         start = Some(settled);
     }
     let start = start.expect("FEEDFORWARD_POINTS > 0");
     let mut world = settler.into_world();
-    world.set_body_damping(dynamic.body_damping);
+    world.set_body_damping(dynamic.body_damping.get());
     let dt = world.timestep();
     // Cubic Hermite (Catmull–Rom) interpolation in s: C¹, so that the winch speeds have no
     // jumps at the table's knots (linear interpolation made the cable damping spike there).
@@ -152,18 +161,18 @@ pub fn run_dynamic(
         })
         .collect();
     let n = mechanism.gear_ratio;
-    let steps = (dynamic.duration / dt).round() as usize;
-    let every = ((1.0 / (dynamic.sample_rate * dt)).round() as usize).max(1);
+    let steps = (dynamic.duration.get() / dt).round() as usize;
+    let every = ((1.0 / (dynamic.sample_rate.get() * dt)).round() as usize).max(1);
     let [s1, s2] = robot.loops[0].strands;
     let via_s = path.via_s();
     let mut rows = Vec::with_capacity(steps / every + 2);
     let mut prev_rest = start.rest_lengths.clone();
     for k in 0..=steps {
         let time = k as f64 * dt;
-        let tau = (time / dynamic.duration).min(1.0);
+        let tau = (time / dynamic.duration.get()).min(1.0);
         let s = path_law(tau, &via_s);
         let p_cmd_b = path.point_at(s);
-        let psi_cmd = ee_law(tau, dynamic.ee_turns);
+        let psi_cmd = ee_law(tau, dynamic.ee_turns.get());
         let state = world.state();
         let rest: Vec<f64> = lookup(s)
             .iter()
@@ -191,7 +200,7 @@ pub fn run_dynamic(
                 pull_points_b: report.pulls.iter().map(|p| p.geometry.point_b).collect(),
                 rest_lengths: rest,
             });
-            progress(tau);
+            progress();
         }
         if k < steps {
             world.step()?;

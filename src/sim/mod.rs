@@ -54,3 +54,14 @@ pub enum SimError {
     #[error("the simulation diverged at t = {time} s (step {step}): a state became non-finite")]
     Diverged { time: f64, step: usize },
 }
+
+impl SimError {
+    /// The simulation cannot run on this input (no mechanism, a robot it does not model, a
+    /// time step too long): bad input, not a failure of the run.
+    pub fn is_bad_input(&self) -> bool {
+        matches!(
+            self,
+            Self::NoMechanism | Self::Architecture(_) | Self::TimestepTooLong { .. }
+        )
+    }
+}

@@ -132,10 +132,10 @@ impl Settler {
 
     /// Steps until settled or out of steps; returns whether it settled.
     fn run_until_settled(&mut self) -> Result<bool, SimError> {
-        for _ in 0..self.settings.max_steps {
+        for _ in 0..self.settings.max_steps.get() {
             let r = self.world.step()?;
-            if r.kinetic_energy < self.settings.settle_kinetic_energy
-                && r.residual < self.settings.settle_residual
+            if r.kinetic_energy < self.settings.settle_kinetic_energy.get()
+                && r.residual < self.settings.settle_residual.get()
             {
                 return Ok(true);
             }
@@ -179,8 +179,8 @@ impl Settler {
                 .iter()
                 .any(|p| p.tension <= 0.0);
             slack_settles = if slack { slack_settles + 1 } else { 0 };
-            if error < self.settings.position_tolerance
-                || corrections == self.settings.max_corrections
+            if error < self.settings.position_tolerance.get()
+                || corrections == self.settings.max_corrections.get()
                 || slack_settles >= 2
             {
                 break;
@@ -200,7 +200,7 @@ impl Settler {
             (steps0, time0),
             corrections,
             quiet,
-            Some(self.settings.position_tolerance),
+            Some(self.settings.position_tolerance.get()),
         );
         if out.ok() {
             self.warm = Some((out.config, out.rest_lengths.clone()));
@@ -215,7 +215,8 @@ impl Settler {
         self.world.place(start);
         self.set_rest_lengths(rest);
         self.world.set_delta_t(delta_t);
-        self.world.set_body_damping(self.settings.settle_damping);
+        self.world
+            .set_body_damping(self.settings.settle_damping.get());
     }
 
     /// The [`Settled`] record of the world as it is now: steps counted `since` (steps, time),

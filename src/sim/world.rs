@@ -18,9 +18,9 @@ use super::cable::{Attachment, CableElement, Pull, Winch};
 use super::gear::{GearCoupling, GearTorques};
 use super::load::LoadMoment;
 use crate::convert::{pose, to_glam};
+use crate::model::wrap_angle;
 use crate::model::{Mechanism, Robot, cross, rot_bp};
 use crate::scene::{ContactModel, Simulation};
-use crate::solvers::wrap_angle;
 use nalgebra::Vector2;
 use rapier2d_f64::prelude::{
     CCDSolver, ColliderSet, DefaultBroadPhase, ImpulseJointSet, IntegrationParameters,
@@ -186,7 +186,7 @@ impl SimWorld {
                 robot.loops.len()
             )));
         }
-        check_timestep(robot, mechanism, settings.timestep)?;
+        check_timestep(robot, mechanism, settings.timestep.get())?;
         let lp = &robot.loops[0];
         let cables: Vec<CableElement> = robot
             .cables
@@ -246,7 +246,7 @@ impl SimWorld {
             bodies[h].recompute_mass_properties_from_colliders(&no_colliders);
         }
         let params = IntegrationParameters {
-            dt: settings.timestep,
+            dt: settings.timestep.get(),
             ..Default::default()
         };
         let rapier = Rapier {

@@ -21,7 +21,8 @@
 //! the ones of the paper's model with the other lines of action. The load moment m_fr acts
 //! between drum and support, inside the MP, as in the paper's Eq. (13).
 
-use super::{ArchitectureError, wrap_angle};
+use super::ArchitectureError;
+use crate::model::wrap_angle;
 use crate::model::{Anchor, ContactModel, Robot, cross, stability, static_residual};
 use nalgebra::{Const, DimMin, SMatrix, SVector, Vector2};
 use std::f64::consts::PI;
@@ -346,7 +347,7 @@ where
                 };
                 if found
                     .iter()
-                    .any(|(f, _)| super::angle_diff(*f, r).abs() < 1e-9)
+                    .any(|(f, _)| crate::model::angle_diff(*f, r).abs() < 1e-9)
                 {
                     continue;
                 }

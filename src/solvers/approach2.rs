@@ -13,8 +13,9 @@
 //! the scene by polynomial arithmetic ([`HalfTan`]), not hand-expanded for Table 1, and its real
 //! roots are the real eigenvalues of its companion matrix.
 
-use super::{ArchitectureError, HalfTan, wrap_angle};
+use super::{ArchitectureError, HalfTan};
 use crate::model::Robot;
+use crate::model::wrap_angle;
 use nalgebra::{DMatrix, Matrix4, Vector2};
 use std::f64::consts::PI;
 
@@ -207,7 +208,7 @@ pub struct Solution {
 impl Solution {
     /// Index in `roots` of the root nearest to `reference` [rad], if any.
     pub fn nearest(&self, reference: f64) -> Option<usize> {
-        let dist = |k: usize| super::angle_diff(self.roots[k].theta, reference).abs();
+        let dist = |k: usize| crate::model::angle_diff(self.roots[k].theta, reference).abs();
         (0..self.roots.len()).min_by(|&a, &b| dist(a).total_cmp(&dist(b)))
     }
 }

@@ -6,8 +6,8 @@
 //! δt = 0 to δt ≠ 0. Approach 2 does not know tensions or stability: its root on "the same
 //! branch" is the one nearest to Approach 1's physical θ.
 
-use super::angle_diff;
 use super::approach1::Equilibrium;
+use crate::model::angle_diff;
 
 fn by_distance(reference: f64) -> impl Fn(&&Equilibrium, &&Equilibrium) -> std::cmp::Ordering {
     move |a, b| {

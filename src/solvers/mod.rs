@@ -25,20 +25,3 @@ pub struct ArchitectureError {
     pub approach: &'static str,
     pub reason: String,
 }
-
-/// Wraps an angle to (−π, π].
-#[inline]
-pub fn wrap_angle(theta: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let mut t = theta.rem_euclid(TAU);
-    if t > PI {
-        t -= TAU;
-    }
-    t
-}
-
-/// Shortest signed angle from `b` to `a` [rad].
-#[inline]
-pub fn angle_diff(a: f64, b: f64) -> f64 {
-    wrap_angle(a - b)
-}

@@ -24,9 +24,9 @@
 //! decides where each command puts the MP.
 
 use super::pose::{Models, solve_query};
+use crate::model::angle_diff;
 use crate::scene::{ContactModel, Scene};
 use crate::sim::{Config, LoadMoment, Settler, SimError};
-use crate::solvers::angle_diff;
 use nalgebra::Vector2;
 use rayon::prelude::*;
 
@@ -87,6 +87,44 @@ pub struct CompensationRow {
     pub rest_lengths: Option<Vec<f64>>,
     /// The simulation's outcome, or why the method gave no command (no taut equilibrium).
     pub outcome: Result<Measured, String>,
+}
+
+/// How one row of the compensation ended.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Status {
+    /// The command settled with every cable taut.
+    Ok,
+    /// The command did not settle.
+    Unsettled,
+    /// It settled with these cables slack.
+    Slack(Vec<String>),
+    /// The method gave no command here, and why (e.g. no taut equilibrium).
+    NoCommand(String),
+}
+
+impl std::fmt::Display for Status {
+    /// `ok`, `unsettled`, `slack C1, C3`, or why there is no command (compensation.csv's
+    /// `status` column).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Ok => f.write_str("ok"),
+            Self::Unsettled => f.write_str("unsettled"),
+            Self::Slack(cables) => write!(f, "slack {}", cables.join(", ")),
+            Self::NoCommand(why) => f.write_str(why),
+        }
+    }
+}
+
+impl CompensationRow {
+    /// How the row ended.
+    pub fn status(&self) -> Status {
+        match &self.outcome {
+            Err(why) => Status::NoCommand(why.clone()),
+            Ok(m) if !m.slack.is_empty() => Status::Slack(m.slack.clone()),
+            Ok(m) if !m.settled => Status::Unsettled,
+            Ok(_) => Status::Ok,
+        }
+    }
 }
 
 /// The whole compensation study: one row per path sample or via point, load and method
@@ -174,7 +212,7 @@ fn command(
 pub fn run_compensation(
     scene: &Scene,
     contact: ContactModel,
-    progress: &(dyn Fn() + Sync),
+    progress: crate::Progress,
 ) -> Result<Compensation, SimError> {
     run_compensation_with(scene, contact, contact, progress)
 }
@@ -186,12 +224,12 @@ pub fn run_compensation_with(
     scene: &Scene,
     contact: ContactModel,
     statics: ContactModel,
-    progress: &(dyn Fn() + Sync),
+    progress: crate::Progress,
 ) -> Result<Compensation, SimError> {
     let mech = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
     let settings = &scene.compensate;
     let path = crate::model::Path {
-        samples: settings.samples,
+        samples: settings.samples.get(),
         ..scene.path.clone()
     };
     // The samples and the via points, merged by arc length (a via point that falls on a sample
@@ -205,8 +243,8 @@ pub fn run_compensation_with(
         }
     }
     stops.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let tasks: Vec<(f64, Method)> = settings
-        .delta_t
+    let tasks: Vec<(f64, Method)> = scene
+        .compensate_delta_t()
         .iter()
         .flat_map(|&d| Method::ALL.map(|m| (d, m)))
         .collect();
@@ -264,7 +302,7 @@ pub fn run_compensation_with(
 
 /// Rows `cableloop compensate` writes for a scene, at most (for the progress bar).
 pub fn compensation_rows(scene: &Scene) -> usize {
-    (scene.compensate.samples + scene.path.via_b.len())
-        * scene.compensate.delta_t.len()
+    (scene.compensate.samples.get() + scene.path.via_b.len())
+        * scene.compensate_delta_t().len()
         * Method::ALL.len()
 }

@@ -33,7 +33,7 @@ pub struct DynamicStudy {
 pub fn run_dynamic_study(
     scene: &Scene,
     contact: ContactModel,
-    progress: &dyn Fn(f64),
+    progress: crate::Progress,
 ) -> Result<DynamicStudy, SimError> {
     let mechanism = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
     let (rows, _) = run_dynamic(
@@ -45,7 +45,7 @@ pub fn run_dynamic_study(
         contact,
         progress,
     )?;
-    let delta_t = scene.dynamic.delta_t;
+    let delta_t = scene.dynamic.delta_t.get();
     let models = Models::approach1(contact);
     let samples = rows
         .into_par_iter()

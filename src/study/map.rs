@@ -3,10 +3,11 @@
 //! the loop capacity, and where the cables interfere with the MP's parts or each other.
 
 use super::pose::{Models, solve_point};
+use crate::model::angle_diff;
 use crate::model::interference::Checker;
 use crate::model::{ContactModel, Robot};
+use crate::solvers::approach2;
 use crate::solvers::capacity::{CapacityLimit, loop_capacity};
-use crate::solvers::{angle_diff, approach2};
 use nalgebra::Vector2;
 use rayon::prelude::*;
 
@@ -147,7 +148,7 @@ pub fn run_map(
     robot: &Robot,
     spec: &MapSpec,
     checker: MapChecker,
-    progress: &(dyn Fn() + Sync),
+    progress: crate::Progress,
 ) -> Vec<MapCell> {
     let [nx, ny] = spec.grid;
     (0..ny)

@@ -1,5 +1,12 @@
-//! Studies built on the solvers: one pose with its physical branch ([`pose`]) and the scene's
-//! path study over every δt ([`path`]), and the same study in the simulation ([`sim_path`]).
+//! Studies built on the solvers and the simulation:
+//!
+//! - [`pose`]: one pose with its physical branch, for a statics model ([`Models`]);
+//! - [`points`]: many poses at once (`cableloop solve`), and the simulation settling them;
+//! - [`path`]: the scene's path study over every δt; [`sim_path`]: the same in the simulation;
+//! - [`dynamic`]: the dynamic run with the matching statics beside it;
+//! - [`interference`]: the interference of a run or a dynamic run, checked once;
+//! - [`map`]: workspace maps; [`optimize`]: design optimisation; [`compensate`]: model-based
+//!   compensation run in the simulation.
 
 pub mod compensate;
 pub mod dynamic;
@@ -7,17 +14,19 @@ pub mod interference;
 pub mod map;
 pub mod optimize;
 pub mod path;
+pub mod points;
 pub mod pose;
 pub mod sim_path;
 
 pub use compensate::{
-    Compensation, CompensationRow, Method, compensation_rows, run_compensation,
+    Compensation, CompensationRow, Method, Status, compensation_rows, run_compensation,
     run_compensation_with,
 };
 pub use dynamic::{DynamicSample, DynamicStudy, run_dynamic_study};
 pub use interference::{PathInterference, dynamic_interference, path_interference};
 pub use map::{MapCell, MapSpec, run_map};
 pub use path::{PathStudy, Track, ViaResult, run_path_study};
+pub use points::{PointAnswer, settle_points, solve_points};
 pub use pose::{
     Models, PoseAnswer, PoseQuery, RawPose, parasitic, solve_point, solve_pose, solve_query,
     solve_raw,

@@ -87,7 +87,8 @@ pub fn objective_scene(scene: &Scene, opt: &Optimize) -> Scene {
     let mut s = scene.clone();
     s.path.samples = opt.samples;
     if !s.study.delta_t.contains(&opt.delta_t) {
-        s.study.delta_t.push(opt.delta_t);
+        let d = crate::scene::values::Finite::new(opt.delta_t).expect("a validated design δt");
+        s.study.delta_t.push(d);
     }
     s
 }
@@ -178,6 +179,12 @@ pub fn evaluate(
     })
 }
 
+/// About how many evaluations [`run_optimize`] makes: the start, the swarm's particles ×
+/// (iterations + 1), and about two per Nelder–Mead iteration.
+pub fn evaluations(opt: &Optimize) -> usize {
+    1 + opt.particles * (opt.iterations + 1) + 2 * opt.polish_iterations
+}
+
 /// Which search an evaluation belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stage {
@@ -232,6 +239,8 @@ pub enum OptimizeError {
     Start,
     #[error("the optimiser failed: {0}")]
     Solver(String),
+    #[error("{0}")]
+    ReadBack(String),
     #[error(
         "no design within the bounds satisfies the constraints (best: {infeasible} \
          (δt, sample) pair(s) without a taut, stable equilibrium, violation {violation:.3} (N of \
@@ -249,7 +258,7 @@ struct Objective<'a> {
     upper: Vec<f64>,
     stage: Mutex<Stage>,
     trace: Mutex<Vec<TraceRow>>,
-    progress: &'a (dyn Fn(usize) + Sync),
+    progress: crate::Progress<'a>,
 }
 
 impl Objective<'_> {
@@ -273,7 +282,7 @@ impl Objective<'_> {
         let mut trace = self.trace.lock().unwrap_or_else(|e| e.into_inner());
         let best = trace.last().map_or(cost, |r| r.best.min(cost));
         let evaluation = trace.len() + 1;
-        (self.progress)(evaluation);
+        (self.progress)();
         trace.push(TraceRow {
             evaluation,
             stage,
@@ -316,13 +325,13 @@ impl Objective<'_> {
 }
 
 /// Runs the optimisation of the scene's `[optimize]` section with Approach 1 under `contact`.
-/// `raw` is the parsed scene file `scene` was validated from. `progress` gets the number of
-/// evaluations done so far (from any thread).
+/// `raw` is the parsed scene file `scene` was validated from. `progress` is called once per
+/// evaluation of the objective (about [`evaluations`] of them).
 pub fn run_optimize(
     raw: &SceneFile,
     scene: &Scene,
     contact: ContactModel,
-    progress: &(dyn Fn(usize) + Sync),
+    progress: crate::Progress,
 ) -> Result<Optimized, OptimizeError> {
     let opt = scene.optimize.as_ref().ok_or(OptimizeError::NoSection)?;
     let (lower, upper) = bounds(opt);
@@ -416,6 +425,19 @@ pub fn run_optimize(
     })
 }
 
+/// Checks that `toml`, the text of `optimized.toml`, is a scene `cableloop run` accepts and
+/// that it holds the optimised robot (`after`).
+pub fn check_read_back(toml: &str, after: &Scene) -> Result<(), OptimizeError> {
+    let reread = Scene::from_toml(toml, "optimized.toml")
+        .map_err(|e| OptimizeError::ReadBack(format!("optimized.toml does not read back: {e}")))?;
+    if reread.robot != after.robot {
+        return Err(OptimizeError::ReadBack(
+            "optimized.toml does not read back as the optimised robot".into(),
+        ));
+    }
+    Ok(())
+}
+
 /// θp at the via points in the simulation, for the design δt.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimCheck {
@@ -455,7 +477,7 @@ pub fn sim_check(scene: &Scene, contact: ContactModel, delta_t: f64) -> Result<S
         let n = natural.settle(p_b, 0.0)?;
         let m = loaded.settle(p_b, delta_t)?;
         let sim =
-            (n.ok() && m.ok()).then(|| crate::solvers::angle_diff(m.config.theta, n.config.theta));
+            (n.ok() && m.ok()).then(|| crate::model::angle_diff(m.config.theta, n.config.theta));
         let q =
             super::pose::solve_query(&scene.robot, Models::approach1(contact), p_b, delta_t).ok();
         let a1 = q.and_then(|q| parasitic(&q.natural, &q.loaded).0);

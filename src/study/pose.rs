@@ -1,9 +1,10 @@
 //! One pose: every equilibrium (Approach 1, with fixed anchors or on the drum), every root
 //! (Approach 2), and the physical branch.
 
+use crate::model::angle_diff;
 use crate::model::{ContactModel, Robot};
 use crate::solvers::approach1::{self, Equilibrium};
-use crate::solvers::{ArchitectureError, angle_diff, approach2, branch};
+use crate::solvers::{ArchitectureError, approach2, branch};
 use nalgebra::Vector2;
 
 /// Approach 1 (under one contact model) and Approach 2 at one position of P and one δt, with

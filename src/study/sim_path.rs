@@ -62,7 +62,7 @@ pub fn run_sim_study(
     scene: &Scene,
     samples: &[PathSample],
     contact: ContactModel,
-    progress: &(dyn Fn() + Sync),
+    progress: crate::Progress,
 ) -> Result<SimStudy, SimError> {
     let mechanism = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
     let started = Instant::now();

@@ -108,7 +108,7 @@ pub fn missed_root(found: &[f64], g: impl Fn(f64) -> Option<f64>, n: usize) -> O
             let mid = 0.5 * (t0 + theta);
             if !found
                 .iter()
-                .any(|t| cableloop::solvers::angle_diff(*t, mid).abs() < 1e-3)
+                .any(|t| cableloop::model::angle_diff(*t, mid).abs() < 1e-3)
             {
                 return Some(mid);
             }
@@ -116,4 +116,13 @@ pub fn missed_root(found: &[f64], g: impl Fn(f64) -> Option<f64>, n: usize) -> O
         prev = Some((theta, value));
     }
     None
+}
+
+/// Sets the scene's `[compensate]` section: `samples` path samples, the loads `delta_t` [N],
+/// the desired end-effector orientation from `ee_deg[0]` to `ee_deg[1]` [deg].
+pub fn set_compensate(scene: &mut Scene, samples: usize, delta_t: &[f64], ee_deg: [f64; 2]) {
+    use cableloop::scene::values::{Count, DeltaTs, Finite};
+    scene.compensate.samples = Count::new(samples).unwrap();
+    scene.compensate.delta_t = Some(DeltaTs::new(delta_t.to_vec()).unwrap());
+    scene.compensate.ee_orientation = ee_deg.map(|v| Finite::new(v).unwrap());
 }

@@ -1,0 +1,282 @@
+//! The options several commands share, each defined once and flattened into the commands
+//! that take it, and the typed value parsers of the options that need more than `f64`.
+
+use cableloop::error::EXIT_BAD_INPUT;
+use cableloop::model::ContactModel;
+use cableloop::scene::values::{self, Grid, Region};
+use cableloop::scene::{Scene, SceneError, SceneFile};
+use cableloop::solvers::{approach1, approach2};
+use cableloop::{Error, report};
+use clap::{Args, ValueEnum};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// The cable–drum contact model (overrides the scene's `simulation.contact`).
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Contact {
+    /// The paper's assumption: strands pull at the anchor points B_i.
+    Fixed,
+    /// The physical drum: strands leave it tangentially; length = free segment + wrapped arc.
+    Wrap,
+}
+
+impl From<Contact> for ContactModel {
+    fn from(c: Contact) -> Self {
+        match c {
+            Contact::Fixed => ContactModel::Fixed,
+            Contact::Wrap => ContactModel::Wrap,
+        }
+    }
+}
+
+/// The scene every command reads.
+#[derive(Args)]
+pub struct SceneArgs {
+    /// Scene file (TOML).
+    pub scene: PathBuf,
+}
+
+impl SceneArgs {
+    /// Reads and validates the scene; Approach 1 must handle its robot, and Approach 2 not
+    /// handling it is a note.
+    pub fn load(&self) -> Result<Scene, Error> {
+        self.checked(Scene::load(&self.scene)?)
+    }
+
+    /// The scene's text, the file as parsed, and the validated scene (for `optimize`, which
+    /// writes a changed copy of the text).
+    pub fn read(&self) -> Result<(String, SceneFile, Scene), Error> {
+        let source = self.scene.display().to_string();
+        let text = std::fs::read_to_string(&self.scene).map_err(|e| SceneError {
+            file: source.clone(),
+            field: "(file)".into(),
+            problem: format!("cannot read: {e}"),
+        })?;
+        let raw = cableloop::scene::parse(&text, &source)?;
+        let scene = self.checked(Scene::from_file(&raw, &source)?)?;
+        Ok((text, raw, scene))
+    }
+
+    fn checked(&self, scene: Scene) -> Result<Scene, Error> {
+        approach1::check_architecture(&scene.robot).map_err(|source| Error::Unsupported {
+            file: Some(self.scene.display().to_string()),
+            source,
+        })?;
+        if let Err(e) = approach2::check_architecture(&scene.robot) {
+            super::note(format!("note: {e}; its columns stay empty"));
+        }
+        Ok(scene)
+    }
+}
+
+/// The contact model a command runs with.
+#[derive(Args)]
+pub struct ContactArgs {
+    /// Cable–drum contact model, of the simulation and of Approach 1's statics (fixed: the
+    /// paper's anchor points; wrap: the drum) [default: the scene's simulation.contact].
+    #[arg(long, value_enum)]
+    pub contact: Option<Contact>,
+}
+
+impl ContactArgs {
+    /// `--contact`, else the scene's.
+    pub fn model(&self, scene: &Scene) -> ContactModel {
+        self.contact
+            .map_or(scene.simulation.contact, ContactModel::from)
+    }
+}
+
+/// Where a command writes its files.
+#[derive(Args)]
+pub struct OutArgs {
+    /// Output directory [default: out/<scene file stem>].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+impl OutArgs {
+    /// `--out`, else `out/<scene file stem>`.
+    pub fn dir(&self, scene: &Path) -> PathBuf {
+        self.out.clone().unwrap_or_else(|| {
+            let stem = scene.file_stem().unwrap_or_default();
+            Path::new("out").join(stem)
+        })
+    }
+
+    /// Creates the directory.
+    pub fn make(&self, scene: &Path) -> Result<PathBuf, Error> {
+        let dir = self.dir(scene);
+        report::make_dir(&dir)?;
+        Ok(dir)
+    }
+}
+
+/// Whether a command writes its Rerun recording.
+#[derive(Args)]
+pub struct RecordArgs {
+    /// Do not write the Rerun recording (DIR/*.rrd).
+    #[arg(long)]
+    pub no_rrd: bool,
+}
+
+/// An argument's value that parsed but breaks a rule: the flag and the problem, shown as
+/// `cableloop: <flag>: <problem>` with exit status 2 (see [`render`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ArgError(pub String);
+
+impl std::fmt::Display for ArgError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for ArgError {}
+
+type ParseError = Box<dyn std::error::Error + Send + Sync>;
+
+/// Shows a command-line error: a value that broke one of our rules as `cableloop: …` (exit
+/// 2), anything else as clap shows it (usage errors exit 2, `--help` and `--version` 0).
+pub fn render(e: clap::Error) -> ExitCode {
+    use std::error::Error as _;
+    if let Some(arg) = e.source().and_then(|s| s.downcast_ref::<ArgError>()) {
+        eprintln!("cableloop: {arg}");
+        return ExitCode::from(EXIT_BAD_INPUT);
+    }
+    let _ = e.print();
+    ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(EXIT_BAD_INPUT))
+}
+
+/// `X,Y` [m], both finite.
+pub fn parse_point(s: &str) -> Result<[f64; 2], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [x, y] = parts.as_slice() else {
+        return Err(format!("expected X,Y, got `{s}`"));
+    };
+    let num = |v: &str| -> Result<f64, String> {
+        v.parse::<f64>()
+            .ok()
+            .filter(|f| f.is_finite())
+            .ok_or_else(|| format!("`{v}` is not a finite number"))
+    };
+    Ok([num(x)?, num(y)?])
+}
+
+/// `n` comma-separated numbers for `flag`.
+fn numbers<T: std::str::FromStr>(flag: &str, text: &str, n: usize) -> Result<Vec<T>, ArgError> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != n {
+        return Err(ArgError(format!(
+            "{flag}: expected {n} comma-separated numbers, got `{text}`"
+        )));
+    }
+    parts
+        .iter()
+        .map(|p| {
+            p.parse::<T>()
+                .map_err(|_| ArgError(format!("{flag}: `{p}` is not a valid number")))
+        })
+        .collect()
+}
+
+/// `--region X0,X1,Y0,Y1`: a map region (the scene's rule for `map.region`).
+pub fn parse_region(s: &str) -> Result<Region, ArgError> {
+    let v: Vec<f64> = numbers("--region", s, 4)?;
+    for (k, x) in v.iter().enumerate() {
+        values::finite(*x).map_err(|b| ArgError(format!("--region[{k}]: {b}")))?;
+    }
+    Region::new([v[0], v[1], v[2], v[3]]).map_err(|b| ArgError(format!("--region: {b}")))
+}
+
+/// `--grid NX,NY`: a map grid (the scene's rule for `map.grid`).
+pub fn parse_grid(s: &str) -> Result<Grid, ArgError> {
+    let v: Vec<usize> = numbers("--grid", s, 2)?;
+    Grid::new([v[0], v[1]]).map_err(|b| ArgError(format!("--grid: {b}")))
+}
+
+/// `--delta-t D`: a finite load [N].
+pub fn parse_delta_t(s: &str) -> Result<f64, ParseError> {
+    let d: f64 = s.parse()?;
+    values::finite(d).map_err(|b| Box::new(ArgError(format!("--delta-t: {b}"))) as ParseError)
+}
+
+/// `--duration S`: a positive duration [s].
+pub fn parse_duration(s: &str) -> Result<f64, ParseError> {
+    let d: f64 = s.parse()?;
+    if d.is_finite() && d > 0.0 {
+        Ok(d)
+    } else {
+        Err(Box::new(ArgError(format!(
+            "--duration: must be a number > 0, got {d}"
+        ))))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn points() {
+        assert_eq!(parse_point("0,1"), Ok([0.0, 1.0]));
+        assert_eq!(parse_point(" -1 , 0.65 "), Ok([-1.0, 0.65]));
+        assert_eq!(parse_point("0;1").unwrap_err(), "expected X,Y, got `0;1`");
+        assert_eq!(
+            parse_point("0,nan").unwrap_err(),
+            "`nan` is not a finite number"
+        );
+        assert_eq!(
+            parse_point("1,2,3").unwrap_err(),
+            "expected X,Y, got `1,2,3`"
+        );
+    }
+
+    #[test]
+    fn regions_and_grids() {
+        assert_eq!(
+            parse_region("-1,1,0,2").unwrap().bounds(),
+            [-1.0, 1.0, 0.0, 2.0]
+        );
+        assert_eq!(
+            parse_region("1,-1,0,1").unwrap_err().0,
+            "--region: needs x0 < x1 and y0 < y1, got [1.0, -1.0, 0.0, 1.0]"
+        );
+        assert_eq!(
+            parse_region("0,1,2").unwrap_err().0,
+            "--region: expected 4 comma-separated numbers, got `0,1,2`"
+        );
+        assert_eq!(
+            parse_region("0,inf,0,1").unwrap_err().0,
+            "--region[1]: must be a finite number, got inf"
+        );
+        assert_eq!(
+            parse_region("0,x,0,1").unwrap_err().0,
+            "--region: `x` is not a valid number"
+        );
+        assert_eq!(parse_grid("21,11").unwrap().size(), [21, 11]);
+        assert_eq!(
+            parse_grid("1,5").unwrap_err().0,
+            "--grid: needs at least 2 × 2 points, got [1, 5]"
+        );
+        assert_eq!(
+            parse_grid("-3,5").unwrap_err().0,
+            "--grid: `-3` is not a valid number"
+        );
+    }
+
+    #[test]
+    fn loads_and_durations() {
+        assert_eq!(parse_delta_t("-20").unwrap(), -20.0);
+        let e = parse_delta_t("inf").unwrap_err();
+        assert_eq!(e.to_string(), "--delta-t: must be a finite number, got inf");
+        assert!(e.downcast_ref::<ArgError>().is_some());
+        // Not a number at all: clap's own message (and not ours).
+        let e = parse_delta_t("abc").unwrap_err();
+        assert_eq!(e.to_string(), "invalid float literal");
+        assert!(e.downcast_ref::<ArgError>().is_none());
+        assert_eq!(
+            parse_duration("-1").unwrap_err().to_string(),
+            "--duration: must be a number > 0, got -1"
+        );
+        assert_eq!(parse_duration("12").unwrap(), 12.0);
+    }
+}

@@ -1,0 +1,146 @@
+//! `cableloop solve`: given positions of P, one JSON object per point and δt on stdout.
+
+use super::args::{ContactArgs, SceneArgs, parse_delta_t, parse_point};
+use super::progress::Progress;
+use cableloop::error::EXIT_SLACK;
+use cableloop::report::{self, ReportError};
+use cableloop::{Error, study};
+use clap::Args;
+use nalgebra::Vector2;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Args)]
+pub struct SolveArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// A position X,Y of P in frame b [m]; repeat for more (write --at=-1,0 for a negative X).
+    #[arg(long = "at", value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
+    at: Vec<[f64; 2]>,
+    /// A CSV file of `x,y` rows (header optional), positions of P in frame b [m].
+    #[arg(long, value_name = "FILE.csv")]
+    points: Option<PathBuf>,
+    /// Loop tension difference δt = t2 − t1 [N]; repeat for more [default: the scene's study].
+    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t)]
+    delta_t: Vec<f64>,
+    /// Also settle each pose in the rapier2d simulation (adds "sim" to each line).
+    #[arg(long)]
+    sim: bool,
+    #[command(flatten)]
+    contact: ContactArgs,
+}
+
+impl SolveArgs {
+    pub fn run(&self) -> Result<ExitCode, Error> {
+        let scene = self.scene.load()?;
+        let mut all: Vec<Vector2<f64>> = self.at.iter().map(|p| Vector2::new(p[0], p[1])).collect();
+        if let Some(file) = &self.points {
+            all.extend(read_points(file)?);
+        }
+        if all.is_empty() {
+            return Err(Error::Arguments(
+                "solve: give at least one --at X,Y or --points FILE.csv".into(),
+            ));
+        }
+        let deltas = if self.delta_t.is_empty() {
+            scene.study.delta_t.to_vec()
+        } else {
+            self.delta_t.clone()
+        };
+        let sims = if self.sim {
+            let progress = Progress::new(all.len() * deltas.len(), "simulation");
+            let contact = self.contact.model(&scene);
+            let s = study::settle_points(&scene, &all, &deltas, contact, &|| progress.inc())?;
+            progress.finish();
+            Some(s)
+        } else {
+            None
+        };
+        let check = scene.interference_checker();
+        let n = deltas.len();
+        let mut stdout = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout());
+        let mut all_ok = true;
+        study::solve_points(
+            &scene.robot,
+            &all,
+            &deltas,
+            |k, answer| {
+                let sims = sims.as_deref().map(|s| &s[k * n..(k + 1) * n]);
+                report::point_lines(
+                    &scene.robot,
+                    &answer.paper,
+                    &answer.drum,
+                    sims,
+                    check.as_ref(),
+                )
+            },
+            |lines| -> Result<(), Error> {
+                for (text, ok) in lines {
+                    all_ok &= ok;
+                    stdout
+                        .write_all(text.as_bytes())
+                        .map_err(|e| ReportError::new("stdout", e))?;
+                }
+                Ok(())
+            },
+        )?;
+        stdout.flush().map_err(|e| ReportError::new("stdout", e))?;
+        Ok(if all_ok {
+            ExitCode::SUCCESS
+        } else {
+            ExitCode::from(EXIT_SLACK)
+        })
+    }
+}
+
+/// Reads `x,y` rows; a first row that is not two numbers is taken as a header.
+fn read_points(path: &Path) -> Result<Vec<Vector2<f64>>, Error> {
+    let bad = |e: String| Error::Arguments(format!("{}: {e}", path.display()));
+    let text = std::fs::read_to_string(path).map_err(|e| bad(format!("cannot read: {e}")))?;
+    points_of(&text).map_err(bad)
+}
+
+/// The points of CSV text `x,y` rows (header optional, blank rows skipped); the error names
+/// the line.
+fn points_of(text: &str) -> Result<Vec<Vector2<f64>>, String> {
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let mut points = Vec::new();
+    for (k, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| e.to_string())?;
+        if record.iter().all(|f| f.is_empty()) {
+            continue;
+        }
+        let joined = record.iter().collect::<Vec<_>>().join(",");
+        match parse_point(&joined) {
+            Ok(p) => points.push(Vector2::new(p[0], p[1])),
+            Err(_) if k == 0 => continue,
+            Err(e) => return Err(format!("line {}: {e}", k + 1)),
+        }
+    }
+    Ok(points)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn points_with_or_without_a_header() {
+        let p = points_of("x,y\n0.0,1.0\n0.5, 0.8\n\n").unwrap();
+        assert_eq!(p, vec![Vector2::new(0.0, 1.0), Vector2::new(0.5, 0.8)]);
+        assert_eq!(points_of("1,2\n").unwrap(), vec![Vector2::new(1.0, 2.0)]);
+        assert_eq!(
+            points_of("x,y\n0,1\n2,abc\n").unwrap_err(),
+            "line 3: `abc` is not a finite number"
+        );
+        assert_eq!(
+            points_of("0,1\n1;2\n").unwrap_err(),
+            "line 2: expected X,Y, got `1;2`"
+        );
+    }
+}

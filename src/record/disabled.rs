@@ -1,0 +1,37 @@
+//! The recordings of a build without the `rerun` feature: none. Each function has the
+//! signature of the real one and returns [`RecordError::NotBuilt`].
+
+use super::RecordError;
+use crate::scene::Scene;
+use crate::study::{DynamicStudy, MapSpec, PathStudy, SimStudy};
+use std::path::Path;
+
+/// See the `rerun` build's `write_run_recording`.
+pub fn write_run_recording(
+    _path: &Path,
+    _scene: &Scene,
+    _study: &PathStudy,
+    _drum: &PathStudy,
+    _sim: Option<&SimStudy>,
+) -> Result<(), RecordError> {
+    Err(RecordError::NotBuilt)
+}
+
+/// See the `rerun` build's `write_dynamic_recording`.
+pub fn write_dynamic_recording(
+    _path: &Path,
+    _scene: &Scene,
+    _dynamic: &DynamicStudy,
+) -> Result<(), RecordError> {
+    Err(RecordError::NotBuilt)
+}
+
+/// See the `rerun` build's `write_map_recording`.
+pub fn write_map_recording(
+    _path: &Path,
+    _scene: &Scene,
+    _spec: &MapSpec,
+    _layers: &[crate::report::Layer],
+) -> Result<(), RecordError> {
+    Err(RecordError::NotBuilt)
+}

@@ -1,0 +1,42 @@
+//! The rules of one value, for the sections whose values are checked after reading because
+//! other rules span several of their fields (the robot, the path, the mechanism, `[optimize]`,
+//! `[interference]`): each names its field. The words are those of [`super::values`].
+
+use super::SceneError;
+use super::values;
+use nalgebra::Vector2;
+
+/// Tolerance for "the anchor lies on the drum" and "exit points are distinct" [m].
+pub(super) const GEOMETRY_TOL: f64 = 1e-9;
+
+/// A scene error at `field` (the file is named by [`super::Scene::from_file`]).
+pub(super) fn fail<T>(
+    field: impl Into<String>,
+    problem: impl Into<String>,
+) -> Result<T, SceneError> {
+    Err(SceneError::at(field, problem))
+}
+
+fn named<T>(field: &str, r: Result<T, values::Broken>) -> Result<T, SceneError> {
+    r.map_err(|b| SceneError::at(field, b.0))
+}
+
+pub(super) fn finite(field: &str, v: f64) -> Result<f64, SceneError> {
+    named(field, values::finite(v))
+}
+
+pub(super) fn positive(field: &str, v: f64) -> Result<f64, SceneError> {
+    named(field, values::positive(v))
+}
+
+pub(super) fn non_negative(field: &str, v: f64) -> Result<f64, SceneError> {
+    named(field, values::non_negative(v))
+}
+
+/// A point whose coordinates are finite, each named `field[k]`.
+pub(super) fn point(field: &str, v: [f64; 2]) -> Result<Vector2<f64>, SceneError> {
+    for (k, c) in v.iter().enumerate() {
+        finite(&format!("{field}[{k}]"), *c)?;
+    }
+    Ok(Vector2::new(v[0], v[1]))
+}
