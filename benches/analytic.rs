@@ -1,6 +1,6 @@
 //! Speed targets of the analytic core (README, "Performance"):
 //! Approach 2 ≤ 2 µs per pose, Approach 1 (all equilibria, with stability) ≤ 50 µs per pose,
-//! the drum model within 2× Approach 1, `cableloop solve` over 10,000 poses (both statics
+//! the drum model within 2× Approach 1, the modes of one pose ≤ 100 µs, `cableloop solve` over 10,000 poses (both statics
 //! models) ≤ 1 s wall, the default `cableloop run` ≤ 1 s.
 
 use cableloop::model::ContactModel;
@@ -34,6 +34,22 @@ fn per_pose(c: &mut Criterion) {
         b.iter(|| {
             k = (k + 1) % poses.len();
             black_box(approach1::solve(&scene.robot, &poses[k], black_box(20.0)).unwrap())
+        })
+    });
+    let mech = scene.mechanism.unwrap();
+    c.bench_function("modes_per_pose", |b| {
+        b.iter(|| {
+            k = (k + 1) % poses.len();
+            black_box(
+                cableloop::study::modes::modes_at(
+                    &scene.robot,
+                    &mech,
+                    ContactModel::Fixed,
+                    &poses[k],
+                    black_box(20.0),
+                )
+                .unwrap(),
+            )
         })
     });
     c.bench_function("drum_model_all_equilibria_with_stability_per_pose", |b| {

@@ -25,6 +25,7 @@ fn map(c: &mut Criterion) {
             delta_t: vec![20.0],
             approach1,
             contact: scene.simulation.contact,
+            mechanism: None,
         };
         g.bench_function(name, |b| {
             b.iter(|| run_map(&scene.robot, &spec, None, &|| {}).len())

@@ -12,6 +12,7 @@ use crate::report::ReportError;
 use crate::scene::SceneError;
 use crate::sim::SimError;
 use crate::solvers::ArchitectureError;
+use crate::study::modes::ModesError;
 use crate::study::optimize::OptimizeError;
 
 /// Exit status for a bad scene, bad arguments, or a robot or scene a tool cannot take.
@@ -40,6 +41,9 @@ pub enum Error {
     /// The simulation cannot run (bad input) or did not finish (failure).
     #[error(transparent)]
     Sim(#[from] SimError),
+    /// No modes to compute or release (no mechanism, no equilibrium, no such mode): bad input.
+    #[error(transparent)]
+    Modes(#[from] ModesError),
     /// The design optimisation failed.
     #[error(transparent)]
     Optimize(#[from] OptimizeError),
@@ -61,7 +65,9 @@ impl Error {
     /// The process exit status for this error: 2 for bad input, 1 for a failure.
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Scene(_) | Self::Arguments(_) | Self::Unsupported { .. } => EXIT_BAD_INPUT,
+            Self::Scene(_) | Self::Arguments(_) | Self::Unsupported { .. } | Self::Modes(_) => {
+                EXIT_BAD_INPUT
+            }
             Self::Sim(e) if e.is_bad_input() => EXIT_BAD_INPUT,
             Self::Optimize(OptimizeError::NoSection) => EXIT_BAD_INPUT,
             _ => EXIT_FAILED,

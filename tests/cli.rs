@@ -799,3 +799,98 @@ fn solve_reports_the_drum_model_and_a_bad_drum_is_refused() {
     );
     assert!(!out.exists(), "a bad scene wrote output");
 }
+
+/// `modes`: one line per point and δt with five frequencies in ascending order, damping ratios
+/// and unit mode shapes over the five coordinates; a slack pose exits 3 with nulls; no
+/// [mechanism] is bad input.
+#[test]
+fn modes_prints_frequencies_and_shapes() {
+    let r = cableloop(&[
+        "modes",
+        SCENE,
+        "--at",
+        "0,1",
+        "--at=-1,0",
+        "--delta-t",
+        "0",
+        "--delta-t",
+        "20",
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let v = lines(&r);
+    assert_eq!(v.len(), 4);
+    for l in &v {
+        let f: Vec<f64> = l["frequencies_hz"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(f.len(), 5);
+        assert!(f.windows(2).all(|w| w[0] <= w[1]), "{f:?}");
+        assert_eq!(l["modes"].as_array().unwrap().len(), 5);
+        assert_eq!(l["damping_ratios"].as_array().unwrap().len(), 5);
+        assert_eq!(
+            l["coordinates"],
+            serde_json::json!(["px", "py", "theta", "phi", "psi"])
+        );
+        assert_eq!(l["contact"], "fixed");
+    }
+    let r = cableloop(&["modes", SCENE, "--at", "1,0", "--delta-t", "40"]);
+    assert_eq!(r.status.code(), Some(3));
+    let v = &lines(&r)[0];
+    assert!(v["frequencies_hz"].is_null());
+    assert_eq!(v["slack"], serde_json::json!(["C1"]));
+    let dir = tempfile::tempdir().unwrap();
+    let bare = dir.path().join("bare.toml");
+    let text = std::fs::read_to_string(SCENE).unwrap();
+    let cut = text.find("[mechanism]").unwrap();
+    let end = text.find("[simulation]").unwrap();
+    std::fs::write(&bare, format!("{}{}", &text[..cut], &text[end..])).unwrap();
+    assert_bad_input(
+        &["modes", bare.to_str().unwrap(), "--at", "0,1"],
+        "no [mechanism] section: the natural frequencies need",
+    );
+}
+
+/// `simulate --release-from K` writes the ring-down of mode K with the linearised frequency
+/// in its recording's title; a mode that does not exist is bad input.
+#[test]
+fn simulate_releases_a_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let r = cableloop(&[
+        "simulate",
+        SCENE,
+        "--release-from",
+        "2",
+        "--duration",
+        "0.5",
+        "--out",
+        out,
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert!(stderr.contains("mode 2: 12.3"), "{stderr}");
+    let (header, rows) =
+        csv_rows(&std::fs::read_to_string(dir.path().join("ringdown.csv")).unwrap());
+    assert_eq!(header[..2], ["time_s", "eta"].map(String::from));
+    assert!(rows.len() > 100);
+    if cfg!(feature = "rerun") {
+        keep_recording(&dir.path().join("ringdown.rrd"), "ringdown");
+    }
+    assert_bad_input(
+        &["simulate", SCENE, "--release-from", "9", "--out", out],
+        "--release-from: the MP has 5 modes",
+    );
+}

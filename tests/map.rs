@@ -17,6 +17,7 @@ fn map_cells_equal_the_pose_solved_alone() {
         delta_t: vec![0.0, 20.0, 40.0],
         approach1: true,
         contact: cableloop::model::ContactModel::Fixed,
+        mechanism: None,
     };
     let cells = run_map(&scene.robot, &spec, None, &|| {});
     assert_eq!(cells.len(), 3 * 3 * 3);
@@ -59,6 +60,7 @@ fn approach2_only_map() {
         delta_t: vec![20.0],
         approach1: false,
         contact: cableloop::model::ContactModel::Fixed,
+        mechanism: None,
     };
     let cells = run_map(&scene.robot, &spec, None, &|| {});
     for c in &cells {
@@ -90,6 +92,7 @@ fn map_cells_carry_the_interference() {
         delta_t: vec![20.0],
         approach1: true,
         contact: cableloop::model::ContactModel::Fixed,
+        mechanism: None,
     };
     let cells = run_map(&scene.robot, &spec, Some(&checker), &|| {});
     let mut seen = (false, false);
@@ -109,4 +112,31 @@ fn map_cells_carry_the_interference() {
         (true, true),
         "both free and interfering cells in the band"
     );
+}
+
+/// With the scene's mechanism, a cell's lowest natural frequency is that of the modes at that
+/// cell's pose solved on their own.
+#[test]
+fn map_cells_carry_the_lowest_frequency() {
+    let scene = common::cirp2018();
+    let mech = scene.mechanism.unwrap();
+    let spec = MapSpec {
+        region: [-1.0, 1.0, 0.0, 1.0],
+        grid: [3, 2],
+        delta_t: vec![20.0],
+        approach1: true,
+        contact: cableloop::model::ContactModel::Wrap,
+        mechanism: Some(mech),
+    };
+    let cells = run_map(&scene.robot, &spec, None, &|| {});
+    for c in &cells {
+        let a = cableloop::study::modes::modes_at(&scene.robot, &mech, spec.contact, &c.p_b, 20.0)
+            .unwrap();
+        let expected = a.modes.map(|m| m.frequencies_hz()[0]);
+        assert_eq!(c.lowest_frequency, expected, "{c:?}");
+        assert!(
+            expected.is_some_and(|f| (0.5..2.0).contains(&f)),
+            "{expected:?}"
+        );
+    }
 }

@@ -192,6 +192,11 @@ fn gap_to_rigid_model_shrinks_as_stiffness_grows() {
         for c in &mut scene.robot.cables {
             c.stiffness = k;
         }
+        // The 204 Hz mode of the stiffest cables needs a shorter step than Table 1's 1 ms
+        // (the simulation refuses 1 ms there).
+        if k > 1e5 {
+            scene.simulation.timestep = cableloop::scene::values::Positive::new(4e-4).unwrap();
+        }
         // No correction of P: any |P − p| below 1 m counts as reached.
         scene.simulation.position_tolerance = cableloop::scene::values::Positive::new(1.0).unwrap();
         let theta1 = a1(&scene, &v4, 0.0).loaded.theta1().unwrap();

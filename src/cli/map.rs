@@ -55,6 +55,7 @@ impl MapArgs {
             delta_t: delta_t.to_vec(),
             approach1,
             contact: self.contact.model(&scene),
+            mechanism: scene.mechanism,
         };
         let progress = Progress::new(spec.grid[1], "map");
         let check = scene.interference_checker();

@@ -8,11 +8,12 @@
 //!   output directory, `--no-rrd`) and the typed value parsers (points, regions, grids,
 //!   finite loads);
 //! - [`progress`]: the progress bar on stderr;
-//! - `run`, `simulate`, `map`, `compensate`, `optimize`, `solve`: the commands.
+//! - `run`, `simulate`, `map`, `compensate`, `optimize`, `solve`, `modes`: the commands.
 
 pub mod args;
 mod compensate;
 mod map;
+mod modes;
 mod optimize;
 pub mod progress;
 mod run;
@@ -105,6 +106,18 @@ pub enum Command {
         slack cables; the other lines are still printed)."
     )]
     Solve(solve::SolveArgs),
+    /// The MP's natural frequencies, damping ratios and mode shapes at given positions of P:
+    /// one JSON object per point and δt on stdout.
+    #[command(
+        after_help = "Example:\n  cableloop modes scenes/cirp2018.toml --at 0,1 --at=-1,0 --delta-t 0 --delta-t 20\n\n\
+        At the physical equilibrium of the statics model (--contact, default the scene's), with \
+        the winches locked: the articulated MP's coordinates (px, py, theta, phi, psi), its mass \
+        matrix from [mechanism], the stiffness from the Hessian of the potential (cables, \
+        gravity, the gear) and the damping of the cables and the gear. Needs the scene's \
+        [mechanism]. Exit status: 0 every pose has its modes, 2 bad scene or arguments, 3 some \
+        pose has no taut, stable equilibrium (its line says so; the others are still printed)."
+    )]
+    Modes(modes::ModesArgs),
 }
 
 impl Command {
@@ -117,6 +130,7 @@ impl Command {
             Self::Compensate(a) => a.run(),
             Self::Optimize(a) => a.run(),
             Self::Solve(a) => a.run(),
+            Self::Modes(a) => a.run(),
         }
     }
 }

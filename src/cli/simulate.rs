@@ -1,9 +1,12 @@
 //! `cableloop simulate`: the dynamic mode, P along the path while the end-effector turns.
 
-use super::args::{ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_duration};
+use super::args::{
+    ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_delta_t, parse_duration, parse_point,
+};
 use super::progress::Progress;
 use super::{note, recorded, wrote};
 use cableloop::scene::values::Positive;
+use cableloop::study::modes::{ModesError, Release, modes_at, ring_down};
 use cableloop::{Error, record, report, study};
 use clap::Args;
 use std::process::ExitCode;
@@ -21,16 +24,42 @@ pub struct SimulateArgs {
     contact: ContactArgs,
     #[command(flatten)]
     record: RecordArgs,
+    /// Instead of the dynamic run: settle one pose, release it displaced along mode K (1 = the
+    /// lowest frequency) and let it ring down with the cables' and the gear's damping; writes
+    /// DIR/ringdown.csv and DIR/ringdown.rrd.
+    #[arg(long, value_name = "K")]
+    release_from: Option<usize>,
+    /// The pose to release, X,Y in frame b [m] [default: the path's first via point].
+    #[arg(long = "at", value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true, requires = "release_from")]
+    at: Option<[f64; 2]>,
+    /// The load while released [N] [default: the scene's dynamic.delta_t].
+    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t, requires = "release_from")]
+    delta_t: Option<f64>,
+    /// Displacement along the mode: its largest component [m or rad].
+    #[arg(
+        long,
+        value_name = "A",
+        default_value_t = 1e-3,
+        requires = "release_from"
+    )]
+    amplitude: f64,
 }
 
 impl SimulateArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
+        if let Some(k) = self.release_from {
+            return self.release(k);
+        }
         let mut scene = self.scene.load()?;
         if let Some(d) = self.duration {
             scene.dynamic.duration = Positive::new(d).map_err(|b| Error::Arguments(b.0))?;
         }
         let timestep = scene.simulation.timestep.get();
-        let units = cableloop::sim::dynamic::progress_units(&scene.dynamic, timestep);
+        let units = cableloop::sim::dynamic::progress_units(
+            &scene.dynamic,
+            scene.path.via_b.len(),
+            timestep,
+        );
         let progress = Progress::new(units, "dynamic run");
         let dynamic =
             study::run_dynamic_study(&scene, self.contact.model(&scene), &|| progress.inc())?;
@@ -65,6 +94,82 @@ impl SimulateArgs {
             ));
         }
         wrote(format!("{} ({} rows)", path.display(), samples.len()));
+        Ok(ExitCode::SUCCESS)
+    }
+}
+
+impl SimulateArgs {
+    /// `--release-from K`.
+    fn release(&self, k: usize) -> Result<ExitCode, Error> {
+        let scene = self.scene.load()?;
+        if !(self.amplitude.is_finite() && self.amplitude > 0.0) {
+            return Err(Error::Arguments(format!(
+                "--amplitude: must be a number > 0, got {}",
+                self.amplitude
+            )));
+        }
+        let p_b = self
+            .at
+            .map_or(scene.path.via_b[0], |p| nalgebra::Vector2::new(p[0], p[1]));
+        let delta_t = self.delta_t.unwrap_or(scene.dynamic.delta_t.get());
+        let contact = self.contact.model(&scene);
+        let mode = k.checked_sub(1).ok_or(ModesError::NoSuchMode(k))?;
+        // 40 kept instants per period of the mode.
+        let probe = modes_at(
+            &scene.robot,
+            &scene.mechanism.ok_or(ModesError::NoMechanism)?,
+            contact,
+            &p_b,
+            delta_t,
+        )?;
+        let omega = probe
+            .modes
+            .as_ref()
+            .and_then(|m| m.omega.get(mode).copied())
+            .ok_or(ModesError::NoSuchMode(k))?;
+        let dt = scene.simulation.timestep.get().min(0.15 / omega);
+        let period = std::f64::consts::TAU / omega;
+        let release = Release {
+            mode,
+            amplitude: self.amplitude,
+            duration: self.duration,
+            damping: true,
+            timestep: Some(dt),
+            every: ((period / 40.0 / dt).round() as usize).max(1),
+        };
+        let kept = (self.duration.unwrap_or(20.0 * period) / (dt * release.every as f64)) as usize;
+        let progress = Progress::new(kept + 1, "ring-down");
+        let ring = ring_down(&scene, contact, &p_b, delta_t, &release, &|| progress.inc())?;
+        progress.finish();
+        let modes = ring
+            .answer
+            .modes
+            .as_ref()
+            .ok_or(ModesError::NoSuchMode(k))?;
+        let title = format!(
+            "mode {k}: {:.3} Hz linearised (ζ = {:.3}), P = ({}, {}), δt = {delta_t} N, {contact}",
+            modes.frequencies_hz()[mode],
+            modes.damping_ratio[mode],
+            p_b.x,
+            p_b.y
+        );
+        let csv = report::ringdown_csv(&scene.robot, &ring)?;
+        let dir = self.out.make(&self.scene.scene)?;
+        let path = report::write_file(&dir, "ringdown.csv", &csv)?;
+        if !self.record.no_rrd {
+            let rrd = dir.join("ringdown.rrd");
+            let result = record::write_ringdown_recording(&rrd, &scene, &ring, &title);
+            if recorded(result, "ringdown.rrd")? {
+                wrote(rrd.display());
+            }
+        }
+        let measured = ring
+            .measured_hz()
+            .map_or("–".into(), |f| format!("{f:.3} Hz"));
+        note(format!(
+            "{title}; the simulation rings at {measured} (with damping)"
+        ));
+        wrote(format!("{} ({} rows)", path.display(), ring.samples.len()));
         Ok(ExitCode::SUCCESS)
     }
 }

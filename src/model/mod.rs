@@ -5,12 +5,14 @@
 //! - [`anchor`]: each cable's line of action under a [`ContactModel`] (B_i fixed, or the
 //!   tangent point on the drum);
 //! - `statics`: the wrench matrix and Eq. (11);
+//! - [`dynamics`]: the articulated MP's mass, stiffness and damping matrices at an equilibrium;
 //! - [`stability`]: the potential energy and its Hessian;
 //! - the robot, its path, the mechanism's parts, and [`interference`] with parry2d.
 
 pub mod anchor;
 mod angle;
 mod contact;
+pub mod dynamics;
 mod geometry;
 pub mod interference;
 mod mechanism;

@@ -102,10 +102,7 @@ where
     for (i, c) in robot.cables.iter().enumerate() {
         let line = robot.anchor(contact, i).line(&c.a_b, p_b, &rot)?;
         let (u, rho, l) = (line.u_b, line.pivot_b, line.free_length);
-        let mut grad = OVector::<f64, D>::zeros_generic(n, nalgebra::Const::<1>);
-        grad[0] = -u.x;
-        grad[1] = -u.y;
-        grad[2] = -line.arm();
+        let grad = gradient(robot, i, &line, n);
         // J_d columns for p_x, p_y, θ.
         let jd = [
             Vector2::new(-1.0, 0.0),
@@ -120,12 +117,47 @@ where
             }
         }
         h[(2, 2)] += t * u.dot(&rho);
-        if let Some((k, sr)) = drum_coupling(robot, i) {
-            grad[k] = sr;
-        }
         h.ger(c.stiffness, &grad, &grad, 1.0);
     }
     Some(h)
+}
+
+/// ∇ℓ_i in q (dimension `n`) for cable `i` with line of action `line`: ∂ℓ/∂p = −u,
+/// ∂ℓ/∂θ = −m, ∂ℓ/∂φ = σ r for a strand.
+fn gradient<D: Dim>(robot: &Robot, i: usize, line: &super::LineOfAction, n: D) -> OVector<f64, D>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    let mut grad = OVector::<f64, D>::zeros_generic(n, nalgebra::Const::<1>);
+    grad[0] = -line.u_b.x;
+    grad[1] = -line.u_b.y;
+    grad[2] = -line.arm();
+    if let Some((k, sr)) = drum_coupling(robot, i) {
+        grad[k] = sr;
+    }
+    grad
+}
+
+/// ∇ℓ_i of every cable at (`p_b`, θ) under `contact`, in q = (p_x, p_y, θ, φ_1 … φ_L): the rates
+/// at which the cables' effective lengths change with the coordinates (what a cable's axial
+/// damping acts on). `None` where a line of action is undefined.
+pub fn length_gradients(
+    robot: &Robot,
+    contact: ContactModel,
+    p_b: &Vector2<f64>,
+    theta: f64,
+) -> Option<Vec<DVector<f64>>> {
+    let rot = rot_bp(theta);
+    let n = Dyn(dof(robot));
+    robot
+        .cables
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let line = robot.anchor(contact, i).line(&c.a_b, p_b, &rot)?;
+            Some(gradient(robot, i, &line, n))
+        })
+        .collect()
 }
 
 /// Smallest and largest-magnitude eigenvalue of the Hessian.

@@ -65,6 +65,36 @@ pub(crate) fn dynamic_blueprint() -> Blueprint {
     panels(b, "sim_time")
 }
 
+/// `cableloop simulate --release-from`: the robot (titled with the mode), η, θ, tensions and
+/// the energy.
+pub(crate) fn ringdown_blueprint(title: &str) -> Blueprint {
+    let b = Blueprint::new(
+        Horizontal::new([
+            Spatial2DView::new(title)
+                .with_origin("/")
+                .with_contents(["/world/**"])
+                .into(),
+            Vertical::new([
+                TimeSeriesView::new("modal coordinate η")
+                    .with_origin("/plots/mode")
+                    .into(),
+                TimeSeriesView::new("θ [°]")
+                    .with_origin("/plots/theta")
+                    .into(),
+                TimeSeriesView::new("tensions [N]")
+                    .with_origin("/plots/tension")
+                    .into(),
+                TimeSeriesView::new("energy [J]")
+                    .with_origin("/plots/energy")
+                    .into(),
+            ])
+            .into(),
+        ])
+        .with_column_shares([0.6, 0.4]),
+    );
+    panels(b, "sim_time")
+}
+
 /// `cableloop map`: one image view per layer, each above its colour-scale note.
 pub(crate) fn map_blueprint(layers: &[&str]) -> Blueprint {
     let cells = layers.iter().map(|name| {

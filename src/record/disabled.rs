@@ -35,3 +35,13 @@ pub fn write_map_recording(
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)
 }
+
+/// See the `rerun` build's `write_ringdown_recording`.
+pub fn write_ringdown_recording(
+    _path: &Path,
+    _scene: &Scene,
+    _ring: &crate::study::modes::RingDown,
+    _title: &str,
+) -> Result<(), RecordError> {
+    Err(RecordError::NotBuilt)
+}

@@ -30,14 +30,20 @@ mod dynamic;
 #[cfg(feature = "rerun")]
 mod map;
 #[cfg(feature = "rerun")]
+mod ringdown;
+#[cfg(feature = "rerun")]
 mod run;
 
 #[cfg(not(feature = "rerun"))]
-pub use disabled::{write_dynamic_recording, write_map_recording, write_run_recording};
+pub use disabled::{
+    write_dynamic_recording, write_map_recording, write_ringdown_recording, write_run_recording,
+};
 #[cfg(feature = "rerun")]
 pub use dynamic::write_dynamic_recording;
 #[cfg(feature = "rerun")]
 pub use map::write_map_recording;
+#[cfg(feature = "rerun")]
+pub use ringdown::write_ringdown_recording;
 #[cfg(feature = "rerun")]
 pub use run::write_run_recording;
 

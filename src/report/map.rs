@@ -11,10 +11,12 @@ use std::path::{Path, PathBuf};
 /// Writes `map.csv` to `path` atomically, in batches formatted in parallel and written in
 /// order (memory stays bounded however large the grid). Columns `x,y,delta_t,thetan1_deg,
 /// thetan2_deg,thetam1_deg,thetam2_deg,thetap1_deg,thetap2_deg,taut,stable,equilibria,
-/// theta2_minus_theta1_deg,capacity,capacity_limit,interference`, one row per grid point and δt
+/// theta2_minus_theta1_deg,capacity,capacity_limit,interference,lowest_frequency_hz`, one row per grid point and δt
 /// (rows of constant y, x growing, δt innermost). Approach 1's columns are empty in an
 /// Approach 2-only map. `interference` is `none`, or the interfering pairs joined by `;`
-/// (`C3×support;C1×C2`), empty without shapes or without an equilibrium. Under the drum model
+/// (`C3×support;C1×C2`), empty without shapes or without an equilibrium;
+/// `lowest_frequency_hz` the MP's lowest natural frequency there, winches locked (empty
+/// without the scene's `[mechanism]`). Under the drum model
 /// (`contact` = `wrap`) every column computed by Approach 1 carries the suffix `_wrap`
 /// (`thetan1_wrap_deg`, `taut_wrap`, `capacity_wrap`, …), as in `results.csv`, so the file
 /// says which statics model gave it.
@@ -70,6 +72,7 @@ fn header(contact: ContactModel) -> Vec<String> {
         format!("capacity{w}"),
         format!("capacity_limit{w}"),
         format!("interference{w}"),
+        format!("lowest_frequency{w}_hz"),
     ]
 }
 
@@ -104,6 +107,7 @@ fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
                 .as_deref()
                 .map(super::results::interference_cell)
                 .unwrap_or_default(),
+            num(c.lowest_frequency),
         ])?;
     }
     w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
@@ -163,6 +167,17 @@ pub fn map_layers(spec: &MapSpec, cells: &[MapCell]) -> Vec<Layer> {
             unit: "equilibria".into(),
             values: at.iter().map(|c| Some(c.equilibria as f64)).collect(),
         });
+        if at.iter().any(|c| c.lowest_frequency.is_some()) {
+            layers.push(Layer {
+                name: "frequency".into(),
+                title: format!(
+                    "lowest natural frequency{tag} (winches locked), δt = {d} N (grey: no taut \
+                     stable equilibrium)"
+                ),
+                unit: "f1 [Hz]".into(),
+                values: at.iter().map(|c| c.lowest_frequency).collect(),
+            });
+        }
         if at.iter().any(|c| c.interference.is_some()) {
             layers.push(Layer {
                 name: "interference".into(),

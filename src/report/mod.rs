@@ -2,8 +2,9 @@
 //!
 //! - `results`: `results.csv` of `cableloop run`;
 //! - `summary`: `summary.json` and `summary.md`;
-//! - `solve_json`: the JSON lines of `cableloop solve`;
-//! - `dynamic`: `dynamic.csv` of `cableloop simulate`;
+//! - `solve_json`: the JSON lines of `cableloop solve`; `modes`: those of `cableloop modes`;
+//! - `dynamic`: `dynamic.csv` of `cableloop simulate`; `ringdown`: `ringdown.csv` of its
+//!   `--release-from`;
 //! - `map`: `map.csv` and the map heatmaps;
 //! - `compensation`, `optimize`: the files of `cableloop compensate` and `optimize`;
 //! - `figures`: the paper's Figs. 4–6 and the poses (plotters); [`sketch`]: the robot's
@@ -17,8 +18,10 @@ mod dynamic;
 mod error;
 mod figures;
 mod map;
+mod modes;
 mod optimize;
 mod results;
+mod ringdown;
 pub mod sketch;
 mod solve_json;
 mod summary;
@@ -30,10 +33,12 @@ pub use dynamic::dynamic_csv;
 pub use error::ReportError;
 pub use figures::write_figures;
 pub use map::{Layer, layer_rgb, map_layers, ramp, value_range, write_map_csv, write_map_figures};
+pub use modes::mode_json;
 pub use optimize::{
     optimize_csv, optimize_table, optimize_trace_csv, optimized_toml, write_optimize_figures,
 };
 pub use results::results_csv;
+pub use ringdown::ringdown_csv;
 pub use solve_json::{point_lines, query_json};
 pub use summary::{
     SimPathRow, SimPose, SimSummary, Summary, summary, summary_json, summary_markdown,

@@ -79,6 +79,9 @@ impl Default for Simulation {
 pub struct Dynamic {
     /// Time for P to travel the whole path [s]; default 30.
     pub duration: Positive,
+    /// Time P rests at every via point, in addition [s]; default 0 (P passes the via points,
+    /// at rest for an instant).
+    pub dwell: NonNegative,
     /// Loop tension difference the load moment imposes [N]; default 20.
     pub delta_t: Finite,
     /// End-effector turns out and back, relative to the support; default 2.
@@ -96,6 +99,7 @@ impl Default for Dynamic {
         let f = |v| Finite::new(v).expect("a finite default");
         Self {
             duration: p(30.0),
+            dwell: NonNegative::new(0.0).expect("a non-negative default"),
             delta_t: f(20.0),
             ee_turns: f(2.0),
             sample_rate: p(100.0),

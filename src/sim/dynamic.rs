@@ -6,7 +6,9 @@
 //! - P along the path segment by segment, at rest at every via point (a polyline's corner
 //!   cannot be turned at speed): on each segment the cycloidal law f(u) = u − sin(2πu)/(2π),
 //!   the segments' times in proportion to the square roots of their lengths (the same peak
-//!   acceleration on each);
+//!   acceleration on each); with `dynamic.dwell` > 0, P also rests that long at every via
+//!   point, the end-effector holding still too, so that the MP's swing dies out and the
+//!   quasi-static answer can be read there;
 //! - the end-effector relative to the support at ψ(τ) = 2π N (1 − cos 2πτ)/2, N turns out at
 //!   τ = ½ and back at τ = 1, so the drum at φ = φ_0 + ψ/n;
 //! - winch lengths from a feed-forward table made by the simulation itself: before the run,
@@ -34,6 +36,8 @@ pub struct DynamicRow {
     pub time: f64,
     /// Commanded normalised arc length.
     pub s: f64,
+    /// P is resting at a via point (see [`run_phase`]).
+    pub resting: bool,
     /// Commanded P, frame b [m].
     pub p_cmd_b: Vector2<f64>,
     /// Commanded end-effector rotation relative to the support, ψ, counted from the settled
@@ -77,6 +81,66 @@ pub fn path_law(tau: f64, via_s: &[f64]) -> f64 {
     1.0
 }
 
+/// Where the run is at time `t`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunPhase {
+    /// Normalised arc length of P.
+    pub s: f64,
+    /// P is resting at a via point.
+    pub resting: bool,
+    /// The travelling time so far over the travel's duration, τ ∈ [0, 1]: the clock of the
+    /// end-effector's law, which stands still while P rests.
+    pub tau: f64,
+}
+
+/// The time law of P with rests: P rests `dwell` seconds at every via point (the first before
+/// it leaves, the last after it arrives) and travels the segments by [`path_law`] in
+/// `duration` seconds in all, the end-effector turning only while P travels. With no rest it is
+/// [`path_law`] at τ = t / duration.
+pub fn run_phase(t: f64, duration: f64, dwell: f64, via_s: &[f64]) -> RunPhase {
+    if dwell <= 0.0 {
+        let tau = (t / duration).min(1.0);
+        return RunPhase {
+            s: path_law(tau, via_s),
+            resting: false,
+            tau,
+        };
+    }
+    let weights: Vec<f64> = via_s.windows(2).map(|w| (w[1] - w[0]).sqrt()).collect();
+    let total: f64 = weights.iter().sum();
+    let (mut t0, mut travelled) = (0.0, 0.0);
+    for (k, w) in weights.iter().enumerate() {
+        if t < t0 + dwell {
+            return RunPhase {
+                s: via_s[k],
+                resting: true,
+                tau: travelled / duration,
+            };
+        }
+        let travel = duration * w / total;
+        if t < t0 + dwell + travel {
+            let u = (t - t0 - dwell) / travel;
+            return RunPhase {
+                s: via_s[k] + (via_s[k + 1] - via_s[k]) * cycloid(u),
+                resting: false,
+                tau: (travelled + t - t0 - dwell) / duration,
+            };
+        }
+        t0 += dwell + travel;
+        travelled += travel;
+    }
+    RunPhase {
+        s: 1.0,
+        resting: true,
+        tau: 1.0,
+    }
+}
+
+/// The whole run's length [s]: the travel, and a rest at every via point.
+pub fn run_length(dynamic: &Dynamic, via_points: usize) -> f64 {
+    dynamic.duration.get() + dynamic.dwell.get() * via_points as f64
+}
+
 /// The end-effector's commanded rotation ψ(τ) for `turns` turns out and back [rad].
 pub fn ee_law(tau: f64, turns: f64) -> f64 {
     TAU * turns * 0.5 * (1.0 - (TAU * tau).cos())
@@ -84,8 +148,8 @@ pub fn ee_law(tau: f64, turns: f64) -> f64 {
 
 /// Units of work [`run_dynamic`] reports to its progress: each pose of the feed-forward table,
 /// then each recorded instant.
-pub fn progress_units(dynamic: &Dynamic, dt: f64) -> usize {
-    let steps = (dynamic.duration.get() / dt).round() as usize;
+pub fn progress_units(dynamic: &Dynamic, via_points: usize, dt: f64) -> usize {
+    let steps = (run_length(dynamic, via_points) / dt).round() as usize;
     let every = ((1.0 / (dynamic.sample_rate.get() * dt)).round() as usize).max(1);
     FEEDFORWARD_POINTS + steps / every + 1
 }
@@ -161,7 +225,8 @@ pub fn run_dynamic(
         })
         .collect();
     let n = mechanism.gear_ratio;
-    let steps = (dynamic.duration.get() / dt).round() as usize;
+    let length = run_length(dynamic, path.via_b.len());
+    let steps = (length / dt).round() as usize;
     let every = ((1.0 / (dynamic.sample_rate.get() * dt)).round() as usize).max(1);
     let [s1, s2] = robot.loops[0].strands;
     let via_s = path.via_s();
@@ -169,10 +234,10 @@ pub fn run_dynamic(
     let mut prev_rest = start.rest_lengths.clone();
     for k in 0..=steps {
         let time = k as f64 * dt;
-        let tau = (time / dynamic.duration.get()).min(1.0);
-        let s = path_law(tau, &via_s);
+        let phase = run_phase(time, dynamic.duration.get(), dynamic.dwell.get(), &via_s);
+        let (s, resting) = (phase.s, phase.resting);
         let p_cmd_b = path.point_at(s);
-        let psi_cmd = ee_law(tau, dynamic.ee_turns.get());
+        let psi_cmd = ee_law(phase.tau, dynamic.ee_turns.get());
         let state = world.state();
         let rest: Vec<f64> = lookup(s)
             .iter()
@@ -190,6 +255,7 @@ pub fn run_dynamic(
             rows.push(DynamicRow {
                 time,
                 s,
+                resting,
                 p_cmd_b,
                 psi_cmd: start.config.psi + psi_cmd,
                 config: state.config,

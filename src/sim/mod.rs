@@ -27,7 +27,7 @@ pub use dynamic::{DynamicRow, run_dynamic};
 pub use gear::{GearCoupling, GearTorques};
 pub use load::LoadMoment;
 pub use settle::{Settled, Settler};
-pub use world::{Config, MpState, SimWorld, StepReport, StepStatus, check_timestep};
+pub use world::{Config, Energy, MpState, SimWorld, StepReport, StepStatus, check_timestep};
 
 /// Why the simulation cannot run or did not finish.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -41,12 +41,15 @@ pub enum SimError {
     Architecture(String),
     #[error(
         "simulation.timestep: {dt} s is too long for the stiffest mode ({mode}: ω = {omega:.0} \
-         rad/s, ω·dt = {:.2} > 1.5); use at most {max:.2e} s", omega * dt
+         rad/s, ζ = {zeta:.2}, (ω·dt)² + 4ζ·ω·dt = {stability:.2} > 3.6, past the semi-implicit \
+         Euler step's stability with a margin); use at most {max:.2e} s"
     )]
     TimestepTooLong {
         dt: f64,
         mode: &'static str,
         omega: f64,
+        zeta: f64,
+        stability: f64,
         max: f64,
     },
     #[error("{what} did not settle{}", if slack.is_empty() { String::new() } else { format!(" (slack: {})", slack.join(", ")) })]

@@ -75,6 +75,29 @@ impl StepReport {
     }
 }
 
+/// The mechanical energy of a state [J]: what the force elements and gravity store, and the
+/// kinetic energy; conserved by the exact dynamics when every damping is off.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Energy {
+    pub kinetic: f64,
+    /// −Σ m_k g · c_k, the parts' centres of mass in frame b.
+    pub gravity: f64,
+    /// Σ ½ k_i (ℓ_i − L_i)² over the taut cables.
+    pub cables: f64,
+    /// ½ k_g e² of the gear mesh.
+    pub gear: f64,
+    /// −τ ψ: the potential of the constant load torque τ on the end-effector relative to the
+    /// support.
+    pub load: f64,
+}
+
+impl Energy {
+    /// The sum [J].
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.gravity + self.cables + self.gear + self.load
+    }
+}
+
 /// Kinetic energy and residual wrench before a step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepStatus {
@@ -110,6 +133,8 @@ pub struct SimWorld {
     pub gear: GearCoupling,
     pub load: LoadMoment,
     mechanism: Mechanism,
+    /// The robot the world was built for (for checking a new time step).
+    robot: Robot,
     gravity_b: Vector2<f64>,
     /// Loop drum radius [m].
     radius: f64,
@@ -120,49 +145,117 @@ pub struct SimWorld {
     last: Option<StepReport>,
 }
 
-/// Largest ω·dt allowed for any mode of the explicit force elements.
-const MAX_OMEGA_DT: f64 = 1.5;
+/// Joint-solver iterations per step (see [`integration_parameters`]).
+pub const JOINT_ITERATIONS: usize = 8;
 
-/// Checks that the time step resolves the stiffest modes of the force elements, which rapier
-/// integrates explicitly (symplectic Euler is stable for ω·dt < 2).
-pub fn check_timestep(robot: &Robot, mech: &Mechanism, dt: f64) -> Result<(), SimError> {
+/// rapier's integration for the MP: **one** solver step per time step (no substeps) with
+/// [`JOINT_ITERATIONS`] iterations of the joint solver.
+///
+/// The cables, the gear and the load are explicit forces, evaluated once per time step from the
+/// state at its start. Integrated as rapier's default does — 4 substeps, each adding a quarter
+/// of the velocity change and then moving the bodies — a force held over the step moves the
+/// positions by dt·v + (5/8) dt² a instead of the semi-implicit Euler step's dt·v_new
+/// = dt·v + dt² a. For a spring a = −ω² x that map has the determinant 1 + (3/8)(ω dt)² > 1: it
+/// amplifies every mode, the fast ones fastest (the 155 Hz gear mode e-folds in ~6 ms at
+/// dt = 1 ms), and only the cables' and the gear's damping hid it — with the damping off the
+/// MP flew apart within 0.2 s. One step per time step is the semi-implicit (symplectic) Euler
+/// scheme: stable for ω dt < 2, frequencies off by ≈ (ω dt)²/24, energy within ±½ ω dt of
+/// its value (measured in `tests/dynamics.rs`). The joints then need more solver iterations
+/// in that one step: with 1–4 the revolute joints' residual error fed energy into the
+/// pendulum mode over tens of seconds; with 6 and more the undamped MP stays within the
+/// integrator's bound at every via point (8 chosen; this is still 1.4× faster than the
+/// default's 4 substeps).
+pub fn integration_parameters(dt: f64) -> IntegrationParameters {
+    IntegrationParameters {
+        dt,
+        num_solver_iterations: 1,
+        num_internal_pgs_iterations: JOINT_ITERATIONS,
+        ..Default::default()
+    }
+}
+
+/// Largest h² + 4ζh allowed for any mode (h = ω·dt): the semi-implicit Euler step with an
+/// explicit viscous force is stable for h² + 4ζh < 4 (its characteristic polynomial
+/// z² − (2 − h² − 2ζh) z + (1 − 2ζh) has both roots inside the unit circle); 3.6 keeps 10 % of
+/// it (Table 1's gear mesh at 1 ms: ω = 974 rad/s, ζ = 0.62, 3.36).
+const MAX_STABILITY: f64 = 3.6;
+
+/// The two modes of the drum and the end-effector with the support held: M = diag(I_d, I_e),
+/// K = [[k_s r² + n² k_g, −n k_g], [−n k_g, k_g]] (k_s the strands' stiffness, k_g the gear's)
+/// and C of the same form with the dampings; each as (ω, ζ), ζ the modal damping ratio.
+fn drum_modes(robot: &Robot, mech: &Mechanism) -> [(f64, f64); 2] {
+    use nalgebra::{Matrix2, Vector2 as V2};
     let lp = &robot.loops[0];
     let r2 = lp.radius * lp.radius;
     let n = mech.gear_ratio;
-    let (i_d, i_e) = (mech.drum.inertia, mech.end_effector.inertia);
-    let gear_mobility = 1.0 / i_e + n * n / i_d;
-    let k_strands: f64 = lp.strands.iter().map(|&i| robot.cables[i].stiffness).sum();
-    let c_strands: f64 = lp.strands.iter().map(|&i| robot.cables[i].damping).sum();
-    let k_all: f64 = robot.cables.iter().map(|c| c.stiffness).sum();
-    let c_all: f64 = robot.cables.iter().map(|c| c.damping).sum();
+    let sum = |f: &dyn Fn(&crate::model::Cable) -> f64| -> f64 {
+        lp.strands.iter().map(|&i| f(&robot.cables[i])).sum()
+    };
+    let (k_s, c_s) = (sum(&|c| c.stiffness), sum(&|c| c.damping));
+    let pair = |strands: f64, gear: f64| {
+        Matrix2::new(strands * r2 + n * n * gear, -n * gear, -n * gear, gear)
+    };
+    let (k, c) = (pair(k_s, mech.gear_stiffness), pair(c_s, mech.gear_damping));
+    let m_half = V2::new(mech.drum.inertia.sqrt(), mech.end_effector.inertia.sqrt());
+    let a = Matrix2::from_fn(|i, j| k[(i, j)] / (m_half[i] * m_half[j]));
+    let eig = a.symmetric_eigen();
+    std::array::from_fn(|i| {
+        let omega = eig.eigenvalues[i].max(0.0).sqrt();
+        let v = eig.eigenvectors.column(i).component_div(&m_half);
+        let vm = v[0] * v[0] * mech.drum.inertia + v[1] * v[1] * mech.end_effector.inertia;
+        (omega, v.dot(&(c * v)) / (2.0 * omega * vm))
+    })
+}
+
+/// Checks that the time step integrates the stiffest modes of the force elements stably (see
+/// [`MAX_STABILITY`] and [`integration_parameters`]): the drum and end-effector on the strands
+/// and the gear (two coupled modes, the faster of which is the gear mesh's), and the MP's
+/// translation and rotation on the cables, each with its damping.
+pub fn check_timestep(robot: &Robot, mech: &Mechanism, dt: f64) -> Result<(), SimError> {
     let h = mech.com_p();
     let i_total: f64 = mech
         .parts()
         .iter()
         .map(|p| p.inertia + p.mass * (p.com_p - h).norm_squared())
         .sum();
-    let k_rot: f64 = robot
-        .cables
-        .iter()
-        .map(|c| c.stiffness * (c.b_p - h).norm_squared())
-        .sum();
+    let lever = |c: &crate::model::Cable| (c.b_p - h).norm_squared();
+    let k_rot: f64 = robot.cables.iter().map(|c| c.stiffness * lever(c)).sum();
+    let c_rot: f64 = robot.cables.iter().map(|c| c.damping * lever(c)).sum();
+    let k_all: f64 = robot.cables.iter().map(|c| c.stiffness).sum();
+    let c_all: f64 = robot.cables.iter().map(|c| c.damping).sum();
     let m = mech.total_mass();
+    let oscillator = |k: f64, c: f64, inertia: f64| {
+        let omega = (k / inertia).sqrt();
+        (omega, c / (2.0 * inertia * omega))
+    };
+    let [slow, fast] = {
+        let d = drum_modes(robot, mech);
+        if d[0].0 <= d[1].0 { d } else { [d[1], d[0]] }
+    };
     let modes = [
-        ("gear mesh", (mech.gear_stiffness * gear_mobility).sqrt()),
-        ("gear damping", mech.gear_damping * gear_mobility),
-        ("drum on the loop strands", (k_strands * r2 / i_d).sqrt()),
-        ("strand damping on the drum", c_strands * r2 / i_d),
-        ("MP translation on the cables", (k_all / m).sqrt()),
-        ("cable damping on the MP", c_all / m),
-        ("MP rotation on the cables", (k_rot / i_total).sqrt()),
+        (
+            "gear mesh (drum and end-effector on the gear and the strands)",
+            fast,
+        ),
+        ("drum on the loop strands (with the gear)", slow),
+        ("MP translation on the cables", oscillator(k_all, c_all, m)),
+        (
+            "MP rotation on the cables",
+            oscillator(k_rot, c_rot, i_total),
+        ),
     ];
-    for (mode, omega) in modes {
-        if omega * dt > MAX_OMEGA_DT {
+    for (mode, (omega, zeta)) in modes {
+        let x = omega * dt;
+        let stability = x * x + 4.0 * zeta * x;
+        if stability > MAX_STABILITY {
+            let h_max = -2.0 * zeta + (4.0 * zeta * zeta + MAX_STABILITY).sqrt();
             return Err(SimError::TimestepTooLong {
                 dt,
                 mode,
                 omega,
-                max: MAX_OMEGA_DT / omega,
+                zeta,
+                stability,
+                max: h_max / omega,
             });
         }
     }
@@ -245,10 +338,7 @@ impl SimWorld {
         for h in [support, drum, end_effector] {
             bodies[h].recompute_mass_properties_from_colliders(&no_colliders);
         }
-        let params = IntegrationParameters {
-            dt: settings.timestep.get(),
-            ..Default::default()
-        };
+        let params = integration_parameters(settings.timestep.get());
         let rapier = Rapier {
             bodies,
             colliders: ColliderSet::new(),
@@ -278,6 +368,7 @@ impl SimWorld {
                 on_end_effector: 0.0,
             },
             mechanism: *mechanism,
+            robot: robot.clone(),
             gravity_b: robot.g_b,
             radius: lp.radius,
             angles: [0.0; 3],
@@ -341,6 +432,65 @@ impl SimWorld {
     /// The time step [s].
     pub fn timestep(&self) -> f64 {
         self.rapier.params.dt
+    }
+
+    /// Sets the time step [s] (refused, as at construction, when it does not resolve the
+    /// stiffest mode of the force elements).
+    pub fn set_timestep(&mut self, dt: f64) -> Result<(), SimError> {
+        check_timestep(&self.robot, &self.mechanism, dt)?;
+        self.rapier.params.dt = dt;
+        Ok(())
+    }
+
+    /// Turns the dissipation of the force elements off or back to the scene's: every cable's
+    /// axial damping and the gear mesh's damping (the bodies' own damping is
+    /// [`Self::set_body_damping`]).
+    pub fn set_element_damping(&mut self, on: bool) {
+        for (c, scene) in self.cables.iter_mut().zip(&self.robot.cables) {
+            c.damping = if on { scene.damping } else { 0.0 };
+        }
+        self.gear.damping = if on { self.mechanism.gear_damping } else { 0.0 };
+    }
+
+    /// The mechanical energy of the state (see [`Energy`]).
+    pub fn energy(&self) -> Energy {
+        let state = self.state();
+        let c = &state.config;
+        let b = &self.rapier.bodies;
+        let kinetic = [self.support, self.drum, self.end_effector]
+            .iter()
+            .map(|&h| b[h].kinetic_energy())
+            .sum();
+        let gravity = -[self.support, self.drum, self.end_effector]
+            .iter()
+            .map(|&h| {
+                let body = &b[h];
+                body.mass()
+                    * self
+                        .gravity_b
+                        .dot(&crate::convert::from_glam(body.center_of_mass()))
+            })
+            .sum::<f64>();
+        let cables = self
+            .cables
+            .iter()
+            .map(|e| {
+                let stretch = e.geometry(&c.p_b, c.theta, c.phi).length - e.winch.rest_length;
+                if stretch > 0.0 {
+                    0.5 * e.stiffness * stretch * stretch
+                } else {
+                    0.0
+                }
+            })
+            .sum();
+        let error = self.gear.error(c.psi, c.phi);
+        Energy {
+            kinetic,
+            gravity,
+            cables,
+            gear: 0.5 * self.gear.stiffness * error * error,
+            load: -self.load.on_end_effector * c.psi,
+        }
     }
 
     /// Simulated time since the world was built [s].

@@ -7,6 +7,7 @@
 //! - [`paper_system`]: the paper's seven equations (16a–17c), solved by Levenberg–Marquardt,
 //!   an independent check of Approach 1.
 //! - [`capacity`]: the loop capacity, the largest δt before a cable goes slack.
+//! - [`modes`]: natural frequencies, mode shapes and damping ratios of the linearised MP.
 //! - [`branch`]: choosing the physical branch and following it along a path (Sec. 5).
 
 pub mod approach1;
@@ -14,6 +15,7 @@ pub mod approach2;
 pub mod branch;
 pub mod capacity;
 mod halftan;
+pub mod modes;
 pub mod paper_system;
 
 pub use halftan::HalfTan;

@@ -24,6 +24,8 @@ pub struct MapSpec {
     pub approach1: bool,
     /// Approach 1's statics model (and the capacity's): the paper's anchors or the drum.
     pub contact: ContactModel,
+    /// The MP's parts, for the lowest natural frequency (with Approach 1; `None`: not mapped).
+    pub mechanism: Option<crate::model::Mechanism>,
 }
 
 /// The interference checker a map uses (`None`: the scene has no `[interference]`).
@@ -67,6 +69,9 @@ pub struct MapCell {
     /// Interferences at Approach 1's loaded equilibrium (drum and end-effector at their
     /// reference); `None` without shapes or without that equilibrium.
     pub interference: Option<Vec<String>>,
+    /// The MP's lowest natural frequency at that equilibrium, winches locked [Hz] (with the
+    /// scene's mechanism; see [`crate::study::modes`]).
+    pub lowest_frequency: Option<f64>,
 }
 
 impl MapCell {
@@ -79,6 +84,21 @@ impl MapCell {
     pub fn theta2_minus_theta1(&self) -> Option<f64> {
         Some(angle_diff(self.thetam2?, self.thetam1?))
     }
+}
+
+/// The lowest natural frequency of the MP at the equilibrium `e` [Hz].
+fn lowest_frequency(
+    robot: &Robot,
+    mech: &crate::model::Mechanism,
+    contact: ContactModel,
+    p_b: &Vector2<f64>,
+    e: &crate::solvers::approach1::Equilibrium,
+) -> Option<f64> {
+    use crate::model::dynamics;
+    let m = dynamics::mass_matrix(mech, e.theta);
+    let k = dynamics::stiffness_matrix(robot, mech, contact, p_b, e.theta, &e.tensions)?;
+    let c = dynamics::damping_matrix(robot, mech, contact, p_b, e.theta)?;
+    crate::solvers::modes::modes(&m, &k, &c).map(|md| md.frequencies_hz()[0])
 }
 
 fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64>) -> Vec<MapCell> {
@@ -108,6 +128,11 @@ fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64
                     interference: checker
                         .zip(e)
                         .map(|(k, e)| k.check(&p_b, e.theta, 0.0, 0.0)),
+                    lowest_frequency: spec
+                        .mechanism
+                        .as_ref()
+                        .zip(e)
+                        .and_then(|(m, e)| lowest_frequency(robot, m, spec.contact, &p_b, e)),
                 }
             })
             .collect()
@@ -137,6 +162,7 @@ fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64
                 capacity: None,
                 capacity_limit: None,
                 interference: None,
+                lowest_frequency: None,
             })
             .collect()
     }

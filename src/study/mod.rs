@@ -5,6 +5,8 @@
 //! - [`path`]: the scene's path study over every δt; [`sim_path`]: the same in the simulation;
 //! - [`dynamic`]: the dynamic run with the matching statics beside it;
 //! - [`interference`]: the interference of a run or a dynamic run, checked once;
+//! - [`modes`]: the MP's natural frequencies at a pose, and the simulation released from a
+//!   mode;
 //! - [`map`]: workspace maps; [`optimize`]: design optimisation; [`compensate`]: model-based
 //!   compensation run in the simulation.
 
@@ -12,6 +14,7 @@ pub mod compensate;
 pub mod dynamic;
 pub mod interference;
 pub mod map;
+pub mod modes;
 pub mod optimize;
 pub mod path;
 pub mod points;

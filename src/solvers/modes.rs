@@ -1,0 +1,109 @@
+//! Natural frequencies and mode shapes: the generalised eigenproblem K v = ω² M v of the
+//! linearised MP ([`crate::model::dynamics`]), and each mode's damping ratio.
+//!
+//! M is symmetric positive definite: with its Cholesky factor M = L Lᵀ the problem becomes the
+//! symmetric A y = ω² y, A = L⁻¹ K L⁻ᵀ, v = L⁻ᵀ y (so vᵀ M v = 1). A stable equilibrium has every
+//! ω² > 0. The damping ratio of mode i is the modal one, ζ_i = v_iᵀ C v_i / (2 ω_i): exact when
+//! the damping is proportional, and the first-order (small-coupling) value otherwise — it
+//! neglects the coupling of the modes through C, and ζ > 1 says the mode is overdamped.
+
+use crate::model::dynamics::{DOF, Matrix5};
+use nalgebra::SVector;
+
+/// The modes at one equilibrium, in ascending frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Modes {
+    /// ω_i [rad/s].
+    pub omega: [f64; DOF],
+    /// ζ_i, modal (see the module's note).
+    pub damping_ratio: [f64; DOF],
+    /// v_i, mass-normalised (v_iᵀ M v_i = 1).
+    pub shapes: [SVector<f64, DOF>; DOF],
+}
+
+impl Modes {
+    /// f_i = ω_i / 2π [Hz].
+    pub fn frequencies_hz(&self) -> [f64; DOF] {
+        self.omega.map(|w| w / std::f64::consts::TAU)
+    }
+
+    /// Mode `i` scaled so that its largest component is +1 (for reading it).
+    pub fn shape_unit(&self, i: usize) -> [f64; DOF] {
+        let v = &self.shapes[i];
+        let k = v.iamax();
+        let s = v[k];
+        std::array::from_fn(|j| v[j] / s)
+    }
+
+    /// The modal coordinate of mode `i` for a displacement `dq` from the equilibrium:
+    /// η_i = v_iᵀ M dq (the amplitude of mode i in dq, with mass-normalised shapes).
+    pub fn coordinate(&self, m: &Matrix5, i: usize, dq: &SVector<f64, DOF>) -> f64 {
+        self.shapes[i].dot(&(m * dq))
+    }
+}
+
+/// The modes of K v = ω² M v with damping C; `None` when M is not positive definite or some
+/// ω² is not positive (an unstable equilibrium has no natural frequency).
+pub fn modes(m: &Matrix5, k: &Matrix5, c: &Matrix5) -> Option<Modes> {
+    let l = m.cholesky()?.l();
+    let l_inv = l.try_inverse()?;
+    let a = l_inv * k * l_inv.transpose();
+    let a = (a + a.transpose()) * 0.5;
+    let eig = a.symmetric_eigen();
+    let mut order: Vec<usize> = (0..DOF).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let mut omega = [0.0; DOF];
+    let mut damping_ratio = [0.0; DOF];
+    let mut shapes = [SVector::<f64, DOF>::zeros(); DOF];
+    for (slot, &i) in order.iter().enumerate() {
+        let w2 = eig.eigenvalues[i];
+        if w2.is_nan() || w2 <= 0.0 {
+            return None;
+        }
+        let v = l_inv.transpose() * eig.eigenvectors.column(i);
+        let w = w2.sqrt();
+        omega[slot] = w;
+        damping_ratio[slot] = v.dot(&(c * v)) / (2.0 * w);
+        shapes[slot] = v;
+    }
+    Some(Modes {
+        omega,
+        damping_ratio,
+        shapes,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two masses on springs, hand-solved: m = diag(1, 2), K = [[3, −1], [−1, 1]] padded with
+    /// three unit oscillators. det(K − λM) = (3 − λ)(1 − 2λ) − 1 = 2λ² − 7λ + 2 = 0 gives
+    /// λ = (7 ∓ √33)/4.
+    #[test]
+    fn two_masses_by_hand() {
+        let mut m = Matrix5::identity();
+        m[(1, 1)] = 2.0;
+        let mut k = Matrix5::identity() * 10.0;
+        k[(0, 0)] = 3.0;
+        k[(0, 1)] = -1.0;
+        k[(1, 0)] = -1.0;
+        k[(1, 1)] = 1.0;
+        // Damping proportional to M: ζ = c / (2ω).
+        let c = m * 0.2;
+        let modes = modes(&m, &k, &c).unwrap();
+        let l1 = (7.0 - 33f64.sqrt()) / 4.0;
+        let l2 = (7.0 + 33f64.sqrt()) / 4.0;
+        assert!((modes.omega[0] - l1.sqrt()).abs() < 1e-12);
+        assert!((modes.omega[1] - l2.sqrt()).abs() < 1e-12);
+        assert!((modes.omega[4] - 10f64.sqrt()).abs() < 1e-12);
+        for i in 0..DOF {
+            let v = modes.shapes[i];
+            assert!((v.dot(&(m * v)) - 1.0).abs() < 1e-12);
+            assert!((modes.damping_ratio[i] - 0.2 / (2.0 * modes.omega[i])).abs() < 1e-12);
+        }
+        // An unstable equilibrium has no modes.
+        k[(4, 4)] = -1.0;
+        assert!(super::modes(&m, &k, &c).is_none());
+    }
+}
