@@ -37,11 +37,45 @@ fn settle_warm(c: &mut Criterion) {
                 })
             },
         );
+        if count > 0 {
+            eprintln!(
+                "{contact:?}: {:.0} steps per settled pose on average",
+                steps as f64 / count as f64
+            );
+        }
+    }
+}
+
+/// The comparison case: the seven via points at δt = 0 and 20 N, in path order, each
+/// warm-started from the one before (a fresh settler per iteration, the first pose cold):
+/// 14 settled poses, the same cases as the cross-validation test against Approach 1.
+fn settle_via_points(c: &mut Criterion) {
+    let scene = scene();
+    let mech = scene.mechanism.unwrap();
+    let mut g = c.benchmark_group("settle");
+    g.sample_size(20);
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        let mut steps = (0usize, 0usize);
+        g.bench_function(format!("14 via-point cases, {contact:?}"), |bench| {
+            bench.iter(|| {
+                let mut settler =
+                    Settler::new(&scene.robot, &mech, &scene.simulation, contact).unwrap();
+                for v in &scene.path.via_b {
+                    for d in [0.0, 20.0] {
+                        let r = settler.settle(v, d).unwrap();
+                        assert!(r.ok());
+                        steps.0 += r.steps;
+                    }
+                }
+                steps.1 += 1;
+            })
+        });
         eprintln!(
-            "{contact:?}: {:.0} steps per settled pose on average",
-            steps as f64 / count.max(1) as f64
+            "{contact:?}: {:.0} steps per 14 cases",
+            steps.0 as f64 / steps.1.max(1) as f64
         );
     }
+    g.finish();
 }
 
 /// Raw stepping speed of the world (three bodies, two joints, three cables, the gear).
@@ -62,5 +96,5 @@ fn steps_per_second(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, settle_warm, steps_per_second);
+criterion_group!(benches, settle_via_points, settle_warm, steps_per_second);
 criterion_main!(benches);

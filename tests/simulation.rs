@@ -197,15 +197,25 @@ fn gap_to_rigid_model_shrinks_as_stiffness_grows() {
         if k > 1e5 {
             scene.simulation.timestep = cableloop::scene::values::Positive::new(4e-4).unwrap();
         }
-        // No correction of P: any |P − p| below 1 m counts as reached.
-        scene.simulation.position_tolerance = cableloop::scene::values::Positive::new(1.0).unwrap();
+        // No correction of P: the winches held at the inverse model's lengths at (p, θ), θ
+        // the last settled one (a fixed point: the rigid model's lengths at the elastic θ).
         let theta1 = a1(&scene, &v4, 0.0).loaded.theta1().unwrap();
         let mut s = settler(&scene, ContactModel::Fixed);
-        let mut r = s.settle(&v4, 0.0).unwrap();
-        for _ in 0..6 {
-            s.cold_start(r.config.theta);
-            r = s.settle(&v4, 0.0).unwrap();
+        let mut theta = 0.0;
+        let mut r = None;
+        for _ in 0..7 {
+            let start = Config {
+                p_b: v4,
+                theta,
+                phi: 0.0,
+                psi: 0.0,
+            };
+            let rest = s.world().lengths(&start);
+            let settled = s.settle_commanded(&rest, &start, 0.0).unwrap();
+            theta = settled.config.theta;
+            r = Some(settled);
         }
+        let r = r.unwrap();
         assert!(
             r.slack.is_empty() && r.kinetic_energy < 1e-9,
             "k = {k}: {r:?}"
@@ -331,4 +341,59 @@ fn beyond_the_slack_limit_a_strand_goes_slack() {
     assert_eq!(r.tensions[0], 0.0);
     // The drum still balances the load on the other strand alone: t2 ≈ δt.
     assert!((r.tensions[1] - 40.0).abs() < 0.1, "t2 = {}", r.tensions[1]);
+}
+
+/// Settling by dynamic relaxation (softened cables and gear, fictitious inertias, a longer
+/// step; `sim::relax`) and by the physical dynamics at 1 ms reach the same equilibria: at the
+/// seven via points, δt 0 and 20 N, both contact models. Both stop when the residual wrench is
+/// below 1e-6 N and |P − p| below 1e-6 m; a residual of 1e-6 N on the MP's slowest stiffness
+/// (~50 N/m about θ·lever, the pendulum's) leaves θ uncertain by ~1e-7 rad, so the two may
+/// differ by a few 1e-6°, while a relaxation that moved the equilibrium by its softening
+/// (stretches 16× the physical ones) would be off by tenths of a degree.
+#[test]
+fn relaxation_settles_where_the_physical_dynamics_do() {
+    let scene = common::cirp2018();
+    let mut physical_scene = scene.clone();
+    physical_scene.simulation.relaxation = false;
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        let mut relaxed = settler(&scene, contact);
+        let mut physical = settler(&physical_scene, contact);
+        let (mut steps_relaxed, mut steps_physical) = (0, 0);
+        let (mut worst_theta, mut worst_tension) = (0.0f64, 0.0f64);
+        for (k, v) in scene.path.via_b.iter().enumerate() {
+            for dt in [0.0, 20.0] {
+                let a = relaxed.settle(v, dt).unwrap();
+                let b = physical.settle(v, dt).unwrap();
+                assert!(a.ok() && b.ok(), "V{} δt={dt}: {a:?} {b:?}", k + 1);
+                steps_relaxed += a.steps;
+                steps_physical += b.steps;
+                let d = angle_diff(a.config.theta, b.config.theta).to_degrees();
+                assert!(
+                    d.abs() < 2e-5,
+                    "{contact:?} V{} δt={dt}: θ differs by {d}°",
+                    k + 1
+                );
+                worst_theta = worst_theta.max(d.abs());
+                for (ta, tb) in a.tensions.iter().zip(&b.tensions) {
+                    worst_tension = worst_tension.max((ta - tb).abs() / tb);
+                    assert!(
+                        (ta - tb).abs() < 1e-5 * tb,
+                        "{contact:?} V{}: {ta} vs {tb}",
+                        k + 1
+                    );
+                }
+                // Both winch sets are the physical cables' lengths for the same state, up to the
+                // drum's φ, which no force fixes (it winds one strand in by r φ and the other
+                // out): C3's length and the strands' sum agree, to the 1e-6 m of P's tolerance.
+                let (la, lb) = (&a.rest_lengths, &b.rest_lengths);
+                for (x, y) in [(la[2], lb[2]), (la[0] + la[1], lb[0] + lb[1])] {
+                    assert!((x - y).abs() < 3e-6, "{contact:?} V{}: L {x} vs {y}", k + 1);
+                }
+            }
+        }
+        eprintln!(
+            "{contact:?}: {steps_relaxed} relaxed steps, {steps_physical} physical; θ within \
+             {worst_theta:.1e}°, tensions {worst_tension:.1e}"
+        );
+    }
 }

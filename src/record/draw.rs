@@ -1,5 +1,6 @@
 //! Logging the robot's drawing (from [`crate::report::sketch`]) as Rerun archetypes.
 
+use super::columns::Columns;
 use crate::report::sketch::Sketch;
 use nalgebra::Vector2;
 use rerun::{Arrows2D, Color, LineStrips2D, Points2D, RecordingStream, RecordingStreamResult};
@@ -35,74 +36,109 @@ pub(crate) fn tension_color(t: f64, t_max: f64) -> Color {
     Color::from_rgb(r as u8, g as u8, b as u8)
 }
 
-/// Logs the MP at `base` (`world/mp`): support, drum with its mark, end-effector pointer, H.
-pub(crate) fn log_mp(rec: &RecordingStream, base: &str, s: &Sketch) -> RecordingStreamResult<()> {
-    rec.log(
+/// The MP's styles at `base` (`world/mp`), static: support, drum, end-effector pointer, H.
+pub(crate) fn log_mp_style(rec: &RecordingStream, base: &str) -> RecordingStreamResult<()> {
+    rec.log_static(
         format!("{base}/support"),
-        &LineStrips2D::new([strip(&s.support)])
+        &LineStrips2D::update_fields()
             .with_colors([SUPPORT])
             .with_radii([0.006]),
     )?;
-    rec.log(
+    rec.log_static(
         format!("{base}/drum"),
-        &LineStrips2D::new([strip(&s.drum), strip(&s.drum_mark)])
+        &LineStrips2D::update_fields()
             .with_colors([DRUM])
             .with_radii([0.004]),
     )?;
-    if let Some([from, to]) = s.end_effector {
-        rec.log(
-            format!("{base}/end_effector"),
-            &Arrows2D::from_vectors([xy(&(to - from))])
-                .with_origins([xy(&from)])
-                .with_colors([END_EFFECTOR])
-                .with_radii([0.008]),
-        )?;
-    }
-    rec.log(
+    rec.log_static(
+        format!("{base}/end_effector"),
+        &Arrows2D::update_fields()
+            .with_colors([END_EFFECTOR])
+            .with_radii([0.008]),
+    )?;
+    rec.log_static(
         format!("{base}/com"),
-        &Points2D::new([xy(&s.com)])
+        &Points2D::update_fields()
             .with_labels(["H"])
             .with_colors([COM])
             .with_radii([0.015]),
-    )?;
-    Ok(())
+    )
 }
 
-/// Logs a support outline only (a ghost pose).
-pub(crate) fn log_ghost(
+/// The MP at `base` at time `t` (styles: [`log_mp_style`]): support, drum with its mark,
+/// end-effector pointer, H.
+pub(crate) fn push_mp(cols: &mut Columns, base: &str, t: f64, s: &Sketch) {
+    cols.strips(&format!("{base}/support"), t, vec![strip(&s.support)]);
+    cols.strips(
+        &format!("{base}/drum"),
+        t,
+        vec![strip(&s.drum), strip(&s.drum_mark)],
+    );
+    if let Some([from, to]) = s.end_effector {
+        cols.arrow(
+            &format!("{base}/end_effector"),
+            t,
+            xy(&from),
+            xy(&(to - from)),
+        );
+    }
+    cols.point(&format!("{base}/com"), t, xy(&s.com));
+}
+
+/// A ghost pose's style at `path`, static.
+pub(crate) fn log_ghost_style(
     rec: &RecordingStream,
     path: &str,
-    s: &Sketch,
     color: [u8; 4],
 ) -> RecordingStreamResult<()> {
-    rec.log(
+    rec.log_static(
         path,
-        &LineStrips2D::new([strip(&s.support)])
+        &LineStrips2D::update_fields()
             .with_colors([color])
             .with_radii([0.004]),
     )
 }
 
-/// Logs one cable from its exit point to where it pulls, coloured and labelled by tension.
-pub(crate) fn log_cable(
+/// A support outline only (a ghost pose, in frame b) at time `t`.
+pub(crate) fn push_ghost(cols: &mut Columns, path: &str, t: f64, support_b: &[Vector2<f64>]) {
+    cols.strips(path, t, vec![strip(support_b)]);
+}
+
+/// The cables' style (their width), static.
+pub(crate) fn log_cable_style(
     rec: &RecordingStream,
+    robot: &crate::model::Robot,
+) -> RecordingStreamResult<()> {
+    for c in &robot.cables {
+        rec.log_static(
+            format!("world/cables/{}", c.name),
+            &LineStrips2D::update_fields().with_radii([0.005]),
+        )?;
+    }
+    Ok(())
+}
+
+/// One cable at time `t` from its exit point to where it pulls, coloured and labelled by
+/// tension.
+pub(crate) fn push_cable(
+    cols: &mut Columns,
     name: &str,
-    a_b: &Vector2<f64>,
-    to_b: &Vector2<f64>,
+    t: f64,
+    (a_b, to_b): (&Vector2<f64>, &Vector2<f64>),
     tension: Option<f64>,
     t_max: f64,
-) -> RecordingStreamResult<()> {
+) {
     let (color, label) = match tension {
-        Some(t) if t > 0.0 => (tension_color(t, t_max), format!("{name} {t:.1} N")),
+        Some(x) if x > 0.0 => (tension_color(x, t_max), format!("{name} {x:.1} N")),
         _ => (Color::from(SLACK), format!("{name} slack")),
     };
-    rec.log(
-        format!("world/cables/{name}"),
-        &LineStrips2D::new([vec![xy(a_b), xy(to_b)]])
-            .with_colors([color])
-            .with_radii([0.005])
-            .with_labels([label]),
-    )
+    cols.labelled_strip(
+        &format!("world/cables/{name}"),
+        t,
+        vec![xy(a_b), xy(to_b)],
+        color,
+        label,
+    );
 }
 
 /// Logs the static scene: the flip of `world`, the frame with its exit points, the path.

@@ -1,11 +1,12 @@
 //! `DIR/dynamic.rrd` of `cableloop simulate`: the timed run on the `sim_time` timeline.
 
+use super::columns::{Columns, Timeline};
 use super::draw::{self, xy};
 use super::{RecordError, blueprint, save_atomic};
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
 use crate::study::DynamicStudy;
-use rerun::{Color, Points2D, Scalars, SeriesLines};
+use rerun::{Color, Points2D, SeriesLines};
 use std::path::Path;
 
 /// Writes the recording of a dynamic run.
@@ -46,49 +47,42 @@ pub fn write_dynamic_recording(
         series("plots/tension/delta_t", "δt measured [N]")?;
         series("plots/ee/psi", "ψ measured [°]")?;
         series("plots/ee/psi_cmd", "ψ commanded [°]")?;
+        draw::log_mp_style(rec, "world/mp")?;
+        draw::log_cable_style(rec, robot)?;
+        rec.log_static(
+            "world/p_cmd",
+            &Points2D::update_fields()
+                .with_labels(["p"])
+                .with_colors([Color::from_rgb(255, 80, 80)])
+                .with_radii([0.01]),
+        )?;
+        let tension_paths: Vec<_> = (0..robot.cables.len())
+            .map(|i| format!("plots/tension/t{}", i + 1))
+            .collect();
+        let mut cols = Columns::default();
         for d in samples.iter() {
             let r = &d.row;
             let c = &r.config;
-            rec.set_duration_secs("sim_time", r.time);
+            let t = r.time;
             let s = sketch(robot, ee_p, &c.p_b, c.theta, c.phi, c.psi);
-            draw::log_mp(rec, "world/mp", &s)?;
+            draw::push_mp(&mut cols, "world/mp", t, &s);
             for (i, cable) in robot.cables.iter().enumerate() {
-                draw::log_cable(
-                    rec,
-                    &cable.name,
-                    &cable.a_b,
-                    &r.pull_points_b[i],
-                    Some(r.tensions[i]),
-                    t_max,
-                )?;
+                let line = (&cable.a_b, &r.pull_points_b[i]);
+                draw::push_cable(&mut cols, &cable.name, t, line, Some(r.tensions[i]), t_max);
             }
-            rec.log(
-                "world/p_cmd",
-                &Points2D::new([xy(&r.p_cmd_b)])
-                    .with_labels(["p"])
-                    .with_colors([Color::from_rgb(255, 80, 80)])
-                    .with_radii([0.01]),
-            )?;
-            let scalar = |path: &str, v: Option<f64>| match v.filter(|x| x.is_finite()) {
-                Some(x) => rec.log(path, &Scalars::new([x])),
-                None => Ok(()),
-            };
-            scalar("plots/theta/sim", Some(c.theta.to_degrees()))?;
-            scalar(
-                "plots/theta/approach1_quasi_static",
-                d.thetam1.map(f64::to_degrees),
-            )?;
-            scalar(
-                "plots/theta/approach1_natural",
-                d.thetan1.map(f64::to_degrees),
-            )?;
-            for (i, t) in r.tensions.iter().enumerate() {
-                scalar(&format!("plots/tension/t{}", i + 1), Some(*t))?;
+            cols.point("world/p_cmd", t, xy(&r.p_cmd_b));
+            let deg = |v: Option<f64>| v.map(f64::to_degrees);
+            cols.scalar("plots/theta/sim", t, Some(c.theta.to_degrees()));
+            cols.scalar("plots/theta/approach1_quasi_static", t, deg(d.thetam1));
+            cols.scalar("plots/theta/approach1_natural", t, deg(d.thetan1));
+            for (path, x) in tension_paths.iter().zip(&r.tensions) {
+                cols.scalar(path, t, Some(*x));
             }
-            scalar("plots/tension/delta_t", Some(r.delta_t_measured))?;
-            scalar("plots/ee/psi", Some(c.psi.to_degrees()))?;
-            scalar("plots/ee/psi_cmd", Some(r.psi_cmd.to_degrees()))?;
+            cols.scalar("plots/tension/delta_t", t, Some(r.delta_t_measured));
+            cols.scalar("plots/ee/psi", t, Some(c.psi.to_degrees()));
+            cols.scalar("plots/ee/psi_cmd", t, Some(r.psi_cmd.to_degrees()));
         }
+        cols.send(rec, Timeline::Seconds("sim_time"))?;
         Ok(())
     })
 }

@@ -21,6 +21,8 @@
 
 #[cfg(feature = "rerun")]
 mod blueprint;
+#[cfg(feature = "rerun")]
+mod columns;
 #[cfg(not(feature = "rerun"))]
 mod disabled;
 #[cfg(feature = "rerun")]

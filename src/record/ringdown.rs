@@ -1,12 +1,13 @@
 //! `DIR/ringdown.rrd` of `cableloop simulate --release-from`: the MP released from one of its
 //! modes, on the `sim_time` timeline, the linearised frequency in the robot view's title.
 
+use super::columns::{Columns, Timeline};
 use super::draw::{self, xy};
 use super::{RecordError, blueprint, save_atomic};
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
 use crate::study::modes::RingDown;
-use rerun::{Points2D, Scalars, SeriesLines};
+use rerun::{Points2D, SeriesLines};
 use std::path::Path;
 
 /// Writes the recording of a release; `title` heads the robot view.
@@ -45,28 +46,29 @@ pub fn write_ringdown_recording(
                 .with_labels(["P at rest"])
                 .with_radii([0.008]),
         )?;
+        draw::log_mp_style(rec, "world/mp")?;
+        draw::log_cable_style(rec, robot)?;
+        let tension_paths: Vec<_> = (0..robot.cables.len())
+            .map(|i| format!("plots/tension/t{}", i + 1))
+            .collect();
+        let mut cols = Columns::default();
         for s in &ring.samples {
             let c = &s.config;
-            rec.set_duration_secs("sim_time", s.time);
+            let t = s.time;
             let sk = sketch(robot, ee_p, &c.p_b, c.theta, c.phi, c.psi);
-            draw::log_mp(rec, "world/mp", &sk)?;
+            draw::push_mp(&mut cols, "world/mp", t, &sk);
             for (i, cable) in robot.cables.iter().enumerate() {
-                draw::log_cable(
-                    rec,
-                    &cable.name,
-                    &cable.a_b,
-                    &s.pull_points_b[i],
-                    Some(s.tensions[i]),
-                    t_max,
-                )?;
+                let line = (&cable.a_b, &s.pull_points_b[i]);
+                draw::push_cable(&mut cols, &cable.name, t, line, Some(s.tensions[i]), t_max);
             }
-            rec.log("plots/mode/eta", &Scalars::new([s.eta]))?;
-            rec.log("plots/theta/sim", &Scalars::new([c.theta.to_degrees()]))?;
-            for (i, t) in s.tensions.iter().enumerate() {
-                rec.log(format!("plots/tension/t{}", i + 1), &Scalars::new([*t]))?;
+            cols.scalar("plots/mode/eta", t, Some(s.eta));
+            cols.scalar("plots/theta/sim", t, Some(c.theta.to_degrees()));
+            for (path, x) in tension_paths.iter().zip(&s.tensions) {
+                cols.scalar(path, t, Some(*x));
             }
-            rec.log("plots/energy/total", &Scalars::new([s.energy.total() - e0]))?;
+            cols.scalar("plots/energy/total", t, Some(s.energy.total() - e0));
         }
+        cols.send(rec, Timeline::Seconds("sim_time"))?;
         Ok(())
     })
 }

@@ -1,13 +1,14 @@
 //! `DIR/recording.rrd` of `cableloop run`: the path study, one sample per step of the `path`
 //! timeline.
 
+use super::columns::{Columns, Timeline};
 use super::draw::{self, GHOST_WRAP, GHOST1, GHOST2, ICR, xy};
 use super::{RecordError, blueprint, save_atomic};
 use crate::model::angle_diff;
-use crate::report::sketch::sketch;
+use crate::report::sketch::{sketch, support_b, support_outline_p};
 use crate::scene::Scene;
 use crate::study::{PathStudy, SimStudy, parasitic};
-use rerun::{Points2D, Scalars, SeriesLines};
+use rerun::{Points2D, SeriesLines};
 use std::path::Path;
 
 /// Entity-path-safe name of a δt: `dt20`, `dt2_5`, `dt-5`.
@@ -81,8 +82,38 @@ pub fn write_run_recording(
                 )?;
             }
         }
+        draw::log_mp_style(rec, "world/mp")?;
+        draw::log_cable_style(rec, robot)?;
+        draw::log_ghost_style(rec, "world/ghosts/approach1_wrap", GHOST_WRAP)?;
+        draw::log_ghost_style(rec, "world/ghosts/approach1", GHOST1)?;
+        draw::log_ghost_style(rec, "world/ghosts/approach2", GHOST2)?;
+        rec.log_static(
+            "world/mp/icr",
+            &Points2D::update_fields()
+                .with_labels(["I"])
+                .with_colors([ICR])
+                .with_radii([0.015]),
+        )?;
+        let mut cols = Columns::default();
+        let thetap_paths: Vec<_> = study
+            .loaded
+            .iter()
+            .map(|t| {
+                let d = dt_name(t.delta_t);
+                [
+                    format!("plots/thetap/approach1/{d}"),
+                    format!("plots/thetap/approach2/{d}"),
+                    format!("plots/thetap/approach1_wrap/{d}"),
+                    format!("plots/thetap/sim/{d}"),
+                ]
+            })
+            .collect();
+        let tension_paths: Vec<_> = (0..robot.cables.len())
+            .map(|i| format!("plots/tension/t{}", i + 1))
+            .collect();
+        let outline_p = support_outline_p(robot, ee_p);
         for k in 0..study.samples.len() {
-            rec.set_time_sequence("path", k as i64);
+            let tk = k as f64;
             let a = &track.answers[k];
             let w = &track_w.answers[k];
             let settled = sim_track.map(|s| &s.samples[k]);
@@ -94,7 +125,7 @@ pub fn write_run_recording(
             };
             if let Some((p, theta, phi, psi)) = pose {
                 let s = sketch(robot, ee_p, &p, theta, phi, psi);
-                draw::log_mp(rec, "world/mp", &s)?;
+                draw::push_mp(&mut cols, "world/mp", tk, &s);
                 let contact = sim.map_or(crate::model::ContactModel::Fixed, |x| x.contact);
                 let rot = crate::model::rot_bp(theta);
                 for (i, c) in robot.cables.iter().enumerate() {
@@ -106,85 +137,63 @@ pub fn write_run_recording(
                         .anchor(contact, i)
                         .line(&c.a_b, &p, &rot)
                         .map_or(s.anchors[i], |l| l.at_b);
-                    draw::log_cable(rec, &c.name, &c.a_b, &to, tension, t_max)?;
+                    draw::push_cable(&mut cols, &c.name, tk, (&c.a_b, &to), tension, t_max);
                 }
             }
             if let Some(e) = w.branch_equilibrium() {
-                let s = sketch(robot, ee_p, &w.p_b, e.theta, 0.0, 0.0);
-                draw::log_ghost(rec, "world/ghosts/approach1_wrap", &s, GHOST_WRAP)?;
+                let ghost = support_b(&outline_p, &w.p_b, e.theta);
+                draw::push_ghost(&mut cols, "world/ghosts/approach1_wrap", tk, &ghost);
             }
             if let Some(e) = a.branch_equilibrium() {
-                let s = sketch(robot, ee_p, &a.p_b, e.theta, 0.0, 0.0);
-                draw::log_ghost(rec, "world/ghosts/approach1", &s, GHOST1)?;
+                let ghost = support_b(&outline_p, &a.p_b, e.theta);
+                draw::push_ghost(&mut cols, "world/ghosts/approach1", tk, &ghost);
             }
             if let Some(root) = a.root2() {
-                let s = sketch(robot, ee_p, &a.p_b, root.theta, 0.0, 0.0);
-                draw::log_ghost(rec, "world/ghosts/approach2", &s, GHOST2)?;
+                let ghost = support_b(&outline_p, &a.p_b, root.theta);
+                draw::push_ghost(&mut cols, "world/ghosts/approach2", tk, &ghost);
                 if let Some(i) = root.icr_b {
-                    rec.log(
-                        "world/mp/icr",
-                        &Points2D::new([xy(&i)])
-                            .with_labels(["I"])
-                            .with_colors([ICR])
-                            .with_radii([0.015]),
-                    )?;
+                    cols.point("world/mp/icr", tk, xy(&i));
                 }
             }
-            let scalar = |path: &str, v: Option<f64>| match v.filter(|x| x.is_finite()) {
-                Some(x) => rec.log(path, &Scalars::new([x])),
-                None => Ok(()),
-            };
-            scalar("plots/theta/approach1", a.theta1().map(f64::to_degrees))?;
-            scalar("plots/theta/approach2", a.theta2().map(f64::to_degrees))?;
-            scalar(
-                "plots/theta/approach1_wrap",
-                w.theta1().map(f64::to_degrees),
-            )?;
+            let deg = |v: Option<f64>| v.map(f64::to_degrees);
+            cols.scalar("plots/theta/approach1", tk, deg(a.theta1()));
+            cols.scalar("plots/theta/approach2", tk, deg(a.theta2()));
+            cols.scalar("plots/theta/approach1_wrap", tk, deg(w.theta1()));
             if let Some(r) = settled {
-                scalar(
-                    "plots/theta/sim",
-                    r.ok().then(|| r.config.theta.to_degrees()),
-                )?;
-                for (i, t) in r.tensions.iter().enumerate() {
-                    scalar(&format!("plots/tension/t{}", i + 1), Some(*t))?;
+                let theta = r.ok().then(|| r.config.theta.to_degrees());
+                cols.scalar("plots/theta/sim", tk, theta);
+                for (path, t) in tension_paths.iter().zip(&r.tensions) {
+                    cols.scalar(path, tk, Some(*t));
                 }
-                scalar("plots/delta_t/measured", Some(r.delta_t_measured))?;
+                cols.scalar("plots/delta_t/measured", tk, Some(r.delta_t_measured));
             } else if let Some(e) = a.equilibrium() {
-                for (i, t) in e.tensions.iter().enumerate() {
-                    scalar(&format!("plots/tension/t{}", i + 1), Some(*t))?;
+                for (path, t) in tension_paths.iter().zip(&e.tensions) {
+                    cols.scalar(path, tk, Some(*t));
                 }
             }
             for (jj, t) in study.loaded.iter().enumerate() {
                 if t.delta_t == 0.0 {
                     continue;
                 }
-                let d = dt_name(t.delta_t);
+                let [p1_path, p2_path, pw_path, sim_path] = &thetap_paths[jj];
                 let (p1, p2) = parasitic(&study.natural.answers[k], &t.answers[k]);
-                scalar(
-                    &format!("plots/thetap/approach1/{d}"),
-                    p1.map(f64::to_degrees),
-                )?;
-                scalar(
-                    &format!("plots/thetap/approach2/{d}"),
-                    p2.map(f64::to_degrees),
-                )?;
+                cols.scalar(p1_path, tk, deg(p1));
+                cols.scalar(p2_path, tk, deg(p2));
                 let pw = drum
                     .loaded
                     .iter()
                     .find(|x| x.delta_t == t.delta_t)
                     .and_then(|x| parasitic(&drum.natural.answers[k], &x.answers[k]).0);
-                scalar(
-                    &format!("plots/thetap/approach1_wrap/{d}"),
-                    pw.map(f64::to_degrees),
-                )?;
+                cols.scalar(pw_path, tk, deg(pw));
                 if let Some(s) = sim {
                     let (r, n) = (&s.loaded[jj].samples[k], &s.natural.samples[k]);
                     let tp = (r.ok() && n.ok())
                         .then(|| angle_diff(r.config.theta, n.config.theta).to_degrees());
-                    scalar(&format!("plots/thetap/sim/{d}"), tp)?;
+                    cols.scalar(sim_path, tk, tp);
                 }
             }
         }
+        cols.send(rec, Timeline::Sequence("path"))?;
         Ok(())
     })
 }

@@ -1,6 +1,6 @@
 //! `map.csv` and the map heatmaps (PNG with a colour bar and the path drawn over it).
 
-use super::{ReportError, num};
+use super::ReportError;
 use crate::model::ContactModel;
 use crate::scene::Scene;
 use crate::solvers::capacity::CapacityLimit;
@@ -77,38 +77,56 @@ fn header(contact: ContactModel) -> Vec<String> {
 }
 
 fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
+    use std::fmt::Write as _;
     let mut w = csv::WriterBuilder::new()
         .has_headers(false)
         .from_writer(Vec::with_capacity(cells.len() * 200));
-    let deg = |v: Option<f64>| num(v.map(f64::to_degrees));
+    // One buffer reused for every field (a String per field was a third of the writing time).
+    let mut buf = String::with_capacity(32);
+    let mut put = |w: &mut csv::Writer<Vec<u8>>, v: Option<&dyn std::fmt::Display>| {
+        buf.clear();
+        if let Some(v) = v {
+            write!(buf, "{v}").expect("writing to a String cannot fail");
+        }
+        w.write_field(buf.as_bytes())
+    };
+    let finite = |v: Option<f64>| v.filter(|x| x.is_finite());
+    let deg = |v: Option<f64>| finite(v.map(f64::to_degrees));
     for c in cells {
-        w.write_record([
-            c.p_b.x.to_string(),
-            c.p_b.y.to_string(),
-            c.delta_t.to_string(),
+        for v in [Some(c.p_b.x), Some(c.p_b.y), Some(c.delta_t)] {
+            put(&mut w, v.as_ref().map(|x| x as _))?;
+        }
+        for v in [
             deg(c.thetan1),
             deg(c.thetan2),
             deg(c.thetam1),
             deg(c.thetam2),
             deg(c.thetap1()),
             deg(c.thetap2()),
-            c.taut.to_string(),
-            c.stable.to_string(),
-            c.equilibria.to_string(),
-            deg(c.theta2_minus_theta1()),
-            num(c.capacity),
-            match &c.capacity_limit {
-                Some(CapacityLimit::Slack(name)) => name.clone(),
-                Some(CapacityLimit::Fold) => "fold".into(),
-                Some(CapacityLimit::Unbounded) => "unbounded".into(),
-                None => String::new(),
-            },
-            c.interference
-                .as_deref()
-                .map(super::results::interference_cell)
-                .unwrap_or_default(),
-            num(c.lowest_frequency),
-        ])?;
+        ] {
+            put(&mut w, v.as_ref().map(|x| x as _))?;
+        }
+        put(&mut w, Some(&c.taut))?;
+        put(&mut w, Some(&c.stable))?;
+        put(&mut w, Some(&c.equilibria))?;
+        put(
+            &mut w,
+            deg(c.theta2_minus_theta1()).as_ref().map(|x| x as _),
+        )?;
+        put(&mut w, finite(c.capacity).as_ref().map(|x| x as _))?;
+        let limit = match &c.capacity_limit {
+            Some(CapacityLimit::Slack(name)) => name.as_str(),
+            Some(CapacityLimit::Fold) => "fold",
+            Some(CapacityLimit::Unbounded) => "unbounded",
+            None => "",
+        };
+        w.write_field(limit)?;
+        match c.interference.as_deref() {
+            Some(list) => w.write_field(super::results::interference_cell(list))?,
+            None => w.write_field("")?,
+        }
+        put(&mut w, finite(c.lowest_frequency).as_ref().map(|x| x as _))?;
+        w.write_record(None::<&[u8]>)?;
     }
     w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
 }

@@ -59,6 +59,13 @@ pub fn support_outline_p(robot: &Robot, ee_p: Option<Vector2<f64>>) -> Vec<Vecto
     ]
 }
 
+/// The support outline `outline_p` (frame p, from [`support_outline_p`]) with the support at
+/// (`p_b`, θ), in frame b [m]: a ghost pose, without computing the rest of the sketch.
+pub fn support_b(outline_p: &[Vector2<f64>], p_b: &Vector2<f64>, theta: f64) -> Vec<Vector2<f64>> {
+    let rot = rot_bp(theta);
+    outline_p.iter().map(|v| p_b + rot * v).collect()
+}
+
 /// The robot with the support at (`p_b`, θ), the (first) drum turned by φ and the
 /// end-effector (axis `ee_p` in frame p) by ψ relative to the support [m, rad].
 pub fn sketch(

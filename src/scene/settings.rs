@@ -55,6 +55,10 @@ pub struct Simulation {
     pub position_tolerance: Positive,
     /// Winch corrections allowed per pose; default 12.
     pub max_corrections: Count<1>,
+    /// Settle by dynamic relaxation (default true): fictitious inertias, cables and gear
+    /// softened with their forces kept, a longer time step, and the rest confirmed with the
+    /// physical ones (see `sim::relax`); false: the physical dynamics at `timestep` throughout.
+    pub relaxation: bool,
 }
 
 impl Default for Simulation {
@@ -69,6 +73,7 @@ impl Default for Simulation {
             max_steps: Count::new(20_000).expect("a count default"),
             position_tolerance: p(1e-6),
             max_corrections: Count::new(12).expect("a count default"),
+            relaxation: true,
         }
     }
 }

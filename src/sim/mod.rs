@@ -9,6 +9,7 @@
 //! - [`gear`]: the drum–end-effector gear coupling;
 //! - [`load`]: the load moment through which δt enters;
 //! - [`world`]: the bodies, joints and force elements stepped together;
+//! - [`relax`]: the settling's fictitious inertias and time step (dynamic relaxation);
 //! - [`settle`]: the quasi-static study of one pose (settling and winch corrections);
 //! - [`dynamic`]: the timed run along the path.
 
@@ -17,6 +18,7 @@ pub mod cable;
 pub mod dynamic;
 pub mod gear;
 pub mod load;
+pub mod relax;
 pub mod settle;
 pub mod world;
 
@@ -26,6 +28,7 @@ pub use dynamic::{DynamicRow, run_dynamic};
 
 pub use gear::{GearCoupling, GearTorques};
 pub use load::LoadMoment;
+pub use relax::Relaxation;
 pub use settle::{Settled, Settler};
 pub use world::{Config, Energy, MpState, SimWorld, StepReport, StepStatus, check_timestep};
 

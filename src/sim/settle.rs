@@ -7,12 +7,22 @@
 //!    L ← L_prev + ℓ(p, θ_prev) − ℓ(P_prev, θ_prev)).
 //! 2. **Settle**: step with extra body damping (rapier's linear and angular damping, which is
 //!    proportional to velocity and so leaves the equilibrium where it is) until the kinetic
-//!    energy and every component of the residual wrench are below the scene's thresholds.
+//!    energy and every component of the residual wrench are below the scene's thresholds —
+//!    by default in the fictitious dynamics of [`super::relax`] (softened cables and gear,
+//!    raised inertias, a longer step: the same equilibria in some twenty times fewer steps).
 //! 3. **Correct** from the measured error of P alone: L ← L + ℓ(p, θ_m, φ_m) − ℓ(P_m, θ_m, φ_m),
 //!    with the MP moved by p − P_m (keeping θ_m, φ_m, ψ_m), and settle again, until
 //!    |P − p| is below the tolerance.
+//! 4. **Confirm** (after a relaxation): the MP stopped, the physical model put back with every
+//!    force kept, and stepped until quiet under the same thresholds.
+//!
+//! The answer at P = p does not depend on the cables' stiffness; with a loose position
+//! tolerance the MP rests where the relaxation's correction left it (a physical equilibrium
+//! for the winch lengths reported), not where uncorrected physical cables would sag to — that
+//! is [`Settler::settle_commanded`]'s question.
 
 use super::SimError;
+use super::relax::Relaxation;
 use super::world::{Config, SimWorld};
 use crate::model::{Mechanism, Robot};
 use crate::scene::{ContactModel, Simulation};
@@ -66,6 +76,9 @@ pub struct Settler {
     warm: Option<(Config, Vec<f64>)>,
     /// θ_ref of the next cold start [rad].
     theta_ref: f64,
+    /// The robot and mechanism, for the relaxation of each pose.
+    robot: Robot,
+    mechanism: Mechanism,
 }
 
 impl Settler {
@@ -90,6 +103,9 @@ impl Settler {
             names: robot.cables.iter().map(|c| c.name.clone()).collect(),
             warm: None,
             theta_ref: 0.0,
+
+            robot: robot.clone(),
+            mechanism: *mechanism,
         })
     }
 
@@ -162,7 +178,12 @@ impl Settler {
                 (start, self.world.lengths(&start))
             }
         };
-        self.begin(&start, &rest, delta_t);
+        let relaxation = self.settings.relaxation.then(|| {
+            let s = &self.settings;
+            let lengths = self.world.lengths(&start);
+            Relaxation::softened(&self.robot, &self.mechanism, s.timestep.get(), &lengths)
+        });
+        self.begin(&start, &rest, delta_t, relaxation.as_ref());
         let mut corrections = 0;
         let mut quiet;
         let mut slack_settles = 0;
@@ -194,6 +215,9 @@ impl Settler {
             self.world.place(&target);
             corrections += 1;
         }
+        if relaxation.is_some() {
+            quiet = self.confirm()?;
+        }
         let out = self.read_out(
             p_b,
             delta_t,
@@ -209,14 +233,31 @@ impl Settler {
         Ok(out)
     }
 
-    /// Puts the MP at rest at `start` with the winches at `rest`, under the load of `delta_t`,
-    /// with the settling damping on.
-    fn begin(&mut self, start: &Config, rest: &[f64], delta_t: f64) {
+    /// Puts the MP at rest at `start` with the winches at `rest` (physical lengths), under the
+    /// load of `delta_t`, with the settling damping on and, if given, the relaxation.
+    fn begin(
+        &mut self,
+        start: &Config,
+        rest: &[f64],
+        delta_t: f64,
+        relaxation: Option<&Relaxation>,
+    ) {
+        self.world.set_relaxation(None);
         self.world.place(start);
         self.set_rest_lengths(rest);
+        self.world.set_relaxation(relaxation);
         self.world.set_delta_t(delta_t);
         self.world
             .set_body_damping(self.settings.settle_damping.get());
+    }
+
+    /// Ends a relaxation: the MP stopped where it is, the physical model put back with every
+    /// force kept, and stepped until it is quiet (at once, if the relaxation ended at an
+    /// equilibrium); see [`super::relax`].
+    fn confirm(&mut self) -> Result<bool, SimError> {
+        self.world.stop();
+        self.world.set_relaxation(None);
+        self.run_until_settled()
     }
 
     /// The [`Settled`] record of the world as it is now: steps counted `since` (steps, time),
@@ -272,13 +313,21 @@ impl Settler {
         delta_t: f64,
     ) -> Result<Settled, SimError> {
         let since = (self.world.steps(), self.world.time());
-        self.begin(start, rest, delta_t);
-        let quiet = self.run_until_settled()?;
+        let relaxation = self.settings.relaxation.then(|| {
+            let dt = self.settings.timestep.get();
+            Relaxation::new(&self.robot, &self.mechanism, dt, 1.0)
+        });
+        self.begin(start, rest, delta_t, relaxation.as_ref());
+        let mut quiet = self.run_until_settled()?;
+        if relaxation.is_some() {
+            quiet = self.confirm()?;
+        }
         Ok(self.read_out(&start.p_b, delta_t, since, 0, quiet, None))
     }
 
     /// Gives up the settler for its world (to go on from the settled state).
-    pub fn into_world(self) -> SimWorld {
+    pub fn into_world(mut self) -> SimWorld {
+        self.world.set_relaxation(None);
         self.world
     }
 }

@@ -17,6 +17,7 @@ use super::body_state::BodyState;
 use super::cable::{Attachment, CableElement, Pull, Winch};
 use super::gear::{GearCoupling, GearTorques};
 use super::load::LoadMoment;
+use super::relax::Relaxation;
 use crate::convert::{pose, to_glam};
 use crate::model::wrap_angle;
 use crate::model::{Mechanism, Robot, cross, rot_bp};
@@ -107,6 +108,11 @@ pub struct StepStatus {
     pub residual: f64,
 }
 
+/// A part's mass properties for rapier, on a body whose origin is at `origin_p` (frame p).
+fn part_mass_properties(part: &crate::model::Part, origin_p: &Vector2<f64>) -> MassProperties {
+    MassProperties::new(to_glam(&(part.com_p - origin_p)), part.mass, part.inertia)
+}
+
 /// rapier's sets and solvers.
 struct Rapier {
     bodies: RigidBodySet,
@@ -143,6 +149,12 @@ pub struct SimWorld {
     time: f64,
     steps: usize,
     last: Option<StepReport>,
+    /// The settling's relaxation while it is on (see [`super::relax`]).
+    relaxed: Option<Relaxation>,
+    /// The physical time step, restored when the relaxation ends [s].
+    physical_dt: f64,
+    /// The parts' physical rotational inertias (support, drum, end-effector) [kg·m²].
+    physical_inertias: [f64; 3],
 }
 
 /// Joint-solver iterations per step (see [`integration_parameters`]).
@@ -310,11 +322,7 @@ impl SimWorld {
         let body = |part: &crate::model::Part, origin_p: Vector2<f64>| {
             RigidBodyBuilder::dynamic()
                 .can_sleep(false)
-                .additional_mass_properties(MassProperties::new(
-                    to_glam(&(part.com_p - origin_p)),
-                    part.mass,
-                    part.inertia,
-                ))
+                .additional_mass_properties(part_mass_properties(part, &origin_p))
                 .build()
         };
         let support = bodies.insert(body(&mechanism.support, Vector2::zeros()));
@@ -375,6 +383,13 @@ impl SimWorld {
             time: 0.0,
             steps: 0,
             last: None,
+            relaxed: None,
+            physical_dt: settings.timestep.get(),
+            physical_inertias: [
+                mechanism.support.inertia,
+                mechanism.drum.inertia,
+                mechanism.end_effector.inertia,
+            ],
         };
         world.place(at);
         let lengths = world.lengths(at);
@@ -415,6 +430,15 @@ impl SimWorld {
         self.last = None;
     }
 
+    /// Zeroes every velocity, keeping the positions.
+    pub fn stop(&mut self) {
+        for h in [self.support, self.drum, self.end_effector] {
+            let b = &mut self.rapier.bodies[h];
+            b.set_linvel(Vector::ZERO, true);
+            b.set_angvel(0.0, true);
+        }
+    }
+
     /// Sets the damping of every body [1/s] (rapier's linear and angular damping).
     pub fn set_body_damping(&mut self, damping: f64) {
         for h in [self.support, self.drum, self.end_effector] {
@@ -434,12 +458,76 @@ impl SimWorld {
         self.rapier.params.dt
     }
 
-    /// Sets the time step [s] (refused, as at construction, when it does not resolve the
-    /// stiffest mode of the force elements).
+    /// Sets the time step of the physical dynamics [s] (refused, as at construction, when it
+    /// does not resolve the stiffest mode of the force elements). While the settling's
+    /// relaxation is on, it takes effect when the relaxation ends.
     pub fn set_timestep(&mut self, dt: f64) -> Result<(), SimError> {
-        check_timestep(&self.robot, &self.mechanism, dt)?;
-        self.rapier.params.dt = dt;
+        let mut physical = self.mechanism;
+        [
+            physical.support.inertia,
+            physical.drum.inertia,
+            physical.end_effector.inertia,
+        ] = self.physical_inertias;
+        check_timestep(&self.robot, &physical, dt)?;
+        self.physical_dt = dt;
+        if self.relaxed.is_none() {
+            self.rapier.params.dt = dt;
+        }
         Ok(())
+    }
+
+    /// Enters the settling's relaxation (`Some`: its inertias and time step, the force
+    /// elements' damping off) or returns to the physical dynamics (`None`: the physical
+    /// inertias, time step and damping); see [`super::relax`]. Positions and velocities are
+    /// kept (the bodies' momenta are not).
+    pub fn set_relaxation(&mut self, relaxation: Option<&Relaxation>) {
+        if self.relaxed.as_ref() == relaxation {
+            return;
+        }
+        let (inertias, dt, scale) = match relaxation {
+            Some(r) => (r.inertias, r.timestep, r.stiffness_scale),
+            None => (self.physical_inertias, self.physical_dt, 1.0),
+        };
+        self.set_element_damping(relaxation.is_none());
+        // New stiffnesses with the tensions of the current state kept: each taut cable's
+        // stretch ℓ − L scaled by k_old / k_new.
+        let config = self.state().config;
+        let lengths = self.lengths(&config);
+        for ((c, scene), l) in self.cables.iter_mut().zip(&self.robot.cables).zip(lengths) {
+            let k = scene.stiffness * scale;
+            let stretch = l - c.winch.rest_length;
+            if stretch > 0.0 {
+                c.winch.rest_length = l - stretch * c.stiffness / k;
+            }
+            c.stiffness = k;
+        }
+        // The gear mesh likewise: its torque kept by scaling the gear error, the end-effector
+        // turned to match (it is the only body that carries the mesh error alone).
+        let k_g = self.mechanism.gear_stiffness * scale;
+        let error = self.gear.error(config.psi, config.phi);
+        let turn = error * (self.gear.stiffness / k_g - 1.0);
+        self.gear.stiffness = k_g;
+        if turn != 0.0 {
+            let b = &mut self.rapier.bodies[self.end_effector];
+            let origin = crate::convert::from_glam(b.translation());
+            self.angles[2] += turn;
+            b.set_position(pose(&origin, self.angles[2]), true);
+        }
+        let m = &mut self.mechanism;
+        [m.support.inertia, m.drum.inertia, m.end_effector.inertia] = inertias;
+        let m = self.mechanism;
+        let no_colliders = ColliderSet::new();
+        for (h, part, origin_p) in [
+            (self.support, &m.support, Vector2::zeros()),
+            (self.drum, &m.drum, m.drum.com_p),
+            (self.end_effector, &m.end_effector, m.end_effector.com_p),
+        ] {
+            let b = &mut self.rapier.bodies[h];
+            b.set_additional_mass_properties(part_mass_properties(part, &origin_p), true);
+            b.recompute_mass_properties_from_colliders(&no_colliders);
+        }
+        self.rapier.params.dt = dt;
+        self.relaxed = relaxation.copied();
     }
 
     /// Turns the dissipation of the force elements off or back to the scene's: every cable's

@@ -11,12 +11,12 @@
 //! Eq. 27) gives a cubic trigonometric polynomial; the half-tangent substitution (Eq. 29–30)
 //! turns it into the degree-6 polynomial of Eq. (31). Its coefficients are computed here from
 //! the scene by polynomial arithmetic ([`HalfTan`]), not hand-expanded for Table 1, and its real
-//! roots are the real eigenvalues of its companion matrix.
+//! real roots are isolated where it is monotone ([`super::poly_roots`]).
 
 use super::{ArchitectureError, HalfTan};
 use crate::model::Robot;
 use crate::model::wrap_angle;
-use nalgebra::{DMatrix, Matrix4, Vector2};
+use nalgebra::Vector2;
 use std::f64::consts::PI;
 
 /// The pieces of Approach 2 for one robot: which cables are the strands and the plain cable.
@@ -265,33 +265,9 @@ fn deflate_unit_circle(p: &[f64], deg: usize) -> (Vec<f64>, [f64; 2]) {
     (q, [r0, r1])
 }
 
-/// Real eigenvalues of the companion matrix of Σ c_i tⁱ (degree = `c.len() − 1`, leading
-/// coefficient non-zero), by nalgebra's Schur decomposition.
-fn companion_eigenvalues(c: &[f64]) -> Vec<nalgebra::Complex<f64>> {
-    let deg = c.len() - 1;
-    let lead = c[deg];
-    let fill = |m: &mut dyn FnMut(usize, usize, f64)| {
-        // Ones on the subdiagonal, −c_i/c_deg in the last column.
-        for i in 1..deg {
-            m(i, i - 1, 1.0);
-        }
-        for (i, ci) in c[..deg].iter().enumerate() {
-            m(i, deg - 1, -ci / lead);
-        }
-    };
-    if deg == 4 {
-        let mut m = Matrix4::<f64>::zeros();
-        fill(&mut |i, j, v| m[(i, j)] = v);
-        m.complex_eigenvalues().iter().copied().collect()
-    } else {
-        let mut m = DMatrix::<f64>::zeros(deg, deg);
-        fill(&mut |i, j, v| m[(i, j)] = v);
-        m.complex_eigenvalues().iter().copied().collect()
-    }
-}
-
-/// Real roots of Σ c_i tⁱ, i = 0..6 (Eq. 31), from the eigenvalues of a companion matrix
-/// (nalgebra's Schur decomposition), each polished by Newton steps on the polynomial itself.
+/// Real roots of Σ c_i tⁱ, i = 0..6 (Eq. 31), isolated on the intervals where the polynomial is
+/// monotone ([`super::poly_roots`]; the eigenvalues of its companion matrix before), each
+/// polished by Newton steps on the undeflated polynomial.
 /// Leading coefficients below [`LEADING_ZERO`] (relative) are dropped first.
 ///
 /// **The factor 1 + t².** In D = λ1 μ2 − λ2 μ1 the terms quadratic in (c, s) are
@@ -299,8 +275,8 @@ fn companion_eigenvalues(c: &[f64]) -> Vec<nalgebra::Complex<f64>> {
 /// (c, s), not 2. Eq. (19)·D is therefore a trigonometric polynomial of degree 2, and written
 /// over (1 + t²)³ as in Eq. (31) its numerator always carries the factor (1 + t²), whose roots
 /// ±i are never real. We divide it out (checking that the remainder vanishes to 1e-10 relative;
-/// if it does not, the full degree-6 companion matrix is used) and take the eigenvalues of the
-/// quartic's 4 × 4 companion matrix: at most four real roots, twice as fast.
+/// if it does not, the full degree-6 polynomial is used) and find the quartic's roots: at most
+/// four real roots, in half the work.
 pub fn real_roots(c: &[f64; 7]) -> Vec<f64> {
     let cmax = c.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     if cmax == 0.0 || !cmax.is_finite() {
@@ -322,33 +298,20 @@ pub fn real_roots(c: &[f64; 7]) -> Vec<f64> {
             work = q;
         }
     }
-    let eig = companion_eigenvalues(&work);
-    let poly = |t: f64| {
-        let (mut p, mut dp) = (0.0, 0.0);
-        for &ci in c[..=deg].iter().rev() {
-            dp = dp * t + p;
-            p = p * t + ci;
-        }
-        (p, dp)
-    };
-    let mut out: Vec<f64> = Vec::with_capacity(4);
-    for z in eig {
-        if z.im.abs() > 1e-7 * (1.0 + z.re.abs()) {
-            continue;
-        }
-        let mut t = z.re;
+    let poly = |t: f64| super::poly_roots::eval(&c[..=deg], t);
+    let mut out = super::poly_roots::real_roots(&work);
+    for t in &mut out {
         for _ in 0..3 {
-            let (p, dp) = poly(t);
+            let (p, dp) = poly(*t);
             if dp == 0.0 {
                 break;
             }
-            let next = t - p / dp;
+            let next = *t - p / dp;
             if !next.is_finite() || poly(next).0.abs() >= p.abs() {
                 break;
             }
-            t = next;
+            *t = next;
         }
-        out.push(t);
     }
     out.sort_by(f64::total_cmp);
     out

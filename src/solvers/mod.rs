@@ -8,6 +8,7 @@
 //!   an independent check of Approach 1.
 //! - [`capacity`]: the loop capacity, the largest δt before a cable goes slack.
 //! - [`modes`]: natural frequencies, mode shapes and damping ratios of the linearised MP.
+//! - [`poly_roots`]: every real root of a polynomial, isolated where it is monotone.
 //! - [`branch`]: choosing the physical branch and following it along a path (Sec. 5).
 
 pub mod approach1;
@@ -17,6 +18,7 @@ pub mod capacity;
 mod halftan;
 pub mod modes;
 pub mod paper_system;
+pub mod poly_roots;
 
 pub use halftan::HalfTan;
 

@@ -1,0 +1,162 @@
+//! Column-wise logging: a recording's rows gathered entity by entity while the study is walked,
+//! then sent with one `send_columns` call per entity (Rerun's columnar API) instead of one
+//! `log` per entity and sample. The data are the same as row-wise logging (every row at its
+//! time on the timeline, nothing where a value is missing); what is saved is the per-call
+//! cost of thousands of small chunks.
+//!
+//! Styles that do not change along the timeline (colours, radii, fixed labels) are logged once
+//! as static components of the entity by the caller.
+
+use rerun::{Arrows2D, Color, LineStrips2D, Points2D, RecordingStream, Scalars, TimeColumn};
+use std::collections::BTreeMap;
+
+/// The timeline the rows are indexed on.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Timeline {
+    /// A sequence (the sample number along the path), `path`.
+    Sequence(&'static str),
+    /// A duration in seconds (simulated time), `sim_time`.
+    Seconds(&'static str),
+}
+
+impl Timeline {
+    fn column(self, times: &[f64]) -> TimeColumn {
+        match self {
+            Self::Sequence(name) => TimeColumn::new_sequence(name, times.iter().map(|&t| t as i64)),
+            Self::Seconds(name) => TimeColumn::new_duration_secs(name, times.iter().copied()),
+        }
+    }
+}
+
+/// Line strips of one entity: the strips of each row, and optionally one colour and one label
+/// per row (one strip per row then).
+#[derive(Default)]
+struct StripRows {
+    times: Vec<f64>,
+    strips: Vec<Vec<[f32; 2]>>,
+    lengths: Vec<usize>,
+    colors: Vec<Color>,
+    labels: Vec<String>,
+}
+
+/// Arrows of one entity: times, origins and vectors.
+type ArrowRows = (Vec<f64>, Vec<[f32; 2]>, Vec<[f32; 2]>);
+
+/// Rows gathered per entity path.
+#[derive(Default)]
+pub(crate) struct Columns {
+    scalars: BTreeMap<String, (Vec<f64>, Vec<f64>)>,
+    strips: BTreeMap<String, StripRows>,
+    points: BTreeMap<String, (Vec<f64>, Vec<[f32; 2]>)>,
+    arrows: BTreeMap<String, ArrowRows>,
+}
+
+/// The rows of `path` in `map`, created on first use.
+fn rows<'a, T: Default>(map: &'a mut BTreeMap<String, T>, path: &str) -> &'a mut T {
+    if !map.contains_key(path) {
+        map.insert(path.to_owned(), T::default());
+    }
+    map.get_mut(path).expect("inserted above")
+}
+
+impl Columns {
+    /// A scalar at time `t`; nothing when `value` is missing or not finite.
+    pub fn scalar(&mut self, path: &str, t: f64, value: Option<f64>) {
+        if let Some(v) = value.filter(|v| v.is_finite()) {
+            let (times, values) = rows(&mut self.scalars, path);
+            times.push(t);
+            values.push(v);
+        }
+    }
+
+    /// Line strips at time `t`, styled by the entity's static components.
+    pub fn strips(&mut self, path: &str, t: f64, strips: Vec<Vec<[f32; 2]>>) {
+        let r = rows(&mut self.strips, path);
+        r.times.push(t);
+        r.lengths.push(strips.len());
+        r.strips.extend(strips);
+    }
+
+    /// One line strip at time `t` with its own colour and label.
+    pub fn labelled_strip(
+        &mut self,
+        path: &str,
+        t: f64,
+        strip: Vec<[f32; 2]>,
+        color: Color,
+        label: String,
+    ) {
+        let r = rows(&mut self.strips, path);
+        r.times.push(t);
+        r.lengths.push(1);
+        r.strips.push(strip);
+        r.colors.push(color);
+        r.labels.push(label);
+    }
+
+    /// One point at time `t`, styled by the entity's static components.
+    pub fn point(&mut self, path: &str, t: f64, at: [f32; 2]) {
+        let (times, points) = rows(&mut self.points, path);
+        times.push(t);
+        points.push(at);
+    }
+
+    /// One arrow at time `t`, styled by the entity's static components.
+    pub fn arrow(&mut self, path: &str, t: f64, origin: [f32; 2], vector: [f32; 2]) {
+        let (times, origins, vectors) = rows(&mut self.arrows, path);
+        times.push(t);
+        origins.push(origin);
+        vectors.push(vector);
+    }
+
+    /// Sends every entity's rows on `timeline`, one `send_columns` call per entity.
+    pub fn send(
+        self,
+        rec: &RecordingStream,
+        timeline: Timeline,
+    ) -> rerun::RecordingStreamResult<()> {
+        for (path, (times, values)) in self.scalars {
+            let ones = vec![1; times.len()];
+            rec.send_columns(
+                path,
+                [timeline.column(&times)],
+                Scalars::update_fields()
+                    .with_scalars(values)
+                    .columns(ones)?,
+            )?;
+        }
+        for (path, r) in self.strips {
+            let mut strips = LineStrips2D::update_fields().with_strips(r.strips);
+            if !r.colors.is_empty() {
+                strips = strips.with_colors(r.colors).with_labels(r.labels);
+            }
+            rec.send_columns(
+                path,
+                [timeline.column(&r.times)],
+                strips.columns(r.lengths)?,
+            )?;
+        }
+        for (path, (times, points)) in self.points {
+            let ones = vec![1; times.len()];
+            rec.send_columns(
+                path,
+                [timeline.column(&times)],
+                Points2D::update_fields()
+                    .with_positions(points)
+                    .columns(ones)?,
+            )?;
+        }
+        for (path, (times, origins, vectors)) in self.arrows {
+            let ones = vec![1; times.len()];
+            rec.send_columns(
+                path,
+                [timeline.column(&times)],
+                Arrows2D::update_fields()
+                    .with_origins(origins)
+                    .with_vectors(vectors)
+                    .columns(ones)?,
+            )?;
+        }
+        Ok(())
+    }
+}
