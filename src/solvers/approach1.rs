@@ -114,11 +114,6 @@ impl<const N: usize> Eval<N> {
     fn tensions(&self, delta_t: f64) -> SVector<f64, N> {
         self.t0 + self.t1 * delta_t
     }
-
-    /// g(θ) = det A · M_P for this δt.
-    fn g(&self, delta_t: f64) -> f64 {
-        self.det * (self.m0 + delta_t * self.m1)
-    }
 }
 
 impl Kernel<'_> {
@@ -130,36 +125,51 @@ impl Kernel<'_> {
         self.eval_sc(s, c)
     }
 
-    /// Builds A(θ) (rows: force x, force y, one row per loop) from sin θ, cos θ and solves it.
-    fn eval_sc<const N: usize>(&self, s: f64, c: f64) -> Option<Eval<N>>
-    where
-        Const<N>: DimMin<Const<N>, Output = Const<N>>,
-    {
+    /// A(θ) (rows: force x, force y, one row per loop), the moment arms of the columns about P
+    /// and the weight's moment about P, from sin θ, cos θ. The right-hand sides are
+    /// b0 = (−w_x, −w_y, 0, …) and b1 = e_{2+j} on loop j's row.
+    fn system<const N: usize>(&self, s: f64, c: f64) -> Option<System<N>> {
         let robot = self.robot;
         let rot = nalgebra::Matrix2::new(c, -s, s, c);
         let mut a = SMatrix::<f64, N, N>::zeros();
-        let mut moment_arm = SVector::<f64, N>::zeros();
+        let mut arm = SVector::<f64, N>::zeros();
         for (i, (c, anchor)) in robot.cables.iter().zip(&self.anchors).enumerate() {
             let line = anchor.line(&c.a_b, &self.p_b, &rot)?;
             a[(0, i)] = line.u_b.x;
             a[(1, i)] = line.u_b.y;
-            moment_arm[i] = line.arm();
+            arm[i] = line.arm();
         }
-        let mut b0 = SVector::<f64, N>::zeros();
-        let mut b1 = SVector::<f64, N>::zeros();
-        let weight = robot.weight_b();
-        b0[0] = -weight.x;
-        b0[1] = -weight.y;
         for (j, lp) in robot.loops.iter().enumerate() {
             a[(2 + j, lp.strands[0])] = -1.0;
             a[(2 + j, lp.strands[1])] = 1.0;
+        }
+        let weight = robot.weight_b();
+        Some(System {
+            a,
+            arm,
+            weight,
+            weight_moment: cross(&(rot * robot.h_p), &weight),
+        })
+    }
+
+    /// Builds A(θ) from sin θ, cos θ and solves it.
+    fn eval_sc<const N: usize>(&self, s: f64, c: f64) -> Option<Eval<N>>
+    where
+        Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    {
+        let sys = self.system::<N>(s, c)?;
+        let mut b0 = SVector::<f64, N>::zeros();
+        let mut b1 = SVector::<f64, N>::zeros();
+        b0[0] = -sys.weight.x;
+        b0[1] = -sys.weight.y;
+        for j in 0..self.robot.loops.len() {
             b1[2 + j] = 1.0;
         }
-        let det = a.determinant();
-        let inv = a.try_inverse()?;
+        let det = sys.a.determinant();
+        let inv = sys.a.try_inverse()?;
         let (t0, t1) = (inv * b0, inv * b1);
-        let m0 = moment_arm.dot(&t0) + cross(&(rot * robot.h_p), &weight);
-        let m1 = moment_arm.dot(&t1);
+        let m0 = sys.arm.dot(&t0) + sys.weight_moment;
+        let m1 = sys.arm.dot(&t1);
         let e = Eval {
             det,
             t0,
@@ -169,6 +179,105 @@ impl Kernel<'_> {
         };
         (e.det * e.m0).is_finite().then_some(e)
     }
+
+    /// (det A · M0, det A · M1) at one grid point — or a positive multiple of both (see
+    /// [`Self::point_system`]) — so that g = det A · M_P at δt has the sign and the roots of
+    /// their combination g0 + δt g1: what the bracketing and the polish need. For three cables (one loop) without
+    /// an inverse: det A · t = adj(A) b, whose columns are A's cofactors — no division, about
+    /// half the work of [`Self::eval_sc`] on the 257 grid points of every pose.
+    fn g_parts<const N: usize>(&self, s: f64, c: f64) -> Option<(f64, f64)>
+    where
+        Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    {
+        if N == 3 && self.robot.loops.len() == 1 {
+            self.g_parts3(s, c)
+        } else {
+            self.eval_sc::<N>(s, c)
+                .map(|e| (e.det * e.m0, e.det * e.m1))
+        }
+    }
+
+    /// [`Self::g_parts`] for three cables and one loop.
+    fn g_parts3(&self, s: f64, c: f64) -> Option<(f64, f64)> {
+        let sys = match self.point_system(s, c) {
+            Some(sys) => sys,
+            None => self.system::<3>(s, c)?,
+        };
+        let r = |i: usize| [sys.a[(i, 0)], sys.a[(i, 1)], sys.a[(i, 2)]];
+        let (r0, r1, r2) = (r(0), r(1), r(2));
+        // Cofactors C_ik of the 3 × 3 A, written out (adj(A) = Cᵀ); det A along row 2.
+        let cross = |u: [f64; 3], v: [f64; 3]| {
+            [
+                u[1] * v[2] - u[2] * v[1],
+                u[2] * v[0] - u[0] * v[2],
+                u[0] * v[1] - u[1] * v[0],
+            ]
+        };
+        let (c0, c1, c2) = (cross(r1, r2), cross(r2, r0), cross(r0, r1));
+        let det = r2[0] * c2[0] + r2[1] * c2[1] + r2[2] * c2[2];
+        // det · t0 = adj(A) b0 with b0 = (−w_x, −w_y, 0); det · t1 = adj(A) e_2.
+        let (bx, by) = (-sys.weight.x, -sys.weight.y);
+        let arm = &sys.arm;
+        let mut g0 = det * sys.weight_moment;
+        let mut g1 = 0.0;
+        for k in 0..3 {
+            g0 += arm[k] * (c0[k] * bx + c1[k] * by);
+            g1 += arm[k] * c2[k];
+        }
+        (g0.is_finite() && g1.is_finite()).then_some((g0, g1))
+    }
+}
+
+impl Kernel<'_> {
+    /// [`Kernel::system`] with every column scaled by its cable's length l_i, for three
+    /// cables on point anchors (the paper's model): column i is d_i = A_i − B_i itself, its arm
+    /// (R b_i) × d_i, and the loop row −l_first, +l_second. A′ = A diag(l) and t′ = t / l give
+    /// the same moment (arm′ · t′ = arm · t) and det A′ = det A · Π l_i, so g changes by the
+    /// positive factor Π l_i: the same signs and roots, with two square roots and no division
+    /// (the unit vectors took three of each). `None` for other robots or anchors, and where a
+    /// cable has no length (the general path then says so).
+    fn point_system(&self, s: f64, c: f64) -> Option<System<3>> {
+        let robot = self.robot;
+        if robot.cables.len() != 3 || robot.loops.len() != 1 {
+            return None;
+        }
+        let mut a = SMatrix::<f64, 3, 3>::zeros();
+        let mut arm = SVector::<f64, 3>::zeros();
+        let rot = nalgebra::Matrix2::new(c, -s, s, c);
+        for (i, (cable, anchor)) in robot.cables.iter().zip(&self.anchors).enumerate() {
+            let Anchor::Point { b_p } = anchor else {
+                return None;
+            };
+            let pivot_b = rot * b_p;
+            let d = cable.a_b - (self.p_b + pivot_b);
+            a[(0, i)] = d.x;
+            a[(1, i)] = d.y;
+            arm[i] = cross(&pivot_b, &d);
+        }
+        let [first, second] = robot.loops[0].strands;
+        let length = |i: usize| (a[(0, i)] * a[(0, i)] + a[(1, i)] * a[(1, i)]).sqrt();
+        let (l1, l2) = (length(first), length(second));
+        if !(l1 > 0.0 && l2 > 0.0) {
+            return None;
+        }
+        a[(2, first)] = -l1;
+        a[(2, second)] = l2;
+        let weight = robot.weight_b();
+        Some(System {
+            a,
+            arm,
+            weight,
+            weight_moment: cross(&(rot * robot.h_p), &weight),
+        })
+    }
+}
+
+/// A(θ), the moment arms and the weight at one θ (see [`Kernel::system`]).
+struct System<const N: usize> {
+    a: SMatrix<f64, N, N>,
+    arm: SVector<f64, N>,
+    weight: Vector2<f64>,
+    weight_moment: f64,
 }
 
 /// The root of g in the bracket [θ0, θ1] (g0 = g(θ0), g1 = g(θ1) of opposite signs, known
@@ -177,7 +286,7 @@ impl Kernel<'_> {
 /// from argmin because it starts from the grid's two values instead of evaluating them again,
 /// and runs with no executor around it: measured 2.3× faster per root than argmin's (and
 /// 4× faster than the `roots` crate's, which evaluates g twice per step).
-fn polish(f: impl Fn(f64) -> f64, t0: f64, g0: f64, t1: f64, g1: f64) -> Option<f64> {
+pub(crate) fn polish(f: impl Fn(f64) -> f64, t0: f64, g0: f64, t1: f64, g1: f64) -> Option<f64> {
     let (mut a, mut fa, mut b, mut fb) = (t0, g0, t1, g1);
     let (mut c, mut fc) = (b, fb);
     let (mut d, mut e) = (b - a, b - a);
@@ -321,9 +430,9 @@ fn roots_of<const N: usize>(kernel: &Kernel, deltas: &[f64]) -> Vec<Vec<(f64, Ve
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let evals: Vec<(f64, Option<Eval<N>>)> = grid()
+    let evals: Vec<(f64, Option<(f64, f64)>)> = grid()
         .iter()
-        .map(|&(theta, s, c)| (theta, kernel.eval_sc::<N>(s, c)))
+        .map(|&(theta, s, c)| (theta, kernel.g_parts::<N>(s, c)))
         .collect();
     deltas
         .iter()
@@ -333,11 +442,16 @@ where
                 let ((t0, Some(e0)), (t1, Some(e1))) = (&w[0], &w[1]) else {
                     continue;
                 };
-                let (g0, g1) = (e0.g(d), e1.g(d));
+                let (g0, g1) = (e0.0 + d * e0.1, e1.0 + d * e1.1);
                 let root = if g0 == 0.0 {
                     Some(*t0)
                 } else if g0 * g1 < 0.0 {
-                    let f = |t: f64| kernel.eval::<N>(t).map_or(f64::NAN, |e| e.g(d));
+                    let f = |t: f64| {
+                        let (s, c) = t.sin_cos();
+                        kernel
+                            .g_parts::<N>(s, c)
+                            .map_or(f64::NAN, |(a, b)| a + d * b)
+                    };
                     polish(f, *t0, g0, *t1, g1)
                 } else {
                     None

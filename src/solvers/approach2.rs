@@ -225,7 +225,34 @@ pub fn solve(
 ) -> Result<Solution, ArchitectureError> {
     let lay = layout(robot)?;
     let coefficients = polynomial_with(robot, &lay, p_b, delta_t);
-    let mut thetas = real_roots(&coefficients)
+    let roots = angles_of(&coefficients)
+        .into_iter()
+        .map(|theta| Root {
+            theta,
+            icr_b: icr_with(robot, &lay, p_b, theta),
+        })
+        .collect();
+    Ok(Solution {
+        roots,
+        coefficients,
+    })
+}
+
+/// The θ of [`solve`]'s roots alone (sorted, in (−π, π]), without their ICRs: what a
+/// workspace map needs.
+pub fn angles(
+    robot: &Robot,
+    p_b: &Vector2<f64>,
+    delta_t: f64,
+) -> Result<Vec<f64>, ArchitectureError> {
+    let lay = layout(robot)?;
+    Ok(angles_of(&polynomial_with(robot, &lay, p_b, delta_t)))
+}
+
+/// θ = 2 atan t of every real root t of Eq. (31), and θ = π where the leading coefficient
+/// vanishes (the root at t = ∞), sorted, wrapped to (−π, π].
+fn angles_of(coefficients: &[f64; 7]) -> Vec<f64> {
+    let mut thetas = real_roots(coefficients)
         .into_iter()
         .map(|t| 2.0 * t.atan())
         .collect::<Vec<_>>();
@@ -235,20 +262,7 @@ pub fn solve(
     }
     thetas.sort_by(f64::total_cmp);
     thetas.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
-    let roots = thetas
-        .into_iter()
-        .map(|theta| {
-            let theta = wrap_angle(theta);
-            Root {
-                theta,
-                icr_b: icr_with(robot, &lay, p_b, theta),
-            }
-        })
-        .collect();
-    Ok(Solution {
-        roots,
-        coefficients,
-    })
+    thetas.into_iter().map(wrap_angle).collect()
 }
 
 /// Divides Σ p_i tⁱ (degree `deg`) by (t² + 1): the quotient's coefficients and the remainder

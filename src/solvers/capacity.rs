@@ -98,7 +98,7 @@ pub fn loop_capacity(
         _ => return unbounded(theta_n, d0),
     };
     let dir = if slope >= 0.0 { 1.0 } else { -1.0 };
-    let (mut th_prev, mut d_prev) = (theta_n, d0);
+    let (mut th_prev, mut d_prev, mut t_prev) = (theta_n, d0, t0.min());
     let mut h = 2e-3;
     while (th_prev - theta_n).abs() < std::f64::consts::FRAC_PI_2 {
         let th = th_prev + dir * h;
@@ -106,15 +106,22 @@ pub fn loop_capacity(
             return unbounded(th_prev, d_prev);
         };
         if t.min() <= 0.0 {
-            // Bisect min_i t_i(θ) = 0 on [th_prev, th].
-            let (mut a, mut b) = (th_prev, th);
-            for _ in 0..60 {
-                let m = 0.5 * (a + b);
-                match balance(p_b, m) {
-                    Some((tm, _)) if tm.min() > 0.0 => a = m,
-                    _ => b = m,
+            // min_i t_i(θ) = 0 on [th_prev, th], where it is positive at th_prev: Brent's
+            // method (the one Approach 1 polishes with: ~10 balances instead of the 60 of a
+            // bisection to the same precision), bisection if it fails.
+            let f = |x: f64| balance(p_b, x).map_or(f64::NAN, |(t, _)| t.min());
+            let root = super::approach1::polish(f, th_prev, t_prev, th, t.min()).or_else(|| {
+                let (mut a, mut b) = (th_prev, th);
+                for _ in 0..60 {
+                    let m = 0.5 * (a + b);
+                    match balance(p_b, m) {
+                        Some((tm, _)) if tm.min() > 0.0 => a = m,
+                        _ => b = m,
+                    }
                 }
-            }
+                Some(a)
+            });
+            let a = root.unwrap_or(th_prev);
             let (ta, da) = balance(p_b, a).unwrap_or((t, d));
             return Capacity {
                 delta_t: da,
@@ -123,16 +130,30 @@ pub fn loop_capacity(
             };
         }
         if d < d_prev {
-            // Past the maximum of δt(θ): golden-section search on [th_prev − h, th].
+            // Past the maximum of δt(θ): golden-section search on [th_prev − h, th], one new
+            // balance per step, to a bracket of 1e-10 rad (δt is flat to second order at its
+            // maximum: its value there is then exact to rounding).
             let (mut a, mut b) = (th_prev - dir * h, th);
             let g = 0.5 * (5f64.sqrt() - 1.0);
             let f = |x: f64| balance(p_b, x).map_or(f64::NEG_INFINITY, |(_, d)| d);
-            for _ in 0..80 {
-                let (c, e) = (b - g * (b - a), a + g * (b - a));
-                if f(c) > f(e) {
+            let (mut c, mut e) = (b - g * (b - a), a + g * (b - a));
+            let (mut fc, mut fe) = (f(c), f(e));
+            for _ in 0..100 {
+                if (b - a).abs() <= 1e-10 {
+                    break;
+                }
+                if fc > fe {
                     b = e;
+                    e = c;
+                    fe = fc;
+                    c = b - g * (b - a);
+                    fc = f(c);
                 } else {
                     a = c;
+                    c = e;
+                    fc = fe;
+                    e = a + g * (b - a);
+                    fe = f(e);
                 }
             }
             let m = 0.5 * (a + b);
@@ -144,6 +165,7 @@ pub fn loop_capacity(
         }
         th_prev = th;
         d_prev = d;
+        t_prev = t.min();
         h = (h * 1.5).min(0.05);
     }
     unbounded(th_prev, d_prev)

@@ -138,9 +138,11 @@ fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64
             .collect()
     } else {
         let nearest = |d: f64, to: f64| {
-            approach2::solve(robot, &p_b, d)
-                .ok()
-                .and_then(|s| s.nearest(to).map(|k| s.roots[k].theta))
+            let dist = |t: &f64| angle_diff(*t, to).abs();
+            approach2::angles(robot, &p_b, d)
+                .ok()?
+                .into_iter()
+                .min_by(|a, b| dist(a).total_cmp(&dist(b)))
         };
         let thetan2 = nearest(0.0, 0.0);
         spec.delta_t
