@@ -7,7 +7,10 @@
 //! Styles that do not change along the timeline (colours, radii, fixed labels) are logged once
 //! as static components of the entity by the caller.
 
-use rerun::{Arrows2D, Color, LineStrips2D, Points2D, RecordingStream, Scalars, TimeColumn};
+use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D, Scalars};
+use re_sdk_types::components::Color;
+use rerun::RecordingStream;
+use rerun::log::TimeColumn;
 use std::collections::BTreeMap;
 
 /// The timeline the rows are indexed on.

@@ -3,7 +3,9 @@
 use super::columns::Columns;
 use crate::report::sketch::Sketch;
 use nalgebra::Vector2;
-use rerun::{Arrows2D, Color, LineStrips2D, Points2D, RecordingStream, RecordingStreamResult};
+use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D};
+use re_sdk_types::components::Color;
+use rerun::{RecordingStream, RecordingStreamResult};
 
 pub(crate) fn xy(v: &Vector2<f64>) -> [f32; 2] {
     [v.x as f32, v.y as f32]
@@ -147,7 +149,10 @@ pub(crate) fn log_static_scene(
     robot: &crate::model::Robot,
     path: &crate::model::Path,
 ) -> RecordingStreamResult<()> {
-    rec.log_static("world", &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]))?;
+    rec.log_static(
+        "world",
+        &re_sdk_types::archetypes::Transform3D::from_scale([1.0, -1.0, 1.0]),
+    )?;
     let exits: Vec<[f32; 2]> = robot.cables.iter().map(|c| xy(&c.a_b)).collect();
     let (lo, hi) = robot
         .cables

@@ -6,7 +6,8 @@ use super::{RecordError, blueprint, save_atomic};
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
 use crate::study::DynamicStudy;
-use rerun::{Color, Points2D, SeriesLines};
+use re_sdk_types::archetypes::{Points2D, SeriesLines};
+use re_sdk_types::components::Color;
 use std::path::Path;
 
 /// Writes the recording of a dynamic run.

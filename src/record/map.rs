@@ -4,7 +4,8 @@ use super::{RecordError, blueprint, save_atomic};
 use crate::report::{Layer, layer_rgb, value_range};
 use crate::scene::Scene;
 use crate::study::MapSpec;
-use rerun::{Color, Image, LineStrips2D, TextDocument};
+use re_sdk_types::archetypes::{Image, LineStrips2D, TextDocument};
+use re_sdk_types::components::Color;
 use std::path::Path;
 
 /// Writes one image per layer under `maps/<name>`, with the path in pixel coordinates at

@@ -7,7 +7,7 @@ use super::{RecordError, blueprint, save_atomic};
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
 use crate::study::modes::RingDown;
-use rerun::{Points2D, SeriesLines};
+use re_sdk_types::archetypes::{Points2D, SeriesLines};
 use std::path::Path;
 
 /// Writes the recording of a release; `title` heads the robot view.

@@ -8,7 +8,7 @@ use crate::model::angle_diff;
 use crate::report::sketch::{sketch, support_b, support_outline_p};
 use crate::scene::Scene;
 use crate::study::{PathStudy, SimStudy, parasitic};
-use rerun::{Points2D, SeriesLines};
+use re_sdk_types::archetypes::{Points2D, SeriesLines};
 use std::path::Path;
 
 /// Entity-path-safe name of a δt: `dt20`, `dt2_5`, `dt-5`.
