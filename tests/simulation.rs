@@ -395,5 +395,11 @@ fn relaxation_settles_where_the_physical_dynamics_do() {
             "{contact:?}: {steps_relaxed} relaxed steps, {steps_physical} physical; θ within \
              {worst_theta:.1e}°, tensions {worst_tension:.1e}"
         );
+        // The relaxation took effect: with it off both settlers are the same physical one and
+        // take the same steps (measured: 3,444 against 68,376 under `fixed`, 20 ×).
+        assert!(
+            5 * steps_relaxed < steps_physical,
+            "{contact:?}: {steps_relaxed} relaxed steps against {steps_physical}"
+        );
     }
 }
