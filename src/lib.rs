@@ -16,6 +16,7 @@
 
 pub mod convert;
 pub mod error;
+pub mod job;
 pub mod model;
 pub mod record;
 pub mod report;

@@ -4,9 +4,7 @@
 use super::args::{ContactArgs, OutArgs, SceneArgs};
 use super::progress::Progress;
 use super::{note, wrote};
-use cableloop::sim::SimError;
-use cableloop::study::Status;
-use cableloop::{Error, report, study};
+use cableloop::{Error, job, study};
 use clap::Args;
 use std::process::ExitCode;
 
@@ -23,34 +21,20 @@ pub struct CompensateArgs {
 impl CompensateArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = self.scene.load()?;
-        if scene.mechanism.is_none() {
-            return Err(SimError::NoMechanism.into());
-        }
         let progress = Progress::new(study::compensation_rows(&scene), "compensation");
-        let comp = study::run_compensation(&scene, self.contact.model(&scene), &|| progress.inc())?;
+        let outcome = job::run_compensate(&scene, self.contact.model(&scene), &|| progress.inc())?;
         progress.finish();
-        let names: Vec<String> = scene.robot.cables.iter().map(|c| c.name.clone()).collect();
-        let csv = report::compensation_csv(&comp, &names)?;
         let dir = self.out.make(&self.scene.scene)?;
-        let path = report::write_file(&dir, "compensation.csv", &csv)?;
-        let via = scene.path.via_labels();
-        let fig = report::write_compensation_figure(&dir, &comp, &via)?;
-        println!("{}", report::compensation_table(&comp));
-        let failed = comp
-            .rows
-            .iter()
-            .filter(|r| r.status() != Status::Ok)
-            .count();
-        if failed > 0 {
-            note(format!(
-                "{failed} row(s) of compensation.csv are not `ok` (column `status`)"
-            ));
+        let written = outcome.write(&dir, &scene)?;
+        println!("{}", outcome.table);
+        for n in &outcome.notes {
+            note(n);
         }
         wrote(format!(
             "{} ({} rows) and {}",
-            path.display(),
-            comp.rows.len(),
-            fig.display()
+            dir.join("compensation.csv").display(),
+            outcome.compensation.rows.len(),
+            dir.join(&written.files[1]).display()
         ));
         Ok(ExitCode::SUCCESS)
     }

@@ -5,11 +5,10 @@ use super::args::{
     ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_delta_t, parse_grid, parse_region,
 };
 use super::progress::Progress;
-use super::{recorded, wrote};
+use super::{note, wrote};
 use cableloop::scene::{DeltaTs, Grid, Region};
-use cableloop::solvers::{approach2, capacity};
 use cableloop::study::MapSpec;
-use cableloop::{Error, record, report, study};
+use cableloop::{Error, job};
 use clap::Args;
 use std::process::ExitCode;
 
@@ -40,11 +39,6 @@ pub struct MapArgs {
 impl MapArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = self.scene.load()?;
-        let approach1 = !self.approach2_only;
-        if approach1 {
-            capacity::check_architecture(&scene.robot)?;
-        }
-        approach2::check_architecture(&scene.robot)?;
         let delta_t = match self.delta_t.is_empty() {
             true => scene.map_delta_t().clone(),
             false => DeltaTs::new(self.delta_t.clone()).map_err(|b| Error::Arguments(b.0))?,
@@ -53,46 +47,29 @@ impl MapArgs {
             region: self.region.unwrap_or_else(|| scene.map_region()).bounds(),
             grid: self.grid.unwrap_or(scene.map.grid).size(),
             delta_t: delta_t.to_vec(),
-            approach1,
+            approach1: !self.approach2_only,
             contact: self.contact.model(&scene),
             mechanism: scene.mechanism,
         };
         let progress = Progress::new(spec.grid[1], "map");
-        let check = scene.interference_checker();
-        let cells = study::run_map(&scene.robot, &spec, check.as_ref(), &|| progress.inc());
+        let outcome = job::run_map(&scene, spec, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
-        let path = dir.join("map.csv");
-        // The CSV (formatting, then a synced write that mostly waits on the disk) and the
-        // figures and recording run side by side.
-        let (written, pngs) = rayon::join(
-            || report::write_map_csv(&path, &cells, spec.contact),
-            || -> Result<_, Error> {
-                let layers = report::map_layers(&spec, &cells);
-                let pngs = report::write_map_figures(&dir, &scene, &spec, &layers)?;
-                let rrd = match self.record.no_rrd {
-                    true => false,
-                    false => {
-                        let result = record::write_map_recording(
-                            &dir.join("map.rrd"),
-                            &scene,
-                            &spec,
-                            &layers,
-                        );
-                        recorded(result, "map.rrd")?
-                    }
-                };
-                Ok((pngs, rrd))
-            },
-        );
-        written?;
-        let (pngs, rrd) = pngs?;
+        let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
+        for n in &written.notes {
+            note(n);
+        }
+        let figures = written.files.iter().filter(|f| f.ends_with(".png")).count();
         wrote(format!(
             "{} ({} rows), {} figure(s){}",
-            path.display(),
-            cells.len(),
-            pngs.len(),
-            if rrd { ", map.rrd" } else { "" }
+            dir.join("map.csv").display(),
+            outcome.cells.len(),
+            figures,
+            if written.files.iter().any(|f| f == "map.rrd") {
+                ", map.rrd"
+            } else {
+                ""
+            }
         ));
         Ok(ExitCode::SUCCESS)
     }

@@ -145,6 +145,14 @@ pub fn note(what: impl std::fmt::Display) {
     eprintln!("cableloop: {what}");
 }
 
+/// Prints a job's notes and what it wrote into `dir` (`cableloop: wrote DIR/{a,b,c}`).
+pub fn report_written(dir: &std::path::Path, notes: &[String], written: &cableloop::job::Written) {
+    for n in notes.iter().chain(&written.notes) {
+        note(n);
+    }
+    wrote(format!("{}/{{{}}}", dir.display(), written.files.join(",")));
+}
+
 /// Whether a recording was written: `Ok(false)` with a note when the build has no recordings
 /// (`name` says which), the error when writing it failed.
 pub fn recorded(

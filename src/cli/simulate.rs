@@ -7,7 +7,7 @@ use super::progress::Progress;
 use super::{note, recorded, wrote};
 use cableloop::scene::values::Positive;
 use cableloop::study::modes::{ModesError, Release, modes_at, ring_down};
-use cableloop::{Error, record, report, study};
+use cableloop::{Error, job, record, report};
 use clap::Args;
 use std::process::ExitCode;
 
@@ -61,39 +61,21 @@ impl SimulateArgs {
             timestep,
         );
         let progress = Progress::new(units, "dynamic run");
-        let dynamic =
-            study::run_dynamic_study(&scene, self.contact.model(&scene), &|| progress.inc())?;
+        let outcome = job::run_dynamic(&scene, self.contact.model(&scene), &|| progress.inc())?;
         progress.finish();
-        let samples = &dynamic.samples;
-        let interference = scene
-            .interference_checker()
-            .map(|k| study::dynamic_interference(&k, samples));
-        let csv = report::dynamic_csv(&scene.robot, &dynamic, interference.as_deref())?;
-        if let Some(w) = interference
-            .as_ref()
-            .and_then(|rows| report::dynamic_interference_warning(rows, samples))
-        {
-            note(w);
-        }
         let dir = self.out.make(&self.scene.scene)?;
-        let path = report::write_file(&dir, "dynamic.csv", &csv)?;
-        if !self.record.no_rrd {
-            let rrd = dir.join("dynamic.rrd");
-            let result = record::write_dynamic_recording(&rrd, &scene, &dynamic);
-            if recorded(result, "dynamic.rrd")? {
-                wrote(rrd.display());
-            }
+        let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
+        for n in outcome.notes.iter().chain(&written.notes) {
+            note(n);
         }
-        let slack_rows = samples
-            .iter()
-            .filter(|s| s.row.tensions.iter().any(|t| *t <= 0.0))
-            .count();
-        if slack_rows > 0 {
-            note(format!(
-                "{slack_rows} row(s) of dynamic.csv have a slack cable (column `slack`)"
-            ));
+        if written.files.iter().any(|f| f == "dynamic.rrd") {
+            wrote(dir.join("dynamic.rrd").display());
         }
-        wrote(format!("{} ({} rows)", path.display(), samples.len()));
+        wrote(format!(
+            "{} ({} rows)",
+            dir.join("dynamic.csv").display(),
+            outcome.study.samples.len()
+        ));
         Ok(ExitCode::SUCCESS)
     }
 }

@@ -52,6 +52,25 @@ pub fn write_map_csv(
     super::publish(tmp, path).map_err(|e| fail(e.to_string()))
 }
 
+/// The text of `map.csv` in memory (the same bytes [`write_map_csv`] writes), for callers that
+/// read it back as columns (the Python package).
+pub fn map_csv(cells: &[MapCell], contact: ContactModel) -> Result<Vec<u8>, ReportError> {
+    use rayon::prelude::*;
+    let fail = |e: csv::Error| ReportError::new("map.csv", e.to_string());
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(header(contact)).map_err(fail)?;
+    let mut out = w
+        .into_inner()
+        .map_err(|e| ReportError::new("map.csv", e.to_string()))?;
+    let chunks: Vec<Vec<u8>> = cells
+        .par_chunks(4096)
+        .map(rows)
+        .collect::<Result<_, _>>()
+        .map_err(fail)?;
+    chunks.iter().for_each(|c| out.extend_from_slice(c));
+    Ok(out)
+}
+
 /// The header of `map.csv` for Approach 1 under `contact`.
 fn header(contact: ContactModel) -> Vec<String> {
     let w = contact.suffix();

@@ -32,7 +32,9 @@ pub use compensation::{compensation_csv, compensation_table, write_compensation_
 pub use dynamic::dynamic_csv;
 pub use error::ReportError;
 pub use figures::write_figures;
-pub use map::{Layer, layer_rgb, map_layers, ramp, value_range, write_map_csv, write_map_figures};
+pub use map::{
+    Layer, layer_rgb, map_csv, map_layers, ramp, value_range, write_map_csv, write_map_figures,
+};
 pub use modes::mode_json;
 pub use optimize::{
     optimize_csv, optimize_table, optimize_trace_csv, optimized_toml, write_optimize_figures,

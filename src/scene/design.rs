@@ -61,51 +61,82 @@ fn add(a: &mut [f64; 2], d: [f64; 2]) {
 
 /// The scene file with the design vector `x` applied (see the module's rules).
 pub fn apply(raw: &SceneFile, opt: &Optimize, x: &[f64]) -> SceneFile {
+    let coordinates = coordinates(opt);
+    let changes = coordinates
+        .iter()
+        .zip(x)
+        .map(|(c, &v)| (opt.free[c.parameter].field, c.axis, v));
+    apply_coordinates(raw, changes)
+}
+
+/// The scene file with design fields set to new values (`value` has [`DesignField::dim`]
+/// numbers, frames as in the scene file), the attached parts moved by the module's rules.
+pub fn set_fields(raw: &SceneFile, changes: &[(DesignField, Vec<f64>)]) -> SceneFile {
+    let coordinates = changes.iter().flat_map(|(field, value)| {
+        value
+            .iter()
+            .enumerate()
+            .map(move |(axis, &v)| (*field, axis, v))
+    });
+    apply_coordinates(raw, coordinates)
+}
+
+/// The one core of [`apply`] and [`set_fields`]: each `(field, axis, value)` in turn.
+fn apply_coordinates(
+    raw: &SceneFile,
+    changes: impl Iterator<Item = (DesignField, usize, f64)>,
+) -> SceneFile {
     let mut out = raw.clone();
     let mut moved_mass = false;
-    for (c, v) in coordinates(opt).iter().zip(x) {
-        let field = opt.free[c.parameter].field;
-        match field {
-            DesignField::Exit(i) => out.cables[i].exit[c.axis] = *v,
-            DesignField::Anchor(i) => out.cables[i].anchor[c.axis] = *v,
-            DesignField::Com => {
-                out.platform.com[c.axis] = *v;
-                moved_mass = true;
-            }
-            DesignField::DrumCentre(j) => {
-                let mut d = [0.0; 2];
-                d[c.axis] = v - out.loops[j].drum_centre[c.axis];
-                out.loops[j].drum_centre[c.axis] = *v;
-                let strands = out.loops[j].strands.clone();
-                for cable in out.cables.iter_mut().filter(|k| strands.contains(&k.name)) {
-                    add(&mut cable.anchor, d);
-                }
-                if j == 0 {
-                    if let Some(m) = out.mechanism.as_mut() {
-                        add(&mut m.end_effector.centre, d);
-                    }
-                    move_shapes(&mut out, d);
-                }
-                moved_mass = true;
-            }
-            DesignField::DrumRadius(j) => {
-                let l = &out.loops[j];
-                let (centre, scale) = (l.drum_centre, v / l.drum_radius);
-                let strands = l.strands.clone();
-                out.loops[j].drum_radius = *v;
-                for cable in out.cables.iter_mut().filter(|k| strands.contains(&k.name)) {
-                    for (a, c) in cable.anchor.iter_mut().zip(centre) {
-                        *a = c + (*a - c) * scale;
-                    }
-                }
-            }
-        }
+    for (field, axis, v) in changes {
+        moved_mass |= apply_one(&mut out, field, axis, v);
     }
     if moved_mass {
         rebalance_support(&mut out);
     }
     tidy_changes(raw, &mut out);
     out
+}
+
+/// Sets one coordinate of one design field; whether a mass moved.
+fn apply_one(out: &mut SceneFile, field: DesignField, axis: usize, v: f64) -> bool {
+    let mut moved = false;
+    match field {
+        DesignField::Exit(i) => out.cables[i].exit[axis] = v,
+        DesignField::Anchor(i) => out.cables[i].anchor[axis] = v,
+        DesignField::Com => {
+            out.platform.com[axis] = v;
+            moved = true;
+        }
+        DesignField::DrumCentre(j) => {
+            let mut d = [0.0; 2];
+            d[axis] = v - out.loops[j].drum_centre[axis];
+            out.loops[j].drum_centre[axis] = v;
+            let strands = out.loops[j].strands.clone();
+            for cable in out.cables.iter_mut().filter(|k| strands.contains(&k.name)) {
+                add(&mut cable.anchor, d);
+            }
+            if j == 0 {
+                if let Some(m) = out.mechanism.as_mut() {
+                    add(&mut m.end_effector.centre, d);
+                }
+                move_shapes(out, d);
+            }
+            moved = true;
+        }
+        DesignField::DrumRadius(j) => {
+            let l = &out.loops[j];
+            let (centre, scale) = (l.drum_centre, v / l.drum_radius);
+            let strands = l.strands.clone();
+            out.loops[j].drum_radius = v;
+            for cable in out.cables.iter_mut().filter(|k| strands.contains(&k.name)) {
+                for (a, c) in cable.anchor.iter_mut().zip(centre) {
+                    *a = c + (*a - c) * scale;
+                }
+            }
+        }
+    }
+    moved
 }
 
 /// Rounds every changed design-touched value with [`tidy`], so that the file written is exactly

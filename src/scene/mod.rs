@@ -29,7 +29,7 @@ pub use file::{
     CableFile, EndEffectorFile, FreeFile, InterferenceFile, LoopFile, MechanismFile, OptimizeFile,
     PartFile, PathFile, PlatformFile, SceneFile, ShapeFile, SupportFile,
 };
-pub use optimize::{DesignField, FreeParameter, Optimize, design_value};
+pub use optimize::{DesignField, FreeParameter, Optimize, design_field, design_value};
 pub use settings::{Compensate, Dynamic, Map, Simulation, Study};
 pub use values::{DeltaTs, Grid, Region};
 

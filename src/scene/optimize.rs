@@ -58,8 +58,9 @@ pub struct Optimize {
     pub polish_iterations: usize,
 }
 
-/// Reads `cables[2].anchor`-style field names.
-fn design_field(name: &str, raw: &SceneFile) -> Result<DesignField, String> {
+/// Reads a design field's name as written in a scene (`cables[2].anchor`, `platform.com`,
+/// `loops[0].drum_radius`); the error says why another name is not one.
+pub fn design_field(name: &str, raw: &SceneFile) -> Result<DesignField, String> {
     let indexed = |prefix: &str| -> Option<(usize, String)> {
         let rest = name.strip_prefix(prefix)?.strip_prefix('[')?;
         let (index, tail) = rest.split_once(']')?;

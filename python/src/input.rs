@@ -1,0 +1,83 @@
+//! Arguments from Python, checked: positions of P, loads, the contact model.
+
+use crate::error::input;
+use cableloop::model::ContactModel;
+use cableloop::scene::Scene;
+use nalgebra::Vector2;
+use numpy::{PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+
+/// `points` as positions of P (frame b [m]): anything NumPy reads as an (N, 2) array of
+/// numbers; a non-finite entry is refused naming its row.
+pub fn points(py: Python<'_>, points: &Bound<'_, PyAny>) -> PyResult<Vec<Vector2<f64>>> {
+    let np = py.import("numpy")?;
+    let array = np
+        .call_method1("ascontiguousarray", (points,))
+        .and_then(|a| a.call_method1("astype", ("float64",)))
+        .map_err(|e| input(format!("points: not an array of numbers ({e})")))?;
+    let shape: Vec<usize> = array.getattr("shape")?.extract()?;
+    if shape.len() != 2 || shape[1] != 2 {
+        return Err(input(format!(
+            "points: must be an (N, 2) array of positions x, y of P in frame b [m], got shape {shape:?}"
+        )));
+    }
+    let array: PyReadonlyArray2<f64> = array.extract()?;
+    let view = array.as_array();
+    let mut out = Vec::with_capacity(array.len() / 2);
+    for (k, row) in view.rows().into_iter().enumerate() {
+        let (x, y) = (row[0], row[1]);
+        if !(x.is_finite() && y.is_finite()) {
+            return Err(input(format!(
+                "points[{k}] = ({x}, {y}): every coordinate must be a finite number"
+            )));
+        }
+        out.push(Vector2::new(x, y));
+    }
+    Ok(out)
+}
+
+/// One position of P: a sequence of two finite numbers.
+pub fn point(p: &Bound<'_, PyAny>) -> PyResult<Vector2<f64>> {
+    let v: Vec<f64> = p
+        .extract()
+        .map_err(|_| input("p: must be two numbers x, y (frame b [m])"))?;
+    match v.as_slice() {
+        [x, y] if x.is_finite() && y.is_finite() => Ok(Vector2::new(*x, *y)),
+        _ => Err(input(format!(
+            "p: must be two finite numbers x, y (frame b [m]), got {v:?}"
+        ))),
+    }
+}
+
+/// Loop tension differences δt [N]: `None` for the scene's study, a number, or a sequence.
+pub fn delta_t(scene: &Scene, d: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
+    let values: Vec<f64> = match d {
+        None => return Ok(scene.study.delta_t.to_vec()),
+        Some(d) if d.is_none() => return Ok(scene.study.delta_t.to_vec()),
+        Some(d) => match d.extract::<f64>() {
+            Ok(v) => vec![v],
+            Err(_) => d
+                .extract()
+                .map_err(|_| input("delta_t: must be a number or a sequence of numbers [N]"))?,
+        },
+    };
+    if values.is_empty() {
+        return Err(input("delta_t: give at least one value [N]"));
+    }
+    if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+        return Err(input(format!("delta_t: must be finite, got {v}")));
+    }
+    Ok(values)
+}
+
+/// `"fixed"` or `"wrap"`; `None` for the scene's `simulation.contact`.
+pub fn contact(scene: &Scene, c: Option<&str>) -> PyResult<ContactModel> {
+    match c {
+        None => Ok(scene.simulation.contact),
+        Some("fixed") => Ok(ContactModel::Fixed),
+        Some("wrap") => Ok(ContactModel::Wrap),
+        Some(other) => Err(input(format!(
+            "contact: must be \"fixed\" or \"wrap\", got {other:?}"
+        ))),
+    }
+}

@@ -1,0 +1,264 @@
+//! `cableloop.Scene`: a validated scene, its fields, and design changes that return a new one.
+
+use crate::error::{input, scene_error};
+use cableloop::scene::{self, DesignField, Scene, SceneError, SceneFile, design};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// A validated scene (robot, path, study, mechanism, …), read from a TOML scene file.
+///
+/// Immutable: `with_design` returns a new, validated scene. Units are SI (m, kg, N, N/m);
+/// points of the fixed frame b and of the platform frame p are (x, y) rows.
+#[pyclass(name = "Scene", module = "cableloop", frozen)]
+pub struct PyScene {
+    /// The scene text as read (comments kept).
+    pub text: String,
+    /// The name of the scene in errors and reports (its path, or `<string>`).
+    pub file: String,
+    pub raw: SceneFile,
+    pub scene: Scene,
+}
+
+impl PyScene {
+    pub fn new(text: String, file: String) -> Result<Self, SceneError> {
+        let raw = scene::parse(&text, &file)?;
+        let scene = Scene::from_file(&raw, &file)?;
+        Ok(Self {
+            text,
+            file,
+            raw,
+            scene,
+        })
+    }
+}
+
+fn rows<'py>(py: Python<'py>, points: impl Iterator<Item = [f64; 2]>) -> Bound<'py, PyArray2<f64>> {
+    let flat: Vec<f64> = points.flat_map(|p| p.into_iter()).collect();
+    let n = flat.len() / 2;
+    Array2::from_shape_vec((n, 2), flat)
+        .expect("two numbers per row")
+        .into_pyarray(py)
+}
+
+#[pymethods]
+impl PyScene {
+    /// Reads and validates a scene file; raises `SceneError` naming the field.
+    #[staticmethod]
+    fn load(path: std::path::PathBuf) -> PyResult<Self> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            scene_error(SceneError {
+                file: file.clone(),
+                field: "(file)".into(),
+                problem: format!("cannot read: {e}"),
+            })
+        })?;
+        Self::new(text, file).map_err(scene_error)
+    }
+
+    /// Parses and validates scene text; `name` names it in errors (default `<string>`).
+    #[staticmethod]
+    #[pyo3(signature = (text, name = "<string>"))]
+    fn from_toml(text: String, name: &str) -> PyResult<Self> {
+        Self::new(text, name.to_string()).map_err(scene_error)
+    }
+
+    /// The scene's TOML text (after `with_design`, the rewritten text, comments kept).
+    #[getter]
+    fn toml(&self) -> &str {
+        &self.text
+    }
+
+    /// Where the scene came from (its path, or the name given to `from_toml`).
+    #[getter]
+    fn file(&self) -> &str {
+        &self.file
+    }
+
+    /// The scene file as written, as nested dicts and lists (fields left out take their
+    /// defaults, which the README's schema table lists).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let value: toml::Value =
+            toml::from_str(&self.text).map_err(|e| input(format!("{}: {e}", self.file)))?;
+        let json = serde_json::to_string(&value).map_err(|e| input(e.to_string()))?;
+        py.import("json")?.call_method1("loads", (json,))
+    }
+
+    /// The robot's name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.scene.robot.name
+    }
+
+    /// Cable names, in scene order (C1 is `cables[0]`).
+    #[getter]
+    fn cables(&self) -> Vec<String> {
+        self.scene
+            .robot
+            .cables
+            .iter()
+            .map(|c| c.name.clone())
+            .collect()
+    }
+
+    /// Mass of the moving platform [kg].
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.scene.robot.mass
+    }
+
+    /// Gravity acceleration, frame b [m/s²].
+    #[getter]
+    fn gravity(&self) -> (f64, f64) {
+        let g = self.scene.robot.g_b;
+        (g.x, g.y)
+    }
+
+    /// Centre of mass H of the platform, frame p [m].
+    #[getter]
+    fn com(&self) -> (f64, f64) {
+        let h = self.scene.robot.h_p;
+        (h.x, h.y)
+    }
+
+    /// Cable exits A_i, frame b [m]: an (m, 2) array.
+    #[getter]
+    fn exits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        rows(py, self.raw.cables.iter().map(|c| c.exit))
+    }
+
+    /// Cable anchors B_i on the platform, frame p [m]: an (m, 2) array (a loop strand's anchor
+    /// is where it meets the drum's rim in the paper's model).
+    #[getter]
+    fn anchors<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        rows(py, self.raw.cables.iter().map(|c| c.anchor))
+    }
+
+    /// The cable loops: one dict each with `strands` (cable names), `drum_centre` (frame p [m])
+    /// and `drum_radius` [m].
+    #[getter]
+    fn loops<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        self.raw
+            .loops
+            .iter()
+            .map(|l| {
+                let d = PyDict::new(py);
+                d.set_item("strands", l.strands.clone())?;
+                d.set_item("drum_centre", (l.drum_centre[0], l.drum_centre[1]))?;
+                d.set_item("drum_radius", l.drum_radius)?;
+                Ok(d)
+            })
+            .collect()
+    }
+
+    /// The path's via points, frame b [m]: a (k, 2) array.
+    #[getter]
+    fn via_points<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        rows(py, self.scene.path.via_b.iter().map(|v| [v.x, v.y]))
+    }
+
+    /// The via points' labels (`V1`, …).
+    #[getter]
+    fn via_names(&self) -> Vec<String> {
+        self.scene.path.via_names.clone()
+    }
+
+    /// The study's loop tension differences δt [N].
+    #[getter]
+    fn delta_t(&self) -> Vec<f64> {
+        self.scene.study.delta_t.to_vec()
+    }
+
+    /// The scene's contact model of the loop: `"fixed"` (the paper's anchors) or `"wrap"`
+    /// (the strands leave the drum at their tangent points).
+    #[getter]
+    fn contact(&self) -> &'static str {
+        self.scene.simulation.contact.name()
+    }
+
+    /// Whether the scene has a `[mechanism]` (needed by the simulation).
+    #[getter]
+    fn has_mechanism(&self) -> bool {
+        self.scene.mechanism.is_some()
+    }
+
+    /// Every design field with its value: `cables[i].exit` (frame b), `cables[i].anchor` of a
+    /// plain cable (frame p), `platform.com` (frame p), `loops[j].drum_centre` (frame p),
+    /// `loops[j].drum_radius` [m]. The names `with_design` and `[optimize] free` take.
+    #[getter]
+    fn design<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for name in design_names(&self.raw) {
+            let field = scene::design_field(&name, &self.raw).map_err(input)?;
+            let v = scene::design_value(&self.raw, field);
+            match v.as_slice() {
+                [r] => d.set_item(name, *r)?,
+                v => d.set_item(name, v.to_vec())?,
+            }
+        }
+        Ok(d)
+    }
+
+    /// A new scene with design fields changed, e.g.
+    /// `scene.with_design({"cables[2].exit": [0.9, 1.6], "loops[0].drum_radius": 0.05})`.
+    ///
+    /// Values in the frames of `design`. What is attached moves with a field (a drum's strands
+    /// and the end-effector with `drum_centre`, the strands' anchors with `drum_radius`, the
+    /// support's CoM with any mass), as in `cableloop optimize`. The new scene is validated:
+    /// `SceneError` names the field that broke; an unknown name raises `InputError`.
+    fn with_design(&self, changes: &Bound<'_, PyDict>) -> PyResult<Self> {
+        let mut parsed: Vec<(DesignField, Vec<f64>)> = Vec::new();
+        for (k, v) in changes.iter() {
+            let name: String = k
+                .extract()
+                .map_err(|_| input("with_design: names must be strings"))?;
+            let field = scene::design_field(name.trim(), &self.raw)
+                .map_err(|e| input(format!("with_design: {e}")))?;
+            let value: Vec<f64> = match v.extract::<f64>() {
+                Ok(x) => vec![x],
+                Err(_) => v
+                    .extract()
+                    .map_err(|_| input(format!("with_design: `{name}` must be numbers")))?,
+            };
+            if value.len() != field.dim() || value.iter().any(|x| !x.is_finite()) {
+                return Err(input(format!(
+                    "with_design: `{name}` takes {} finite number(s), got {value:?}",
+                    field.dim()
+                )));
+            }
+            parsed.push((field, value));
+        }
+        let after = design::set_fields(&self.raw, &parsed);
+        let text = design::rewrite(&self.text, &self.raw, &after)
+            .map_err(|e| input(format!("with_design: {e}")))?;
+        Self::new(text, self.file.clone()).map_err(scene_error)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Scene({:?}: {} cables, {} loop(s), {} via points)",
+            self.file,
+            self.scene.robot.cables.len(),
+            self.scene.robot.loops.len(),
+            self.scene.path.via_b.len()
+        )
+    }
+}
+
+/// The names of every design field of a scene, in the order of `design`.
+fn design_names(raw: &SceneFile) -> Vec<String> {
+    let mut names = vec!["platform.com".to_string()];
+    for (i, c) in raw.cables.iter().enumerate() {
+        names.push(format!("cables[{i}].exit"));
+        if !raw.loops.iter().any(|l| l.strands.contains(&c.name)) {
+            names.push(format!("cables[{i}].anchor"));
+        }
+    }
+    for j in 0..raw.loops.len() {
+        names.push(format!("loops[{j}].drum_centre"));
+        names.push(format!("loops[{j}].drum_radius"));
+    }
+    names
+}

@@ -1,0 +1,234 @@
+//! The studies of the CLI's commands as methods of `Scene`, through [`cableloop::job`] (the
+//! calls the CLI makes): each returns a dict of the study's tables as NumPy columns (named
+//! like the CSV's header) and, when `out` is given, writes the same files the command writes,
+//! recordings included.
+
+use crate::columns::columns;
+use crate::error::{IntoPy, input};
+use crate::input;
+use crate::scene::PyScene;
+use cableloop::job::{self, Written};
+use cableloop::report;
+use cableloop::scene::values::Positive;
+use cableloop::scene::{DeltaTs, Grid, Region};
+use cableloop::study::MapSpec;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::{Path, PathBuf};
+
+/// Creates `out` and runs `write` into it; the files written and the notes go into `dict`.
+fn write_into(
+    dict: &Bound<'_, PyDict>,
+    out: Option<&Path>,
+    write: impl FnOnce(&Path) -> Result<Written, cableloop::Error>,
+    notes: &[String],
+) -> PyResult<()> {
+    let mut all = notes.to_vec();
+    let mut files: Vec<String> = Vec::new();
+    if let Some(dir) = out {
+        report::make_dir(dir).py_err()?;
+        let w = write(dir).py_err()?;
+        all.extend(w.notes);
+        files = w
+            .files
+            .iter()
+            .map(|f| dir.join(f).display().to_string())
+            .collect();
+    }
+    dict.set_item("notes", all)?;
+    dict.set_item("files", files)?;
+    Ok(())
+}
+
+fn json<'py>(py: Python<'py>, bytes: &[u8]) -> PyResult<Bound<'py, PyAny>> {
+    let text = std::str::from_utf8(bytes).map_err(|e| input(e.to_string()))?;
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+#[pymethods]
+impl PyScene {
+    /// The scene's whole study along its path, like `cableloop run`: Approaches 1 and 2, the
+    /// drum model and (with `sim`) the rapier2d simulation settling every sample under
+    /// `contact` (`"fixed"`/`"wrap"`, default the scene's).
+    ///
+    /// Returns `{"results": {column: array} of results.csv (one row per path sample and δt;
+    /// θ [deg], tensions [N], lengths [m]; NaN for an empty cell), "summary": summary.json as a
+    /// dict, "notes": [str], "files": [paths written]}`. With `out` (a directory) writes
+    /// results.csv, summary.json, summary.md, the figures and (with `rrd`) recording.rrd.
+    #[pyo3(signature = (out = None, sim = true, contact = None, rrd = true))]
+    fn run<'py>(
+        &self,
+        py: Python<'py>,
+        out: Option<PathBuf>,
+        sim: bool,
+        contact: Option<&str>,
+        rrd: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let contact = sim
+            .then(|| input::contact(&self.scene, contact))
+            .transpose()?;
+        let outcome = py
+            .detach(|| job::run_path(&self.scene, &self.file, contact, &|| {}))
+            .py_err()?;
+        let d = PyDict::new(py);
+        d.set_item("results", columns(py, &outcome.results_csv)?)?;
+        d.set_item("summary", json(py, &outcome.summary_json)?)?;
+        let write = |dir: &Path| py.detach(|| outcome.write(dir, &self.scene, rrd));
+        write_into(&d, out.as_deref(), write, &outcome.notes)?;
+        Ok(d)
+    }
+
+    /// The dynamic mode, like `cableloop simulate`: P travels the path while the end-effector
+    /// turns out and back (the scene's `[dynamic]`; `duration` [s] overrides its length).
+    ///
+    /// Returns `{"dynamic": {column: array} of dynamic.csv (one row per 1/sample_rate s),
+    /// "notes", "files"}`; with `out` writes dynamic.csv and (with `rrd`) dynamic.rrd.
+    #[pyo3(signature = (out = None, contact = None, duration = None, rrd = true))]
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        out: Option<PathBuf>,
+        contact: Option<&str>,
+        duration: Option<f64>,
+        rrd: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let mut scene = self.scene.clone();
+        if let Some(s) = duration {
+            scene.dynamic.duration =
+                Positive::new(s).map_err(|b| input(format!("duration: {}", b.0)))?;
+        }
+        let contact = input::contact(&scene, contact)?;
+        let outcome = py
+            .detach(|| job::run_dynamic(&scene, contact, &|| {}))
+            .py_err()?;
+        let d = PyDict::new(py);
+        d.set_item("dynamic", columns(py, &outcome.csv)?)?;
+        let write = |dir: &Path| py.detach(|| outcome.write(dir, &scene, rrd));
+        write_into(&d, out.as_deref(), write, &outcome.notes)?;
+        Ok(d)
+    }
+
+    /// A workspace map, like `cableloop map`: θn, θm, θp, taut/stable, equilibria, Approach 2's
+    /// error, the loop capacity, interference and the lowest natural frequency over a grid of
+    /// positions of P. `region` (x0, x1, y0, y1) frame b [m], `grid` (nx, ny) and `delta_t`
+    /// default to the scene's `[map]`; `approach2_only` skips Approach 1; `contact` is
+    /// Approach 1's statics model (`"wrap"` adds `_wrap` to its columns).
+    ///
+    /// Returns `{"map": {column: array} of map.csv (rows of constant y, x growing, δt
+    /// innermost), "grid": (nx, ny), "region": (x0, x1, y0, y1), "notes", "files"}`; with
+    /// `out` writes map.csv, the heatmaps and (with `rrd`) map.rrd.
+    #[pyo3(signature = (region = None, grid = None, delta_t = None, approach2_only = false, contact = None, out = None, rrd = true))]
+    #[allow(clippy::too_many_arguments)]
+    fn map<'py>(
+        &self,
+        py: Python<'py>,
+        region: Option<[f64; 4]>,
+        grid: Option<[usize; 2]>,
+        delta_t: Option<&Bound<'py, PyAny>>,
+        approach2_only: bool,
+        contact: Option<&str>,
+        out: Option<PathBuf>,
+        rrd: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let scene = &self.scene;
+        let region = match region {
+            Some(r) => Region::new(r).map_err(|b| input(format!("region: {}", b.0)))?,
+            None => scene.map_region(),
+        };
+        let grid = match grid {
+            Some(g) => Grid::new(g).map_err(|b| input(format!("grid: {}", b.0)))?,
+            None => scene.map.grid,
+        };
+        let delta_t = match delta_t {
+            Some(d) if !d.is_none() => DeltaTs::new(input::delta_t(scene, Some(d))?)
+                .map_err(|b| input(format!("delta_t: {}", b.0)))?,
+            _ => scene.map_delta_t().clone(),
+        };
+        let spec = MapSpec {
+            region: region.bounds(),
+            grid: grid.size(),
+            delta_t: delta_t.to_vec(),
+            approach1: !approach2_only,
+            contact: input::contact(scene, contact)?,
+            mechanism: scene.mechanism,
+        };
+        let outcome = py.detach(|| job::run_map(scene, spec, &|| {})).py_err()?;
+        let csv = py.detach(|| outcome.csv()).py_err()?;
+        let d = PyDict::new(py);
+        d.set_item("map", columns(py, &csv)?)?;
+        d.set_item("grid", (outcome.spec.grid[0], outcome.spec.grid[1]))?;
+        d.set_item("region", outcome.spec.region.to_vec())?;
+        let write = |dir: &Path| py.detach(|| outcome.write(dir, scene, rrd));
+        write_into(&d, out.as_deref(), write, &[])?;
+        Ok(d)
+    }
+
+    /// Model-based compensation, like `cableloop compensate`: the motor commands for the
+    /// scene's `[compensate]` end-effector orientation computed naively, with Approach 2 and
+    /// with Approach 1, each held in the simulation.
+    ///
+    /// Returns `{"compensation": {column: array} of compensation.csv, "table": str (the
+    /// table the CLI prints), "notes", "files"}`; with `out` writes compensation.csv and
+    /// compensation.png.
+    #[pyo3(signature = (out = None, contact = None))]
+    fn compensate<'py>(
+        &self,
+        py: Python<'py>,
+        out: Option<PathBuf>,
+        contact: Option<&str>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let contact = input::contact(&self.scene, contact)?;
+        let outcome = py
+            .detach(|| job::run_compensate(&self.scene, contact, &|| {}))
+            .py_err()?;
+        let d = PyDict::new(py);
+        d.set_item("compensation", columns(py, &outcome.csv)?)?;
+        d.set_item("table", outcome.table.as_str())?;
+        let write = |dir: &Path| py.detach(|| outcome.write(dir, &self.scene));
+        write_into(&d, out.as_deref(), write, &outcome.notes)?;
+        Ok(d)
+    }
+
+    /// Design optimisation, like `cableloop optimize`: the free parameters of the scene's
+    /// `[optimize]` chosen to minimise the worst |θp| along the path, re-checked in the
+    /// simulation with `sim`.
+    ///
+    /// Returns `{"scene": the optimised Scene, "toml": optimized.toml's text, "optimize":
+    /// {column: array} of optimize.csv, "trace": the same of optimize_trace.csv, "table": str,
+    /// "notes", "files"}`; with `out` writes optimized.toml, optimize.csv, optimize_trace.csv
+    /// and the figures.
+    #[pyo3(signature = (out = None, sim = true, contact = None))]
+    fn optimize<'py>(
+        &self,
+        py: Python<'py>,
+        out: Option<PathBuf>,
+        sim: bool,
+        contact: Option<&str>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let contact = input::contact(&self.scene, contact)?;
+        let outcome = py
+            .detach(|| {
+                job::run_optimize(
+                    &self.text,
+                    &self.raw,
+                    &self.scene,
+                    &self.file,
+                    contact,
+                    sim,
+                    &|| {},
+                )
+            })
+            .py_err()?;
+        let d = PyDict::new(py);
+        let optimised = PyScene::new(outcome.toml.clone(), self.file.clone())
+            .map_err(crate::error::scene_error)?;
+        d.set_item("scene", Py::new(py, optimised)?)?;
+        d.set_item("toml", outcome.toml.as_str())?;
+        d.set_item("optimize", columns(py, &outcome.csv)?)?;
+        d.set_item("trace", columns(py, &outcome.trace_csv)?)?;
+        d.set_item("table", outcome.table.as_str())?;
+        let write = |dir: &Path| py.detach(|| outcome.write(dir, &self.scene));
+        write_into(&d, out.as_deref(), write, &outcome.notes)?;
+        Ok(d)
+    }
+}

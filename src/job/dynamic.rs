@@ -1,0 +1,63 @@
+//! `simulate`: the dynamic mode, P along the path while the end-effector turns out and back;
+//! dynamic.csv and dynamic.rrd.
+
+use super::Written;
+use crate::model::ContactModel;
+use crate::scene::Scene;
+use crate::study::{self, DynamicStudy};
+use crate::{Error, record, report};
+use std::path::Path;
+
+/// The dynamic run with its CSV text.
+pub struct DynamicOutcome {
+    pub study: DynamicStudy,
+    /// dynamic.csv.
+    pub csv: Vec<u8>,
+    pub notes: Vec<String>,
+}
+
+/// Runs the scene's `[dynamic]` section in the simulation under `contact`; `progress` is
+/// called per [`crate::sim::dynamic::progress_units`].
+pub fn run_dynamic(
+    scene: &Scene,
+    contact: ContactModel,
+    progress: crate::Progress,
+) -> Result<DynamicOutcome, Error> {
+    let study = study::run_dynamic_study(scene, contact, progress)?;
+    let samples = &study.samples;
+    let interference = scene
+        .interference_checker()
+        .map(|k| study::dynamic_interference(&k, samples));
+    let csv = report::dynamic_csv(&scene.robot, &study, interference.as_deref())?;
+    let mut notes = Vec::new();
+    if let Some(w) = interference
+        .as_ref()
+        .and_then(|rows| report::dynamic_interference_warning(rows, samples))
+    {
+        notes.push(w);
+    }
+    let slack_rows = samples
+        .iter()
+        .filter(|s| s.row.tensions.iter().any(|t| *t <= 0.0))
+        .count();
+    if slack_rows > 0 {
+        notes.push(format!(
+            "{slack_rows} row(s) of dynamic.csv have a slack cable (column `slack`)"
+        ));
+    }
+    Ok(DynamicOutcome { study, csv, notes })
+}
+
+impl DynamicOutcome {
+    /// Writes dynamic.csv and (with `rrd`) dynamic.rrd into `dir`, which must exist.
+    pub fn write(&self, dir: &Path, scene: &Scene, rrd: bool) -> Result<Written, Error> {
+        let mut w = Written::default();
+        w.file(dir, "dynamic.csv", &self.csv)?;
+        if rrd {
+            let result =
+                record::write_dynamic_recording(&dir.join("dynamic.rrd"), scene, &self.study);
+            w.recording(result, "dynamic.rrd")?;
+        }
+        Ok(w)
+    }
+}

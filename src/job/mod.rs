@@ -1,0 +1,72 @@
+//! A command's work as one library call: the study, then the files it writes. The `cableloop`
+//! CLI and the Python package (`python/`) both call these, so that a study run from either
+//! computes the same numbers and writes the same files.
+//!
+//! Each job is two steps: `run_*` computes the study and the text files' bytes in memory (the
+//! CSV a caller can also read back as columns), then `write` puts every file into a directory,
+//! figures and the Rerun recording included. Neither prints: what a user should be told comes
+//! back as `notes`.
+
+pub mod compensate;
+pub mod dynamic;
+pub mod map;
+pub mod optimize;
+pub mod run;
+
+pub use compensate::{CompensateOutcome, run_compensate};
+pub use dynamic::{DynamicOutcome, run_dynamic};
+pub use map::{MapOutcome, run_map};
+pub use optimize::{OptimizeOutcome, run_optimize};
+pub use run::{RunOutcome, run_path};
+
+use crate::Error;
+use crate::record::RecordError;
+
+/// What `write` put into the directory, and what to tell the user about it.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Written {
+    /// File names, in the order written.
+    pub files: Vec<String>,
+    /// Notes for the user (a recording the build cannot write, slack rows, …).
+    pub notes: Vec<String>,
+}
+
+impl Written {
+    /// Records a recording's result: its name on success, a note when the build has no
+    /// recordings (`--no-default-features`), the error when writing it failed.
+    pub(crate) fn recording(
+        &mut self,
+        result: Result<(), RecordError>,
+        name: &str,
+    ) -> Result<(), Error> {
+        match result {
+            Ok(()) => self.files.push(name.into()),
+            Err(RecordError::NotBuilt) => self.notes.push(format!(
+                "note: built without the `rerun` feature; no {name}"
+            )),
+            Err(e) => return Err(e.into()),
+        }
+        Ok(())
+    }
+
+    /// Writes `bytes` to `dir/name` atomically and records the name.
+    pub(crate) fn file(
+        &mut self,
+        dir: &std::path::Path,
+        name: &str,
+        bytes: &[u8],
+    ) -> Result<(), Error> {
+        crate::report::write_file(dir, name, bytes)?;
+        self.files.push(name.into());
+        Ok(())
+    }
+
+    /// Records the figures written (their file names).
+    pub(crate) fn figures(&mut self, paths: &[std::path::PathBuf]) {
+        self.files.extend(
+            paths
+                .iter()
+                .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned())),
+        );
+    }
+}
