@@ -152,14 +152,27 @@ impl PyScene {
             contact: input::contact(scene, contact)?,
             mechanism: scene.mechanism,
         };
-        let outcome = py.detach(|| job::run_map(scene, spec, &|| {})).py_err()?;
+        // With `out`, the CLI's path: map.csv written while the grid is mapped.
+        let (outcome, written) = match out.as_deref() {
+            Some(dir) => {
+                report::make_dir(dir).py_err()?;
+                let (o, w) = py
+                    .detach(|| job::run_map_into(dir, scene, spec, rrd, &|| {}))
+                    .py_err()?;
+                (o, Some(w))
+            }
+            None => (
+                py.detach(|| job::run_map(scene, spec, &|| {})).py_err()?,
+                None,
+            ),
+        };
         let csv = py.detach(|| outcome.csv()).py_err()?;
         let d = PyDict::new(py);
         d.set_item("map", columns(py, &csv)?)?;
         d.set_item("grid", (outcome.spec.grid[0], outcome.spec.grid[1]))?;
         d.set_item("region", outcome.spec.region.to_vec())?;
-        let write = |dir: &Path| py.detach(|| outcome.write(dir, scene, rrd));
-        write_into(&d, out.as_deref(), write, &[])?;
+        let done = |_: &Path| Ok(written.clone().unwrap_or_default());
+        write_into(&d, out.as_deref(), done, &[])?;
         Ok(d)
     }
 

@@ -51,11 +51,11 @@ impl MapArgs {
             contact: self.contact.model(&scene),
             mechanism: scene.mechanism,
         };
-        let progress = Progress::new(spec.grid[1], "map");
-        let outcome = job::run_map(&scene, spec, &|| progress.inc())?;
-        progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
-        let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
+        let progress = Progress::new(spec.grid[1], "map");
+        let rrd = !self.record.no_rrd;
+        let (outcome, written) = job::run_map_into(&dir, &scene, spec, rrd, &|| progress.inc())?;
+        progress.finish();
         for n in &written.notes {
             note(n);
         }

@@ -31,34 +31,81 @@ pub fn run_map(
     Ok(MapOutcome { spec, cells })
 }
 
+/// [`run_map`] writing `dir/map.csv` while it maps (each batch of rows formatted on the
+/// mapping's threads, written and handed to the disk by a thread of its own, so that the
+/// disk's time hides behind the mapping), then the figures and (with `rrd`) map.rrd: what
+/// `cableloop map` does. `dir` must exist.
+pub fn run_map_into(
+    dir: &Path,
+    scene: &Scene,
+    spec: MapSpec,
+    rrd: bool,
+    progress: crate::Progress,
+) -> Result<(MapOutcome, Written), Error> {
+    if spec.approach1 {
+        capacity::check_architecture(&scene.robot)?;
+    }
+    approach2::check_architecture(&scene.robot)?;
+    let check = scene.interference_checker();
+    let mut file = report::MapCsvFile::create(&dir.join("map.csv"), spec.contact)?;
+    // Rows, then `None` once every row is sent: only then is the file published; a map that
+    // fails on the way leaves no map.csv (the temporary file is removed).
+    let (tx, rx) = std::sync::mpsc::sync_channel::<Option<Vec<u8>>>(2);
+    let (cells, written) = std::thread::scope(|s| {
+        let writer = s.spawn(move || -> Result<bool, Error> {
+            for bytes in rx {
+                match bytes {
+                    Some(b) => file.write(&b)?,
+                    None => {
+                        file.finish()?;
+                        return Ok(true);
+                    }
+                }
+            }
+            Ok(false)
+        });
+        let cells = study::run_map_batches(&scene.robot, &spec, check.as_ref(), progress, |b| {
+            let bytes = report::map_rows(b)?;
+            // The writer only hangs up on an error, which its join below reports.
+            let _ = tx.send(Some(bytes));
+            Ok::<(), Error>(())
+        });
+        if cells.is_ok() {
+            let _ = tx.send(None);
+        }
+        drop(tx);
+        let written = writer.join().unwrap_or_else(|_| {
+            Err(report::ReportError::new("map.csv", "the writing thread failed").into())
+        });
+        (cells, written)
+    });
+    let cells = cells?;
+    if !written? {
+        return Err(report::ReportError::new("map.csv", "not every row was written").into());
+    }
+    let outcome = MapOutcome { spec, cells };
+    let mut w = Written {
+        files: vec!["map.csv".into()],
+        ..Written::default()
+    };
+    let layers = report::map_layers(&outcome.spec, &outcome.cells);
+    w.figures(&report::write_map_figures(
+        dir,
+        scene,
+        &outcome.spec,
+        &layers,
+    )?);
+    if rrd {
+        let path = dir.join("map.rrd");
+        let result = record::write_map_recording(&path, scene, &outcome.spec, &layers);
+        w.recording(result, "map.rrd")?;
+    }
+    Ok((outcome, w))
+}
+
 impl MapOutcome {
-    /// map.csv as bytes (what [`MapOutcome::write`] writes).
+    /// map.csv as bytes (what [`run_map_into`] writes).
     pub fn csv(&self) -> Result<Vec<u8>, Error> {
         Ok(report::map_csv(&self.cells, self.spec.contact)?)
-    }
-
-    /// Writes map.csv, the heatmaps and (with `rrd`) map.rrd into `dir`, which must exist. The
-    /// CSV (formatting, then a synced write that mostly waits on the disk) and the figures and
-    /// recording run side by side.
-    pub fn write(&self, dir: &Path, scene: &Scene, rrd: bool) -> Result<Written, Error> {
-        let spec = &self.spec;
-        let (csv, rest) = rayon::join(
-            || report::write_map_csv(&dir.join("map.csv"), &self.cells, spec.contact),
-            || -> Result<Written, Error> {
-                let mut w = Written::default();
-                let layers = report::map_layers(spec, &self.cells);
-                w.figures(&report::write_map_figures(dir, scene, spec, &layers)?);
-                if rrd {
-                    let path = dir.join("map.rrd");
-                    let result = record::write_map_recording(&path, scene, spec, &layers);
-                    w.recording(result, "map.rrd")?;
-                }
-                Ok(w)
-            },
-        );
-        csv?;
-        let mut w = rest?;
-        w.files.insert(0, "map.csv".into());
-        Ok(w)
     }
 }

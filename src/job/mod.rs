@@ -15,7 +15,7 @@ pub mod run;
 
 pub use compensate::{CompensateOutcome, run_compensate};
 pub use dynamic::{DynamicOutcome, run_dynamic};
-pub use map::{MapOutcome, run_map};
+pub use map::{MapOutcome, run_map, run_map_into};
 pub use optimize::{OptimizeOutcome, run_optimize};
 pub use run::{RunOutcome, run_path};
 

@@ -25,49 +25,86 @@ pub fn write_map_csv(
     cells: &[MapCell],
     contact: ContactModel,
 ) -> Result<(), ReportError> {
+    let mut file = MapCsvFile::create(path, contact)?;
+    const BATCH: usize = 4096 * 64;
+    for batch in cells.chunks(BATCH) {
+        file.write(&map_rows(batch)?)?;
+    }
+    file.finish()
+}
+
+/// The rows of `map.csv` for `cells` (no header), formatted in parallel chunks.
+pub fn map_rows(cells: &[MapCell]) -> Result<Vec<u8>, ReportError> {
     use rayon::prelude::*;
-    use std::io::Write;
-    let fail = |e: String| ReportError::new(path.display(), e);
-    let tmp = super::temp_beside(path, ".csv").map_err(|e| fail(e.to_string()))?;
-    {
-        let mut out = std::io::BufWriter::with_capacity(1 << 20, tmp.as_file());
+    let chunks: Vec<Vec<u8>> = cells
+        .par_chunks(4096)
+        .map(rows)
+        .collect::<Result<_, _>>()
+        .map_err(|e| ReportError::new("map.csv", e.to_string()))?;
+    let mut out = Vec::with_capacity(chunks.iter().map(Vec::len).sum());
+    chunks.iter().for_each(|c| out.extend_from_slice(c));
+    Ok(out)
+}
+
+/// `map.csv` being written: a temporary file beside the target, its header written, rows
+/// appended as they come ([`map_rows`]) and handed to the disk every 32 MB (so that the sync at
+/// [`MapCsvFile::finish`] has little left to wait for), then synced and renamed over the
+/// target — an interrupted map never leaves a partial `map.csv`.
+pub struct MapCsvFile {
+    path: std::path::PathBuf,
+    tmp: tempfile::NamedTempFile,
+    unsynced: usize,
+}
+
+impl MapCsvFile {
+    /// Bytes written between two hand-overs to the disk.
+    const SYNC_EVERY: usize = 32 << 20;
+
+    pub fn create(path: &Path, contact: ContactModel) -> Result<Self, ReportError> {
+        let fail = |e: String| ReportError::new(path.display(), e);
+        let tmp = super::temp_beside(path, ".csv").map_err(|e| fail(e.to_string()))?;
         let mut w = csv::Writer::from_writer(Vec::new());
         w.write_record(header(contact))
             .map_err(|e| fail(e.to_string()))?;
         let header = w.into_inner().map_err(|e| fail(e.to_string()))?;
-        out.write_all(&header).map_err(|e| fail(e.to_string()))?;
-        const CHUNK: usize = 4096;
-        for batch in cells.chunks(CHUNK * 64) {
-            let chunks: Vec<Vec<u8>> = batch
-                .par_chunks(CHUNK)
-                .map(rows)
-                .collect::<Result<_, _>>()
-                .map_err(|e| fail(e.to_string()))?;
-            for c in chunks {
-                out.write_all(&c).map_err(|e| fail(e.to_string()))?;
-            }
-        }
-        out.flush().map_err(|e| fail(e.to_string()))?;
+        let mut file = Self {
+            path: path.to_path_buf(),
+            tmp,
+            unsynced: 0,
+        };
+        file.write(&header)?;
+        Ok(file)
     }
-    super::publish(tmp, path).map_err(|e| fail(e.to_string()))
+
+    /// Appends rows.
+    pub fn write(&mut self, bytes: &[u8]) -> Result<(), ReportError> {
+        use std::io::Write;
+        let fail = |e: std::io::Error| ReportError::new(self.path.display(), e.to_string());
+        self.tmp.as_file().write_all(bytes).map_err(fail)?;
+        self.unsynced += bytes.len();
+        if self.unsynced >= Self::SYNC_EVERY {
+            self.tmp.as_file().sync_data().map_err(fail)?;
+            self.unsynced = 0;
+        }
+        Ok(())
+    }
+
+    /// Syncs and renames the file over its target.
+    pub fn finish(self) -> Result<(), ReportError> {
+        let path = self.path;
+        super::publish(self.tmp, &path).map_err(|e| ReportError::new(path.display(), e))
+    }
 }
 
 /// The text of `map.csv` in memory (the same bytes [`write_map_csv`] writes), for callers that
 /// read it back as columns (the Python package).
 pub fn map_csv(cells: &[MapCell], contact: ContactModel) -> Result<Vec<u8>, ReportError> {
-    use rayon::prelude::*;
-    let fail = |e: csv::Error| ReportError::new("map.csv", e.to_string());
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(header(contact)).map_err(fail)?;
-    let mut out = w
-        .into_inner()
-        .map_err(|e| ReportError::new("map.csv", e.to_string()))?;
-    let chunks: Vec<Vec<u8>> = cells
-        .par_chunks(4096)
-        .map(rows)
-        .collect::<Result<_, _>>()
-        .map_err(fail)?;
-    chunks.iter().for_each(|c| out.extend_from_slice(c));
+    let fail = |e: String| ReportError::new("map.csv", e);
+    w.write_record(header(contact))
+        .map_err(|e| fail(e.to_string()))?;
+    let mut out = w.into_inner().map_err(|e| fail(e.to_string()))?;
+    out.extend_from_slice(&map_rows(cells)?);
     Ok(out)
 }
 
@@ -96,24 +133,24 @@ fn header(contact: ContactModel) -> Vec<String> {
 }
 
 fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
-    use std::fmt::Write as _;
     let mut w = csv::WriterBuilder::new()
         .has_headers(false)
         .from_writer(Vec::with_capacity(cells.len() * 200));
-    // One buffer reused for every field (a String per field was a third of the writing time).
+    // One buffer reused for every field (a String per field was a third of the writing time);
+    // numbers through ryu, written as `Display` writes them (`decimal`).
     let mut buf = String::with_capacity(32);
-    let mut put = |w: &mut csv::Writer<Vec<u8>>, v: Option<&dyn std::fmt::Display>| {
+    let mut num = |w: &mut csv::Writer<Vec<u8>>, v: Option<f64>| {
         buf.clear();
-        if let Some(v) = v {
-            write!(buf, "{v}").expect("writing to a String cannot fail");
+        if let Some(v) = v.filter(|x| x.is_finite()) {
+            super::decimal::push_display(&mut buf, v);
         }
         w.write_field(buf.as_bytes())
     };
-    let finite = |v: Option<f64>| v.filter(|x| x.is_finite());
-    let deg = |v: Option<f64>| finite(v.map(f64::to_degrees));
+    let deg = |v: Option<f64>| v.map(f64::to_degrees);
+    let flag = |b: bool| if b { "true" } else { "false" };
     for c in cells {
         for v in [Some(c.p_b.x), Some(c.p_b.y), Some(c.delta_t)] {
-            put(&mut w, v.as_ref().map(|x| x as _))?;
+            num(&mut w, v)?;
         }
         for v in [
             deg(c.thetan1),
@@ -123,16 +160,13 @@ fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
             deg(c.thetap1()),
             deg(c.thetap2()),
         ] {
-            put(&mut w, v.as_ref().map(|x| x as _))?;
+            num(&mut w, v)?;
         }
-        put(&mut w, Some(&c.taut))?;
-        put(&mut w, Some(&c.stable))?;
-        put(&mut w, Some(&c.equilibria))?;
-        put(
-            &mut w,
-            deg(c.theta2_minus_theta1()).as_ref().map(|x| x as _),
-        )?;
-        put(&mut w, finite(c.capacity).as_ref().map(|x| x as _))?;
+        w.write_field(flag(c.taut))?;
+        w.write_field(flag(c.stable))?;
+        w.write_field(c.equilibria.to_string())?;
+        num(&mut w, deg(c.theta2_minus_theta1()))?;
+        num(&mut w, c.capacity)?;
         let limit = match &c.capacity_limit {
             Some(CapacityLimit::Slack(name)) => name.as_str(),
             Some(CapacityLimit::Fold) => "fold",
@@ -144,7 +178,7 @@ fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
             Some(list) => w.write_field(super::results::interference_cell(list))?,
             None => w.write_field("")?,
         }
-        put(&mut w, finite(c.lowest_frequency).as_ref().map(|x| x as _))?;
+        num(&mut w, c.lowest_frequency)?;
         w.write_record(None::<&[u8]>)?;
     }
     w.into_inner().map_err(|e| csv::Error::from(e.into_error()))

@@ -14,6 +14,7 @@
 
 mod atomic;
 mod compensation;
+mod decimal;
 mod dynamic;
 mod error;
 mod figures;
@@ -33,7 +34,8 @@ pub use dynamic::dynamic_csv;
 pub use error::ReportError;
 pub use figures::write_figures;
 pub use map::{
-    Layer, layer_rgb, map_csv, map_layers, ramp, value_range, write_map_csv, write_map_figures,
+    Layer, MapCsvFile, layer_rgb, map_csv, map_layers, map_rows, ramp, value_range, write_map_csv,
+    write_map_figures,
 };
 pub use modes::mode_json;
 pub use optimize::{

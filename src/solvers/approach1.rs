@@ -97,6 +97,148 @@ struct Kernel<'a> {
     robot: &'a Robot,
     anchors: Vec<Anchor>,
     p_b: Vector2<f64>,
+    /// The paper's case set up once for this p (see [`Points3`]).
+    points3: Option<Points3>,
+}
+
+/// Three cables on point anchors with one loop (the paper's robot), its constants gathered
+/// once per position so that each of the 257 grid points is straight-line arithmetic.
+///
+/// Every column of A is scaled by its cable's length l_i: column i is d_i = A_i − B_i itself,
+/// its arm (R b_i) × d_i, and the loop row −l_first, +l_second. A′ = A diag(l) and t′ = t / l
+/// give the same moment (arm′ · t′ = arm · t) and det A′ = det A · Π l_i, so g changes by the
+/// positive factor Π l_i: the same signs and roots, with two square roots and no division
+/// (the unit vectors took three of each). Where a strand has no length the general
+/// [`Kernel::system`] says so.
+struct Points3 {
+    /// A_i, frame b [m].
+    a_b: [Vector2<f64>; 3],
+    /// B_i, frame p [m].
+    b_p: [Vector2<f64>; 3],
+    p_b: Vector2<f64>,
+    /// The loop's strands.
+    first: usize,
+    second: usize,
+    /// H, frame p, and the weight, frame b.
+    h_p: Vector2<f64>,
+    weight: Vector2<f64>,
+}
+
+impl Points3 {
+    fn new(robot: &Robot, anchors: &[Anchor], p_b: &Vector2<f64>) -> Option<Self> {
+        if robot.cables.len() != 3 || robot.loops.len() != 1 {
+            return None;
+        }
+        let mut b_p = [Vector2::zeros(); 3];
+        for (b, anchor) in b_p.iter_mut().zip(anchors) {
+            let Anchor::Point { b_p } = anchor else {
+                return None;
+            };
+            *b = *b_p;
+        }
+        let [first, second] = robot.loops[0].strands;
+        Some(Self {
+            a_b: std::array::from_fn(|i| robot.cables[i].a_b),
+            b_p,
+            p_b: *p_b,
+            first,
+            second,
+            h_p: robot.h_p,
+            weight: robot.weight_b(),
+        })
+    }
+
+    /// [`Points3::g_parts`] at every point of the grid at once: the same operations on each
+    /// (so the same doubles), written as one branch-free loop over struct-of-arrays inputs
+    /// that the compiler turns into SIMD; `None` where a strand has no length or g is not
+    /// finite (the caller then asks [`Kernel::g_parts`] for that point).
+    fn g_grid(&self, s: &[f64], c: &[f64], out: &mut Vec<(f64, f64, bool)>) {
+        out.clear();
+        out.extend(s.iter().zip(c).map(|(&s, &c)| {
+            let mut r0 = [0.0; 3];
+            let mut r1 = [0.0; 3];
+            let mut arm = [0.0; 3];
+            for i in 0..3 {
+                let b = self.b_p[i];
+                let (px, py) = (c * b.x + -s * b.y, s * b.x + c * b.y);
+                let (dx, dy) = (
+                    self.a_b[i].x - (self.p_b.x + px),
+                    self.a_b[i].y - (self.p_b.y + py),
+                );
+                r0[i] = dx;
+                r1[i] = dy;
+                arm[i] = px * dy - py * dx;
+            }
+            let (f, g) = (self.first, self.second);
+            let l1 = (r0[f] * r0[f] + r1[f] * r1[f]).sqrt();
+            let l2 = (r0[g] * r0[g] + r1[g] * r1[g]).sqrt();
+            let mut r2 = [0.0; 3];
+            r2[f] = -l1;
+            r2[g] = l2;
+            let h = self.h_p;
+            let (hx, hy) = (c * h.x + -s * h.y, s * h.x + c * h.y);
+            let weight_moment = hx * self.weight.y - hy * self.weight.x;
+            let (g0, g1) = cofactor_g(r0, r1, r2, arm, self.weight, weight_moment);
+            let ok = l1 > 0.0 && l2 > 0.0 && g0.is_finite() && g1.is_finite();
+            (g0, g1, ok)
+        }));
+    }
+
+    /// (det A′ · M0, det A′ · M1), see [`cofactor_g`]; `None` where a strand has no length.
+    fn g_parts(&self, s: f64, c: f64) -> Option<(f64, f64)> {
+        let rot = nalgebra::Matrix2::new(c, -s, s, c);
+        let mut r0 = [0.0; 3];
+        let mut r1 = [0.0; 3];
+        let mut arm = [0.0; 3];
+        for i in 0..3 {
+            let pivot_b = rot * self.b_p[i];
+            let d = self.a_b[i] - (self.p_b + pivot_b);
+            r0[i] = d.x;
+            r1[i] = d.y;
+            arm[i] = cross(&pivot_b, &d);
+        }
+        let length = |i: usize| (r0[i] * r0[i] + r1[i] * r1[i]).sqrt();
+        let (l1, l2) = (length(self.first), length(self.second));
+        if !(l1 > 0.0 && l2 > 0.0) {
+            return None;
+        }
+        let mut r2 = [0.0; 3];
+        r2[self.first] = -l1;
+        r2[self.second] = l2;
+        let weight_moment = cross(&(rot * self.h_p), &self.weight);
+        Some(cofactor_g(r0, r1, r2, arm, self.weight, weight_moment))
+    }
+}
+
+/// g = (det A · M0, det A · M1) of a 3 × 3 A given by its rows, without an inverse: det A · t =
+/// adj(A) b, whose columns are A's cofactors (b0 = (−w_x, −w_y, 0), b1 = e_2). `None` where it
+/// is not finite.
+fn cofactor_g(
+    r0: [f64; 3],
+    r1: [f64; 3],
+    r2: [f64; 3],
+    arm: [f64; 3],
+    weight: Vector2<f64>,
+    weight_moment: f64,
+) -> (f64, f64) {
+    // Cofactors C_ik of the 3 × 3 A, written out (adj(A) = Cᵀ); det A along row 2.
+    let cross = |u: [f64; 3], v: [f64; 3]| {
+        [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ]
+    };
+    let (c0, c1, c2) = (cross(r1, r2), cross(r2, r0), cross(r0, r1));
+    let det = r2[0] * c2[0] + r2[1] * c2[1] + r2[2] * c2[2];
+    let (bx, by) = (-weight.x, -weight.y);
+    let mut g0 = det * weight_moment;
+    let mut g1 = 0.0;
+    for k in 0..3 {
+        g0 += arm[k] * (c0[k] * bx + c1[k] * by);
+        g1 += arm[k] * c2[k];
+    }
+    (g0, g1)
 }
 
 /// A(θ) t = b solved at one θ, split as above.
@@ -181,7 +323,7 @@ impl Kernel<'_> {
     }
 
     /// (det A · M0, det A · M1) at one grid point — or a positive multiple of both (see
-    /// [`Self::point_system`]) — so that g = det A · M_P at δt has the sign and the roots of
+    /// [`Points3`]) — so that g = det A · M_P at δt has the sign and the roots of
     /// their combination g0 + δt g1: what the bracketing and the polish need. For three cables (one loop) without
     /// an inverse: det A · t = adj(A) b, whose columns are A's cofactors — no division, about
     /// half the work of [`Self::eval_sc`] on the 257 grid points of every pose.
@@ -199,76 +341,16 @@ impl Kernel<'_> {
 
     /// [`Self::g_parts`] for three cables and one loop.
     fn g_parts3(&self, s: f64, c: f64) -> Option<(f64, f64)> {
-        let sys = match self.point_system(s, c) {
-            Some(sys) => sys,
-            None => self.system::<3>(s, c)?,
+        let (g0, g1) = match self.points3.as_ref().and_then(|p| p.g_parts(s, c)) {
+            Some(g) => g,
+            None => {
+                let sys = self.system::<3>(s, c)?;
+                let r = |i: usize| [sys.a[(i, 0)], sys.a[(i, 1)], sys.a[(i, 2)]];
+                let arm = [sys.arm[0], sys.arm[1], sys.arm[2]];
+                cofactor_g(r(0), r(1), r(2), arm, sys.weight, sys.weight_moment)
+            }
         };
-        let r = |i: usize| [sys.a[(i, 0)], sys.a[(i, 1)], sys.a[(i, 2)]];
-        let (r0, r1, r2) = (r(0), r(1), r(2));
-        // Cofactors C_ik of the 3 × 3 A, written out (adj(A) = Cᵀ); det A along row 2.
-        let cross = |u: [f64; 3], v: [f64; 3]| {
-            [
-                u[1] * v[2] - u[2] * v[1],
-                u[2] * v[0] - u[0] * v[2],
-                u[0] * v[1] - u[1] * v[0],
-            ]
-        };
-        let (c0, c1, c2) = (cross(r1, r2), cross(r2, r0), cross(r0, r1));
-        let det = r2[0] * c2[0] + r2[1] * c2[1] + r2[2] * c2[2];
-        // det · t0 = adj(A) b0 with b0 = (−w_x, −w_y, 0); det · t1 = adj(A) e_2.
-        let (bx, by) = (-sys.weight.x, -sys.weight.y);
-        let arm = &sys.arm;
-        let mut g0 = det * sys.weight_moment;
-        let mut g1 = 0.0;
-        for k in 0..3 {
-            g0 += arm[k] * (c0[k] * bx + c1[k] * by);
-            g1 += arm[k] * c2[k];
-        }
         (g0.is_finite() && g1.is_finite()).then_some((g0, g1))
-    }
-}
-
-impl Kernel<'_> {
-    /// [`Kernel::system`] with every column scaled by its cable's length l_i, for three
-    /// cables on point anchors (the paper's model): column i is d_i = A_i − B_i itself, its arm
-    /// (R b_i) × d_i, and the loop row −l_first, +l_second. A′ = A diag(l) and t′ = t / l give
-    /// the same moment (arm′ · t′ = arm · t) and det A′ = det A · Π l_i, so g changes by the
-    /// positive factor Π l_i: the same signs and roots, with two square roots and no division
-    /// (the unit vectors took three of each). `None` for other robots or anchors, and where a
-    /// cable has no length (the general path then says so).
-    fn point_system(&self, s: f64, c: f64) -> Option<System<3>> {
-        let robot = self.robot;
-        if robot.cables.len() != 3 || robot.loops.len() != 1 {
-            return None;
-        }
-        let mut a = SMatrix::<f64, 3, 3>::zeros();
-        let mut arm = SVector::<f64, 3>::zeros();
-        let rot = nalgebra::Matrix2::new(c, -s, s, c);
-        for (i, (cable, anchor)) in robot.cables.iter().zip(&self.anchors).enumerate() {
-            let Anchor::Point { b_p } = anchor else {
-                return None;
-            };
-            let pivot_b = rot * b_p;
-            let d = cable.a_b - (self.p_b + pivot_b);
-            a[(0, i)] = d.x;
-            a[(1, i)] = d.y;
-            arm[i] = cross(&pivot_b, &d);
-        }
-        let [first, second] = robot.loops[0].strands;
-        let length = |i: usize| (a[(0, i)] * a[(0, i)] + a[(1, i)] * a[(1, i)]).sqrt();
-        let (l1, l2) = (length(first), length(second));
-        if !(l1 > 0.0 && l2 > 0.0) {
-            return None;
-        }
-        a[(2, first)] = -l1;
-        a[(2, second)] = l2;
-        let weight = robot.weight_b();
-        Some(System {
-            a,
-            arm,
-            weight,
-            weight_moment: cross(&(rot * robot.h_p), &weight),
-        })
     }
 }
 
@@ -390,9 +472,11 @@ pub fn solve_many_with(
     deltas: &[f64],
 ) -> Result<Vec<Vec<Equilibrium>>, ArchitectureError> {
     check_architecture(robot)?;
+    let anchors = robot.anchors(contact);
     let kernel = Kernel {
         robot,
-        anchors: robot.anchors(contact),
+        points3: Points3::new(robot, &anchors, p_b),
+        anchors,
         p_b: *p_b,
     };
     let thetas = match robot.cables.len() {
@@ -425,15 +509,41 @@ fn grid() -> &'static [(f64, f64, f64)] {
     })
 }
 
+/// The grid's sin θ and cos θ as two arrays (for [`Points3::g_grid`]).
+fn grid_sc() -> (&'static [f64], &'static [f64]) {
+    static SC: std::sync::OnceLock<(Vec<f64>, Vec<f64>)> = std::sync::OnceLock::new();
+    let (s, c) = SC.get_or_init(|| grid().iter().map(|&(_, s, c)| (s, c)).unzip());
+    (s, c)
+}
+
 /// The roots θ of g for each δt, with the tensions there.
 fn roots_of<const N: usize>(kernel: &Kernel, deltas: &[f64]) -> Vec<Vec<(f64, Vec<f64>)>>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let evals: Vec<(f64, Option<(f64, f64)>)> = grid()
-        .iter()
-        .map(|&(theta, s, c)| (theta, kernel.g_parts::<N>(s, c)))
-        .collect();
+    let evals: Vec<(f64, Option<(f64, f64)>)> = match &kernel.points3 {
+        Some(p) if N == 3 => {
+            let (s, c) = grid_sc();
+            let mut fast = Vec::with_capacity(s.len());
+            p.g_grid(s, c, &mut fast);
+            grid()
+                .iter()
+                .zip(fast)
+                .map(|(&(theta, s, c), (g0, g1, ok))| {
+                    let g = if ok {
+                        Some((g0, g1))
+                    } else {
+                        kernel.g_parts::<N>(s, c)
+                    };
+                    (theta, g)
+                })
+                .collect()
+        }
+        _ => grid()
+            .iter()
+            .map(|&(theta, s, c)| (theta, kernel.g_parts::<N>(s, c)))
+            .collect(),
+    };
     deltas
         .iter()
         .map(|&d| {

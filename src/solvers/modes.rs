@@ -42,13 +42,34 @@ impl Modes {
     }
 }
 
-/// The modes of K v = ω² M v with damping C; `None` when M is not positive definite or some
-/// ω² is not positive (an unstable equilibrium has no natural frequency).
-pub fn modes(m: &Matrix5, k: &Matrix5, c: &Matrix5) -> Option<Modes> {
+/// A = L⁻¹ K L⁻ᵀ (symmetrised) and L⁻¹, with M = L Lᵀ; `None` when M is not positive definite.
+fn reduced(m: &Matrix5, k: &Matrix5) -> Option<(Matrix5, Matrix5)> {
     let l = m.cholesky()?.l();
     let l_inv = l.try_inverse()?;
     let a = l_inv * k * l_inv.transpose();
-    let a = (a + a.transpose()) * 0.5;
+    Some(((a + a.transpose()) * 0.5, l_inv))
+}
+
+/// The lowest natural frequency ω_1 [rad/s] of K v = ω² M v alone — the eigenvalues of the same
+/// A as [`modes`], without the shapes or the damping (what the map's frequency layer needs);
+/// `None` exactly where [`modes`] is.
+pub fn lowest_omega(m: &Matrix5, k: &Matrix5) -> Option<f64> {
+    let (a, _) = reduced(m, k)?;
+    let eig = a.symmetric_eigenvalues();
+    let mut lowest = f64::INFINITY;
+    for &w2 in eig.iter() {
+        if w2.is_nan() || w2 <= 0.0 {
+            return None;
+        }
+        lowest = lowest.min(w2);
+    }
+    Some(lowest.sqrt())
+}
+
+/// The modes of K v = ω² M v with damping C; `None` when M is not positive definite or some
+/// ω² is not positive (an unstable equilibrium has no natural frequency).
+pub fn modes(m: &Matrix5, k: &Matrix5, c: &Matrix5) -> Option<Modes> {
+    let (a, l_inv) = reduced(m, k)?;
     let eig = a.symmetric_eigen();
     let mut order: Vec<usize> = (0..DOF).collect();
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
@@ -102,8 +123,11 @@ mod tests {
             assert!((v.dot(&(m * v)) - 1.0).abs() < 1e-12);
             assert!((modes.damping_ratio[i] - 0.2 / (2.0 * modes.omega[i])).abs() < 1e-12);
         }
+        // The lowest frequency alone is the same number.
+        assert!((lowest_omega(&m, &k).unwrap() - l1.sqrt()).abs() < 1e-12);
         // An unstable equilibrium has no modes.
         k[(4, 4)] = -1.0;
         assert!(super::modes(&m, &k, &c).is_none());
+        assert!(lowest_omega(&m, &k).is_none());
     }
 }

@@ -97,8 +97,7 @@ fn lowest_frequency(
     use crate::model::dynamics;
     let m = dynamics::mass_matrix(mech, e.theta);
     let k = dynamics::stiffness_matrix(robot, mech, contact, p_b, e.theta, &e.tensions)?;
-    let c = dynamics::damping_matrix(robot, mech, contact, p_b, e.theta)?;
-    crate::solvers::modes::modes(&m, &k, &c).map(|md| md.frequencies_hz()[0])
+    crate::solvers::modes::lowest_omega(&m, &k).map(|w| w / std::f64::consts::TAU)
 }
 
 fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64>) -> Vec<MapCell> {
@@ -178,9 +177,46 @@ pub fn run_map(
     checker: MapChecker,
     progress: crate::Progress,
 ) -> Vec<MapCell> {
+    map_rows(robot, spec, checker, progress, 0..spec.grid[1])
+}
+
+/// [`run_map`] in batches of grid rows, each batch (in order) handed to `sink` once mapped —
+/// so that a caller can write it while the next is mapped. Every cell is also returned.
+pub fn run_map_batches<E>(
+    robot: &Robot,
+    spec: &MapSpec,
+    checker: MapChecker,
+    progress: crate::Progress,
+    mut sink: impl FnMut(&[MapCell]) -> Result<(), E>,
+) -> Result<Vec<MapCell>, E> {
+    // About a million cells per batch at most, and at least 16 batches on a large grid.
     let [nx, ny] = spec.grid;
-    (0..ny)
-        .into_par_iter()
+    let most = ((1 << 20) / (nx * spec.delta_t.len()).max(1)).max(1);
+    let rows = (ny / 16).clamp(1, most);
+    let mut cells = Vec::with_capacity(nx * ny * spec.delta_t.len());
+    for start in (0..ny).step_by(rows) {
+        let batch = map_rows(
+            robot,
+            spec,
+            checker,
+            progress,
+            start..(start + rows).min(ny),
+        );
+        sink(&batch)?;
+        cells.extend(batch);
+    }
+    Ok(cells)
+}
+
+fn map_rows(
+    robot: &Robot,
+    spec: &MapSpec,
+    checker: MapChecker,
+    progress: crate::Progress,
+    rows: std::ops::Range<usize>,
+) -> Vec<MapCell> {
+    let nx = spec.grid[0];
+    rows.into_par_iter()
         .flat_map_iter(|j| {
             let row: Vec<MapCell> = (0..nx)
                 .flat_map(|i| cells_at(robot, spec, checker, spec.point(i, j)))

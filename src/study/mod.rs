@@ -27,7 +27,7 @@ pub use compensate::{
 };
 pub use dynamic::{DynamicSample, DynamicStudy, run_dynamic_study};
 pub use interference::{PathInterference, dynamic_interference, path_interference};
-pub use map::{MapCell, MapSpec, run_map};
+pub use map::{MapCell, MapSpec, run_map, run_map_batches};
 pub use path::{PathStudy, Track, ViaResult, run_path_study};
 pub use points::{PointAnswer, settle_points, solve_points};
 pub use pose::{
