@@ -150,63 +150,50 @@ impl Points3 {
 
     /// [`Points3::g_parts`] at every point of the grid at once: the same operations on each
     /// (so the same doubles), written as one branch-free loop over struct-of-arrays inputs
-    /// that the compiler turns into SIMD; `None` where a strand has no length or g is not
-    /// finite (the caller then asks [`Kernel::g_parts`] for that point).
+    /// that the compiler turns into SIMD; the flag is `false` where a strand has no length or
+    /// g is not finite (the caller then asks [`Kernel::g_parts`] for that point).
     fn g_grid(&self, s: &[f64], c: &[f64], out: &mut Vec<(f64, f64, bool)>) {
         out.clear();
-        out.extend(s.iter().zip(c).map(|(&s, &c)| {
-            let mut r0 = [0.0; 3];
-            let mut r1 = [0.0; 3];
-            let mut arm = [0.0; 3];
-            for i in 0..3 {
-                let b = self.b_p[i];
-                let (px, py) = (c * b.x + -s * b.y, s * b.x + c * b.y);
-                let (dx, dy) = (
-                    self.a_b[i].x - (self.p_b.x + px),
-                    self.a_b[i].y - (self.p_b.y + py),
-                );
-                r0[i] = dx;
-                r1[i] = dy;
-                arm[i] = px * dy - py * dx;
-            }
-            let (f, g) = (self.first, self.second);
-            let l1 = (r0[f] * r0[f] + r1[f] * r1[f]).sqrt();
-            let l2 = (r0[g] * r0[g] + r1[g] * r1[g]).sqrt();
-            let mut r2 = [0.0; 3];
-            r2[f] = -l1;
-            r2[g] = l2;
-            let h = self.h_p;
-            let (hx, hy) = (c * h.x + -s * h.y, s * h.x + c * h.y);
-            let weight_moment = hx * self.weight.y - hy * self.weight.x;
-            let (g0, g1) = cofactor_g(r0, r1, r2, arm, self.weight, weight_moment);
-            let ok = l1 > 0.0 && l2 > 0.0 && g0.is_finite() && g1.is_finite();
-            (g0, g1, ok)
-        }));
+        out.extend(s.iter().zip(c).map(|(&s, &c)| self.at(s, c)));
     }
 
-    /// (det A′ · M0, det A′ · M1), see [`cofactor_g`]; `None` where a strand has no length.
+    /// (det A′ · M0, det A′ · M1), see [`cofactor_g`]; `None` where a strand has no length or
+    /// g is not finite.
     fn g_parts(&self, s: f64, c: f64) -> Option<(f64, f64)> {
-        let rot = nalgebra::Matrix2::new(c, -s, s, c);
+        let (g0, g1, ok) = self.at(s, c);
+        ok.then_some((g0, g1))
+    }
+
+    /// g0, g1 at (sin θ, cos θ), and whether both strands have a length and g is finite:
+    /// straight-line arithmetic, inlined into [`Points3::g_grid`]'s loop.
+    #[inline(always)]
+    fn at(&self, s: f64, c: f64) -> (f64, f64, bool) {
         let mut r0 = [0.0; 3];
         let mut r1 = [0.0; 3];
         let mut arm = [0.0; 3];
         for i in 0..3 {
-            let pivot_b = rot * self.b_p[i];
-            let d = self.a_b[i] - (self.p_b + pivot_b);
-            r0[i] = d.x;
-            r1[i] = d.y;
-            arm[i] = cross(&pivot_b, &d);
+            let b = self.b_p[i];
+            let (px, py) = (c * b.x + -s * b.y, s * b.x + c * b.y);
+            let (dx, dy) = (
+                self.a_b[i].x - (self.p_b.x + px),
+                self.a_b[i].y - (self.p_b.y + py),
+            );
+            r0[i] = dx;
+            r1[i] = dy;
+            arm[i] = px * dy - py * dx;
         }
-        let length = |i: usize| (r0[i] * r0[i] + r1[i] * r1[i]).sqrt();
-        let (l1, l2) = (length(self.first), length(self.second));
-        if !(l1 > 0.0 && l2 > 0.0) {
-            return None;
-        }
+        let (f, g) = (self.first, self.second);
+        let l1 = (r0[f] * r0[f] + r1[f] * r1[f]).sqrt();
+        let l2 = (r0[g] * r0[g] + r1[g] * r1[g]).sqrt();
         let mut r2 = [0.0; 3];
-        r2[self.first] = -l1;
-        r2[self.second] = l2;
-        let weight_moment = cross(&(rot * self.h_p), &self.weight);
-        Some(cofactor_g(r0, r1, r2, arm, self.weight, weight_moment))
+        r2[f] = -l1;
+        r2[g] = l2;
+        let h = self.h_p;
+        let (hx, hy) = (c * h.x + -s * h.y, s * h.x + c * h.y);
+        let weight_moment = hx * self.weight.y - hy * self.weight.x;
+        let (g0, g1) = cofactor_g(r0, r1, r2, arm, self.weight, weight_moment);
+        let ok = l1 > 0.0 && l2 > 0.0 && g0.is_finite() && g1.is_finite();
+        (g0, g1, ok)
     }
 }
 
