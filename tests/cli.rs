@@ -332,6 +332,17 @@ fn run_with_a_robot_approach_2_does_not_handle() {
             .count(),
         2
     );
+    // `map` needs Approach 2: it refuses the robot with status 2 before it creates anything.
+    let map_out = dir.path().join("map");
+    let r = cableloop(&[
+        "map",
+        scene.to_str().unwrap(),
+        "--out",
+        map_out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("Approach 2 does not handle this robot"));
+    assert!(!map_out.exists());
 }
 
 fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {

@@ -51,6 +51,8 @@ impl MapArgs {
             contact: self.contact.model(&scene),
             mechanism: scene.mechanism,
         };
+        // A robot the map refuses leaves no output directory behind.
+        job::map::check(&scene, &spec)?;
         let dir = self.out.make(&self.scene.scene)?;
         let progress = Progress::new(spec.grid[1], "map");
         let rrd = !self.record.no_rrd;

@@ -31,6 +31,17 @@ pub fn run_map(
     Ok(MapOutcome { spec, cells })
 }
 
+/// Whether the map can be made of this robot: Approach 2 always, Approach 1's loop capacity
+/// when `spec.approach1`; the error names what they cannot handle. [`run_map`] and
+/// [`run_map_into`] check it first; a caller can check before it creates the output directory.
+pub fn check(scene: &Scene, spec: &MapSpec) -> Result<(), Error> {
+    if spec.approach1 {
+        capacity::check_architecture(&scene.robot)?;
+    }
+    approach2::check_architecture(&scene.robot)?;
+    Ok(())
+}
+
 /// [`run_map`] writing `dir/map.csv` while it maps (each batch of rows formatted on the
 /// mapping's threads, written and handed to the disk by a thread of its own, so that the
 /// disk's time hides behind the mapping), then the figures and (with `rrd`) map.rrd: what
@@ -42,10 +53,7 @@ pub fn run_map_into(
     rrd: bool,
     progress: crate::Progress,
 ) -> Result<(MapOutcome, Written), Error> {
-    if spec.approach1 {
-        capacity::check_architecture(&scene.robot)?;
-    }
-    approach2::check_architecture(&scene.robot)?;
+    check(scene, &spec)?;
     let check = scene.interference_checker();
     let mut file = report::MapCsvFile::create(&dir.join("map.csv"), spec.contact)?;
     // Rows, then `None` once every row is sent: only then is the file published; a map that
