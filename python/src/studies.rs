@@ -23,11 +23,25 @@ fn write_into(
     write: impl FnOnce(&Path) -> Result<Written, cableloop::Error>,
     notes: &[String],
 ) -> PyResult<()> {
+    let written = match out {
+        Some(dir) => {
+            report::make_dir(dir).py_err()?;
+            Some((dir, write(dir).py_err()?))
+        }
+        None => None,
+    };
+    put_written(dict, written, notes)
+}
+
+/// The notes, and the paths of what was written into a directory, into `dict`.
+fn put_written(
+    dict: &Bound<'_, PyDict>,
+    written: Option<(&Path, Written)>,
+    notes: &[String],
+) -> PyResult<()> {
     let mut all = notes.to_vec();
     let mut files: Vec<String> = Vec::new();
-    if let Some(dir) = out {
-        report::make_dir(dir).py_err()?;
-        let w = write(dir).py_err()?;
+    if let Some((dir, w)) = written {
         all.extend(w.notes);
         files = w
             .files
@@ -152,27 +166,31 @@ impl PyScene {
             contact: input::contact(scene, contact)?,
             mechanism: scene.mechanism,
         };
-        // With `out`, the CLI's path: map.csv written while the grid is mapped.
-        let (outcome, written) = match out.as_deref() {
+        // With `out`, the CLI's path: map.csv written while the grid is mapped, and its
+        // columns read back from the file; without, the same bytes made in memory.
+        let (outcome, csv, written) = match out.as_deref() {
             Some(dir) => {
                 report::make_dir(dir).py_err()?;
                 let (o, w) = py
                     .detach(|| job::run_map_into(dir, scene, spec, rrd, &|| {}))
                     .py_err()?;
-                (o, Some(w))
+                let path = dir.join("map.csv");
+                let csv = std::fs::read(&path).map_err(|e| {
+                    crate::error::Error::new_err(format!("{}: {e}", path.display()))
+                })?;
+                (o, csv, Some((dir, w)))
             }
-            None => (
-                py.detach(|| job::run_map(scene, spec, &|| {})).py_err()?,
-                None,
-            ),
+            None => {
+                let o = py.detach(|| job::run_map(scene, spec, &|| {})).py_err()?;
+                let csv = py.detach(|| o.csv()).py_err()?;
+                (o, csv, None)
+            }
         };
-        let csv = py.detach(|| outcome.csv()).py_err()?;
         let d = PyDict::new(py);
         d.set_item("map", columns(py, &csv)?)?;
         d.set_item("grid", (outcome.spec.grid[0], outcome.spec.grid[1]))?;
         d.set_item("region", outcome.spec.region.to_vec())?;
-        let done = |_: &Path| Ok(written.clone().unwrap_or_default());
-        write_into(&d, out.as_deref(), done, &[])?;
+        put_written(&d, written, &[])?;
         Ok(d)
     }
 

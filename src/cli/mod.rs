@@ -152,21 +152,3 @@ pub fn report_written(dir: &std::path::Path, notes: &[String], written: &cablelo
     }
     wrote(format!("{}/{{{}}}", dir.display(), written.files.join(",")));
 }
-
-/// Whether a recording was written: `Ok(false)` with a note when the build has no recordings
-/// (`name` says which), the error when writing it failed.
-pub fn recorded(
-    result: Result<(), cableloop::record::RecordError>,
-    name: &str,
-) -> Result<bool, Error> {
-    match result {
-        Ok(()) => Ok(true),
-        Err(cableloop::record::RecordError::NotBuilt) => {
-            note(format!(
-                "note: built without the `rerun` feature; no {name}"
-            ));
-            Ok(false)
-        }
-        Err(e) => Err(e.into()),
-    }
-}

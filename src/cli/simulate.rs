@@ -4,7 +4,7 @@ use super::args::{
     ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_delta_t, parse_duration, parse_point,
 };
 use super::progress::Progress;
-use super::{note, recorded, wrote};
+use super::{note, wrote};
 use cableloop::scene::values::Positive;
 use cableloop::study::modes::{ModesError, Release, modes_at, ring_down};
 use cableloop::{Error, job, record, report};
@@ -140,8 +140,13 @@ impl SimulateArgs {
         let path = report::write_file(&dir, "ringdown.csv", &csv)?;
         if !self.record.no_rrd {
             let rrd = dir.join("ringdown.rrd");
-            let result = record::write_ringdown_recording(&rrd, &scene, &ring, &title);
-            if recorded(result, "ringdown.rrd")? {
+            let mut w = job::Written::default();
+            w.recording(
+                record::write_ringdown_recording(&rrd, &scene, &ring, &title),
+                "ringdown.rrd",
+            )?;
+            w.notes.iter().for_each(note);
+            if !w.files.is_empty() {
                 wrote(rrd.display());
             }
         }

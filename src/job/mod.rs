@@ -34,11 +34,7 @@ pub struct Written {
 impl Written {
     /// Records a recording's result: its name on success, a note when the build has no
     /// recordings (`--no-default-features`), the error when writing it failed.
-    pub(crate) fn recording(
-        &mut self,
-        result: Result<(), RecordError>,
-        name: &str,
-    ) -> Result<(), Error> {
+    pub fn recording(&mut self, result: Result<(), RecordError>, name: &str) -> Result<(), Error> {
         match result {
             Ok(()) => self.files.push(name.into()),
             Err(RecordError::NotBuilt) => self.notes.push(format!(

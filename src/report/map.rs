@@ -8,31 +8,6 @@ use crate::study::{MapCell, MapSpec};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
-/// Writes `map.csv` to `path` atomically, in batches formatted in parallel and written in
-/// order (memory stays bounded however large the grid). Columns `x,y,delta_t,thetan1_deg,
-/// thetan2_deg,thetam1_deg,thetam2_deg,thetap1_deg,thetap2_deg,taut,stable,equilibria,
-/// theta2_minus_theta1_deg,capacity,capacity_limit,interference,lowest_frequency_hz`, one row per grid point and δt
-/// (rows of constant y, x growing, δt innermost). Approach 1's columns are empty in an
-/// Approach 2-only map. `interference` is `none`, or the interfering pairs joined by `;`
-/// (`C3×support;C1×C2`), empty without shapes or without an equilibrium;
-/// `lowest_frequency_hz` the MP's lowest natural frequency there, winches locked (empty
-/// without the scene's `[mechanism]`). Under the drum model
-/// (`contact` = `wrap`) every column computed by Approach 1 carries the suffix `_wrap`
-/// (`thetan1_wrap_deg`, `taut_wrap`, `capacity_wrap`, …), as in `results.csv`, so the file
-/// says which statics model gave it.
-pub fn write_map_csv(
-    path: &Path,
-    cells: &[MapCell],
-    contact: ContactModel,
-) -> Result<(), ReportError> {
-    let mut file = MapCsvFile::create(path, contact)?;
-    const BATCH: usize = 4096 * 64;
-    for batch in cells.chunks(BATCH) {
-        file.write(&map_rows(batch)?)?;
-    }
-    file.finish()
-}
-
 /// The rows of `map.csv` for `cells` (no header), formatted in parallel chunks.
 pub fn map_rows(cells: &[MapCell]) -> Result<Vec<u8>, ReportError> {
     use rayon::prelude::*;
@@ -46,10 +21,23 @@ pub fn map_rows(cells: &[MapCell]) -> Result<Vec<u8>, ReportError> {
     Ok(out)
 }
 
-/// `map.csv` being written: a temporary file beside the target, its header written, rows
+/// `map.csv` being written. Columns `x,y,delta_t,thetan1_deg,thetan2_deg,thetam1_deg,
+/// thetam2_deg,thetap1_deg,thetap2_deg,taut,stable,equilibria,theta2_minus_theta1_deg,capacity,
+/// capacity_limit,interference,lowest_frequency_hz`, one row per grid point and δt (rows of
+/// constant y, x growing, δt innermost). Approach 1's columns are empty in an
+/// Approach 2-only map. `interference` is `none`, or the interfering pairs joined by `;`
+/// (`C3×support;C1×C2`), empty without shapes or without an equilibrium;
+/// `lowest_frequency_hz` the MP's lowest natural frequency there, winches locked (empty
+/// without the scene's `[mechanism]`). Under the drum model
+/// (`contact` = `wrap`) every column computed by Approach 1 carries the suffix `_wrap`
+/// (`thetan1_wrap_deg`, `taut_wrap`, `capacity_wrap`, …), as in `results.csv`, so the file
+/// says which statics model gave it.
+///
+/// The file is a temporary one beside the target, its header written at creation, rows
 /// appended as they come ([`map_rows`]) and handed to the disk every 32 MB (so that the sync at
 /// [`MapCsvFile::finish`] has little left to wait for), then synced and renamed over the
-/// target — an interrupted map never leaves a partial `map.csv`.
+/// target — an interrupted map never leaves a partial `map.csv`. [`map_csv`] makes the same
+/// bytes in memory.
 pub struct MapCsvFile {
     path: std::path::PathBuf,
     tmp: tempfile::NamedTempFile,
@@ -63,10 +51,7 @@ impl MapCsvFile {
     pub fn create(path: &Path, contact: ContactModel) -> Result<Self, ReportError> {
         let fail = |e: String| ReportError::new(path.display(), e);
         let tmp = super::temp_beside(path, ".csv").map_err(|e| fail(e.to_string()))?;
-        let mut w = csv::Writer::from_writer(Vec::new());
-        w.write_record(header(contact))
-            .map_err(|e| fail(e.to_string()))?;
-        let header = w.into_inner().map_err(|e| fail(e.to_string()))?;
+        let header = header_row(contact).map_err(|e| fail(e.to_string()))?;
         let mut file = Self {
             path: path.to_path_buf(),
             tmp,
@@ -96,16 +81,18 @@ impl MapCsvFile {
     }
 }
 
-/// The text of `map.csv` in memory (the same bytes [`write_map_csv`] writes), for callers that
-/// read it back as columns (the Python package).
+/// The text of `map.csv` in memory (the same bytes [`MapCsvFile`] writes).
 pub fn map_csv(cells: &[MapCell], contact: ContactModel) -> Result<Vec<u8>, ReportError> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let fail = |e: String| ReportError::new("map.csv", e);
-    w.write_record(header(contact))
-        .map_err(|e| fail(e.to_string()))?;
-    let mut out = w.into_inner().map_err(|e| fail(e.to_string()))?;
+    let mut out = header_row(contact).map_err(|e| ReportError::new("map.csv", e))?;
     out.extend_from_slice(&map_rows(cells)?);
     Ok(out)
+}
+
+/// The header row of `map.csv` as CSV bytes.
+fn header_row(contact: ContactModel) -> Result<Vec<u8>, String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(header(contact)).map_err(|e| e.to_string())?;
+    w.into_inner().map_err(|e| e.to_string())
 }
 
 /// The header of `map.csv` for Approach 1 under `contact`.

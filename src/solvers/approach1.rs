@@ -152,9 +152,8 @@ impl Points3 {
     /// (so the same doubles), written as one branch-free loop over struct-of-arrays inputs
     /// that the compiler turns into SIMD; the flag is `false` where a strand has no length or
     /// g is not finite (the caller then asks [`Kernel::g_parts`] for that point).
-    fn g_grid(&self, s: &[f64], c: &[f64], out: &mut Vec<(f64, f64, bool)>) {
-        out.clear();
-        out.extend(s.iter().zip(c).map(|(&s, &c)| self.at(s, c)));
+    fn g_grid(&self, s: &[f64], c: &[f64]) -> Vec<(f64, f64, bool)> {
+        s.iter().zip(c).map(|(&s, &c)| self.at(s, c)).collect()
     }
 
     /// (det A′ · M0, det A′ · M1), see [`cofactor_g`]; `None` where a strand has no length or
@@ -198,8 +197,8 @@ impl Points3 {
 }
 
 /// g = (det A · M0, det A · M1) of a 3 × 3 A given by its rows, without an inverse: det A · t =
-/// adj(A) b, whose columns are A's cofactors (b0 = (−w_x, −w_y, 0), b1 = e_2). `None` where it
-/// is not finite.
+/// adj(A) b, whose columns are A's cofactors (b0 = (−w_x, −w_y, 0), b1 = e_2); the caller
+/// checks that both are finite.
 fn cofactor_g(
     r0: [f64; 3],
     r1: [f64; 3],
@@ -511,11 +510,9 @@ where
     let evals: Vec<(f64, Option<(f64, f64)>)> = match &kernel.points3 {
         Some(p) if N == 3 => {
             let (s, c) = grid_sc();
-            let mut fast = Vec::with_capacity(s.len());
-            p.g_grid(s, c, &mut fast);
             grid()
                 .iter()
-                .zip(fast)
+                .zip(p.g_grid(s, c))
                 .map(|(&(theta, s, c), (g0, g1, ok))| {
                     let g = if ok {
                         Some((g0, g1))
