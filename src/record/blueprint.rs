@@ -1,115 +1,376 @@
 //! The layout a recording opens with: the robot in 2-D beside its plots.
+//!
+//! The layout is written as Rerun's blueprint archetypes (viewport, containers, views, panels)
+//! logged into a blueprint store of its own, whose messages then go into the recording
+//! ([`Blueprint::send`]). It does not go through `rerun::blueprint::Blueprint::send`: in re_sdk
+//! 0.36.3 that call builds the blueprint in a `MemorySink` whose storage holds the sink's own
+//! `RecordingStream` (a reference cycle), so every call leaves two threads alive for the rest of
+//! the process — a batcher woken every 200 ms and its forwarder — with their buffers. A process
+//! that writes recordings in a loop (a Python session, the recording benchmark) gathered 1,000
+//! such threads after 500 recordings, and each recording was written ~1.5 × slower for it. The
+//! sink here holds only the messages it collects, so the blueprint's store and its threads end
+//! with the call.
 
-use rerun::blueprint::components::PanelState;
-use rerun::blueprint::{
-    Blueprint, BlueprintPanel, Grid, Horizontal, SelectionPanel, Spatial2DView, TextDocumentView,
-    TimePanel, TimeSeriesView, Vertical,
+use re_sdk_types::blueprint::archetypes::{
+    ContainerBlueprint, PanelBlueprint, TimePanelBlueprint, ViewBlueprint, ViewContents,
+    ViewportBlueprint,
 };
+use re_sdk_types::blueprint::components::{
+    ColumnShare, ContainerKind, IncludedContent, PanelState, QueryExpression, RootContainer,
+    RowShare, TimelineName, ViewClass,
+};
+use re_sdk_types::components::Name;
+use re_sdk_types::datatypes::{Float32, Uuid};
+use rerun::external::re_log_types::{BlueprintActivationCommand, RecordingId};
+use rerun::log::LogMsg;
+use rerun::sink::{LogSink, SinkFlushError};
+use rerun::{RecordingStream, RecordingStreamBuilder, RecordingStreamResult};
+use std::sync::{Arc, Mutex};
 
-/// Side panels folded away, so the views get the window.
-fn panels(b: Blueprint, timeline: &str) -> Blueprint {
-    b.with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
-        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
-        .with_time_panel(TimePanel::new().with_timeline(timeline))
+/// A view of the layout, in the viewer's terms: its class, title, origin and contents.
+pub(crate) struct View {
+    class: &'static str,
+    name: String,
+    origin: String,
+    contents: Vec<String>,
+}
+
+impl View {
+    fn new(class: &'static str, name: impl Into<String>) -> Self {
+        Self {
+            class,
+            name: name.into(),
+            origin: "/".into(),
+            contents: vec!["$origin/**".into()],
+        }
+    }
+
+    /// A 2-D spatial view.
+    pub fn spatial_2d(name: impl Into<String>) -> Self {
+        Self::new("2D", name)
+    }
+
+    /// A time-series (plot) view.
+    pub fn time_series(name: impl Into<String>) -> Self {
+        Self::new("TimeSeries", name)
+    }
+
+    /// A text-document view.
+    pub fn text_document(name: impl Into<String>) -> Self {
+        Self::new("TextDocument", name)
+    }
+
+    /// The entity the view is centred on (its space origin).
+    #[must_use]
+    pub fn origin(mut self, origin: impl Into<String>) -> Self {
+        self.origin = origin.into();
+        self
+    }
+
+    /// The entities it shows, as query expressions (default: `$origin/**`).
+    #[must_use]
+    pub fn contents<const N: usize>(mut self, contents: [&str; N]) -> Self {
+        self.contents = contents.iter().map(|&c| c.to_owned()).collect();
+        self
+    }
+}
+
+/// A node of the layout: a container of nodes, or a view.
+pub(crate) enum Layout {
+    /// Left to right, with the columns' shares of the width.
+    Horizontal(Vec<Layout>, Vec<f32>),
+    /// Top to bottom, with the rows' shares of the height (none: equal).
+    Vertical(Vec<Layout>, Vec<f32>),
+    /// A grid, as square as the viewer makes it.
+    Grid(Vec<Layout>),
+    View(View),
+}
+
+impl From<View> for Layout {
+    fn from(v: View) -> Self {
+        Self::View(v)
+    }
+}
+
+/// A whole layout: the root node, the panels folded away, and the time panel's timeline.
+pub(crate) struct Blueprint {
+    root: Layout,
+    timeline: Option<&'static str>,
+}
+
+/// The messages logged to the blueprint store, and nothing else.
+struct Collect(Arc<Mutex<Vec<LogMsg>>>);
+
+impl LogSink for Collect {
+    fn send(&self, msg: LogMsg) {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(msg);
+    }
+
+    fn flush_blocking(&self, _timeout: std::time::Duration) -> Result<(), SinkFlushError> {
+        Ok(())
+    }
+}
+
+/// The `n`-th id of a blueprint (ids only need to be unique within their blueprint store,
+/// whose own id is random), and its hyphenated text, as the viewer reads it from entity paths.
+fn node_id(n: u8) -> (Uuid, String) {
+    let mut bytes = *b"cableloop-node-\0";
+    bytes[15] = n;
+    let hex: String = bytes.iter().map(|b| format!("{b:02x}")).collect();
+    let text = format!(
+        "{}-{}-{}-{}-{}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    );
+    (Uuid { bytes }, text)
+}
+
+impl Blueprint {
+    pub fn new(root: impl Into<Layout>) -> Self {
+        Self {
+            root: root.into(),
+            timeline: None,
+        }
+    }
+
+    /// The timeline the time panel opens on.
+    #[must_use]
+    pub fn timeline(mut self, timeline: &'static str) -> Self {
+        self.timeline = Some(timeline);
+        self
+    }
+
+    /// Logs `node` and its children; returns its entity path (`container/…` or `view/…`).
+    fn log_node(
+        bp: &RecordingStream,
+        node: &Layout,
+        next: &mut u8,
+    ) -> RecordingStreamResult<(String, Uuid)> {
+        let (id, text) = node_id(*next);
+        *next += 1;
+        let (kind, children, shares) = match node {
+            Layout::View(v) => {
+                let path = format!("view/{text}");
+                let queries = v
+                    .contents
+                    .iter()
+                    .map(|q| QueryExpression(q.as_str().into()));
+                bp.log(format!("{path}/ViewContents"), &ViewContents::new(queries))?;
+                bp.log(
+                    path.as_str(),
+                    &ViewBlueprint::new(ViewClass(v.class.into()))
+                        .with_display_name(Name(v.name.as_str().into()))
+                        .with_space_origin(v.origin.as_str()),
+                )?;
+                return Ok((path, id));
+            }
+            Layout::Horizontal(c, s) => (ContainerKind::Horizontal, c, Some(s)),
+            Layout::Vertical(c, s) => (ContainerKind::Vertical, c, Some(s)),
+            Layout::Grid(c) => (ContainerKind::Grid, c, None),
+        };
+        let mut contents = Vec::with_capacity(children.len());
+        for child in children {
+            let (path, _) = Self::log_node(bp, child, next)?;
+            contents.push(IncludedContent(path.as_str().into()));
+        }
+        let mut arch = ContainerBlueprint::new(kind).with_contents(contents);
+        match (node, shares) {
+            (Layout::Horizontal(..), Some(s)) if !s.is_empty() => {
+                arch = arch.with_col_shares(s.iter().map(|&x| ColumnShare(Float32(x))));
+            }
+            (Layout::Vertical(..), Some(s)) if !s.is_empty() => {
+                arch = arch.with_row_shares(s.iter().map(|&x| RowShare(Float32(x))));
+            }
+            _ => {}
+        }
+        let path = format!("container/{text}");
+        bp.log(path.as_str(), &arch)?;
+        Ok((path, id))
+    }
+
+    /// Sends the layout into `rec` as a blueprint that the viewer makes active and the default
+    /// for cableloop's recordings.
+    pub fn send(&self, rec: &RecordingStream) -> RecordingStreamResult<()> {
+        let collected = Arc::new(Mutex::new(Vec::new()));
+        let bp = RecordingStreamBuilder::new(super::APPLICATION_ID)
+            .recording_id(RecordingId::random())
+            .blueprint()
+            .buffered()?;
+        bp.set_sink(Box::new(Collect(collected.clone())));
+        bp.set_time_sequence("blueprint", 0);
+        let mut next = 0;
+        let (_, root) = Self::log_node(&bp, &self.root, &mut next)?;
+        bp.log(
+            "viewport",
+            &ViewportBlueprint::new().with_root_container(RootContainer(root)),
+        )?;
+        let folded = PanelBlueprint::new().with_state(PanelState::Collapsed);
+        bp.log("blueprint_panel", &folded)?;
+        bp.log("selection_panel", &folded)?;
+        if let Some(t) = self.timeline {
+            bp.log(
+                "time_panel",
+                &TimePanelBlueprint::new().with_timeline(TimelineName(t.into())),
+            )?;
+        }
+        let blueprint_id = bp.store_info().map(|i| i.store_id.clone());
+        // Dropping the store's only handle flushes its batcher into `collected` and joins its
+        // threads.
+        drop(bp);
+        let msgs = std::mem::take(&mut *collected.lock().unwrap_or_else(|e| e.into_inner()));
+        if let Some(blueprint_id) = blueprint_id {
+            rec.send_blueprint(
+                msgs,
+                BlueprintActivationCommand {
+                    blueprint_id,
+                    make_active: true,
+                    make_default: true,
+                },
+            );
+        }
+        Ok(())
+    }
 }
 
 /// `cableloop run`: the robot (left), θ, θp and the tensions (right), on the `path` timeline.
 pub(crate) fn run_blueprint(shown_delta_t: f64) -> Blueprint {
-    let b = Blueprint::new(
-        Horizontal::new([
-            Spatial2DView::new(format!("robot (δt = {shown_delta_t} N)"))
-                .with_origin("/")
-                .with_contents(["/world/**"])
+    Blueprint::new(Layout::Horizontal(
+        vec![
+            View::spatial_2d(format!("robot (δt = {shown_delta_t} N)"))
+                .contents(["/world/**"])
                 .into(),
-            Vertical::new([
-                TimeSeriesView::new(format!("θ [°], δt = {shown_delta_t} N"))
-                    .with_origin("/plots/theta")
-                    .into(),
-                TimeSeriesView::new("θp [°], every δt")
-                    .with_origin("/plots/thetap")
-                    .into(),
-                TimeSeriesView::new("tensions [N]")
-                    .with_origin("/plots/tension")
-                    .into(),
-            ])
-            .into(),
-        ])
-        .with_column_shares([0.6, 0.4]),
-    );
-    panels(b, "path")
+            Layout::Vertical(
+                vec![
+                    View::time_series(format!("θ [°], δt = {shown_delta_t} N"))
+                        .origin("/plots/theta")
+                        .into(),
+                    View::time_series("θp [°], every δt")
+                        .origin("/plots/thetap")
+                        .into(),
+                    View::time_series("tensions [N]")
+                        .origin("/plots/tension")
+                        .into(),
+                ],
+                vec![],
+            ),
+        ],
+        vec![0.6, 0.4],
+    ))
+    .timeline("path")
 }
 
 /// `cableloop simulate`: the robot, θ beside the quasi-static θ, the tensions, the EE angle.
 pub(crate) fn dynamic_blueprint() -> Blueprint {
-    let b = Blueprint::new(
-        Horizontal::new([
-            Spatial2DView::new("robot")
-                .with_origin("/")
-                .with_contents(["/world/**"])
-                .into(),
-            Vertical::new([
-                TimeSeriesView::new("θ [°]")
-                    .with_origin("/plots/theta")
-                    .into(),
-                TimeSeriesView::new("tensions [N]")
-                    .with_origin("/plots/tension")
-                    .into(),
-                TimeSeriesView::new("end-effector ψ [°]")
-                    .with_origin("/plots/ee")
-                    .into(),
-            ])
-            .into(),
-        ])
-        .with_column_shares([0.6, 0.4]),
-    );
-    panels(b, "sim_time")
+    Blueprint::new(Layout::Horizontal(
+        vec![
+            View::spatial_2d("robot").contents(["/world/**"]).into(),
+            Layout::Vertical(
+                vec![
+                    View::time_series("θ [°]").origin("/plots/theta").into(),
+                    View::time_series("tensions [N]")
+                        .origin("/plots/tension")
+                        .into(),
+                    View::time_series("end-effector ψ [°]")
+                        .origin("/plots/ee")
+                        .into(),
+                ],
+                vec![],
+            ),
+        ],
+        vec![0.6, 0.4],
+    ))
+    .timeline("sim_time")
 }
 
 /// `cableloop simulate --release-from`: the robot (titled with the mode), η, θ, tensions and
 /// the energy.
 pub(crate) fn ringdown_blueprint(title: &str) -> Blueprint {
-    let b = Blueprint::new(
-        Horizontal::new([
-            Spatial2DView::new(title)
-                .with_origin("/")
-                .with_contents(["/world/**"])
-                .into(),
-            Vertical::new([
-                TimeSeriesView::new("modal coordinate η")
-                    .with_origin("/plots/mode")
-                    .into(),
-                TimeSeriesView::new("θ [°]")
-                    .with_origin("/plots/theta")
-                    .into(),
-                TimeSeriesView::new("tensions [N]")
-                    .with_origin("/plots/tension")
-                    .into(),
-                TimeSeriesView::new("energy [J]")
-                    .with_origin("/plots/energy")
-                    .into(),
-            ])
-            .into(),
-        ])
-        .with_column_shares([0.6, 0.4]),
-    );
-    panels(b, "sim_time")
+    Blueprint::new(Layout::Horizontal(
+        vec![
+            View::spatial_2d(title).contents(["/world/**"]).into(),
+            Layout::Vertical(
+                vec![
+                    View::time_series("modal coordinate η")
+                        .origin("/plots/mode")
+                        .into(),
+                    View::time_series("θ [°]").origin("/plots/theta").into(),
+                    View::time_series("tensions [N]")
+                        .origin("/plots/tension")
+                        .into(),
+                    View::time_series("energy [J]")
+                        .origin("/plots/energy")
+                        .into(),
+                ],
+                vec![],
+            ),
+        ],
+        vec![0.6, 0.4],
+    ))
+    .timeline("sim_time")
 }
 
 /// `cableloop map`: one image view per layer, each above its colour-scale note.
 pub(crate) fn map_blueprint(layers: &[&str]) -> Blueprint {
     let cells = layers.iter().map(|name| {
-        Vertical::new([
-            Spatial2DView::new(*name)
-                .with_origin(format!("/maps/{name}"))
-                .into(),
-            TextDocumentView::new(format!("{name}: scale"))
-                .with_origin(format!("/maps/{name}/scale"))
-                .into(),
-        ])
-        .with_row_shares([0.8, 0.2])
-        .into()
+        Layout::Vertical(
+            vec![
+                View::spatial_2d(*name)
+                    .origin(format!("/maps/{name}"))
+                    .into(),
+                View::text_document(format!("{name}: scale"))
+                    .origin(format!("/maps/{name}/scale"))
+                    .into(),
+            ],
+            vec![0.8, 0.2],
+        )
     });
-    let b = Blueprint::new(Grid::new(cells));
-    b.with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
-        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
+    Blueprint::new(Layout::Grid(cells.collect()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn node_ids_are_distinct_uuids_in_the_viewers_text_form() {
+        let (a, ta) = node_id(0);
+        let (b, tb) = node_id(1);
+        assert_ne!(a.bytes, b.bytes);
+        assert_ne!(ta, tb);
+        // 8-4-4-4-12 hexadecimal digits, the bytes in order.
+        let groups: Vec<usize> = ta.split('-').map(str::len).collect();
+        assert_eq!(groups, [8, 4, 4, 4, 12]);
+        let hex: String = ta.split('-').collect();
+        let back: Vec<u8> = (0..16)
+            .map(|i| u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).unwrap())
+            .collect();
+        assert_eq!(back, a.bytes);
+    }
+
+    /// The reason this module exists: writing a blueprint leaves no thread behind (Rerun's own
+    /// `Blueprint::send` leaves two per call; see the module's doc).
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn sending_a_blueprint_leaves_no_thread_behind() {
+        let threads = || std::fs::read_dir("/proc/self/task").unwrap().count();
+        let dir = tempfile::tempdir().unwrap();
+        let rec = RecordingStreamBuilder::new(super::super::APPLICATION_ID)
+            .save(dir.path().join("a.rrd"))
+            .unwrap();
+        let before = threads();
+        for _ in 0..50 {
+            run_blueprint(20.0).send(&rec).unwrap();
+        }
+        let after = threads();
+        drop(rec);
+        // Other tests run on threads of their own meanwhile (a few each); fifty leaking calls
+        // would add 100.
+        assert!(
+            after < before + 20,
+            "{before} threads before, {after} after fifty blueprints"
+        );
+    }
 }

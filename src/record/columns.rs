@@ -4,12 +4,18 @@
 //! time on the timeline, nothing where a value is missing); what is saved is the per-call
 //! cost of thousands of small chunks.
 //!
-//! Styles that do not change along the timeline (colours, radii, fixed labels) are logged once
-//! as static components of the entity by the caller.
+//! An entity's style, the components that do not change along the timeline (colours, radii,
+//! a series' name, fixed labels), travels in the same chunk as its rows, repeated on each row
+//! ([`Columns::style`]): one chunk per entity instead of a static chunk beside the temporal
+//! one. What a viewer shows is the same (a style on every row is the style at every time); what
+//! it saves is Rerun's per-chunk cost of encoding and indexing a chunk, about half the writing
+//! time of a recording whose entities each hold a few hundred rows.
 
 use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D, Scalars};
 use re_sdk_types::components::Color;
+use re_sdk_types::{AsComponents, SerializedComponentBatch, SerializedComponentColumn};
 use rerun::RecordingStream;
+use rerun::external::arrow::compute::concat;
 use rerun::log::TimeColumn;
 use std::collections::BTreeMap;
 
@@ -52,6 +58,7 @@ pub(crate) struct Columns {
     strips: BTreeMap<String, StripRows>,
     points: BTreeMap<String, (Vec<f64>, Vec<[f32; 2]>)>,
     arrows: BTreeMap<String, ArrowRows>,
+    styles: BTreeMap<String, Vec<SerializedComponentBatch>>,
 }
 
 /// The rows of `path` in `map`, created on first use.
@@ -62,7 +69,39 @@ fn rows<'a, T: Default>(map: &'a mut BTreeMap<String, T>, path: &str) -> &'a mut
     map.get_mut(path).expect("inserted above")
 }
 
+/// `batch` on each of `rows` rows: a column whose every row holds the whole batch.
+fn repeated(
+    batch: &SerializedComponentBatch,
+    rows: usize,
+) -> Result<SerializedComponentColumn, re_sdk_types::SerializationError> {
+    let values = concat(&vec![batch.array.as_ref(); rows])?;
+    SerializedComponentBatch::new(values, batch.descriptor.clone())
+        .partitioned(std::iter::repeat_n(batch.array.len(), rows))
+}
+
 impl Columns {
+    /// The style of the entity at `path`: components of an archetype (`update_fields()` with
+    /// the style's fields) that hold at every time. They are sent with the entity's rows,
+    /// repeated on each ([`Self::send`]); an entity that gets no rows is not sent at all. A
+    /// style names none of the components its rows carry.
+    pub fn style(&mut self, path: &str, style: &impl AsComponents) {
+        rows(&mut self.styles, path).extend(style.as_serialized_batches());
+    }
+
+    /// The style columns of `path` for `n` rows (none without a style).
+    fn style_columns(
+        styles: &mut BTreeMap<String, Vec<SerializedComponentBatch>>,
+        path: &str,
+        n: usize,
+    ) -> Result<Vec<SerializedComponentColumn>, re_sdk_types::SerializationError> {
+        styles
+            .remove(path)
+            .unwrap_or_default()
+            .iter()
+            .map(|b| repeated(b, n))
+            .collect()
+    }
+
     /// A scalar at time `t`; nothing when `value` is missing or not finite.
     pub fn scalar(&mut self, path: &str, t: f64, value: Option<f64>) {
         if let Some(v) = value.filter(|v| v.is_finite()) {
@@ -112,53 +151,47 @@ impl Columns {
         vectors.push(vector);
     }
 
-    /// Sends every entity's rows on `timeline`, one `send_columns` call per entity.
+    /// Sends every entity's rows on `timeline` with its style, one `send_columns` call (one
+    /// chunk) per entity.
     pub fn send(
-        self,
+        mut self,
         rec: &RecordingStream,
         timeline: Timeline,
     ) -> rerun::RecordingStreamResult<()> {
+        let styles = &mut self.styles;
         for (path, (times, values)) in self.scalars {
             let ones = vec![1; times.len()];
-            rec.send_columns(
-                path,
-                [timeline.column(&times)],
-                Scalars::update_fields()
-                    .with_scalars(values)
-                    .columns(ones)?,
-            )?;
+            let style = Self::style_columns(styles, &path, times.len())?;
+            let data = Scalars::update_fields()
+                .with_scalars(values)
+                .columns(ones)?;
+            rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }
         for (path, r) in self.strips {
             let mut strips = LineStrips2D::update_fields().with_strips(r.strips);
             if !r.colors.is_empty() {
                 strips = strips.with_colors(r.colors).with_labels(r.labels);
             }
-            rec.send_columns(
-                path,
-                [timeline.column(&r.times)],
-                strips.columns(r.lengths)?,
-            )?;
+            let style = Self::style_columns(styles, &path, r.times.len())?;
+            let data = strips.columns(r.lengths)?;
+            rec.send_columns(path, [timeline.column(&r.times)], data.chain(style))?;
         }
         for (path, (times, points)) in self.points {
             let ones = vec![1; times.len()];
-            rec.send_columns(
-                path,
-                [timeline.column(&times)],
-                Points2D::update_fields()
-                    .with_positions(points)
-                    .columns(ones)?,
-            )?;
+            let style = Self::style_columns(styles, &path, times.len())?;
+            let data = Points2D::update_fields()
+                .with_positions(points)
+                .columns(ones)?;
+            rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }
         for (path, (times, origins, vectors)) in self.arrows {
             let ones = vec![1; times.len()];
-            rec.send_columns(
-                path,
-                [timeline.column(&times)],
-                Arrows2D::update_fields()
-                    .with_origins(origins)
-                    .with_vectors(vectors)
-                    .columns(ones)?,
-            )?;
+            let style = Self::style_columns(styles, &path, times.len())?;
+            let data = Arrows2D::update_fields()
+                .with_origins(origins)
+                .with_vectors(vectors)
+                .columns(ones)?;
+            rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }
         Ok(())
     }

@@ -3,7 +3,7 @@
 use super::columns::Columns;
 use crate::report::sketch::Sketch;
 use nalgebra::Vector2;
-use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D};
+use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D, SeriesLines};
 use re_sdk_types::components::Color;
 use rerun::{RecordingStream, RecordingStreamResult};
 
@@ -38,33 +38,33 @@ pub(crate) fn tension_color(t: f64, t_max: f64) -> Color {
     Color::from_rgb(r as u8, g as u8, b as u8)
 }
 
-/// The MP's styles at `base` (`world/mp`), static: support, drum, end-effector pointer, H.
-pub(crate) fn log_mp_style(rec: &RecordingStream, base: &str) -> RecordingStreamResult<()> {
-    rec.log_static(
-        format!("{base}/support"),
+/// The MP's styles at `base` (`world/mp`): support, drum, end-effector pointer, H.
+pub(crate) fn mp_style(cols: &mut Columns, base: &str) {
+    cols.style(
+        &format!("{base}/support"),
         &LineStrips2D::update_fields()
             .with_colors([SUPPORT])
             .with_radii([0.006]),
-    )?;
-    rec.log_static(
-        format!("{base}/drum"),
+    );
+    cols.style(
+        &format!("{base}/drum"),
         &LineStrips2D::update_fields()
             .with_colors([DRUM])
             .with_radii([0.004]),
-    )?;
-    rec.log_static(
-        format!("{base}/end_effector"),
+    );
+    cols.style(
+        &format!("{base}/end_effector"),
         &Arrows2D::update_fields()
             .with_colors([END_EFFECTOR])
             .with_radii([0.008]),
-    )?;
-    rec.log_static(
-        format!("{base}/com"),
+    );
+    cols.style(
+        &format!("{base}/com"),
         &Points2D::update_fields()
             .with_labels(["H"])
             .with_colors([COM])
             .with_radii([0.015]),
-    )
+    );
 }
 
 /// The MP at `base` at time `t` (styles: [`log_mp_style`]): support, drum with its mark,
@@ -87,18 +87,14 @@ pub(crate) fn push_mp(cols: &mut Columns, base: &str, t: f64, s: &Sketch) {
     cols.point(&format!("{base}/com"), t, xy(&s.com));
 }
 
-/// A ghost pose's style at `path`, static.
-pub(crate) fn log_ghost_style(
-    rec: &RecordingStream,
-    path: &str,
-    color: [u8; 4],
-) -> RecordingStreamResult<()> {
-    rec.log_static(
+/// A ghost pose's style at `path`.
+pub(crate) fn ghost_style(cols: &mut Columns, path: &str, color: [u8; 4]) {
+    cols.style(
         path,
         &LineStrips2D::update_fields()
             .with_colors([color])
             .with_radii([0.004]),
-    )
+    );
 }
 
 /// A support outline only (a ghost pose, in frame b) at time `t`.
@@ -106,18 +102,19 @@ pub(crate) fn push_ghost(cols: &mut Columns, path: &str, t: f64, support_b: &[Ve
     cols.strips(path, t, vec![strip(support_b)]);
 }
 
-/// The cables' style (their width), static.
-pub(crate) fn log_cable_style(
-    rec: &RecordingStream,
-    robot: &crate::model::Robot,
-) -> RecordingStreamResult<()> {
+/// The cables' style (their width).
+pub(crate) fn cable_style(cols: &mut Columns, robot: &crate::model::Robot) {
     for c in &robot.cables {
-        rec.log_static(
-            format!("world/cables/{}", c.name),
+        cols.style(
+            &format!("world/cables/{}", c.name),
             &LineStrips2D::update_fields().with_radii([0.005]),
-        )?;
+        );
     }
-    Ok(())
+}
+
+/// The name of the time series at `path`, as its plot's legend shows it.
+pub(crate) fn series_style(cols: &mut Columns, path: &str, name: &str) {
+    cols.style(path, &SeriesLines::new().with_names([name]));
 }
 
 /// One cable at time `t` from its exit point to where it pulls, coloured and labelled by

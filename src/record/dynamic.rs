@@ -6,7 +6,7 @@ use super::{RecordError, blueprint, save_atomic};
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
 use crate::study::DynamicStudy;
-use re_sdk_types::archetypes::{Points2D, SeriesLines};
+use re_sdk_types::archetypes::Points2D;
 use re_sdk_types::components::Color;
 use std::path::Path;
 
@@ -25,42 +25,40 @@ pub fn write_dynamic_recording(
         .flat_map(|s| s.row.tensions.iter().copied())
         .fold(1.0, f64::max);
     save_atomic(path, |rec| {
-        blueprint::dynamic_blueprint()
-            .send(rec, rerun::blueprint::BlueprintActivation::default())?;
+        blueprint::dynamic_blueprint().send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
-        let series =
-            |path: &str, name: &str| rec.log_static(path, &SeriesLines::new().with_names([name]));
-        series("plots/theta/sim", "θ simulated [°]")?;
+        let mut cols = Columns::default();
+        let mut series = |path: &str, name: &str| draw::series_style(&mut cols, path, name);
+        series("plots/theta/sim", "θ simulated [°]");
         series(
             "plots/theta/approach1_quasi_static",
             &format!("θm1 at the measured P ({model}) [°]"),
-        )?;
+        );
         series(
             "plots/theta/approach1_natural",
             &format!("θn1 at the measured P ({model}) [°]"),
-        )?;
+        );
         for (i, c) in robot.cables.iter().enumerate() {
             series(
                 &format!("plots/tension/t{}", i + 1),
                 &format!("{} [N]", c.name),
-            )?;
+            );
         }
-        series("plots/tension/delta_t", "δt measured [N]")?;
-        series("plots/ee/psi", "ψ measured [°]")?;
-        series("plots/ee/psi_cmd", "ψ commanded [°]")?;
-        draw::log_mp_style(rec, "world/mp")?;
-        draw::log_cable_style(rec, robot)?;
-        rec.log_static(
+        series("plots/tension/delta_t", "δt measured [N]");
+        series("plots/ee/psi", "ψ measured [°]");
+        series("plots/ee/psi_cmd", "ψ commanded [°]");
+        draw::mp_style(&mut cols, "world/mp");
+        draw::cable_style(&mut cols, robot);
+        cols.style(
             "world/p_cmd",
             &Points2D::update_fields()
                 .with_labels(["p"])
                 .with_colors([Color::from_rgb(255, 80, 80)])
                 .with_radii([0.01]),
-        )?;
+        );
         let tension_paths: Vec<_> = (0..robot.cables.len())
             .map(|i| format!("plots/tension/t{}", i + 1))
             .collect();
-        let mut cols = Columns::default();
         for d in samples.iter() {
             let r = &d.row;
             let c = &r.config;

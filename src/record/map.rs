@@ -27,8 +27,7 @@ pub fn write_map_recording(
     let path_px: Vec<[f32; 2]> = scene.path.via_b.iter().map(|v| to_px(v.x, v.y)).collect();
     save_atomic(path, |rec| {
         let names: Vec<&str> = layers.iter().map(|l| l.name.as_str()).collect();
-        blueprint::map_blueprint(&names)
-            .send(rec, rerun::blueprint::BlueprintActivation::default())?;
+        blueprint::map_blueprint(&names).send(rec)?;
         for layer in layers {
             let base = format!("maps/{}", layer.name);
             rec.log_static(

@@ -7,7 +7,7 @@ use super::{RecordError, blueprint, save_atomic};
 use crate::report::sketch::sketch;
 use crate::scene::Scene;
 use crate::study::modes::RingDown;
-use re_sdk_types::archetypes::{Points2D, SeriesLines};
+use re_sdk_types::archetypes::Points2D;
 use std::path::Path;
 
 /// Writes the recording of a release; `title` heads the robot view.
@@ -25,20 +25,19 @@ pub fn write_ringdown_recording(
         .flat_map(|s| s.tensions.iter().copied())
         .fold(1.0, f64::max);
     save_atomic(path, |rec| {
-        blueprint::ringdown_blueprint(title)
-            .send(rec, rerun::blueprint::BlueprintActivation::default())?;
+        blueprint::ringdown_blueprint(title).send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
-        let series =
-            |path: &str, name: &str| rec.log_static(path, &SeriesLines::new().with_names([name]));
-        series("plots/mode/eta", "modal coordinate η [√kg·m]")?;
-        series("plots/theta/sim", "θ simulated [°]")?;
+        let mut cols = Columns::default();
+        let mut series = |path: &str, name: &str| draw::series_style(&mut cols, path, name);
+        series("plots/mode/eta", "modal coordinate η [√kg·m]");
+        series("plots/theta/sim", "θ simulated [°]");
         for (i, c) in robot.cables.iter().enumerate() {
             series(
                 &format!("plots/tension/t{}", i + 1),
                 &format!("{} [N]", c.name),
-            )?;
+            );
         }
-        series("plots/energy/total", "energy − energy at release [J]")?;
+        series("plots/energy/total", "energy − energy at release [J]");
         let e0 = ring.samples.first().map_or(0.0, |s| s.energy.total());
         rec.log_static(
             "world/rest",
@@ -46,12 +45,11 @@ pub fn write_ringdown_recording(
                 .with_labels(["P at rest"])
                 .with_radii([0.008]),
         )?;
-        draw::log_mp_style(rec, "world/mp")?;
-        draw::log_cable_style(rec, robot)?;
+        draw::mp_style(&mut cols, "world/mp");
+        draw::cable_style(&mut cols, robot);
         let tension_paths: Vec<_> = (0..robot.cables.len())
             .map(|i| format!("plots/tension/t{}", i + 1))
             .collect();
-        let mut cols = Columns::default();
         for s in &ring.samples {
             let c = &s.config;
             let t = s.time;

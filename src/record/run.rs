@@ -8,7 +8,7 @@ use crate::model::angle_diff;
 use crate::report::sketch::{sketch, support_b, support_outline_p};
 use crate::scene::Scene;
 use crate::study::{PathStudy, SimStudy, parasitic};
-use re_sdk_types::archetypes::{Points2D, SeriesLines};
+use re_sdk_types::archetypes::Points2D;
 use std::path::Path;
 
 /// Entity-path-safe name of a δt: `dt20`, `dt2_5`, `dt-5`.
@@ -39,62 +39,43 @@ pub fn write_run_recording(
         .flat_map(|e| e.tensions.iter().copied())
         .fold(1.0, f64::max);
     save_atomic(path, |rec| {
-        blueprint::run_blueprint(shown)
-            .send(rec, rerun::blueprint::BlueprintActivation::default())?;
+        blueprint::run_blueprint(shown).send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
-        let series = |rec: &rerun::RecordingStream, path: &str, name: &str| {
-            rec.log_static(path, &SeriesLines::new().with_names([name]))
-        };
-        series(rec, "plots/theta/sim", "θ simulated [°]")?;
-        series(rec, "plots/theta/approach1", "θ Approach 1 [°]")?;
-        series(rec, "plots/theta/approach2", "θ Approach 2 [°]")?;
-        series(rec, "plots/theta/approach1_wrap", "θ drum model (wrap) [°]")?;
-        for (i, c) in robot.cables.iter().enumerate() {
-            series(
-                rec,
-                &format!("plots/tension/t{}", i + 1),
-                &format!("{} [N]", c.name),
-            )?;
+        let mut cols = Columns::default();
+        let c = &mut cols;
+        draw::series_style(c, "plots/theta/sim", "θ simulated [°]");
+        draw::series_style(c, "plots/theta/approach1", "θ Approach 1 [°]");
+        draw::series_style(c, "plots/theta/approach2", "θ Approach 2 [°]");
+        draw::series_style(c, "plots/theta/approach1_wrap", "θ drum model (wrap) [°]");
+        for (i, cable) in robot.cables.iter().enumerate() {
+            let name = format!("{} [N]", cable.name);
+            draw::series_style(c, &format!("plots/tension/t{}", i + 1), &name);
         }
-        series(rec, "plots/delta_t/measured", "δt measured [N]")?;
+        draw::series_style(c, "plots/delta_t/measured", "δt measured [N]");
         for t in study.loaded.iter().filter(|t| t.delta_t != 0.0) {
-            let d = dt_name(t.delta_t);
-            series(
-                rec,
-                &format!("plots/thetap/approach1/{d}"),
-                &format!("θp1, δt = {} N [°]", t.delta_t),
-            )?;
-            series(
-                rec,
-                &format!("plots/thetap/approach2/{d}"),
-                &format!("θp2, δt = {} N [°]", t.delta_t),
-            )?;
-            series(
-                rec,
-                &format!("plots/thetap/approach1_wrap/{d}"),
-                &format!("θp1 wrap, δt = {} N [°]", t.delta_t),
-            )?;
+            let (d, dt) = (dt_name(t.delta_t), t.delta_t);
+            let mut series = |model: &str, name: String| {
+                draw::series_style(c, &format!("plots/thetap/{model}/{d}"), &name);
+            };
+            series("approach1", format!("θp1, δt = {dt} N [°]"));
+            series("approach2", format!("θp2, δt = {dt} N [°]"));
+            series("approach1_wrap", format!("θp1 wrap, δt = {dt} N [°]"));
             if sim.is_some() {
-                series(
-                    rec,
-                    &format!("plots/thetap/sim/{d}"),
-                    &format!("θp sim, δt = {} N [°]", t.delta_t),
-                )?;
+                series("sim", format!("θp sim, δt = {dt} N [°]"));
             }
         }
-        draw::log_mp_style(rec, "world/mp")?;
-        draw::log_cable_style(rec, robot)?;
-        draw::log_ghost_style(rec, "world/ghosts/approach1_wrap", GHOST_WRAP)?;
-        draw::log_ghost_style(rec, "world/ghosts/approach1", GHOST1)?;
-        draw::log_ghost_style(rec, "world/ghosts/approach2", GHOST2)?;
-        rec.log_static(
+        draw::mp_style(c, "world/mp");
+        draw::cable_style(c, robot);
+        draw::ghost_style(c, "world/ghosts/approach1_wrap", GHOST_WRAP);
+        draw::ghost_style(c, "world/ghosts/approach1", GHOST1);
+        draw::ghost_style(c, "world/ghosts/approach2", GHOST2);
+        c.style(
             "world/mp/icr",
             &Points2D::update_fields()
                 .with_labels(["I"])
                 .with_colors([ICR])
                 .with_radii([0.015]),
-        )?;
-        let mut cols = Columns::default();
+        );
         let thetap_paths: Vec<_> = study
             .loaded
             .iter()
