@@ -50,6 +50,54 @@ fn map_cells_equal_the_pose_solved_alone() {
     assert!(!v7.taut && v7.thetap1().is_none());
 }
 
+/// The map chooses its branches on a path of its own (Approach 2's angles alone, no pose
+/// report): on a 13 × 9 grid over the workspace and beyond it (slack and unreachable cells
+/// included), under both contact models and five δt, every cell's angles, flags and counts
+/// equal those of the pose solved alone by `solve` (`PoseAnswer::select`).
+#[test]
+fn map_branches_equal_the_pose_reports_under_both_contact_models() {
+    let scene = common::cirp2018();
+    let deltas = vec![0.0, 5.0, 20.0, 40.0, 80.0];
+    for contact in [
+        cableloop::model::ContactModel::Fixed,
+        cableloop::model::ContactModel::Wrap,
+    ] {
+        let spec = MapSpec {
+            region: [-1.4, 1.4, -0.3, 1.5],
+            grid: [13, 9],
+            delta_t: deltas.clone(),
+            approach1: true,
+            contact,
+            mechanism: None,
+        };
+        let cells = run_map(&scene.robot, &spec, None, &|| {});
+        assert_eq!(cells.len(), 13 * 9 * deltas.len());
+        let models = cableloop::study::Models::with_approach2(contact);
+        let (mut taut, mut slack) = (0, 0);
+        for c in &cells {
+            let q = solve_query(&scene.robot, models, &c.p_b, c.delta_t).unwrap();
+            let what = format!("{contact:?} at {:?}, δt = {}", c.p_b, c.delta_t);
+            assert_eq!(c.thetan1, q.natural.theta1(), "{what}");
+            assert_eq!(c.thetan2, q.natural.theta2(), "{what}");
+            assert_eq!(c.thetam1, q.loaded.theta1(), "{what}");
+            assert_eq!(c.thetam2, q.loaded.theta2(), "{what}");
+            assert_eq!(c.taut, q.loaded.equilibrium().is_some(), "{what}");
+            assert_eq!(c.equilibria, q.loaded.equilibria.len(), "{what}");
+            if c.taut {
+                taut += 1;
+            } else {
+                slack += 1;
+            }
+        }
+        // Both kinds of cell are there, so the slack branch choice is exercised too (measured:
+        // 509 taut and 76 not, under either model).
+        assert!(
+            taut > 100 && slack > 50,
+            "{contact:?}: {taut} taut, {slack} not"
+        );
+    }
+}
+
 /// The Approach 2-only map gives Approach 2's θ and nothing of Approach 1.
 #[test]
 fn approach2_only_map() {

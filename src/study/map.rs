@@ -2,12 +2,11 @@
 //! physical branch is taut and stable, how many equilibria there are, Approach 2's error and
 //! the loop capacity, and where the cables interfere with the MP's parts or each other.
 
-use super::pose::{Models, solve_point};
 use crate::model::angle_diff;
 use crate::model::interference::Checker;
 use crate::model::{ContactModel, Robot};
-use crate::solvers::approach2;
 use crate::solvers::capacity::{CapacityLimit, loop_capacity};
+use crate::solvers::{approach1, approach2, branch};
 use nalgebra::Vector2;
 use rayon::prelude::*;
 
@@ -100,49 +99,81 @@ fn lowest_frequency(
     crate::solvers::modes::lowest_omega(&m, &k).map(|w| w / std::f64::consts::TAU)
 }
 
+/// The angle of `roots` nearest to `to` (the first of equals), as
+/// [`approach2::Solution::nearest`] chooses.
+fn nearest_angle(roots: Option<&[f64]>, to: f64) -> Option<f64> {
+    let dist = |t: &f64| angle_diff(*t, to).abs();
+    roots?
+        .iter()
+        .copied()
+        .min_by(|a, b| dist(a).total_cmp(&dist(b)))
+}
+
+/// The cells of one grid point with Approach 1: the branches chosen as
+/// [`super::pose::solve_point`] chooses them ([`PoseAnswer::select`](super::PoseAnswer)) — the
+/// natural equilibrium nearest θ = 0, each loaded one nearest θn1, Approach 2's root nearest
+/// Approach 1's θ (else θn2, else θn1) — but from Approach 2's angles alone, without the ICRs,
+/// the slack names and the copies of every answer that a pose report needs.
+fn cells_approach1(
+    robot: &Robot,
+    spec: &MapSpec,
+    checker: MapChecker,
+    p_b: Vector2<f64>,
+) -> Vec<MapCell> {
+    let mut all = Vec::with_capacity(spec.delta_t.len() + 1);
+    all.push(0.0);
+    all.extend_from_slice(&spec.delta_t);
+    let Ok(eqs) = approach1::solve_many_with(robot, spec.contact, &p_b, &all) else {
+        return Vec::new();
+    };
+    let roots = |d: f64| approach2::angles(robot, &p_b, d).ok();
+    let natural = branch::physical(&eqs[0], 0.0);
+    let thetan1 = natural.map(|e| e.theta);
+    let thetan2 = nearest_angle(roots(0.0).as_deref(), thetan1.unwrap_or(0.0));
+    let reference1 = thetan1.unwrap_or(0.0);
+    let cap = thetan1.map(|tn| loop_capacity(robot, spec.contact, &p_b, tn));
+    spec.delta_t
+        .iter()
+        .zip(&eqs[1..])
+        .map(|(&d, loaded)| {
+            let (list, e, thetam2) = if d == 0.0 {
+                (&eqs[0], natural, thetan2)
+            } else {
+                let e = branch::physical(loaded, reference1);
+                let target = e.map(|e| e.theta).or(thetan2).unwrap_or(reference1);
+                (loaded, e, nearest_angle(roots(d).as_deref(), target))
+            };
+            MapCell {
+                p_b,
+                delta_t: d,
+                thetan1,
+                thetan2,
+                thetam1: e.map(|e| e.theta),
+                thetam2,
+                taut: e.is_some(),
+                stable: e.is_some_and(|e| e.stable),
+                equilibria: list.len(),
+                capacity: cap.as_ref().map(|c| c.delta_t),
+                capacity_limit: cap.as_ref().map(|c| c.limit.clone()),
+                interference: checker
+                    .zip(e)
+                    .map(|(k, e)| k.check(&p_b, e.theta, 0.0, 0.0)),
+                lowest_frequency: spec
+                    .mechanism
+                    .as_ref()
+                    .zip(e)
+                    .and_then(|(m, e)| lowest_frequency(robot, m, spec.contact, &p_b, e)),
+            }
+        })
+        .collect()
+}
+
 fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64>) -> Vec<MapCell> {
     if spec.approach1 {
-        let models = Models::with_approach2(spec.contact);
-        let queries = solve_point(robot, models, &p_b, &spec.delta_t).unwrap_or_default();
-        let natural = queries.first().map(|q| &q.natural);
-        let cap = natural
-            .and_then(|n| n.theta1())
-            .map(|tn| loop_capacity(robot, spec.contact, &p_b, tn));
-        queries
-            .iter()
-            .map(|q| {
-                let e = q.loaded.equilibrium();
-                MapCell {
-                    p_b,
-                    delta_t: q.loaded.delta_t,
-                    thetan1: q.natural.theta1(),
-                    thetan2: q.natural.theta2(),
-                    thetam1: q.loaded.theta1(),
-                    thetam2: q.loaded.theta2(),
-                    taut: e.is_some(),
-                    stable: e.is_some_and(|e| e.stable),
-                    equilibria: q.loaded.equilibria.len(),
-                    capacity: cap.as_ref().map(|c| c.delta_t),
-                    capacity_limit: cap.as_ref().map(|c| c.limit.clone()),
-                    interference: checker
-                        .zip(e)
-                        .map(|(k, e)| k.check(&p_b, e.theta, 0.0, 0.0)),
-                    lowest_frequency: spec
-                        .mechanism
-                        .as_ref()
-                        .zip(e)
-                        .and_then(|(m, e)| lowest_frequency(robot, m, spec.contact, &p_b, e)),
-                }
-            })
-            .collect()
+        cells_approach1(robot, spec, checker, p_b)
     } else {
-        let nearest = |d: f64, to: f64| {
-            let dist = |t: &f64| angle_diff(*t, to).abs();
-            approach2::angles(robot, &p_b, d)
-                .ok()?
-                .into_iter()
-                .min_by(|a, b| dist(a).total_cmp(&dist(b)))
-        };
+        let nearest =
+            |d: f64, to: f64| nearest_angle(approach2::angles(robot, &p_b, d).ok().as_deref(), to);
         let thetan2 = nearest(0.0, 0.0);
         spec.delta_t
             .iter()
