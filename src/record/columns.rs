@@ -8,8 +8,8 @@
 //! a series' name, fixed labels), travels in the same chunk as its rows, repeated on each row
 //! ([`Columns::style`]): one chunk per entity instead of a static chunk beside the temporal
 //! one. What a viewer shows is the same (a style on every row is the style at every time); what
-//! it saves is Rerun's per-chunk cost of encoding and indexing a chunk, about half the writing
-//! time of a recording whose entities each hold a few hundred rows.
+//! it saves is the per-chunk work of Rerun's file writer (encoding a chunk's schema, indexing it
+//! in the footer): `recording.rrd` has 55 chunks instead of 90.
 
 use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D, Scalars};
 use re_sdk_types::components::Color;
