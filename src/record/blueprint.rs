@@ -7,9 +7,9 @@
 //! `RecordingStream` (a reference cycle), so every call leaves two threads alive for the rest of
 //! the process — a batcher woken every 200 ms and its forwarder — with their buffers. A process
 //! that writes recordings in a loop (a Python session, the recording benchmark) gathered 1,000
-//! such threads after 500 recordings, and each recording was written ~1.3 × slower for their wake-ups. The
-//! sink here holds only the messages it collects, so the blueprint's store and its threads end
-//! with the call.
+//! such threads after 500 recordings, and each recording was written ~1.3 × slower for their
+//! wake-ups. The sink here holds only the messages it collects, so the blueprint's store and
+//! its threads end with the call.
 
 use re_sdk_types::blueprint::archetypes::{
     ContainerBlueprint, PanelBlueprint, TimePanelBlueprint, ViewBlueprint, ViewContents,
