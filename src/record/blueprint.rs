@@ -113,9 +113,9 @@ impl LogSink for Collect {
 
 /// The `n`-th id of a blueprint (ids only need to be unique within their blueprint store,
 /// whose own id is random), and its hyphenated text, as the viewer reads it from entity paths.
-fn node_id(n: u8) -> (Uuid, String) {
-    let mut bytes = *b"cableloop-node-\0";
-    bytes[15] = n;
+fn node_id(n: u32) -> (Uuid, String) {
+    let mut bytes = *b"cableloop-n\0\0\0\0\0";
+    bytes[12..].copy_from_slice(&n.to_be_bytes());
     let hex: String = bytes.iter().map(|b| format!("{b:02x}")).collect();
     let text = format!(
         "{}-{}-{}-{}-{}",
@@ -147,11 +147,11 @@ impl Blueprint {
     fn log_node(
         bp: &RecordingStream,
         node: &Layout,
-        next: &mut u8,
+        next: &mut u32,
     ) -> RecordingStreamResult<(String, Uuid)> {
         let (id, text) = node_id(*next);
         *next += 1;
-        let (kind, children, shares) = match node {
+        let (kind, children) = match node {
             Layout::View(v) => {
                 let path = format!("view/{text}");
                 let queries = v
@@ -167,25 +167,25 @@ impl Blueprint {
                 )?;
                 return Ok((path, id));
             }
-            Layout::Horizontal(c, s) => (ContainerKind::Horizontal, c, Some(s)),
-            Layout::Vertical(c, s) => (ContainerKind::Vertical, c, Some(s)),
-            Layout::Grid(c) => (ContainerKind::Grid, c, None),
+            Layout::Horizontal(c, _) => (ContainerKind::Horizontal, c),
+            Layout::Vertical(c, _) => (ContainerKind::Vertical, c),
+            Layout::Grid(c) => (ContainerKind::Grid, c),
         };
         let mut contents = Vec::with_capacity(children.len());
         for child in children {
             let (path, _) = Self::log_node(bp, child, next)?;
             contents.push(IncludedContent(path.as_str().into()));
         }
-        let mut arch = ContainerBlueprint::new(kind).with_contents(contents);
-        match (node, shares) {
-            (Layout::Horizontal(..), Some(s)) if !s.is_empty() => {
-                arch = arch.with_col_shares(s.iter().map(|&x| ColumnShare(Float32(x))));
+        let arch = ContainerBlueprint::new(kind).with_contents(contents);
+        let arch = match node {
+            Layout::Horizontal(_, s) if !s.is_empty() => {
+                arch.with_col_shares(s.iter().map(|&x| ColumnShare(Float32(x))))
             }
-            (Layout::Vertical(..), Some(s)) if !s.is_empty() => {
-                arch = arch.with_row_shares(s.iter().map(|&x| RowShare(Float32(x))));
+            Layout::Vertical(_, s) if !s.is_empty() => {
+                arch.with_row_shares(s.iter().map(|&x| RowShare(Float32(x))))
             }
-            _ => {}
-        }
+            _ => arch,
+        };
         let path = format!("container/{text}");
         bp.log(path.as_str(), &arch)?;
         Ok((path, id))

@@ -67,7 +67,7 @@ pub(crate) fn mp_style(cols: &mut Columns, base: &str) {
     );
 }
 
-/// The MP at `base` at time `t` (styles: [`log_mp_style`]): support, drum with its mark,
+/// The MP at `base` at time `t` (styles: [`mp_style`]): support, drum with its mark,
 /// end-effector pointer, H.
 pub(crate) fn push_mp(cols: &mut Columns, base: &str, t: f64, s: &Sketch) {
     cols.strips(&format!("{base}/support"), t, vec![strip(&s.support)]);

@@ -27,6 +27,9 @@ pub fn write_dynamic_recording(
     save_atomic(path, |rec| {
         blueprint::dynamic_blueprint().send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
+        let tension_paths: Vec<_> = (0..robot.cables.len())
+            .map(|i| format!("plots/tension/t{}", i + 1))
+            .collect();
         let mut cols = Columns::default();
         let mut series = |path: &str, name: &str| draw::series_style(&mut cols, path, name);
         series("plots/theta/sim", "θ simulated [°]");
@@ -38,11 +41,8 @@ pub fn write_dynamic_recording(
             "plots/theta/approach1_natural",
             &format!("θn1 at the measured P ({model}) [°]"),
         );
-        for (i, c) in robot.cables.iter().enumerate() {
-            series(
-                &format!("plots/tension/t{}", i + 1),
-                &format!("{} [N]", c.name),
-            );
+        for (path, c) in tension_paths.iter().zip(&robot.cables) {
+            series(path, &format!("{} [N]", c.name));
         }
         series("plots/tension/delta_t", "δt measured [N]");
         series("plots/ee/psi", "ψ measured [°]");
@@ -56,9 +56,6 @@ pub fn write_dynamic_recording(
                 .with_colors([Color::from_rgb(255, 80, 80)])
                 .with_radii([0.01]),
         );
-        let tension_paths: Vec<_> = (0..robot.cables.len())
-            .map(|i| format!("plots/tension/t{}", i + 1))
-            .collect();
         for d in samples.iter() {
             let r = &d.row;
             let c = &r.config;

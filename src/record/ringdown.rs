@@ -27,15 +27,15 @@ pub fn write_ringdown_recording(
     save_atomic(path, |rec| {
         blueprint::ringdown_blueprint(title).send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
+        let tension_paths: Vec<_> = (0..robot.cables.len())
+            .map(|i| format!("plots/tension/t{}", i + 1))
+            .collect();
         let mut cols = Columns::default();
         let mut series = |path: &str, name: &str| draw::series_style(&mut cols, path, name);
         series("plots/mode/eta", "modal coordinate η [√kg·m]");
         series("plots/theta/sim", "θ simulated [°]");
-        for (i, c) in robot.cables.iter().enumerate() {
-            series(
-                &format!("plots/tension/t{}", i + 1),
-                &format!("{} [N]", c.name),
-            );
+        for (path, c) in tension_paths.iter().zip(&robot.cables) {
+            series(path, &format!("{} [N]", c.name));
         }
         series("plots/energy/total", "energy − energy at release [J]");
         let e0 = ring.samples.first().map_or(0.0, |s| s.energy.total());
@@ -47,9 +47,6 @@ pub fn write_ringdown_recording(
         )?;
         draw::mp_style(&mut cols, "world/mp");
         draw::cable_style(&mut cols, robot);
-        let tension_paths: Vec<_> = (0..robot.cables.len())
-            .map(|i| format!("plots/tension/t{}", i + 1))
-            .collect();
         for s in &ring.samples {
             let c = &s.config;
             let t = s.time;

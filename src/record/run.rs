@@ -41,41 +41,6 @@ pub fn write_run_recording(
     save_atomic(path, |rec| {
         blueprint::run_blueprint(shown).send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
-        let mut cols = Columns::default();
-        let c = &mut cols;
-        draw::series_style(c, "plots/theta/sim", "θ simulated [°]");
-        draw::series_style(c, "plots/theta/approach1", "θ Approach 1 [°]");
-        draw::series_style(c, "plots/theta/approach2", "θ Approach 2 [°]");
-        draw::series_style(c, "plots/theta/approach1_wrap", "θ drum model (wrap) [°]");
-        for (i, cable) in robot.cables.iter().enumerate() {
-            let name = format!("{} [N]", cable.name);
-            draw::series_style(c, &format!("plots/tension/t{}", i + 1), &name);
-        }
-        draw::series_style(c, "plots/delta_t/measured", "δt measured [N]");
-        for t in study.loaded.iter().filter(|t| t.delta_t != 0.0) {
-            let (d, dt) = (dt_name(t.delta_t), t.delta_t);
-            let mut series = |model: &str, name: String| {
-                draw::series_style(c, &format!("plots/thetap/{model}/{d}"), &name);
-            };
-            series("approach1", format!("θp1, δt = {dt} N [°]"));
-            series("approach2", format!("θp2, δt = {dt} N [°]"));
-            series("approach1_wrap", format!("θp1 wrap, δt = {dt} N [°]"));
-            if sim.is_some() {
-                series("sim", format!("θp sim, δt = {dt} N [°]"));
-            }
-        }
-        draw::mp_style(c, "world/mp");
-        draw::cable_style(c, robot);
-        draw::ghost_style(c, "world/ghosts/approach1_wrap", GHOST_WRAP);
-        draw::ghost_style(c, "world/ghosts/approach1", GHOST1);
-        draw::ghost_style(c, "world/ghosts/approach2", GHOST2);
-        c.style(
-            "world/mp/icr",
-            &Points2D::update_fields()
-                .with_labels(["I"])
-                .with_colors([ICR])
-                .with_radii([0.015]),
-        );
         let thetap_paths: Vec<_> = study
             .loaded
             .iter()
@@ -92,6 +57,40 @@ pub fn write_run_recording(
         let tension_paths: Vec<_> = (0..robot.cables.len())
             .map(|i| format!("plots/tension/t{}", i + 1))
             .collect();
+        let mut cols = Columns::default();
+        let c = &mut cols;
+        draw::series_style(c, "plots/theta/sim", "θ simulated [°]");
+        draw::series_style(c, "plots/theta/approach1", "θ Approach 1 [°]");
+        draw::series_style(c, "plots/theta/approach2", "θ Approach 2 [°]");
+        draw::series_style(c, "plots/theta/approach1_wrap", "θ drum model (wrap) [°]");
+        for (path, cable) in tension_paths.iter().zip(&robot.cables) {
+            draw::series_style(c, path, &format!("{} [N]", cable.name));
+        }
+        draw::series_style(c, "plots/delta_t/measured", "δt measured [N]");
+        for (t, [p1, p2, pw, ps]) in study.loaded.iter().zip(&thetap_paths) {
+            let dt = t.delta_t;
+            if dt == 0.0 {
+                continue;
+            }
+            draw::series_style(c, p1, &format!("θp1, δt = {dt} N [°]"));
+            draw::series_style(c, p2, &format!("θp2, δt = {dt} N [°]"));
+            draw::series_style(c, pw, &format!("θp1 wrap, δt = {dt} N [°]"));
+            if sim.is_some() {
+                draw::series_style(c, ps, &format!("θp sim, δt = {dt} N [°]"));
+            }
+        }
+        draw::mp_style(c, "world/mp");
+        draw::cable_style(c, robot);
+        draw::ghost_style(c, "world/ghosts/approach1_wrap", GHOST_WRAP);
+        draw::ghost_style(c, "world/ghosts/approach1", GHOST1);
+        draw::ghost_style(c, "world/ghosts/approach2", GHOST2);
+        c.style(
+            "world/mp/icr",
+            &Points2D::update_fields()
+                .with_labels(["I"])
+                .with_colors([ICR])
+                .with_radii([0.015]),
+        );
         let outline_p = support_outline_p(robot, ee_p);
         for k in 0..study.samples.len() {
             let tk = k as f64;
