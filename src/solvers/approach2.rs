@@ -208,8 +208,7 @@ pub struct Solution {
 impl Solution {
     /// Index in `roots` of the root nearest to `reference` [rad], if any.
     pub fn nearest(&self, reference: f64) -> Option<usize> {
-        let dist = |k: usize| crate::model::angle_diff(self.roots[k].theta, reference).abs();
-        (0..self.roots.len()).min_by(|&a, &b| dist(a).total_cmp(&dist(b)))
+        super::branch::nearest_angle(self.roots.iter().map(|r| r.theta), reference)
     }
 }
 

@@ -17,6 +17,28 @@ fn by_distance(reference: f64) -> impl Fn(&&Equilibrium, &&Equilibrium) -> std::
     }
 }
 
+/// Index of the angle of `thetas` nearest to `reference` [rad] (the first of equals): how
+/// Approach 2's root on a branch is picked.
+pub fn nearest_angle(thetas: impl IntoIterator<Item = f64>, reference: f64) -> Option<usize> {
+    let dist = |t: f64| angle_diff(t, reference).abs();
+    thetas
+        .into_iter()
+        .enumerate()
+        .min_by(|(_, a), (_, b)| dist(*a).total_cmp(&dist(*b)))
+        .map(|(k, _)| k)
+}
+
+/// The θ [rad] that Approach 2's root on the branch is chosen nearest to: Approach 1's
+/// physical θ (`chosen`), else `reference2` (Approach 2's own θ at the reference pose), else
+/// `reference1`.
+pub fn approach2_target(
+    chosen: Option<&Equilibrium>,
+    reference1: f64,
+    reference2: Option<f64>,
+) -> f64 {
+    chosen.map(|e| e.theta).or(reference2).unwrap_or(reference1)
+}
+
 /// The taut, stable equilibrium nearest to `reference` [rad].
 pub fn physical(equilibria: &[Equilibrium], reference: f64) -> Option<&Equilibrium> {
     equilibria

@@ -99,14 +99,10 @@ fn lowest_frequency(
     crate::solvers::modes::lowest_omega(&m, &k).map(|w| w / std::f64::consts::TAU)
 }
 
-/// The angle of `roots` nearest to `to` (the first of equals), as
-/// [`approach2::Solution::nearest`] chooses.
+/// The angle of `roots` nearest to `to` ([`branch::nearest_angle`]).
 fn nearest_angle(roots: Option<&[f64]>, to: f64) -> Option<f64> {
-    let dist = |t: &f64| angle_diff(*t, to).abs();
-    roots?
-        .iter()
-        .copied()
-        .min_by(|a, b| dist(a).total_cmp(&dist(b)))
+    let roots = roots?;
+    branch::nearest_angle(roots.iter().copied(), to).map(|k| roots[k])
 }
 
 /// The cells of one grid point with Approach 1: the branches chosen as
@@ -129,7 +125,10 @@ fn cells_approach1(
     let roots = |d: f64| approach2::angles(robot, &p_b, d).ok();
     let natural = branch::physical(&eqs[0], 0.0);
     let thetan1 = natural.map(|e| e.theta);
-    let thetan2 = nearest_angle(roots(0.0).as_deref(), thetan1.unwrap_or(0.0));
+    let thetan2 = nearest_angle(
+        roots(0.0).as_deref(),
+        branch::approach2_target(natural, 0.0, None),
+    );
     let reference1 = thetan1.unwrap_or(0.0);
     let cap = thetan1.map(|tn| loop_capacity(robot, spec.contact, &p_b, tn));
     spec.delta_t
@@ -140,7 +139,7 @@ fn cells_approach1(
                 (&eqs[0], natural, thetan2)
             } else {
                 let e = branch::physical(loaded, reference1);
-                let target = e.map(|e| e.theta).or(thetan2).unwrap_or(reference1);
+                let target = branch::approach2_target(e, reference1, thetan2);
                 (loaded, e, nearest_angle(roots(d).as_deref(), target))
             };
             MapCell {

@@ -161,7 +161,7 @@ impl PoseAnswer {
         let slack = would_be
             .map(|k| equilibria[k].slack(robot))
             .unwrap_or_default();
-        let target2 = chosen.map(|e| e.theta).or(reference2).unwrap_or(reference1);
+        let target2 = branch::approach2_target(chosen, reference1, reference2);
         let root2 = approach2.as_ref().and_then(|sol| sol.nearest(target2));
         let no_tangent = robot
             .no_tangent(contact, &p_b)
