@@ -334,14 +334,15 @@ fn run_with_a_robot_approach_2_does_not_handle() {
     );
     // `map` needs Approach 2: it refuses the robot with status 2 before it creates anything.
     let map_out = dir.path().join("map");
-    let r = cableloop(&[
-        "map",
-        scene.to_str().unwrap(),
-        "--out",
-        map_out.to_str().unwrap(),
-    ]);
-    assert_eq!(r.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&r.stderr).contains("Approach 2 does not handle this robot"));
+    assert_bad_input(
+        &[
+            "map",
+            scene.to_str().unwrap(),
+            "--out",
+            map_out.to_str().unwrap(),
+        ],
+        "Approach 2 does not handle this robot",
+    );
     assert!(!map_out.exists());
 }
 
@@ -635,14 +636,15 @@ fn compensate_writes_csv_and_figure() {
     let cut = text.find("[mechanism]").unwrap();
     let end = text.find("[simulation]").unwrap();
     std::fs::write(&bare, format!("{}{}", &text[..cut], &text[end..])).unwrap();
-    let r = cableloop(&[
-        "compensate",
-        bare.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(r.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&r.stderr).contains("mechanism"));
+    assert_bad_input(
+        &[
+            "compensate",
+            bare.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "mechanism",
+    );
 }
 
 #[test]
