@@ -114,5 +114,32 @@ fn cli(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, per_pose, cli);
+/// The spatial statics: every equilibrium over SO(3) with stability at one pose of GRAB
+/// (`scenes/grab33.toml`) and of the planar robot seen in 3-D under the drum model.
+fn spatial_per_pose(c: &mut Criterion) {
+    use cableloop::scene::AnyScene;
+    use cableloop::solvers::spatial;
+    use nalgebra::Vector3;
+    let load =
+        |name: &str| match AnyScene::load(format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR")))
+            .unwrap()
+        {
+            AnyScene::Spatial(s) => *s,
+            AnyScene::Planar(_) => panic!("{name} is planar"),
+        };
+    let grab = load("grab33.toml");
+    let flat = load("cirp2018_3d.toml");
+    let p = Vector3::new(-0.25, 1.18, -0.6);
+    c.bench_function(
+        "spatial_all_equilibria_with_stability_per_pose_grab33",
+        |b| b.iter(|| spatial::solve(&grab.robot, ContactModel::Fixed, &p, 0.0)),
+    );
+    let v4 = Vector3::new(0.0, 1.0, 0.0);
+    c.bench_function(
+        "spatial_all_equilibria_with_stability_per_pose_cirp2018_3d_wrap",
+        |b| b.iter(|| spatial::solve(&flat.robot, ContactModel::Wrap, &v4, 20.0)),
+    );
+}
+
+criterion_group!(benches, per_pose, cli, spatial_per_pose);
 criterion_main!(benches);

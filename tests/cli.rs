@@ -907,3 +907,37 @@ fn simulate_releases_a_mode() {
         "--release-from: the MP has 5 modes",
     );
 }
+
+/// `solve` on a spatial scene: one JSON line per P and δt with P in 3-D, the physical
+/// equilibrium's roll-pitch-yaw, quaternion and angle beside the tensions, every equilibrium;
+/// a planar command refuses the scene, naming `dimension`.
+#[test]
+fn solve_on_a_spatial_scene() {
+    let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33.toml");
+    let r = cableloop(&["solve", grab, "--at=-0.25,1.18,-0.6"]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let l = lines(&r);
+    assert_eq!(l.len(), 1);
+    assert_eq!(l[0]["p"], serde_json::json!([-0.25, 1.18, -0.6]));
+    let s = &l[0]["statics"];
+    assert_eq!(s["taut"], true);
+    assert_eq!(s["stable"], true);
+    let q: Vec<f64> = serde_json::from_value(s["quaternion"].clone()).unwrap();
+    let angle = s["angle_deg"].as_f64().unwrap();
+    // The quaternion's angle is the rotation's: 2 acos w.
+    assert!(
+        (2.0 * q[0].acos().to_degrees() - angle).abs() < 1e-6,
+        "{q:?} {angle}"
+    );
+    assert_eq!(s["rpy_deg"].as_array().unwrap().len(), 3);
+    assert_eq!(s["tensions"].as_array().unwrap().len(), 3);
+    assert!(s["equilibria"].as_array().unwrap().len() > 1);
+    assert!(l[0].get("statics_wrap").is_none(), "GRAB has no loop");
+    assert_bad_input(&["solve", grab, "--at=-0.25,1.18"], "X,Y,Z");
+    assert_bad_input(&["run", grab], "dimension");
+}

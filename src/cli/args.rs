@@ -57,7 +57,8 @@ impl SceneArgs {
         Ok((text, raw, scene))
     }
 
-    fn checked(&self, scene: Scene) -> Result<Scene, Error> {
+    /// [`Self::load`]'s checks on a scene already read.
+    pub fn checked(&self, scene: Scene) -> Result<Scene, Error> {
         approach1::check_architecture(&scene.robot).map_err(|source| Error::Unsupported {
             file: Some(self.scene.display().to_string()),
             source,
@@ -159,6 +160,23 @@ pub fn parse_point(s: &str) -> Result<[f64; 2], String> {
             .ok_or_else(|| format!("`{v}` is not a finite number"))
     };
     Ok([num(x)?, num(y)?])
+}
+
+/// A point X,Y or X,Y,Z (a planar or a spatial scene's), each finite.
+pub fn parse_coords(s: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    if !(2..=3).contains(&parts.len()) {
+        return Err(format!("expected X,Y or X,Y,Z, got `{s}`"));
+    }
+    parts
+        .iter()
+        .map(|v| {
+            v.parse::<f64>()
+                .ok()
+                .filter(|f| f.is_finite())
+                .ok_or_else(|| format!("`{v}` is not a finite number"))
+        })
+        .collect()
 }
 
 /// `n` comma-separated numbers for `flag`.

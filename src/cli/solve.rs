@@ -1,12 +1,14 @@
 //! `cableloop solve`: given positions of P, one JSON object per point and δt on stdout.
 
-use super::args::{ContactArgs, SceneArgs, parse_delta_t, parse_point};
+use super::args::{ContactArgs, SceneArgs, parse_coords, parse_delta_t, parse_point};
 use super::progress::Progress;
 use cableloop::error::EXIT_SLACK;
+use cableloop::model::ContactModel;
 use cableloop::report::{self, ReportError};
+use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::{Error, study};
 use clap::Args;
-use nalgebra::Vector2;
+use nalgebra::{Vector2, Vector3};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -15,9 +17,10 @@ use std::process::ExitCode;
 pub struct SolveArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// A position X,Y of P in frame b [m]; repeat for more (write --at=-1,0 for a negative X).
-    #[arg(long = "at", value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
-    at: Vec<[f64; 2]>,
+    /// A position X,Y of P in frame b [m] (X,Y,Z on a spatial scene); repeat for more (write
+    /// --at=-1,0 for a negative X).
+    #[arg(long = "at", value_name = "X,Y[,Z]", value_parser = parse_coords, allow_hyphen_values = true)]
+    at: Vec<Vec<f64>>,
     /// A CSV file of `x,y` rows (header optional), positions of P in frame b [m].
     #[arg(long, value_name = "FILE.csv")]
     points: Option<PathBuf>,
@@ -33,8 +36,20 @@ pub struct SolveArgs {
 
 impl SolveArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
-        let scene = self.scene.load()?;
-        let mut all: Vec<Vector2<f64>> = self.at.iter().map(|p| Vector2::new(p[0], p[1])).collect();
+        let scene = match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) => self.scene.checked(*s)?,
+            AnyScene::Spatial(s) => return self.run_spatial(&s),
+        };
+        let mut all = Vec::with_capacity(self.at.len());
+        for p in &self.at {
+            let [x, y] = p[..] else {
+                return Err(Error::Arguments(format!(
+                    "solve: --at takes X,Y on a planar scene, got {} numbers",
+                    p.len()
+                )));
+            };
+            all.push(Vector2::new(x, y));
+        }
         if let Some(file) = &self.points {
             all.extend(read_points(file)?);
         }
@@ -85,6 +100,69 @@ impl SolveArgs {
                 Ok(())
             },
         )?;
+        stdout.flush().map_err(|e| ReportError::new("stdout", e))?;
+        Ok(if all_ok {
+            ExitCode::SUCCESS
+        } else {
+            ExitCode::from(EXIT_SLACK)
+        })
+    }
+}
+
+impl SolveArgs {
+    /// `solve` on a spatial scene: every equilibrium over SO(3) at each --at X,Y,Z and δt,
+    /// under the fixed anchor points and (with loops) the drum model.
+    fn run_spatial(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
+        if self.sim {
+            return Err(Error::Arguments(
+                "solve: --sim is not available on a spatial scene yet (the rapier3d simulation \
+                 is not built)"
+                    .into(),
+            ));
+        }
+        if self.points.is_some() {
+            return Err(Error::Arguments(
+                "solve: --points reads X,Y rows; give a spatial scene's points with --at X,Y,Z"
+                    .into(),
+            ));
+        }
+        let mut all = Vec::with_capacity(self.at.len());
+        for p in &self.at {
+            let [x, y, z] = p[..] else {
+                return Err(Error::Arguments(format!(
+                    "solve: --at takes X,Y,Z on a spatial scene (dimension = 3), got {} numbers",
+                    p.len()
+                )));
+            };
+            all.push(Vector3::new(x, y, z));
+        }
+        if all.is_empty() {
+            return Err(Error::Arguments(
+                "solve: give at least one --at X,Y,Z".into(),
+            ));
+        }
+        let deltas = if self.delta_t.is_empty() {
+            scene.study.delta_t.to_vec()
+        } else {
+            self.delta_t.clone()
+        };
+        let robot = &scene.robot;
+        let mut stdout = std::io::BufWriter::new(std::io::stdout());
+        let mut all_ok = true;
+        for p in &all {
+            let fixed = study::spatial::solve_point(robot, ContactModel::Fixed, p, &deltas);
+            let wrap = if robot.loops.is_empty() {
+                Vec::new()
+            } else {
+                study::spatial::solve_point(robot, ContactModel::Wrap, p, &deltas)
+            };
+            for (text, ok) in report::spatial_point_lines(robot, p, &fixed, &wrap)? {
+                all_ok &= ok;
+                stdout
+                    .write_all(text.as_bytes())
+                    .map_err(|e| ReportError::new("stdout", e))?;
+            }
+        }
         stdout.flush().map_err(|e| ReportError::new("stdout", e))?;
         Ok(if all_ok {
             ExitCode::SUCCESS

@@ -18,6 +18,7 @@ pub mod interference;
 mod mechanism;
 mod path;
 mod robot;
+pub mod spatial;
 pub mod stability;
 mod statics;
 

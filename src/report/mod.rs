@@ -25,6 +25,7 @@ mod results;
 mod ringdown;
 pub mod sketch;
 mod solve_json;
+mod spatial_json;
 mod summary;
 mod warnings;
 
@@ -44,6 +45,7 @@ pub use optimize::{
 pub use results::results_csv;
 pub use ringdown::ringdown_csv;
 pub use solve_json::{point_lines, query_json};
+pub use spatial_json::spatial_point_lines;
 pub use summary::{
     SimPathRow, SimPose, SimSummary, Summary, summary, summary_json, summary_markdown,
 };

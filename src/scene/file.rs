@@ -16,6 +16,9 @@ use serde::Deserialize;
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneFile {
+    /// 2 (the default); a spatial scene (3) is read by [`super::spatial`].
+    #[serde(default)]
+    pub dimension: Option<super::values::Two>,
     /// Free text shown in reports.
     #[serde(default)]
     pub name: Option<String>,

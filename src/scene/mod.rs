@@ -23,6 +23,7 @@ pub mod optimize;
 mod path;
 mod robot;
 pub mod settings;
+pub mod spatial;
 pub mod values;
 
 pub use file::{
@@ -31,6 +32,7 @@ pub use file::{
 };
 pub use optimize::{DesignField, FreeParameter, Optimize, design_field, design_value};
 pub use settings::{Compensate, Dynamic, Map, Simulation, Study};
+pub use spatial::{SpatialScene, SpatialSceneFile};
 pub use values::{DeltaTs, Grid, Region};
 
 pub use crate::model::ContactModel;
@@ -76,7 +78,7 @@ impl SceneError {
         }
     }
 
-    fn in_file(self, file: &str) -> Self {
+    pub(crate) fn in_file(self, file: &str) -> Self {
         Self {
             file: file.to_string(),
             ..self
@@ -97,7 +99,9 @@ impl Scene {
         Self::from_toml(&text, &file)
     }
 
-    /// Parses and validates scene text; `file` names it in errors.
+    /// Parses and validates scene text; `file` names it in errors. A spatial scene
+    /// (`dimension = 3`) is refused with an error naming `dimension`: read it with
+    /// [`AnyScene::from_toml`].
     pub fn from_toml(text: &str, file: &str) -> Result<Self, SceneError> {
         Self::from_file(&parse(text, file)?, file)
     }
@@ -143,6 +147,58 @@ impl Scene {
     }
 }
 
+/// A scene of either dimension.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AnyScene {
+    Planar(Box<Scene>),
+    Spatial(Box<SpatialScene>),
+}
+
+impl AnyScene {
+    /// Reads and validates a scene file of either dimension (its `dimension`, default 2).
+    pub fn load(path: impl AsRef<std::path::Path>) -> Result<Self, SceneError> {
+        let path = path.as_ref();
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+            file: file.clone(),
+            field: "(file)".into(),
+            problem: format!("cannot read: {e}"),
+        })?;
+        Self::from_toml(&text, &file)
+    }
+
+    /// Parses and validates scene text of either dimension; `file` names it in errors.
+    pub fn from_toml(text: &str, file: &str) -> Result<Self, SceneError> {
+        match dimension(text, file)? {
+            3 => Ok(Self::Spatial(Box::new(SpatialScene::from_toml(
+                text, file,
+            )?))),
+            _ => Ok(Self::Planar(Box::new(Scene::from_toml(text, file)?))),
+        }
+    }
+}
+
+/// The scene text's `dimension`: 2 (the default) or 3; the error names the field.
+pub fn dimension(text: &str, file: &str) -> Result<u8, SceneError> {
+    #[derive(serde::Deserialize)]
+    struct Peek {
+        #[serde(default)]
+        dimension: Option<toml::Value>,
+    }
+    let peek: Peek = deserialize(text, file)?;
+    let bad = |problem: String| SceneError {
+        file: file.to_string(),
+        field: "dimension".into(),
+        problem,
+    };
+    match peek.dimension {
+        None => Ok(2),
+        Some(toml::Value::Integer(2)) => Ok(2),
+        Some(toml::Value::Integer(3)) => Ok(3),
+        Some(v) => Err(bad(format!("must be 2 (planar) or 3 (spatial), got {v}"))),
+    }
+}
+
 /// Validates a parsed scene: the robot, the path, then the sections that depend on them.
 fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
     let robot = robot::robot(raw)?;
@@ -173,8 +229,26 @@ fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
     })
 }
 
-/// Parses scene text into the unvalidated [`SceneFile`], naming the field on failure.
+/// Parses scene text into the unvalidated [`SceneFile`], naming the field on failure. A
+/// spatial scene's text is refused with an error naming `dimension`.
 pub fn parse(text: &str, file: &str) -> Result<SceneFile, SceneError> {
+    if dimension(text, file)? == 3 {
+        return Err(SceneError {
+            file: file.to_string(),
+            field: "dimension".into(),
+            problem: "this is a spatial scene (dimension = 3); so far only `cableloop solve` \
+                      reads spatial scenes"
+                .into(),
+        });
+    }
+    deserialize(text, file)
+}
+
+/// Deserialises scene text into `T`, naming the field on failure.
+pub(crate) fn deserialize<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+) -> Result<T, SceneError> {
     let err = |field: String, problem: String| SceneError {
         file: file.to_string(),
         field,

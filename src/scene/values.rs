@@ -103,6 +103,22 @@ number!(
     non_negative
 );
 
+/// `dimension` of a planar scene: 2.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(try_from = "i64")]
+pub struct Two;
+
+impl TryFrom<i64> for Two {
+    type Error = Broken;
+    fn try_from(v: i64) -> Result<Self, Broken> {
+        if v == 2 {
+            Ok(Two)
+        } else {
+            Err(Broken(format!("a planar scene has dimension 2, got {v}")))
+        }
+    }
+}
+
 /// A count ≥ `MIN`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Deserialize)]
 #[serde(try_from = "usize")]

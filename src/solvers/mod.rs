@@ -19,6 +19,7 @@ mod halftan;
 pub mod modes;
 pub mod paper_system;
 pub mod poly_roots;
+pub mod spatial;
 
 pub use halftan::HalfTan;
 

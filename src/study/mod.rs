@@ -20,6 +20,7 @@ pub mod path;
 pub mod points;
 pub mod pose;
 pub mod sim_path;
+pub mod spatial;
 
 pub use compensate::{
     Compensation, CompensationRow, Method, Status, compensation_rows, run_compensation,

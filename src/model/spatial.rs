@@ -1,0 +1,374 @@
+//! The spatial robot (scenes with `dimension = 3`) and the statics of its MP over SO(3).
+//!
+//! Frames as in the plane: b is the fixed frame, p the MP's, ^bR_p its orientation (`rot_bp`)
+//! and P its reference point. Each cable leaves the frame at A_i (frame b). A plain cable, or a
+//! loop strand under the paper's `fixed` model, pulls at B_i (frame p). A strand on the drum
+//! (`wrap`) leaves the drum (centre ^p c, radius r, unit axis ^p k) at its tangent point T_i.
+//!
+//! **Drum strands in 3-D.** With C = P + R c, k = R ^p k and v = A − C, let v⊥ = v − (v·k) k be
+//! the exit seen in the drum's plane, d = |v⊥|, n = v⊥/d and s = √(d² − r²). The tangent point
+//! is T − C = (r/d)(r n + σ s k × n), σ = +1 for the loop's first strand, −1 for the second:
+//! the planar formula of [`super::anchor`] with E n = k × n. Then (A − T)·(T − C) = 0, so the
+//! line A T touches the drum's cylinder at T. When A lies in the drum's plane (every planar
+//! robot) this is exact and the strand's moment about the drum axis is −σ r. Out of that plane
+//! the strand is taken as wound in the plane and leaving it at T with a fleet angle β (its
+//! angle to the plane); its moment about the axis is then −σ r cos β, and the helix's pitch is
+//! neglected. Say so wherever a spatial drum model is reported.
+//!
+//! **Wrench.** The wrench of the tensions t on the MP, about P, in frame b:
+//! W(R, t) = Σ t_i [u_i; (X_i − P) × u_i] + [m g; (R h) × m g], X_i the pull point (B_i or T_i),
+//! u_i the unit vector from X_i towards A_i. An equilibrium is W = 0 with t_second − t_first = δt
+//! for each loop: 6 equations in the 3 parameters of R and the m − L free tensions, determined
+//! when m = 3 + L (the planar problem's m = 2 + L; a planar robot seen in 3-D has one equation
+//! per loop more than unknowns, and satisfies it by symmetry).
+//!
+//! **Potential.** Generalised coordinates q = (p, ω, φ_1 … φ_L): P's position (frame b), a
+//! rotation vector ω with R = exp([ω]×) R_0 (frame b, left increment at the equilibrium's
+//! orientation R_0) and each drum's rotation φ_j about its axis relative to the support. Each
+//! cable is a spring of stiffness k_i whose unstretched length the winch holds, its effective
+//! length ℓ_i: |A_i − B_i| (+ σ r φ_j for a `fixed` strand), or |A_i − T_i| − σ r Δγ_i + σ r φ_j
+//! on the drum (Δγ the angle about k from R(b_i − c) to T_i − C). V(q) = Σ ½ k_i (ℓ_i − L_i)² −
+//! m g·(p + R h) − Σ m_fr,j φ_j. Its gradient is the wrench of the planar model, −W, in the
+//! rotation block the moment; an equilibrium is **stable** when ∇²V is positive definite,
+//! computed here as the central-difference Jacobian of that gradient at fixed unstretched
+//! lengths ([`SpatialRobot::hessian`]) — checked against second differences of V in
+//! `tests/spatial.rs`.
+
+use super::ContactModel;
+use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Unit, Vector3, Vector6};
+
+/// One cable from exit A_i (frame b) to anchor B_i (frame p).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialCable {
+    pub name: String,
+    /// Exit point A_i, frame b [m].
+    pub a_b: Vector3<f64>,
+    /// Anchor point B_i, frame p [m].
+    pub b_p: Vector3<f64>,
+    /// Axial stiffness of the whole cable [N/m].
+    pub stiffness: f64,
+}
+
+/// A cable loop: two strands wound round one drum turning about `axis_p`.
+///
+/// Sign convention as in the plane ([`super::CableLoop`]): δt = t_second − t_first, and the
+/// loop's moment on the drum is r δt about +`axis_p` (right-handed).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialLoop {
+    pub name: String,
+    /// Indices into [`SpatialRobot::cables`]: `[first, second]`.
+    pub strands: [usize; 2],
+    /// Drum centre, frame p [m].
+    pub c_p: Vector3<f64>,
+    /// Drum radius [m].
+    pub radius: f64,
+    /// The drum's axis, frame p (unit).
+    pub axis_p: Unit<Vector3<f64>>,
+}
+
+/// The robot of a spatial scene, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialRobot {
+    pub name: String,
+    /// Total mass m of the MP [kg].
+    pub mass: f64,
+    /// Centre of mass H, frame p [m].
+    pub h_p: Vector3<f64>,
+    /// Gravity acceleration g, frame b [m/s²].
+    pub g_b: Vector3<f64>,
+    pub cables: Vec<SpatialCable>,
+    pub loops: Vec<SpatialLoop>,
+}
+
+/// One cable's line of action at a pose; every vector in frame b.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpatialLine {
+    /// Where the force acts: B_i, or the tangent point T_i [m].
+    pub at_b: Vector3<f64>,
+    /// Unit vector from `at_b` towards A_i.
+    pub u_b: Vector3<f64>,
+    /// |A_i − `at_b`| [m].
+    pub free_length: f64,
+    /// Moment about P of a unit tension: (X_i − P) × u_i [m].
+    pub moment_b: Vector3<f64>,
+    /// Δγ of the wrapped arc for a drum strand (0 for a point anchor) [rad].
+    pub arc: f64,
+}
+
+impl SpatialRobot {
+    /// `(loop index, 0 for the first strand / 1 for the second)` when cable `i` is a strand.
+    pub fn loop_of(&self, i: usize) -> Option<(usize, usize)> {
+        self.loops
+            .iter()
+            .enumerate()
+            .find_map(|(j, l)| l.strands.iter().position(|&s| s == i).map(|side| (j, side)))
+    }
+
+    /// Weight of the MP, frame b [N].
+    pub fn weight_b(&self) -> Vector3<f64> {
+        self.g_b * self.mass
+    }
+
+    /// The cables whose tension is an unknown of the statics, in scene order: every cable but
+    /// the loops' second strands (t_second = t_first + δt).
+    pub fn unknown_cables(&self) -> Vec<usize> {
+        (0..self.cables.len())
+            .filter(|&i| self.loop_of(i).is_none_or(|(_, side)| side == 0))
+            .collect()
+    }
+
+    /// Cable `i`'s line of action with P at `p_b` and orientation `rot_bp` under `contact`;
+    /// `None` where it has none (a point anchor on its exit, a drum strand whose exit is within
+    /// the drum radius of the drum's axis).
+    pub fn line(
+        &self,
+        contact: ContactModel,
+        i: usize,
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+    ) -> Option<SpatialLine> {
+        let cable = &self.cables[i];
+        let drum = match contact {
+            ContactModel::Wrap => self.loop_of(i),
+            ContactModel::Fixed => None,
+        };
+        let Some((j, side)) = drum else {
+            let rho_b = rot_bp * cable.b_p;
+            let at_b = p_b + rho_b;
+            let d = cable.a_b - at_b;
+            let l = d.norm();
+            return (l > 0.0).then(|| {
+                let u_b = d / l;
+                SpatialLine {
+                    at_b,
+                    u_b,
+                    free_length: l,
+                    moment_b: rho_b.cross(&u_b),
+                    arc: 0.0,
+                }
+            });
+        };
+        let lp = &self.loops[j];
+        let sigma = if side == 0 { 1.0 } else { -1.0 };
+        let r = lp.radius;
+        let k_b = rot_bp * lp.axis_p.into_inner();
+        let c_b = p_b + rot_bp * lp.c_p;
+        let v = cable.a_b - c_b;
+        let v_perp = v - k_b * v.dot(&k_b);
+        let d2 = v_perp.norm_squared();
+        let s2 = d2 - r * r;
+        if s2.is_nan() || s2 <= 0.0 {
+            return None;
+        }
+        let (d, s) = (d2.sqrt(), s2.sqrt());
+        let n = v_perp / d;
+        let t_rel = (n * r + k_b.cross(&n) * (sigma * s)) * (r / d);
+        let at_b = c_b + t_rel;
+        let free = cable.a_b - at_b;
+        let l = free.norm();
+        let u_b = free / l;
+        // Δγ: from the anchor's direction R (b − c), seen in the drum's plane, to T − C.
+        let e = rot_bp * (cable.b_p - lp.c_p);
+        let e = e - k_b * e.dot(&k_b);
+        let arc = k_b.cross(&e).dot(&t_rel).atan2(e.dot(&t_rel));
+        Some(SpatialLine {
+            at_b,
+            u_b,
+            free_length: l,
+            moment_b: (at_b - p_b).cross(&u_b),
+            arc,
+        })
+    }
+
+    /// Every cable's line of action, or `None` if one has none.
+    pub fn lines(
+        &self,
+        contact: ContactModel,
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+    ) -> Option<Vec<SpatialLine>> {
+        (0..self.cables.len())
+            .map(|i| self.line(contact, i, p_b, rot_bp))
+            .collect()
+    }
+
+    /// The external wrench of gravity about P, frame b: [m g; (R h) × m g] [N, N·m].
+    pub fn gravity_wrench(&self, rot_bp: &Rotation3<f64>) -> Vector6<f64> {
+        let w = self.weight_b();
+        let m = (rot_bp * self.h_p).cross(&w);
+        Vector6::new(w.x, w.y, w.z, m.x, m.y, m.z)
+    }
+
+    /// W(R, t): the wrench of `tensions` and gravity on the MP about P, frame b (see the module
+    /// doc); zero at an equilibrium.
+    pub fn wrench(lines: &[SpatialLine], tensions: &[f64], gravity: &Vector6<f64>) -> Vector6<f64> {
+        let mut w = *gravity;
+        for (l, t) in lines.iter().zip(tensions) {
+            w += column(l) * *t;
+        }
+        w
+    }
+
+    /// The effective length ℓ_i of each cable at generalised coordinates `q` (see the module
+    /// doc) about the orientation `rot0`; `None` where a line is undefined.
+    fn effective_lengths(
+        &self,
+        contact: ContactModel,
+        q: &DVector<f64>,
+        rot0: &Rotation3<f64>,
+    ) -> Option<(Vec<SpatialLine>, Vec<f64>)> {
+        let (p_b, rot) = pose_of(q, rot0);
+        let lines = self.lines(contact, &p_b, &rot)?;
+        let lengths = lines
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let (arc, drum) = match self.loop_of(i) {
+                    Some((j, side)) => {
+                        let sr = if side == 0 { 1.0 } else { -1.0 } * self.loops[j].radius;
+                        (-sr * l.arc, sr * q[6 + j])
+                    }
+                    None => (0.0, 0.0),
+                };
+                l.free_length + arc + drum
+            })
+            .collect();
+        Some((lines, lengths))
+    }
+
+    /// The potential V(q) of the module doc for unstretched lengths `rest` and load moments
+    /// `m_fr` [J]; `None` where a line is undefined. For the tests of [`Self::hessian`].
+    pub fn potential(
+        &self,
+        contact: ContactModel,
+        q: &DVector<f64>,
+        rot0: &Rotation3<f64>,
+        rest: &[f64],
+        m_fr: &[f64],
+    ) -> Option<f64> {
+        let (p_b, rot) = pose_of(q, rot0);
+        let (_, lengths) = self.effective_lengths(contact, q, rot0)?;
+        let mut v = -self.weight_b().dot(&(p_b + rot * self.h_p));
+        for ((c, l), r) in self.cables.iter().zip(&lengths).zip(rest) {
+            v += 0.5 * c.stiffness * (l - r).powi(2);
+        }
+        for (j, m) in m_fr.iter().enumerate() {
+            v -= m * q[6 + j];
+        }
+        Some(v)
+    }
+
+    /// ∇V at `q` (the generalised forces, sign reversed): the force and moment blocks are −W
+    /// with tensions t_i = k_i (ℓ_i − L_i), the drum block Σ σ r t − m_fr.
+    fn gradient(
+        &self,
+        contact: ContactModel,
+        q: &DVector<f64>,
+        rot0: &Rotation3<f64>,
+        rest: &[f64],
+        m_fr: &[f64],
+    ) -> Option<DVector<f64>> {
+        let (_, rot) = pose_of(q, rot0);
+        let (lines, lengths) = self.effective_lengths(contact, q, rot0)?;
+        let tensions: Vec<f64> = self
+            .cables
+            .iter()
+            .zip(&lengths)
+            .zip(rest)
+            .map(|((c, l), r)| c.stiffness * (l - r))
+            .collect();
+        let w = Self::wrench(&lines, &tensions, &self.gravity_wrench(&rot));
+        let mut g = DVector::zeros(6 + self.loops.len());
+        for k in 0..6 {
+            g[k] = -w[k];
+        }
+        for (j, lp) in self.loops.iter().enumerate() {
+            let [a, b] = lp.strands;
+            g[6 + j] = lp.radius * (tensions[a] - tensions[b]) - m_fr[j];
+        }
+        Some(g)
+    }
+
+    /// ∇²V at the equilibrium (`p_b`, `rot_bp`, φ = 0) carrying `tensions`, under `contact`:
+    /// the central-difference Jacobian of [`Self::gradient`] at the unstretched lengths that
+    /// give those tensions, symmetrised. Rows and columns: p (3, m), ω (3, rad), φ (one per
+    /// loop, rad). `None` where a line is undefined near the pose.
+    pub fn hessian(
+        &self,
+        contact: ContactModel,
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+        tensions: &[f64],
+    ) -> Option<DMatrix<f64>> {
+        let n = 6 + self.loops.len();
+        let mut q0 = DVector::zeros(n);
+        q0.fixed_rows_mut::<3>(0).copy_from(p_b);
+        let (_, lengths) = self.effective_lengths(contact, &q0, rot_bp)?;
+        let rest: Vec<f64> = self
+            .cables
+            .iter()
+            .zip(&lengths)
+            .zip(tensions)
+            .map(|((c, l), t)| l - t / c.stiffness)
+            .collect();
+        let m_fr: Vec<f64> = self
+            .loops
+            .iter()
+            .map(|lp| lp.radius * (tensions[lp.strands[0]] - tensions[lp.strands[1]]))
+            .collect();
+        let h = 1e-6;
+        let mut hess = DMatrix::zeros(n, n);
+        for k in 0..n {
+            let mut plus = q0.clone();
+            plus[k] += h;
+            let mut minus = q0.clone();
+            minus[k] -= h;
+            let gp = self.gradient(contact, &plus, rot_bp, &rest, &m_fr)?;
+            let gm = self.gradient(contact, &minus, rot_bp, &rest, &m_fr)?;
+            hess.set_column(k, &((gp - gm) / (2.0 * h)));
+        }
+        Some((&hess + hess.transpose()) * 0.5)
+    }
+
+    /// The smallest eigenvalue of [`Self::hessian`] and whether the equilibrium is stable (the
+    /// smallest above 1e-9 times the largest in magnitude, the planar rule).
+    pub fn classify(
+        &self,
+        contact: ContactModel,
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+        tensions: &[f64],
+    ) -> Option<(f64, bool)> {
+        let h = self.hessian(contact, p_b, rot_bp, tensions)?;
+        let eig = h.symmetric_eigenvalues();
+        let min = eig.min();
+        let scale = eig.iter().fold(0.0_f64, |m, e| m.max(e.abs()));
+        Some((min, min > 1e-9 * scale))
+    }
+}
+
+/// The wrench of a unit tension along `line`: [u; (X − P) × u].
+#[inline]
+pub fn column(line: &SpatialLine) -> Vector6<f64> {
+    let (u, m) = (line.u_b, line.moment_b);
+    Vector6::new(u.x, u.y, u.z, m.x, m.y, m.z)
+}
+
+/// exp([ω]×): the rotation by |ω| about ω (frame b).
+#[inline]
+pub fn exp_so3(omega: &Vector3<f64>) -> Rotation3<f64> {
+    Rotation3::new(*omega)
+}
+
+/// P and ^bR_p of generalised coordinates `q` about `rot0`: R = exp([ω]×) R_0.
+fn pose_of(q: &DVector<f64>, rot0: &Rotation3<f64>) -> (Vector3<f64>, Rotation3<f64>) {
+    let p = Vector3::new(q[0], q[1], q[2]);
+    let omega = Vector3::new(q[3], q[4], q[5]);
+    (p, exp_so3(&omega) * rot0)
+}
+
+/// [v]×, the matrix of v × ·.
+#[inline]
+pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    v.cross_matrix()
+}

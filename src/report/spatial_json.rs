@@ -1,0 +1,148 @@
+//! The JSON lines of `cableloop solve` on a spatial scene: one object per queried P and δt.
+//!
+//! ```text
+//! {"p":[x,y,z],"delta_t":d,
+//!  "statics":{…},        the scene's cables with the paper's fixed anchor points
+//!  "statics_wrap":{…}}   the drum model (only when the robot has loops)
+//! ```
+//!
+//! Each statics object gives the physical equilibrium's `rpy_deg` (roll, pitch, yaw: rotations
+//! about the fixed x, y and z axes applied in that order), `quaternion` ([w, x, y, z]),
+//! `angle_deg` (the rotation's angle), `tensions`, `taut`, `stable` and `slack` (the slack
+//! cables of the equilibrium nearest the reference when none is physical), its `parasitic`
+//! inclination from the natural pose (`angle_deg` and `rotation_vector_deg`, its components
+//! about the frame's axes), then every equilibrium with the same fields.
+
+use crate::model::ContactModel;
+use crate::model::spatial::SpatialRobot;
+use crate::solvers::spatial::{self, SpatialEquilibrium};
+use crate::study::spatial::SpatialAnswer;
+use serde::Serialize;
+
+#[derive(Serialize)]
+struct EquilibriumJson {
+    rpy_deg: [f64; 3],
+    quaternion: [f64; 4],
+    angle_deg: f64,
+    tensions: Vec<f64>,
+    lengths: Vec<f64>,
+    residual: f64,
+    taut: bool,
+    stable: bool,
+    slack: Vec<String>,
+    hessian_min_eig: Option<f64>,
+}
+
+impl EquilibriumJson {
+    fn new(robot: &SpatialRobot, e: &SpatialEquilibrium) -> Self {
+        let q = e.quaternion();
+        // One sign of the quaternion: w ≥ 0.
+        let s = if q.w < 0.0 { -1.0 } else { 1.0 };
+        Self {
+            rpy_deg: spatial::rpy(&e.rot_bp).map(f64::to_degrees),
+            quaternion: [s * q.w, s * q.i, s * q.j, s * q.k],
+            angle_deg: spatial::rotation_angle(&e.rot_bp).to_degrees(),
+            tensions: e.tensions.clone(),
+            lengths: e.lengths.clone(),
+            residual: e.residual,
+            taut: e.taut,
+            stable: e.stable,
+            slack: e.slack(robot),
+            hessian_min_eig: e.hessian_min_eig.is_finite().then_some(e.hessian_min_eig),
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct ParasiticJson {
+    angle_deg: f64,
+    rotation_vector_deg: [f64; 3],
+}
+
+#[derive(Serialize)]
+struct StaticsJson<'a> {
+    /// `fixed` or `wrap`.
+    contact: &'static str,
+    #[serde(flatten)]
+    physical: Option<EquilibriumJson>,
+    /// Slack cables when no equilibrium is physical (of the taut-or-not one nearest the
+    /// reference orientation).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    no_physical_slack: Option<Vec<String>>,
+    parasitic: Option<ParasiticJson>,
+    equilibria: Vec<EquilibriumJson>,
+    cables: Vec<&'a str>,
+}
+
+fn statics_json<'a>(robot: &'a SpatialRobot, a: &SpatialAnswer) -> StaticsJson<'a> {
+    let parasitic = a.parasitic().map(|r| {
+        let v = r.scaled_axis();
+        let angle = spatial::rotation_angle(&r);
+        ParasiticJson {
+            angle_deg: angle.to_degrees(),
+            rotation_vector_deg: [v.x, v.y, v.z].map(f64::to_degrees),
+        }
+    });
+    let no_physical_slack = a.physical().is_none().then(|| {
+        let reference = a.natural.unwrap_or_else(nalgebra::Rotation3::identity);
+        a.equilibria
+            .iter()
+            .min_by(|x, y| {
+                spatial::angle_between(&x.rot_bp, &reference)
+                    .total_cmp(&spatial::angle_between(&y.rot_bp, &reference))
+            })
+            .map(|e| e.slack(robot))
+            .unwrap_or_default()
+    });
+    StaticsJson {
+        contact: match a.contact {
+            ContactModel::Fixed => "fixed",
+            ContactModel::Wrap => "wrap",
+        },
+        physical: a.physical().map(|e| EquilibriumJson::new(robot, e)),
+        no_physical_slack,
+        parasitic,
+        equilibria: a
+            .equilibria
+            .iter()
+            .map(|e| EquilibriumJson::new(robot, e))
+            .collect(),
+        cables: robot.cables.iter().map(|c| c.name.as_str()).collect(),
+    }
+}
+
+#[derive(Serialize)]
+struct QueryJson<'a> {
+    p: [f64; 3],
+    delta_t: f64,
+    statics: StaticsJson<'a>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    statics_wrap: Option<StaticsJson<'a>>,
+}
+
+/// One JSON line per δt at one P, and whether its fixed-anchor statics has a physical
+/// equilibrium: `fixed[k]` and `wrap[k]` (empty for a robot without loops) are the answers
+/// for the k-th δt.
+pub fn spatial_point_lines(
+    robot: &SpatialRobot,
+    p_b: &nalgebra::Vector3<f64>,
+    fixed: &[SpatialAnswer],
+    wrap: &[SpatialAnswer],
+) -> Result<Vec<(String, bool)>, super::ReportError> {
+    fixed
+        .iter()
+        .enumerate()
+        .map(|(k, a)| {
+            let q = QueryJson {
+                p: [p_b.x, p_b.y, p_b.z],
+                delta_t: a.delta_t,
+                statics: statics_json(robot, a),
+                statics_wrap: wrap.get(k).map(|w| statics_json(robot, w)),
+            };
+            let mut text = serde_json::to_string(&q)
+                .map_err(|e| super::ReportError::new("stdout", e.to_string()))?;
+            text.push('\n');
+            Ok((text, a.physical.is_some()))
+        })
+        .collect()
+}

@@ -1,0 +1,245 @@
+//! Spatial scenes (`dimension = 3`): the file as written and its rules.
+//!
+//! The same sections as a planar scene with 3-vectors: `[platform]` (mass, `com` ^p h, gravity
+//! in frame b), `[[cables]]` (`exit` ^b a_i, `anchor` ^p b_i, `stiffness`), `[[loops]]` (the
+//! planar fields plus `drum_axis`, frame p), `[path]` (via points in frame b), `[study]` and
+//! `[simulation]` (its `contact` is the statics' contact model). Each value is checked while it
+//! is read ([`Finite`], [`Positive`]); the rules that span fields (names, strands on their
+//! drum's rim, the count of unknowns) are checked by [`SpatialScene::from_file`], each naming
+//! its field.
+
+use super::values::{Finite, Positive};
+use super::{SceneError, Simulation, Study};
+use crate::model::spatial::{SpatialCable, SpatialLoop, SpatialRobot};
+use nalgebra::{Unit, Vector3};
+use serde::Deserialize;
+
+/// A point or vector of a spatial scene, each coordinate finite.
+pub type Point3 = [Finite; 3];
+
+fn vector(v: &Point3) -> Vector3<f64> {
+    Vector3::new(v[0].get(), v[1].get(), v[2].get())
+}
+
+/// `dimension`: 3 here.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(try_from = "i64")]
+pub struct Three;
+
+impl TryFrom<i64> for Three {
+    type Error = super::values::Broken;
+    fn try_from(v: i64) -> Result<Self, Self::Error> {
+        if v == 3 {
+            Ok(Three)
+        } else {
+            Err(super::values::Broken(format!(
+                "a spatial scene has dimension 3, got {v}"
+            )))
+        }
+    }
+}
+
+/// A spatial scene file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialSceneFile {
+    pub dimension: Three,
+    #[serde(default)]
+    pub name: Option<String>,
+    pub platform: SpatialPlatformFile,
+    pub cables: Vec<SpatialCableFile>,
+    #[serde(default)]
+    pub loops: Vec<SpatialLoopFile>,
+    pub path: SpatialPathFile,
+    #[serde(default)]
+    pub study: Study,
+    #[serde(default)]
+    pub simulation: Simulation,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialPlatformFile {
+    /// m [kg].
+    pub mass: Positive,
+    /// ^p h [m], frame p.
+    pub com: Point3,
+    /// g [m/s²], frame b.
+    pub gravity: Point3,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialCableFile {
+    pub name: String,
+    /// ^b a_i [m].
+    pub exit: Point3,
+    /// ^p b_i [m].
+    pub anchor: Point3,
+    /// [N/m]; default 1e5.
+    #[serde(default = "default_stiffness")]
+    pub stiffness: Positive,
+}
+
+fn default_stiffness() -> Positive {
+    Positive::new(1e5).expect("1e5 > 0")
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialLoopFile {
+    #[serde(default)]
+    pub name: Option<String>,
+    /// `[first, second]` by cable name; δt = t_second − t_first.
+    pub strands: [String; 2],
+    /// Drum centre ^p c [m].
+    pub drum_centre: Point3,
+    /// r [m].
+    pub drum_radius: Positive,
+    /// The drum's axis, frame p (any length > 0); r δt turns the drum about it.
+    pub drum_axis: Point3,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialPathFile {
+    /// Via points of P, frame b [m].
+    pub via: Vec<Point3>,
+    #[serde(default)]
+    pub via_names: Option<Vec<String>>,
+}
+
+/// A validated spatial scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialScene {
+    pub robot: SpatialRobot,
+    /// Via points of P, frame b [m], and their names.
+    pub via_b: Vec<Vector3<f64>>,
+    pub via_names: Vec<String>,
+    pub study: Study,
+    pub simulation: Simulation,
+}
+
+/// Tolerance of "the anchor lies on the drum's rim" [m].
+const RIM_TOL: f64 = 1e-9;
+
+impl SpatialScene {
+    /// Reads and validates a spatial scene's text; `file` names it in errors.
+    pub fn from_toml(text: &str, file: &str) -> Result<Self, SceneError> {
+        let raw: SpatialSceneFile = super::deserialize(text, file)?;
+        Self::from_file(&raw).map_err(|e| e.in_file(file))
+    }
+
+    /// The rules that span fields.
+    pub fn from_file(raw: &SpatialSceneFile) -> Result<Self, SceneError> {
+        let fail = |field: String, problem: String| Err(SceneError::at(field, problem));
+        let g_b = vector(&raw.platform.gravity);
+        if g_b.norm() == 0.0 {
+            return fail("platform.gravity".into(), "must not be zero".into());
+        }
+        if raw.cables.is_empty() {
+            return fail("cables".into(), "at least one cable is needed".into());
+        }
+        let mut cables: Vec<SpatialCable> = Vec::new();
+        for (i, c) in raw.cables.iter().enumerate() {
+            if c.name.trim().is_empty() {
+                return fail(format!("cables[{i}].name"), "must not be empty".into());
+            }
+            if let Some(j) = cables.iter().position(|o| o.name == c.name) {
+                return fail(
+                    format!("cables[{i}].name"),
+                    format!("`{}` is already the name of cables[{j}]", c.name),
+                );
+            }
+            cables.push(SpatialCable {
+                name: c.name.clone(),
+                a_b: vector(&c.exit),
+                b_p: vector(&c.anchor),
+                stiffness: c.stiffness.get(),
+            });
+        }
+        let mut loops: Vec<SpatialLoop> = Vec::new();
+        for (j, l) in raw.loops.iter().enumerate() {
+            let mut strands = [0usize; 2];
+            for (side, s) in l.strands.iter().enumerate() {
+                let field = format!("loops[{j}].strands[{side}]");
+                let Some(i) = cables.iter().position(|c| &c.name == s) else {
+                    return fail(field, format!("no cable is named `{s}`"));
+                };
+                if loops.iter().any(|o| o.strands.contains(&i)) || (side == 1 && strands[0] == i) {
+                    return fail(field, format!("cable `{s}` is already a strand"));
+                }
+                strands[side] = i;
+            }
+            let axis = vector(&l.drum_axis);
+            let Some(axis_p) = Unit::try_new(axis, 1e-12) else {
+                return fail(format!("loops[{j}].drum_axis"), "must not be zero".into());
+            };
+            let c_p = vector(&l.drum_centre);
+            let radius = l.drum_radius.get();
+            for &i in &strands {
+                let e = cables[i].b_p - c_p;
+                let off_plane = e.dot(&axis_p);
+                if (e.norm() - radius).abs() > RIM_TOL || off_plane.abs() > RIM_TOL {
+                    return fail(
+                        format!("cables[{i}].anchor"),
+                        format!(
+                            "a strand's anchor must lie on its drum's rim (distance {radius} \
+                             from loops[{j}].drum_centre, in the plane normal to drum_axis); it \
+                             is {:.6} m from the centre and {off_plane:.6} m off that plane",
+                            e.norm()
+                        ),
+                    );
+                }
+            }
+            loops.push(SpatialLoop {
+                name: l.name.clone().unwrap_or_else(|| format!("loop{}", j + 1)),
+                strands,
+                c_p,
+                radius,
+                axis_p,
+            });
+        }
+        let unknowns = cables.len() - loops.len();
+        if unknowns > 3 {
+            return fail(
+                "cables".into(),
+                format!(
+                    "{} cables and {} loop(s) leave {unknowns} unknown tensions; the spatial \
+                     statics at a given P has 6 equations and 3 orientation unknowns, so at \
+                     most 3 (cables = 3 + loops)",
+                    cables.len(),
+                    loops.len()
+                ),
+            );
+        }
+        if raw.path.via.is_empty() {
+            return fail("path.via".into(), "needs at least 1 via point".into());
+        }
+        let via_b: Vec<Vector3<f64>> = raw.path.via.iter().map(vector).collect();
+        let via_names = match &raw.path.via_names {
+            Some(n) if n.len() != via_b.len() => {
+                return fail(
+                    "path.via_names".into(),
+                    format!("has {} names for {} via points", n.len(), via_b.len()),
+                );
+            }
+            Some(n) => n.clone(),
+            None => (1..=via_b.len()).map(|k| format!("V{k}")).collect(),
+        };
+        Ok(Self {
+            robot: SpatialRobot {
+                name: raw.name.clone().unwrap_or_default(),
+                mass: raw.platform.mass.get(),
+                h_p: vector(&raw.platform.com),
+                g_b,
+                cables,
+                loops,
+            },
+            via_b,
+            via_names,
+            study: raw.study.clone(),
+            simulation: raw.simulation,
+        })
+    }
+}

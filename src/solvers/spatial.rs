@@ -1,0 +1,329 @@
+//! The spatial statics: every equilibrium of the MP over SO(3) at a given P and δt.
+//!
+//! **Unknowns and equations** ([`crate::model::spatial`]): the orientation R (3 parameters) and
+//! the free tensions τ (every cable but the loops' second strands, whose tension is
+//! t_first + δt); W(R, t) = 0 gives 6 equations, affine in τ at a fixed R.
+//!
+//! **Global search.** No elimination method is known to us for this problem with drums, so the
+//! search is a covering: [`SEEDS`] orientations spread evenly over SO(3) (a super-Fibonacci
+//! spiral of unit quaternions, Alexa 2022, `w ≥ 0` so that each rotation appears once). From
+//! each, the tensions start at the least-squares solution of W(R_seed, τ) = 0 (linear in τ),
+//! then a Gauss–Newton iteration on (ω, τ) — R = exp([ω]×) R, Jacobian analytic in τ and by
+//! forward differences in ω, a least-squares step by SVD (the 6 × (3 + m − L) system is square
+//! when m = 3 + L and consistent but over-determined for a planar robot), halved while it does
+//! not reduce |W| — runs to machine precision. Converged orientations closer than
+//! [`SAME_ROTATION`] are one equilibrium. A seed whose iterate comes within
+//! [`CAPTURED`] of an equilibrium already found stops early: it would only find it again.
+//!
+//! **Completeness** is what a covering cannot prove; `tests/spatial.rs` compares the
+//! equilibria found with [`SEEDS`] seeds with those of a covering 16 times denser on random
+//! designs, and the planar robot seen in 3-D with Approach 1's bracketing (every root).
+//!
+//! Approach 2 (the ICR) has no spatial counterpart in the paper: it stays planar.
+
+use crate::model::ContactModel;
+use crate::model::spatial::{SpatialRobot, column, exp_so3};
+use nalgebra::{DMatrix, DVector, Rotation3, UnitQuaternion, Vector3, Vector6};
+
+/// Seed orientations of the covering of SO(3).
+pub const SEEDS: usize = 64;
+
+/// Two equilibria whose orientations differ by less than this angle are one [rad].
+pub const SAME_ROTATION: f64 = 1e-7;
+
+/// A seed whose iterate is this close to a found equilibrium (angle, after two steps) stops.
+pub const CAPTURED: f64 = 1e-4;
+
+/// One equilibrium of the spatial MP.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialEquilibrium {
+    /// ^bR_p.
+    pub rot_bp: Rotation3<f64>,
+    /// Cable tensions in scene order [N].
+    pub tensions: Vec<f64>,
+    /// Straight lengths |A_i − X_i| in scene order [m].
+    pub lengths: Vec<f64>,
+    /// |W| at the solution [N, N·m].
+    pub residual: f64,
+    /// Every tension positive.
+    pub taut: bool,
+    /// ∇²V positive definite ([`SpatialRobot::classify`]).
+    pub stable: bool,
+    /// Smallest eigenvalue of ∇²V.
+    pub hessian_min_eig: f64,
+}
+
+impl SpatialEquilibrium {
+    /// Taut and stable.
+    pub fn physical(&self) -> bool {
+        self.taut && self.stable
+    }
+
+    /// Names of the cables whose tension is not positive.
+    pub fn slack(&self, robot: &SpatialRobot) -> Vec<String> {
+        self.tensions
+            .iter()
+            .zip(&robot.cables)
+            .filter(|(t, _)| **t <= 0.0)
+            .map(|(_, c)| c.name.clone())
+            .collect()
+    }
+
+    /// The orientation as a unit quaternion.
+    pub fn quaternion(&self) -> UnitQuaternion<f64> {
+        UnitQuaternion::from_rotation_matrix(&self.rot_bp)
+    }
+}
+
+/// The super-Fibonacci spiral of `n` unit quaternions (Alexa, CVPR 2022), each turned into the
+/// hemisphere w ≥ 0.
+pub fn covering(n: usize) -> Vec<UnitQuaternion<f64>> {
+    let phi = std::f64::consts::SQRT_2;
+    let psi = 1.533_751_168_755_204_3;
+    (0..n)
+        .map(|i| {
+            let s = i as f64 + 0.5;
+            let r = (s / n as f64).sqrt();
+            let big_r = (1.0 - s / n as f64).sqrt();
+            let alpha = 2.0 * std::f64::consts::PI * s / phi;
+            let beta = 2.0 * std::f64::consts::PI * s / psi;
+            let q = nalgebra::Quaternion::new(
+                big_r * beta.cos(),
+                r * alpha.sin(),
+                r * alpha.cos(),
+                big_r * beta.sin(),
+            );
+            let q = if q.w < 0.0 { -q } else { q };
+            UnitQuaternion::from_quaternion(q)
+        })
+        .collect()
+}
+
+/// The statics' unknown tensions and the full tension vector.
+struct Unknowns {
+    free: Vec<usize>,
+    /// For each cable: `(index into free, δt added)`.
+    of_cable: Vec<(usize, f64)>,
+}
+
+impl Unknowns {
+    fn new(robot: &SpatialRobot, delta_t: f64) -> Self {
+        let free = robot.unknown_cables();
+        let of_cable = (0..robot.cables.len())
+            .map(|i| match robot.loop_of(i) {
+                Some((j, 1)) => {
+                    let first = robot.loops[j].strands[0];
+                    (free.iter().position(|&f| f == first).unwrap_or(0), delta_t)
+                }
+                _ => (free.iter().position(|&f| f == i).unwrap_or(0), 0.0),
+            })
+            .collect();
+        Self { free, of_cable }
+    }
+
+    fn tensions(&self, tau: &[f64]) -> Vec<f64> {
+        self.of_cable.iter().map(|&(k, d)| tau[k] + d).collect()
+    }
+}
+
+/// W and its Jacobian in τ at orientation `rot`: `None` where a line is undefined.
+fn linear_part(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    unknowns: &Unknowns,
+    p_b: &Vector3<f64>,
+    rot: &Rotation3<f64>,
+) -> Option<(DMatrix<f64>, Vector6<f64>)> {
+    let lines = robot.lines(contact, p_b, rot)?;
+    let mut a = DMatrix::zeros(6, unknowns.free.len());
+    let mut b = robot.gravity_wrench(rot);
+    for (i, line) in lines.iter().enumerate() {
+        let (k, d) = unknowns.of_cable[i];
+        let col = column(line);
+        for r in 0..6 {
+            a[(r, k)] += col[r];
+        }
+        b += col * d;
+    }
+    Some((a, b))
+}
+
+fn residual(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    unknowns: &Unknowns,
+    p_b: &Vector3<f64>,
+    rot: &Rotation3<f64>,
+    tau: &DVector<f64>,
+) -> Option<Vector6<f64>> {
+    let (a, b) = linear_part(robot, contact, unknowns, p_b, rot)?;
+    Some(Vector6::from_iterator(
+        (&a * tau).iter().zip(b.iter()).map(|(x, y)| x + y),
+    ))
+}
+
+/// Gauss–Newton from `(rot, tau)`: the converged pose and tensions, or `None` (no convergence,
+/// an undefined line, or captured by one of `found`).
+fn polish(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    unknowns: &Unknowns,
+    p_b: &Vector3<f64>,
+    mut rot: Rotation3<f64>,
+    mut tau: DVector<f64>,
+    found: &[SpatialEquilibrium],
+) -> Option<(Rotation3<f64>, DVector<f64>, f64)> {
+    let nf = unknowns.free.len();
+    let scale = robot.weight_b().norm().max(f64::MIN_POSITIVE);
+    let mut f = residual(robot, contact, unknowns, p_b, &rot, &tau)?;
+    let mut small_steps = 0;
+    for iter in 0..60 {
+        let (a, _) = linear_part(robot, contact, unknowns, p_b, &rot)?;
+        let mut jac = DMatrix::zeros(6, 3 + nf);
+        let h = 1e-7;
+        for k in 0..3 {
+            let mut w = Vector3::zeros();
+            w[k] = h;
+            let fk = residual(robot, contact, unknowns, p_b, &(exp_so3(&w) * rot), &tau)?;
+            jac.set_column(k, &((fk - f) / h));
+        }
+        jac.view_mut((0, 3), (6, nf)).copy_from(&a);
+        let rhs = DVector::from_iterator(6, f.iter().map(|x| -x));
+        let step = jac.svd(true, true).solve(&rhs, 1e-14).ok()?;
+        // Halve the step while it does not reduce |W|.
+        let mut lambda = 1.0;
+        let mut accepted = None;
+        for _ in 0..12 {
+            let omega = Vector3::new(step[0], step[1], step[2]) * lambda;
+            let r2 = exp_so3(&omega) * rot;
+            let t2 = &tau + step.rows(3, nf) * lambda;
+            if let Some(f2) = residual(robot, contact, unknowns, p_b, &r2, &t2)
+                && f2.norm() < f.norm()
+            {
+                accepted = Some((r2, t2, f2, omega.norm()));
+                break;
+            }
+            lambda *= 0.5;
+        }
+        let Some((r2, t2, f2, moved)) = accepted else {
+            // No step reduces |W|: converged if it is at rounding level.
+            return (f.norm() <= 1e-9 * scale).then_some((rot, tau, f.norm()));
+        };
+        rot = r2;
+        tau = t2;
+        f = f2;
+        if moved < 1e-15 || f.norm() <= 1e-14 * scale {
+            small_steps += 1;
+            if small_steps >= 2 {
+                break;
+            }
+        }
+        if iter >= 2
+            && found
+                .iter()
+                .any(|e| angle_between(&e.rot_bp, &rot) < CAPTURED)
+        {
+            return None;
+        }
+    }
+    (f.norm() <= 1e-9 * scale).then_some((rot, tau, f.norm()))
+}
+
+/// The angle of the rotation R_a R_bᵀ [rad], in [0, π].
+pub fn angle_between(a: &Rotation3<f64>, b: &Rotation3<f64>) -> f64 {
+    rotation_angle(&(a * b.inverse()))
+}
+
+/// The angle of `r` in [0, π] [rad], as atan2(sin, cos): sin from the skew part (|vee(R − Rᵀ)|/2)
+/// and cos from the trace, accurate at every angle (acos of the trace alone loses half the
+/// digits near 0 and returns NaN when rounding puts the trace above 3).
+pub fn rotation_angle(r: &Rotation3<f64>) -> f64 {
+    let m = r.matrix();
+    let sin = 0.5
+        * Vector3::new(
+            m[(2, 1)] - m[(1, 2)],
+            m[(0, 2)] - m[(2, 0)],
+            m[(1, 0)] - m[(0, 1)],
+        )
+        .norm();
+    let cos = 0.5 * (m.trace() - 1.0);
+    sin.atan2(cos)
+}
+
+/// Every equilibrium at P = `p_b` with loop tension difference `delta_t` (every loop) under
+/// `contact`, from [`SEEDS`] seeds; sorted by rotation angle from the identity.
+pub fn solve(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    delta_t: f64,
+) -> Vec<SpatialEquilibrium> {
+    solve_seeded(robot, contact, p_b, delta_t, SEEDS)
+}
+
+/// [`solve`] with `seeds` seed orientations (the completeness test's denser covering).
+pub fn solve_seeded(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    delta_t: f64,
+    seeds: usize,
+) -> Vec<SpatialEquilibrium> {
+    let unknowns = Unknowns::new(robot, delta_t);
+    let mut found: Vec<SpatialEquilibrium> = Vec::new();
+    for q in covering(seeds) {
+        let rot = q.to_rotation_matrix();
+        let Some((a, b)) = linear_part(robot, contact, &unknowns, p_b, &rot) else {
+            continue;
+        };
+        let rhs = DVector::from_iterator(6, b.iter().map(|x| -x));
+        let Ok(tau) = a.svd(true, true).solve(&rhs, 1e-12) else {
+            continue;
+        };
+        let Some((rot, tau, res)) = polish(robot, contact, &unknowns, p_b, rot, tau, &found) else {
+            continue;
+        };
+        if found
+            .iter()
+            .any(|e| angle_between(&e.rot_bp, &rot) < SAME_ROTATION)
+        {
+            continue;
+        }
+        let tensions = unknowns.tensions(tau.as_slice());
+        let Some(lines) = robot.lines(contact, p_b, &rot) else {
+            continue;
+        };
+        let (hessian_min_eig, stable) = robot
+            .classify(contact, p_b, &rot, &tensions)
+            .unwrap_or((f64::NAN, false));
+        found.push(SpatialEquilibrium {
+            rot_bp: rot,
+            taut: tensions.iter().all(|t| *t > 0.0),
+            lengths: lines.iter().map(|l| l.free_length).collect(),
+            tensions,
+            residual: res,
+            stable,
+            hessian_min_eig,
+        });
+    }
+    found.sort_by(|a, b| rotation_angle(&a.rot_bp).total_cmp(&rotation_angle(&b.rot_bp)));
+    found
+}
+
+/// The physical equilibrium: taut and stable, the one nearest `reference` (the identity for the
+/// natural pose, the natural pose for a loaded one).
+pub fn physical<'a>(
+    eqs: &'a [SpatialEquilibrium],
+    reference: &Rotation3<f64>,
+) -> Option<&'a SpatialEquilibrium> {
+    eqs.iter().filter(|e| e.physical()).min_by(|a, b| {
+        angle_between(&a.rot_bp, reference).total_cmp(&angle_between(&b.rot_bp, reference))
+    })
+}
+
+/// Roll, pitch and yaw [rad]: R = R_z(yaw) R_y(pitch) R_x(roll), i.e. rotations about the fixed
+/// x, y and z axes applied in that order.
+pub fn rpy(rot: &Rotation3<f64>) -> [f64; 3] {
+    let (roll, pitch, yaw) = rot.euler_angles();
+    [roll, pitch, yaw]
+}

@@ -1,0 +1,297 @@
+//! The spatial statics (`dimension = 3`): the planar robot seen in 3-D against the planar
+//! Approach 1, the covering against a denser one, the Hessian against the potential.
+
+use cableloop::model::ContactModel;
+use cableloop::scene::{AnyScene, Scene, SpatialScene};
+use cableloop::solvers::{approach1, spatial};
+use nalgebra::{Rotation3, Vector3};
+
+fn scenes() -> (Scene, SpatialScene) {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let planar = Scene::load(format!("{dir}/scenes/cirp2018.toml")).unwrap();
+    let AnyScene::Spatial(s) = AnyScene::load(format!("{dir}/scenes/cirp2018_3d.toml")).unwrap()
+    else {
+        panic!("cirp2018_3d.toml is not spatial");
+    };
+    (planar, *s)
+}
+
+fn grab() -> SpatialScene {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let AnyScene::Spatial(s) = AnyScene::load(format!("{dir}/scenes/grab33.toml")).unwrap() else {
+        panic!("grab33.toml is not spatial");
+    };
+    *s
+}
+
+/// Whether `r` maps the z axis to itself (a rotation about z) or to −z (the MP turned over).
+fn about_z(r: &Rotation3<f64>) -> Option<bool> {
+    let zz = r.matrix()[(2, 2)];
+    if (zz - 1.0).abs() < 1e-12 {
+        Some(true)
+    } else if (zz + 1.0).abs() < 1e-12 {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// The planar robot written as a `dimension = 3` scene (z = 0, gravity in the plane, the drum
+/// axis along z) must give Approach 1's equilibria: the same count, θ within 1e-9°, every
+/// tension within 1e-6 N, the same taut and stable flags — under both contact models, at every
+/// via point and study δt. By the plane's symmetry every spatial equilibrium must also be a
+/// rotation about z or the MP turned over (z → −z): the mirror image of the planar robot, which
+/// the planar model cannot see; those are counted apart.
+#[test]
+fn the_planar_robot_in_3d_reproduces_approach1() {
+    let (planar, s) = scenes();
+    let mut compared = 0;
+    let mut turned_over = 0;
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        for v in &planar.path.via_b {
+            for &dt in planar.study.delta_t.iter() {
+                let eq2 = approach1::solve_with(&planar.robot, contact, v, dt).unwrap();
+                let eq3 = spatial::solve(&s.robot, contact, &Vector3::new(v.x, v.y, 0.0), dt);
+                let mut in_plane = Vec::new();
+                for e in &eq3 {
+                    match about_z(&e.rot_bp) {
+                        Some(true) => in_plane.push(e),
+                        Some(false) => turned_over += 1,
+                        None => panic!("{contact:?} {v:?} {dt}: out-of-plane {:?}", e.rot_bp),
+                    }
+                }
+                assert_eq!(in_plane.len(), eq2.len(), "{contact:?} {v:?} δt {dt}");
+                for e2 in &eq2 {
+                    let e3 = in_plane
+                        .iter()
+                        .min_by(|a, b| {
+                            let d = |e: &&&spatial::SpatialEquilibrium| {
+                                let m = e.rot_bp.matrix();
+                                let th = m[(1, 0)].atan2(m[(0, 0)]);
+                                cableloop::model::angle_diff(th, e2.theta).abs()
+                            };
+                            d(a).total_cmp(&d(b))
+                        })
+                        .unwrap();
+                    let m = e3.rot_bp.matrix();
+                    let theta3 = m[(1, 0)].atan2(m[(0, 0)]);
+                    let dth = cableloop::model::angle_diff(theta3, e2.theta).to_degrees();
+                    assert!(dth.abs() < 1e-9, "{contact:?} {v:?} δt {dt}: Δθ {dth:e}°");
+                    for (t2, t3) in e2.tensions.iter().zip(&e3.tensions) {
+                        assert!(
+                            (t2 - t3).abs() < 1e-6,
+                            "{contact:?} {v:?} δt {dt}: {t2} vs {t3}"
+                        );
+                    }
+                    assert_eq!(
+                        (e2.taut, e2.stable),
+                        (e3.taut, e3.stable),
+                        "{contact:?} {v:?} {dt}"
+                    );
+                    compared += 1;
+                }
+            }
+        }
+    }
+    // 7 via points × 5 δt × 2 models, two planar equilibria each.
+    assert_eq!(compared, 140);
+    assert!(turned_over > 0);
+}
+
+/// Random designs around GRAB: the covering of [`spatial::SEEDS`] seeds finds every equilibrium
+/// that one 16 times denser finds (orientations within 1e-9 rad, the same tensions).
+#[test]
+fn a_denser_covering_finds_no_more_equilibria() {
+    use rand_xoshiro::rand_core::{RngCore, SeedableRng};
+    let base = grab();
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(2018);
+    let mut uni = move |lo: f64, hi: f64| {
+        lo + (hi - lo) * (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut total = 0;
+    for design in 0..24 {
+        let mut r = base.robot.clone();
+        for c in &mut r.cables {
+            for k in 0..3 {
+                c.a_b[k] += uni(-0.2, 0.2);
+                c.b_p[k] += uni(-0.1, 0.1);
+            }
+        }
+        let p = Vector3::new(uni(-0.6, 0.2), uni(0.6, 1.7), uni(-0.8, 0.0));
+        let found = spatial::solve(&r, ContactModel::Fixed, &p, 0.0);
+        let dense = spatial::solve_seeded(&r, ContactModel::Fixed, &p, 0.0, 16 * spatial::SEEDS);
+        assert_eq!(found.len(), dense.len(), "design {design} at {p:?}");
+        for d in &dense {
+            let same = found
+                .iter()
+                .any(|f| spatial::angle_between(&f.rot_bp, &d.rot_bp) < 1e-9);
+            assert!(same, "design {design}: {:?} missed", d.rot_bp);
+        }
+        total += dense.len();
+    }
+    assert!(total >= 48, "{total}");
+}
+
+/// The stability Hessian (central differences of the analytic generalised forces) against
+/// second differences of the potential V itself, at GRAB's physical equilibrium (point anchors)
+/// and at the planar robot's under the drum model (wrapped arcs and the drum coordinate).
+#[test]
+fn the_hessian_is_the_potentials() {
+    let g = grab();
+    let (_, flat) = scenes();
+    let cases = [
+        (
+            &g.robot,
+            ContactModel::Fixed,
+            Vector3::new(-0.25, 1.18, -0.6),
+            0.0,
+        ),
+        (
+            &flat.robot,
+            ContactModel::Wrap,
+            Vector3::new(0.0, 1.0, 0.0),
+            20.0,
+        ),
+        (
+            &flat.robot,
+            ContactModel::Fixed,
+            Vector3::new(0.65, 1.0, 0.0),
+            20.0,
+        ),
+    ];
+    for (robot, contact, p, dt) in cases {
+        let eqs = spatial::solve(robot, contact, &p, dt);
+        let e = spatial::physical(&eqs, &Rotation3::identity()).expect("a physical equilibrium");
+        let h = robot.hessian(contact, &p, &e.rot_bp, &e.tensions).unwrap();
+        let n = h.nrows();
+        let mut q0 = nalgebra::DVector::zeros(n);
+        q0.fixed_rows_mut::<3>(0).copy_from(&p);
+        // The unstretched lengths and load moments of the equilibrium.
+        let lengths: Vec<f64> = {
+            let lines = robot.lines(contact, &p, &e.rot_bp).unwrap();
+            lines
+                .iter()
+                .enumerate()
+                .map(|(i, l)| {
+                    let arc = robot.loop_of(i).map_or(0.0, |(j, side)| {
+                        let sr = if side == 0 { 1.0 } else { -1.0 } * robot.loops[j].radius;
+                        -sr * l.arc
+                    });
+                    l.free_length + arc - e.tensions[i] / robot.cables[i].stiffness
+                })
+                .collect()
+        };
+        let m_fr: Vec<f64> = robot
+            .loops
+            .iter()
+            .map(|l| l.radius * (e.tensions[l.strands[0]] - e.tensions[l.strands[1]]))
+            .collect();
+        let v = |q: &nalgebra::DVector<f64>| {
+            robot
+                .potential(contact, q, &e.rot_bp, &lengths, &m_fr)
+                .unwrap()
+        };
+        let step = 1e-4;
+        let scale = h.amax();
+        for a in 0..n {
+            for b in 0..n {
+                let at = |da: f64, db: f64| {
+                    let mut q = q0.clone();
+                    q[a] += da;
+                    q[b] += db;
+                    v(&q)
+                };
+                let fd = (at(step, step) - at(step, -step) - at(-step, step) + at(-step, -step))
+                    / (4.0 * step * step);
+                assert!(
+                    (fd - h[(a, b)]).abs() < 1e-4 * scale,
+                    "{contact:?} H[{a},{b}] = {} vs ∂²V {fd}",
+                    h[(a, b)]
+                );
+            }
+        }
+    }
+}
+
+/// roll, pitch, yaw are rotations about the fixed x, y and z axes applied in that order:
+/// R = R_z(yaw) R_y(pitch) R_x(roll), built here from the elementary matrices by hand.
+#[test]
+fn rpy_is_fixed_axes_x_then_y_then_z() {
+    let (r, p, y) = (10f64.to_radians(), 20f64.to_radians(), 30f64.to_radians());
+    let rx = nalgebra::Matrix3::new(1.0, 0.0, 0.0, 0.0, r.cos(), -r.sin(), 0.0, r.sin(), r.cos());
+    let ry = nalgebra::Matrix3::new(p.cos(), 0.0, p.sin(), 0.0, 1.0, 0.0, -p.sin(), 0.0, p.cos());
+    let rz = nalgebra::Matrix3::new(y.cos(), -y.sin(), 0.0, y.sin(), y.cos(), 0.0, 0.0, 0.0, 1.0);
+    let rot = Rotation3::from_matrix_unchecked(rz * ry * rx);
+    let got = spatial::rpy(&rot);
+    for (g, want) in got.iter().zip([r, p, y]) {
+        assert!((g - want).abs() < 1e-12, "{got:?}");
+    }
+    // A rotation by 90° about z: angle 90°, quaternion (cos 45°, 0, 0, sin 45°).
+    let quarter = Rotation3::from_matrix_unchecked(nalgebra::Matrix3::new(
+        0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ));
+    assert!((spatial::rotation_angle(&quarter) - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(&quarter);
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    assert!((q.w - h).abs() < 1e-15 && (q.k - h).abs() < 1e-15 && q.i.abs() < 1e-15);
+}
+
+/// GRAB's physical equilibrium balances, recomputed here from the scene's numbers alone:
+/// Σ t_i (A_i − B_i)/|A_i − B_i| + m g = 0 and the moments about P, with B_i = P + R ^p b_i.
+#[test]
+fn grabs_equilibrium_balances_by_hand() {
+    let g = grab();
+    let p = Vector3::new(-0.25, 1.18, -0.6);
+    let eqs = spatial::solve(&g.robot, ContactModel::Fixed, &p, 0.0);
+    let e = spatial::physical(&eqs, &Rotation3::identity()).unwrap();
+    assert!(e.taut && e.stable);
+    let weight = Vector3::new(
+        0.06927058096306773,
+        -0.15351661674892814,
+        -9.805203641816675,
+    ) * 8.0064;
+    let com = Vector3::new(-0.0142539991391002, -0.00172349210806806, 0.173254460800956);
+    let mut f = weight;
+    let mut m = (e.rot_bp * com).cross(&weight);
+    for (c, t) in g.robot.cables.iter().zip(&e.tensions) {
+        let b = e.rot_bp * c.b_p;
+        let u = (c.a_b - p - b).normalize();
+        f += u * *t;
+        m += b.cross(&(u * *t));
+    }
+    assert!(f.norm() < 1e-9 && m.norm() < 1e-9, "{f:?} {m:?}");
+    // Hanging below three exits, every tension is a fraction of the weight (78.5 N).
+    assert!(
+        e.tensions.iter().all(|t| *t > 5.0 && *t < 78.5),
+        "{:?}",
+        e.tensions
+    );
+}
+
+/// Spatial scenes' rules name their fields.
+#[test]
+fn spatial_scene_errors_name_the_field() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let text = std::fs::read_to_string(format!("{dir}/scenes/cirp2018_3d.toml")).unwrap();
+    let bad = |from: &str, to: &str| {
+        assert!(text.contains(from), "{from}");
+        AnyScene::from_toml(&text.replacen(from, to, 1), "x.toml").unwrap_err()
+    };
+    let e = bad("dimension = 3", "dimension = 4");
+    assert_eq!(e.field, "dimension");
+    let e = bad("drum_axis = [0.0, 0.0, 1.0]", "drum_axis = [0.0, 0.0, 0.0]");
+    assert_eq!(
+        (e.field.as_str(), e.problem.as_str()),
+        ("loops[0].drum_axis", "must not be zero")
+    );
+    // Along x the strands' anchors (on the drum's x axis) are off the drum's plane.
+    let e = bad("drum_axis = [0.0, 0.0, 1.0]", "drum_axis = [1.0, 0.0, 0.0]");
+    assert_eq!(e.field, "cables[0].anchor", "{e}");
+    let e = bad("exit = [2.0, 3.0, 0.0]", "exit = [2.0, 3.0]");
+    assert!(e.field.starts_with("cables[2].exit"), "{e}");
+    let e = bad("mass = 12.0", "mass = -1.0");
+    assert_eq!(e.field, "platform.mass", "{e}");
+    // A planar command refuses a spatial scene, naming `dimension`.
+    let e = Scene::from_toml(&text, "x.toml").unwrap_err();
+    assert_eq!(e.field, "dimension");
+}
