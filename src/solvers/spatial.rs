@@ -23,7 +23,9 @@
 
 use crate::model::ContactModel;
 use crate::model::spatial::{SpatialRobot, column, exp_so3};
-use nalgebra::{DMatrix, DVector, Rotation3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{
+    Matrix6, Matrix6x3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3, Vector6,
+};
 
 /// Seed orientations of the covering of SO(3).
 pub const SEEDS: usize = 64;
@@ -126,23 +128,24 @@ impl Unknowns {
     }
 }
 
-/// W and its Jacobian in τ at orientation `rot`: `None` where a line is undefined.
+/// At most this many unknown tensions (the scene's rule: cables − loops ≤ 3).
+const MAX_FREE: usize = 3;
+
+/// W's Jacobian in τ (columns past the unknowns' count are zero) and W at τ = 0, at
+/// orientation `rot`: `None` where a line is undefined.
 fn linear_part(
     robot: &SpatialRobot,
     contact: ContactModel,
     unknowns: &Unknowns,
     p_b: &Vector3<f64>,
     rot: &Rotation3<f64>,
-) -> Option<(DMatrix<f64>, Vector6<f64>)> {
-    let lines = robot.lines(contact, p_b, rot)?;
-    let mut a = DMatrix::zeros(6, unknowns.free.len());
+) -> Option<(Matrix6x3<f64>, Vector6<f64>)> {
+    let mut a = Matrix6x3::zeros();
     let mut b = robot.gravity_wrench(rot);
-    for (i, line) in lines.iter().enumerate() {
-        let (k, d) = unknowns.of_cable[i];
-        let col = column(line);
-        for r in 0..6 {
-            a[(r, k)] += col[r];
-        }
+    for (i, &(k, d)) in unknowns.of_cable.iter().enumerate() {
+        let col = column(&robot.line(contact, i, p_b, rot)?);
+        let mut ak = a.column_mut(k);
+        ak += col;
         b += col * d;
     }
     Some((a, b))
@@ -154,12 +157,25 @@ fn residual(
     unknowns: &Unknowns,
     p_b: &Vector3<f64>,
     rot: &Rotation3<f64>,
-    tau: &DVector<f64>,
+    tau: &Vector3<f64>,
 ) -> Option<Vector6<f64>> {
     let (a, b) = linear_part(robot, contact, unknowns, p_b, rot)?;
-    Some(Vector6::from_iterator(
-        (&a * tau).iter().zip(b.iter()).map(|(x, y)| x + y),
-    ))
+    Some(a * tau + b)
+}
+
+/// The least-squares solution of J x = r by the normal equations (Cholesky), the unknowns past
+/// `n` held at zero; `None` when JᵀJ is singular.
+fn least_squares<const C: usize>(
+    jac: &SMatrix<f64, 6, C>,
+    r: &Vector6<f64>,
+    n: usize,
+) -> Option<SVector<f64, C>> {
+    let mut normal = jac.transpose() * jac;
+    for k in n..C {
+        normal[(k, k)] = 1.0;
+    }
+    let rhs = jac.transpose() * r;
+    normal.cholesky().map(|c| c.solve(&rhs))
 }
 
 /// Gauss–Newton from `(rot, tau)`: the converged pose and tensions, or `None` (no convergence,
@@ -170,16 +186,16 @@ fn polish(
     unknowns: &Unknowns,
     p_b: &Vector3<f64>,
     mut rot: Rotation3<f64>,
-    mut tau: DVector<f64>,
+    mut tau: Vector3<f64>,
     found: &[SpatialEquilibrium],
-) -> Option<(Rotation3<f64>, DVector<f64>, f64)> {
+) -> Option<(Rotation3<f64>, Vector3<f64>, f64)> {
     let nf = unknowns.free.len();
     let scale = robot.weight_b().norm().max(f64::MIN_POSITIVE);
     let mut f = residual(robot, contact, unknowns, p_b, &rot, &tau)?;
     let mut small_steps = 0;
     for iter in 0..60 {
         let (a, _) = linear_part(robot, contact, unknowns, p_b, &rot)?;
-        let mut jac = DMatrix::zeros(6, 3 + nf);
+        let mut jac = Matrix6::zeros();
         let h = 1e-7;
         for k in 0..3 {
             let mut w = Vector3::zeros();
@@ -187,16 +203,15 @@ fn polish(
             let fk = residual(robot, contact, unknowns, p_b, &(exp_so3(&w) * rot), &tau)?;
             jac.set_column(k, &((fk - f) / h));
         }
-        jac.view_mut((0, 3), (6, nf)).copy_from(&a);
-        let rhs = DVector::from_iterator(6, f.iter().map(|x| -x));
-        let step = jac.svd(true, true).solve(&rhs, 1e-14).ok()?;
+        jac.fixed_view_mut::<6, 3>(0, 3).copy_from(&a);
+        let step = least_squares(&jac, &(-f), 3 + nf)?;
         // Halve the step while it does not reduce |W|.
         let mut lambda = 1.0;
         let mut accepted = None;
         for _ in 0..12 {
             let omega = Vector3::new(step[0], step[1], step[2]) * lambda;
             let r2 = exp_so3(&omega) * rot;
-            let t2 = &tau + step.rows(3, nf) * lambda;
+            let t2 = tau + Vector3::new(step[3], step[4], step[5]) * lambda;
             if let Some(f2) = residual(robot, contact, unknowns, p_b, &r2, &t2)
                 && f2.norm() < f.norm()
             {
@@ -218,11 +233,7 @@ fn polish(
                 break;
             }
         }
-        if iter >= 2
-            && found
-                .iter()
-                .any(|e| angle_between(&e.rot_bp, &rot) < CAPTURED)
-        {
+        if iter >= 2 && found.iter().any(|e| angle_between(&e.rot_bp, &rot) < CAPTURED) {
             return None;
         }
     }
@@ -270,14 +281,17 @@ pub fn solve_seeded(
     seeds: usize,
 ) -> Vec<SpatialEquilibrium> {
     let unknowns = Unknowns::new(robot, delta_t);
+    if unknowns.free.is_empty() || unknowns.free.len() > MAX_FREE {
+        // Not a determined problem (the scene's rules refuse such robots).
+        return Vec::new();
+    }
     let mut found: Vec<SpatialEquilibrium> = Vec::new();
     for q in covering(seeds) {
         let rot = q.to_rotation_matrix();
         let Some((a, b)) = linear_part(robot, contact, &unknowns, p_b, &rot) else {
             continue;
         };
-        let rhs = DVector::from_iterator(6, b.iter().map(|x| -x));
-        let Ok(tau) = a.svd(true, true).solve(&rhs, 1e-12) else {
+        let Some(tau) = least_squares(&a, &(-b), unknowns.free.len()) else {
             continue;
         };
         let Some((rot, tau, res)) = polish(robot, contact, &unknowns, p_b, rot, tau, &found) else {
@@ -289,7 +303,7 @@ pub fn solve_seeded(
         {
             continue;
         }
-        let tensions = unknowns.tensions(tau.as_slice());
+        let tensions = unknowns.tensions(&tau.as_slice()[..unknowns.free.len()]);
         let Some(lines) = robot.lines(contact, p_b, &rot) else {
             continue;
         };
