@@ -22,6 +22,7 @@ pub mod record;
 pub mod report;
 pub mod scene;
 pub mod sim;
+pub mod sim3d;
 pub mod solvers;
 pub mod study;
 

@@ -13,12 +13,14 @@
 //! robot) this is exact and the strand's moment about the drum axis is −σ r. Out of that plane
 //! the strand is taken as wound in the plane and leaving it at T with a fleet angle β (its
 //! angle to the plane); its moment about the axis is then −σ r cos β, and the helix's pitch is
-//! neglected. Say so wherever a spatial drum model is reported.
+//! neglected. The loop's load is a moment on the drum, so the loop's equation is the drum's
+//! balance about its axis, Σ (moment arm) t = r δt: t_second − t_first = δt exactly in the
+//! drum's plane (and always with fixed anchors), t_2 cos β_2 − t_1 cos β_1 = δt out of it.
 //!
 //! **Wrench.** The wrench of the tensions t on the MP, about P, in frame b:
 //! W(R, t) = Σ t_i [u_i; (X_i − P) × u_i] + [m g; (R h) × m g], X_i the pull point (B_i or T_i),
-//! u_i the unit vector from X_i towards A_i. An equilibrium is W = 0 with t_second − t_first = δt
-//! for each loop: 6 equations in the 3 parameters of R and the m − L free tensions, determined
+//! u_i the unit vector from X_i towards A_i. An equilibrium is W = 0 with each loop's drum in
+//! balance ([`SpatialRobot::drum_arm`]): 6 equations in the 3 parameters of R and the m − L free tensions, determined
 //! when m = 3 + L (the planar problem's m = 2 + L; a planar robot seen in 3-D has one equation
 //! per loop more than unknowns, and satisfies it by symmetry).
 //!
@@ -28,8 +30,10 @@
 //! cable is a spring of stiffness k_i whose unstretched length the winch holds, its effective
 //! length ℓ_i: |A_i − B_i| (+ σ r φ_j for a `fixed` strand), or |A_i − T_i| − σ r Δγ_i + σ r φ_j
 //! on the drum (Δγ the angle about k from R(b_i − c) to T_i − C). V(q) = Σ ½ k_i (ℓ_i − L_i)² −
-//! m g·(p + R h) − Σ m_fr,j φ_j. Its gradient is the wrench of the planar model, −W, in the
-//! rotation block the moment; an equilibrium is **stable** when ∇²V is positive definite,
+//! m g·(p + R h) − Σ m_fr,j φ_j. Its gradient is −W (in the rotation block the moment) and,
+//! for each drum, minus the strands' moment about its axis minus m_fr (exactly ∂V/∂φ in the
+//! drum's plane; out of it the fleet angle's cos β makes the drum's generalised force
+//! non-conservative, and ∇²V below is then the Jacobian of those forces); an equilibrium is **stable** when ∇²V is positive definite,
 //! computed here as the central-difference Jacobian of that gradient at fixed unstretched
 //! lengths ([`SpatialRobot::hessian`]) — checked against second differences of V in
 //! `tests/spatial.rs`.
@@ -47,6 +51,44 @@ pub struct SpatialCable {
     pub b_p: Vector3<f64>,
     /// Axial stiffness of the whole cable [N/m].
     pub stiffness: f64,
+    /// Axial damping of the whole cable [N·s/m]; used by the simulation only.
+    pub damping: f64,
+}
+
+/// One rigid part of the articulated spatial MP.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialPart {
+    /// [kg].
+    pub mass: f64,
+    /// Centre of mass, frame p at the reference configuration [m].
+    pub com_p: Vector3<f64>,
+    /// Inertia tensor about the centre of mass, frame p [kg·m²].
+    pub inertia_p: Matrix3<f64>,
+}
+
+/// A loop's drum and the end-effector geared to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialLoopParts {
+    /// The drum; its centre of mass is the loop's drum centre and it turns about the drum axis.
+    pub drum: SpatialPart,
+    /// The end-effector; its centre of mass is on its axis.
+    pub end_effector: SpatialPart,
+    /// The end-effector's axis, frame p (unit).
+    pub ee_axis_p: Unit<Vector3<f64>>,
+    /// n = ω_ee / ω_drum relative to the support.
+    pub gear_ratio: f64,
+    /// Mesh stiffness at the end-effector [N·m/rad].
+    pub gear_stiffness: f64,
+    /// [N·m·s/rad].
+    pub gear_damping: f64,
+}
+
+/// The articulated spatial MP: the support and, per loop, a drum and a geared end-effector.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialMechanism {
+    pub support: SpatialPart,
+    /// One per [`SpatialRobot::loops`], in order.
+    pub loops: Vec<SpatialLoopParts>,
 }
 
 /// A cable loop: two strands wound round one drum turning about `axis_p`.
@@ -180,6 +222,31 @@ impl SpatialRobot {
         })
     }
 
+    /// The moment about loop `j`'s drum axis of a unit tension in its strand `side` (0 first,
+    /// 1 second) pulling along `line`, with P at `p_b` and orientation `rot_bp` [m]: −σ r with
+    /// fixed anchors (the paper's model), ((T − C) × u)·k on the drum, which is −σ r cos β with
+    /// β the strand's fleet angle out of the drum's plane (−σ r in the plane).
+    pub fn drum_arm(
+        &self,
+        contact: ContactModel,
+        j: usize,
+        side: usize,
+        line: &SpatialLine,
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+    ) -> f64 {
+        let lp = &self.loops[j];
+        let sigma = if side == 0 { 1.0 } else { -1.0 };
+        match contact {
+            ContactModel::Fixed => -sigma * lp.radius,
+            ContactModel::Wrap => {
+                let c_b = p_b + rot_bp * lp.c_p;
+                let k_b = rot_bp * lp.axis_p.into_inner();
+                (line.at_b - c_b).cross(&line.u_b).dot(&k_b)
+            }
+        }
+    }
+
     /// Every cable's line of action, or `None` if one has none.
     pub fn lines(
         &self,
@@ -268,7 +335,7 @@ impl SpatialRobot {
         rest: &[f64],
         m_fr: &[f64],
     ) -> Option<DVector<f64>> {
-        let (_, rot) = pose_of(q, rot0);
+        let (p_b, rot) = pose_of(q, rot0);
         let (lines, lengths) = self.effective_lengths(contact, q, rot0)?;
         let tensions: Vec<f64> = self
             .cables
@@ -283,8 +350,13 @@ impl SpatialRobot {
             g[k] = -w[k];
         }
         for (j, lp) in self.loops.iter().enumerate() {
-            let [a, b] = lp.strands;
-            g[6 + j] = lp.radius * (tensions[a] - tensions[b]) - m_fr[j];
+            let on_drum: f64 = (0..2)
+                .map(|side| {
+                    let i = lp.strands[side];
+                    self.drum_arm(contact, j, side, &lines[i], &p_b, &rot) * tensions[i]
+                })
+                .sum();
+            g[6 + j] = -on_drum - m_fr[j];
         }
         Some(g)
     }
@@ -311,10 +383,19 @@ impl SpatialRobot {
             .zip(tensions)
             .map(|((c, l), t)| l - t / c.stiffness)
             .collect();
+        let (lines, _) = self.effective_lengths(contact, &q0, rot_bp)?;
         let m_fr: Vec<f64> = self
             .loops
             .iter()
-            .map(|lp| lp.radius * (tensions[lp.strands[0]] - tensions[lp.strands[1]]))
+            .enumerate()
+            .map(|(j, lp)| {
+                -(0..2)
+                    .map(|side| {
+                        let i = lp.strands[side];
+                        self.drum_arm(contact, j, side, &lines[i], p_b, rot_bp) * tensions[i]
+                    })
+                    .sum::<f64>()
+            })
             .collect();
         let h = 1e-6;
         let mut hess = DMatrix::zeros(n, n);

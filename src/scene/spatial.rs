@@ -8,10 +8,12 @@
 //! drum's rim, the count of unknowns) are checked by [`SpatialScene::from_file`], each naming
 //! its field.
 
-use super::values::{Finite, Positive};
+use super::values::{Finite, NonNegative, Positive};
 use super::{SceneError, Simulation, Study};
-use crate::model::spatial::{SpatialCable, SpatialLoop, SpatialRobot};
-use nalgebra::{Unit, Vector3};
+use crate::model::spatial::{
+    SpatialCable, SpatialLoop, SpatialLoopParts, SpatialMechanism, SpatialPart, SpatialRobot,
+};
+use nalgebra::{Matrix3, Unit, Vector3};
 use serde::Deserialize;
 
 /// A point or vector of a spatial scene, each coordinate finite.
@@ -55,6 +57,9 @@ pub struct SpatialSceneFile {
     pub study: Study,
     #[serde(default)]
     pub simulation: Simulation,
+    /// The MP's parts for the simulation; without it the simulation is not available.
+    #[serde(default)]
+    pub mechanism: Option<SpatialMechanismFile>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -79,10 +84,89 @@ pub struct SpatialCableFile {
     /// [N/m]; default 1e5.
     #[serde(default = "default_stiffness")]
     pub stiffness: Positive,
+    /// [N·s/m] (simulation only); default 1000.
+    #[serde(default = "default_damping")]
+    pub damping: NonNegative,
 }
 
 fn default_stiffness() -> Positive {
     Positive::new(1e5).expect("1e5 > 0")
+}
+
+fn default_damping() -> NonNegative {
+    NonNegative::new(1000.0).expect("1000 ≥ 0")
+}
+
+/// An inertia tensor, rows of finite numbers [kg·m²].
+pub type Inertia = [[Finite; 3]; 3];
+
+/// The articulated MP for the simulation.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialMechanismFile {
+    pub support: SpatialPartFile,
+    /// One per `[[loops]]`, in order.
+    #[serde(default)]
+    pub loops: Vec<SpatialLoopPartsFile>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialPartFile {
+    pub mass: Positive,
+    /// Centre of mass, frame p [m].
+    pub com: Point3,
+    /// About the centre of mass, frame p [kg·m²].
+    pub inertia: Inertia,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpatialLoopPartsFile {
+    pub drum_mass: Positive,
+    /// About the drum centre, frame p [kg·m²].
+    pub drum_inertia: Inertia,
+    pub ee_mass: Positive,
+    /// The end-effector's axis point and centre of mass, frame p [m].
+    pub ee_centre: Point3,
+    /// The end-effector's axis, frame p.
+    pub ee_axis: Point3,
+    /// About its centre, frame p [kg·m²].
+    pub ee_inertia: Inertia,
+    /// n = ω_ee / ω_drum relative to the support (≠ 0).
+    pub gear_ratio: Finite,
+    /// [N·m/rad]; default 5000.
+    #[serde(default = "default_gear_stiffness")]
+    pub gear_stiffness: Positive,
+    /// [N·m·s/rad]; default 3.
+    #[serde(default = "default_gear_damping")]
+    pub gear_damping: NonNegative,
+}
+
+fn default_gear_stiffness() -> Positive {
+    Positive::new(5000.0).expect("5000 > 0")
+}
+
+fn default_gear_damping() -> NonNegative {
+    NonNegative::new(3.0).expect("3 ≥ 0")
+}
+
+fn inertia(field: &str, m: &Inertia) -> Result<Matrix3<f64>, SceneError> {
+    let i = Matrix3::from_fn(|r, c| m[r][c].get());
+    if (i - i.transpose()).amax() > 1e-12 * i.amax().max(1e-300) {
+        return Err(SceneError::at(field, "must be symmetric"));
+    }
+    let eig = i.symmetric_eigenvalues();
+    if eig.min() <= 0.0 {
+        return Err(SceneError::at(
+            field,
+            format!(
+                "must be positive definite, its eigenvalues are {:?}",
+                eig.as_slice()
+            ),
+        ));
+    }
+    Ok(i)
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -118,6 +202,8 @@ pub struct SpatialScene {
     pub via_names: Vec<String>,
     pub study: Study,
     pub simulation: Simulation,
+    /// `None` without a `[mechanism]` section (no simulation then).
+    pub mechanism: Option<SpatialMechanism>,
 }
 
 /// Tolerance of "the anchor lies on the drum's rim" [m].
@@ -156,6 +242,7 @@ impl SpatialScene {
                 a_b: vector(&c.exit),
                 b_p: vector(&c.anchor),
                 stiffness: c.stiffness.get(),
+                damping: c.damping.get(),
             });
         }
         let mut loops: Vec<SpatialLoop> = Vec::new();
@@ -227,19 +314,103 @@ impl SpatialScene {
             Some(n) => n.clone(),
             None => (1..=via_b.len()).map(|k| format!("V{k}")).collect(),
         };
+        let robot = SpatialRobot {
+            name: raw.name.clone().unwrap_or_default(),
+            mass: raw.platform.mass.get(),
+            h_p: vector(&raw.platform.com),
+            g_b,
+            cables,
+            loops,
+        };
+        let mechanism = match &raw.mechanism {
+            Some(m) => Some(mechanism(m, &robot)?),
+            None => None,
+        };
         Ok(Self {
-            robot: SpatialRobot {
-                name: raw.name.clone().unwrap_or_default(),
-                mass: raw.platform.mass.get(),
-                h_p: vector(&raw.platform.com),
-                g_b,
-                cables,
-                loops,
-            },
+            robot,
             via_b,
             via_names,
             study: raw.study.clone(),
             simulation: raw.simulation,
+            mechanism,
         })
     }
+}
+
+/// The mechanism's rules: one entry per loop, masses adding up to `platform.mass` and centres
+/// of mass to `platform.com` (1e-9 relative), inertias symmetric positive definite, a non-zero
+/// gear ratio and end-effector axis.
+fn mechanism(
+    m: &SpatialMechanismFile,
+    robot: &SpatialRobot,
+) -> Result<SpatialMechanism, SceneError> {
+    if m.loops.len() != robot.loops.len() {
+        return Err(SceneError::at(
+            "mechanism.loops",
+            format!(
+                "has {} entries for {} [[loops]]: each loop needs its drum and end-effector",
+                m.loops.len(),
+                robot.loops.len()
+            ),
+        ));
+    }
+    let support = SpatialPart {
+        mass: m.support.mass.get(),
+        com_p: vector(&m.support.com),
+        inertia_p: inertia("mechanism.support.inertia", &m.support.inertia)?,
+    };
+    let mut loops = Vec::new();
+    for (j, (l, lp)) in m.loops.iter().zip(&robot.loops).enumerate() {
+        let f = |name: &str| format!("mechanism.loops[{j}].{name}");
+        let Some(ee_axis_p) = Unit::try_new(vector(&l.ee_axis), 1e-12) else {
+            return Err(SceneError::at(f("ee_axis"), "must not be zero"));
+        };
+        if l.gear_ratio.get() == 0.0 {
+            return Err(SceneError::at(f("gear_ratio"), "must not be zero"));
+        }
+        loops.push(SpatialLoopParts {
+            drum: SpatialPart {
+                mass: l.drum_mass.get(),
+                com_p: lp.c_p,
+                inertia_p: inertia(&f("drum_inertia"), &l.drum_inertia)?,
+            },
+            end_effector: SpatialPart {
+                mass: l.ee_mass.get(),
+                com_p: vector(&l.ee_centre),
+                inertia_p: inertia(&f("ee_inertia"), &l.ee_inertia)?,
+            },
+            ee_axis_p,
+            gear_ratio: l.gear_ratio.get(),
+            gear_stiffness: l.gear_stiffness.get(),
+            gear_damping: l.gear_damping.get(),
+        });
+    }
+    let parts: Vec<&SpatialPart> = std::iter::once(&support)
+        .chain(loops.iter().flat_map(|l| [&l.drum, &l.end_effector]))
+        .collect();
+    let mass: f64 = parts.iter().map(|p| p.mass).sum();
+    if (mass - robot.mass).abs() > 1e-9 * robot.mass {
+        return Err(SceneError::at(
+            "mechanism",
+            format!(
+                "the parts' masses add up to {mass} kg, platform.mass is {} kg",
+                robot.mass
+            ),
+        ));
+    }
+    let com = parts
+        .iter()
+        .fold(Vector3::zeros(), |a, p| a + p.com_p * p.mass)
+        / mass;
+    if (com - robot.h_p).norm() > 1e-9 * robot.h_p.norm().max(1.0) {
+        return Err(SceneError::at(
+            "mechanism",
+            format!(
+                "the parts' centre of mass is {:?} m, platform.com is {:?} m",
+                com.as_slice(),
+                robot.h_p.as_slice()
+            ),
+        ));
+    }
+    Ok(SpatialMechanism { support, loops })
 }

@@ -1,8 +1,9 @@
 //! The spatial statics: every equilibrium of the MP over SO(3) at a given P and δt.
 //!
 //! **Unknowns and equations** ([`crate::model::spatial`]): the orientation R (3 parameters) and
-//! the free tensions τ (every cable but the loops' second strands, whose tension is
-//! t_first + δt); W(R, t) = 0 gives 6 equations, affine in τ at a fixed R.
+//! the free tensions τ (every cable but the loops' second strands, whose tension follows from
+//! the drum's balance about its axis: t_first + δt in the drum's plane and with fixed anchors);
+//! W(R, t) = 0 gives 6 equations, affine in τ at a fixed R.
 //!
 //! **Global search.** No elimination method is known to us for this problem with drums, so the
 //! search is a covering: [`SEEDS`] orientations spread evenly over SO(3) (a super-Fibonacci
@@ -22,10 +23,8 @@
 //! Approach 2 (the ICR) has no spatial counterpart in the paper: it stays planar.
 
 use crate::model::ContactModel;
-use crate::model::spatial::{SpatialRobot, column, exp_so3};
-use nalgebra::{
-    Matrix6, Matrix6x3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3, Vector6,
-};
+use crate::model::spatial::{SpatialLine, SpatialRobot, column, exp_so3};
+use nalgebra::{Matrix6, Matrix6x3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3, Vector6};
 
 /// Seed orientations of the covering of SO(3).
 pub const SEEDS: usize = 64;
@@ -101,38 +100,94 @@ pub fn covering(n: usize) -> Vec<UnitQuaternion<f64>> {
         .collect()
 }
 
-/// The statics' unknown tensions and the full tension vector.
+/// The statics' unknown tensions: every cable but the loops' second strands, whose tension
+/// follows from the drum's balance, t_second = α t_first + β at a pose (`coefficients`).
 struct Unknowns {
     free: Vec<usize>,
-    /// For each cable: `(index into free, δt added)`.
-    of_cable: Vec<(usize, f64)>,
+    /// For each cable: the index into `free` of the unknown it follows (its own, or its loop's
+    /// first strand's).
+    column: Vec<usize>,
+    delta_t: f64,
 }
 
 impl Unknowns {
     fn new(robot: &SpatialRobot, delta_t: f64) -> Self {
         let free = robot.unknown_cables();
-        let of_cable = (0..robot.cables.len())
+        let at = |c: usize| free.iter().position(|&f| f == c).unwrap_or(0);
+        let column = (0..robot.cables.len())
             .map(|i| match robot.loop_of(i) {
-                Some((j, 1)) => {
-                    let first = robot.loops[j].strands[0];
-                    (free.iter().position(|&f| f == first).unwrap_or(0), delta_t)
-                }
-                _ => (free.iter().position(|&f| f == i).unwrap_or(0), 0.0),
+                Some((j, 1)) => at(robot.loops[j].strands[0]),
+                _ => at(i),
             })
             .collect();
-        Self { free, of_cable }
+        Self {
+            free,
+            column,
+            delta_t,
+        }
     }
 
-    fn tensions(&self, tau: &[f64]) -> Vec<f64> {
-        self.of_cable.iter().map(|&(k, d)| tau[k] + d).collect()
+    /// t_i = α_i τ_column(i) + β_i for each cable at this pose: (1, 0) for an unknown; for a
+    /// second strand the drum's balance about its axis, c_1 t_1 + c_2 t_2 = r δt (c the
+    /// strands' moment arms, [`SpatialRobot::drum_arm`]): (−c_1/c_2, r δt/c_2), which is
+    /// (1, δt) with fixed anchors. `None` where c_2 vanishes.
+    fn coefficients(
+        &self,
+        robot: &SpatialRobot,
+        contact: ContactModel,
+        lines: &[SpatialLine],
+        p_b: &Vector3<f64>,
+        rot: &Rotation3<f64>,
+    ) -> Option<Vec<(f64, f64)>> {
+        (0..robot.cables.len())
+            .map(|i| match robot.loop_of(i) {
+                Some((j, 1)) => {
+                    let lp = &robot.loops[j];
+                    let first = lp.strands[0];
+                    let c1 = robot.drum_arm(contact, j, 0, &lines[first], p_b, rot);
+                    let c2 = robot.drum_arm(contact, j, 1, &lines[i], p_b, rot);
+                    (c2 != 0.0).then(|| (-c1 / c2, lp.radius * self.delta_t / c2))
+                }
+                _ => Some((1.0, 0.0)),
+            })
+            .collect()
     }
 }
 
 /// At most this many unknown tensions (the scene's rule: cables − loops ≤ 3).
 const MAX_FREE: usize = 3;
 
-/// W's Jacobian in τ (columns past the unknowns' count are zero) and W at τ = 0, at
-/// orientation `rot`: `None` where a line is undefined.
+/// The lines at a pose and W's affine form in τ there: its Jacobian (columns past the
+/// unknowns' count are zero), W at τ = 0, and each cable's (α, β); `None` where a line is
+/// undefined.
+#[allow(clippy::type_complexity)]
+fn affine(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    unknowns: &Unknowns,
+    p_b: &Vector3<f64>,
+    rot: &Rotation3<f64>,
+) -> Option<(
+    Matrix6x3<f64>,
+    Vector6<f64>,
+    Vec<(f64, f64)>,
+    Vec<SpatialLine>,
+)> {
+    let lines = robot.lines(contact, p_b, rot)?;
+    let coef = unknowns.coefficients(robot, contact, &lines, p_b, rot)?;
+    let mut a = Matrix6x3::zeros();
+    let mut b = robot.gravity_wrench(rot);
+    for (i, line) in lines.iter().enumerate() {
+        let (alpha, beta) = coef[i];
+        let col = column(line);
+        let mut ak = a.column_mut(unknowns.column[i]);
+        ak += col * alpha;
+        b += col * beta;
+    }
+    Some((a, b, coef, lines))
+}
+
+/// W's Jacobian in τ and W at τ = 0 ([`affine`]).
 fn linear_part(
     robot: &SpatialRobot,
     contact: ContactModel,
@@ -140,15 +195,7 @@ fn linear_part(
     p_b: &Vector3<f64>,
     rot: &Rotation3<f64>,
 ) -> Option<(Matrix6x3<f64>, Vector6<f64>)> {
-    let mut a = Matrix6x3::zeros();
-    let mut b = robot.gravity_wrench(rot);
-    for (i, &(k, d)) in unknowns.of_cable.iter().enumerate() {
-        let col = column(&robot.line(contact, i, p_b, rot)?);
-        let mut ak = a.column_mut(k);
-        ak += col;
-        b += col * d;
-    }
-    Some((a, b))
+    affine(robot, contact, unknowns, p_b, rot).map(|(a, b, _, _)| (a, b))
 }
 
 fn residual(
@@ -233,7 +280,11 @@ fn polish(
                 break;
             }
         }
-        if iter >= 2 && found.iter().any(|e| angle_between(&e.rot_bp, &rot) < CAPTURED) {
+        if iter >= 2
+            && found
+                .iter()
+                .any(|e| angle_between(&e.rot_bp, &rot) < CAPTURED)
+        {
             return None;
         }
     }
@@ -303,10 +354,14 @@ pub fn solve_seeded(
         {
             continue;
         }
-        let tensions = unknowns.tensions(&tau.as_slice()[..unknowns.free.len()]);
-        let Some(lines) = robot.lines(contact, p_b, &rot) else {
+        let Some((_, _, coef, lines)) = affine(robot, contact, &unknowns, p_b, &rot) else {
             continue;
         };
+        let tensions: Vec<f64> = coef
+            .iter()
+            .zip(&unknowns.column)
+            .map(|(&(alpha, beta), &k)| alpha * tau[k] + beta)
+            .collect();
         let (hessian_min_eig, stable) = robot
             .classify(contact, p_b, &rot, &tensions)
             .unwrap_or((f64::NAN, false));

@@ -1,0 +1,16 @@
+//! The rapier3d simulation of the articulated spatial MP, knowing nothing of the analytic
+//! answer: like [`crate::sim`], it depends on [`crate::model`] and the scene's settings only,
+//! never on [`crate::solvers`].
+//!
+//! - [`world`]: support, drums on revolute joints, geared end-effectors, cables as tendon
+//!   elements with winches, stepped together;
+//! - [`settle`]: the quasi-static study of one pose (settling with kinetic damping, winch
+//!   corrections from the measured position).
+//!
+//! Not built yet: the timed (dynamic) run and the ring-down of the planar simulation.
+
+pub mod settle;
+pub mod world;
+
+pub use settle::{Settled3, Settler3};
+pub use world::{Config3, Pull3, Report3, SpatialWorld};

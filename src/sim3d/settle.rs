@@ -1,0 +1,176 @@
+//! Settling the spatial MP: the planar settle's loop ([`crate::sim::settle`]) in 3-D.
+//!
+//! For a target p of P and a loop load δt:
+//! 1. **Inverse model** (which does not know the orientation): the winch lengths are the
+//!    effective lengths at (p, R_ref) with the drums at their reference, R_ref the identity on
+//!    a cold start or the previous pose's *measured* orientation on a warm start.
+//! 2. **Settle**: step with body damping and **kinetic damping** (every body stopped at each
+//!    peak of the total kinetic energy, the dynamic-relaxation rule, while that energy is above
+//!    10⁴ times the threshold) until the kinetic energy and every component of the residual
+//!    wrench are below the scene's thresholds.
+//! 3. **Correct** from the measured error of P alone: L ← L + ℓ(p, R_m, φ_m) − ℓ(P_m, R_m, φ_m),
+//!    the MP moved by p − P_m keeping its orientation and drum angles, and settle again until
+//!    |P − p| is below the tolerance.
+//!
+//! Nothing here reads [`crate::solvers`]: the orientation is what rapier3d settles to.
+
+use super::world::{Config3, Report3, SpatialWorld};
+use crate::model::ContactModel;
+use crate::model::spatial::{SpatialMechanism, SpatialRobot};
+use crate::scene::Simulation;
+use crate::sim::SimError;
+use nalgebra::{Rotation3, Vector3};
+
+/// Kinetic damping acts while the kinetic energy is above this multiple of the settling
+/// threshold.
+const KINETIC_DAMPING_ABOVE: f64 = 1e4;
+
+/// The settled state of one spatial pose.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settled3 {
+    pub target_b: Vector3<f64>,
+    pub delta_t: f64,
+    /// Measured configuration.
+    pub config: Config3,
+    /// Measured tensions [N].
+    pub tensions: Vec<f64>,
+    pub rest_lengths: Vec<f64>,
+    pub steps: usize,
+    pub corrections: usize,
+    pub kinetic_energy: f64,
+    pub residual: f64,
+    /// |P − p| [m].
+    pub position_error: f64,
+    /// Cables with no tension at the end.
+    pub slack: Vec<String>,
+}
+
+/// Settles poses one after the other, each warm-started from the previous one's measured
+/// orientation.
+pub struct Settler3 {
+    world: SpatialWorld,
+    settings: Simulation,
+    warm: Option<Config3>,
+}
+
+impl Settler3 {
+    pub fn new(
+        robot: &SpatialRobot,
+        mechanism: &SpatialMechanism,
+        contact: ContactModel,
+        settings: &Simulation,
+    ) -> Self {
+        let mut world = SpatialWorld::new(robot, mechanism, contact, settings.timestep.get());
+        world.set_damping(settings.settle_damping.get());
+        Self {
+            world,
+            settings: *settings,
+            warm: None,
+        }
+    }
+
+    /// Steps until quiet: kinetic energy and residual below the thresholds, velocities zeroed
+    /// at each peak of the kinetic energy. The last report, or an error after `max_steps`.
+    fn run_until_settled(&mut self) -> Result<(Report3, bool), SimError> {
+        let s = &self.settings;
+        let mut last = f64::INFINITY;
+        let mut rising = false;
+        for _ in 0..s.max_steps.get() {
+            let report = self.world.step()?;
+            let ke = report.kinetic_energy;
+            if ke < s.settle_kinetic_energy.get() && report.residual_max() < s.settle_residual.get()
+            {
+                return Ok((report, true));
+            }
+            // Kinetic damping while the motion is large; below that, stopping at every peak of
+            // a kinetic energy at rounding level would freeze the MP short of its equilibrium.
+            if rising && ke < last && ke > KINETIC_DAMPING_ABOVE * s.settle_kinetic_energy.get() {
+                self.world.stop();
+                rising = false;
+                last = 0.0;
+                continue;
+            }
+            rising = ke > last;
+            last = ke;
+        }
+        Ok((self.world.evaluate()?, false))
+    }
+
+    /// Settles the MP at P = `p_b` under loop load `delta_t`.
+    pub fn settle(&mut self, p_b: &Vector3<f64>, delta_t: f64) -> Result<Settled3, SimError> {
+        let steps0 = self.world.steps();
+        let n = self.world.robot().loops.len();
+        let start = match self.warm.take() {
+            Some(prev) => Config3 { p_b: *p_b, ..prev },
+            None => Config3 {
+                p_b: *p_b,
+                rot_bp: Rotation3::identity(),
+                phi: vec![0.0; n],
+                psi: vec![0.0; n],
+            },
+        };
+        let no_tangent =
+            || SimError::Architecture("a strand's exit is within its drum's radius".into());
+        let rest = self.world.lengths(&start).ok_or_else(no_tangent)?;
+        self.world.set_rest_lengths(&rest);
+        self.world.set_delta_t(delta_t);
+        self.world.place(&start);
+        let mut corrections = 0;
+        loop {
+            let (report, quiet) = self.run_until_settled()?;
+            let m = self.world.config();
+            let error = (m.p_b - p_b).norm();
+            let slack: Vec<String> = report
+                .pulls
+                .iter()
+                .zip(&self.world.robot().cables)
+                .filter(|(p, _)| p.tension <= 0.0)
+                .map(|(_, c)| c.name.clone())
+                .collect();
+            let done = quiet && error < self.settings.position_tolerance.get();
+            if done || corrections >= self.settings.max_corrections.get() || !quiet {
+                if !done {
+                    return Err(SimError::Unsettled {
+                        what: format!(
+                            "P = ({:.4}, {:.4}, {:.4}) m, δt = {delta_t} N (|P − p| = {error:.2e} m \
+                             after {corrections} corrections, kinetic energy {:.2e} J)",
+                            p_b.x, p_b.y, p_b.z, report.kinetic_energy
+                        ),
+                        slack,
+                    });
+                }
+                self.warm = Some(m.clone());
+                return Ok(Settled3 {
+                    target_b: *p_b,
+                    delta_t,
+                    tensions: report.tensions(),
+                    rest_lengths: self.world.rest_lengths().to_vec(),
+                    steps: self.world.steps() - steps0,
+                    corrections,
+                    kinetic_energy: report.kinetic_energy,
+                    residual: report.residual_max(),
+                    position_error: error,
+                    slack,
+                    config: m,
+                });
+            }
+            // Correct the winches from the measured error of P, and move the MP there.
+            let at_target = Config3 {
+                p_b: *p_b,
+                ..m.clone()
+            };
+            let here = self.world.lengths(&m).ok_or_else(no_tangent)?;
+            let there = self.world.lengths(&at_target).ok_or_else(no_tangent)?;
+            let rest: Vec<f64> = self
+                .world
+                .rest_lengths()
+                .iter()
+                .zip(here.iter().zip(&there))
+                .map(|(l, (h, t))| l + t - h)
+                .collect();
+            self.world.set_rest_lengths(&rest);
+            self.world.place(&at_target);
+            corrections += 1;
+        }
+    }
+}

@@ -1,0 +1,568 @@
+//! The articulated spatial MP in rapier3d: the support, and per loop a drum and a geared
+//! end-effector, with the cables as force elements.
+//!
+//! Bodies (no colliders): the **support**, whose origin is P and which carries the anchors; per
+//! loop a **drum** (origin at the drum centre) on a revolute joint about its axis and an
+//! **end-effector** (origin on its axis) on a revolute joint about its own. Every step the
+//! world clears rapier's user forces, applies the cables' pulls, each gear's mesh torques and
+//! each loop's load moment, and steps rapier, whose gravity acts on each part's mass.
+//!
+//! **Cables** are the planar model's tendon elements ([`crate::sim::cable`]) in 3-D: the
+//! effective length ℓ_i of [`crate::model::spatial`] (plain: |A − B|; a `fixed` strand:
+//! |A − B| + σ r φ; a strand on the drum: |A − T| − σ r Δγ + σ r φ), the winch's unstretched
+//! length L_i, and t_i = max(0, k (ℓ − L) + c ℓ̇) while ℓ > L, else 0; ℓ̇ is the backward
+//! difference of ℓ over the last step. A `fixed` strand pulls the support at B_i and puts the
+//! couple −σ r t on the drum about its axis (its reaction on the support); a strand on the drum
+//! pulls at T_i: its force and its moment (T − C) × t u across the axis act on the support at
+//! the drum's axis (what the bearing carries), its moment about the axis on the drum.
+//!
+//! **No steady load through rapier's joints.** A revolute joint that carries a steady force
+//! holds it with a steady error of about a·dt² (its velocity-level correction lags a step),
+//! and the pair of joint forces then adds a spurious couple (1.35e-6 N·m on GRAB with a loop,
+//! above the settling's 1e-6 threshold). So every steady load of a drum or an end-effector
+//! that is not about its own axis is applied to the support at the axis: the strands' forces,
+//! their transverse moments, and the parts' weights (rapier's gravity acts on the support
+//! alone). The joints carry only the parts' inertial loads, zero at rest.
+//!
+//! **Gear and load** as in the plane ([`crate::sim::gear`], [`crate::sim::load`]): gear error
+//! e = ψ − n φ, mesh torque τ = −(k e + c ė) about the end-effector's axis on it, −n τ about the
+//! drum's axis on the drum, the reactions on the support; the load τ_ee = m_fr / n with
+//! m_fr = −r δt on the end-effector, its opposite on the support.
+//!
+//! Angles φ (drum) and ψ (end-effector) relative to the support are read from the relative
+//! rotation about each axis and tracked unwrapped.
+
+use crate::convert::dim3::{from_glam, mat_to_glam, pose, rot_from_glam, to_glam};
+use crate::model::ContactModel;
+use crate::model::spatial::{SpatialMechanism, SpatialPart, SpatialRobot};
+use crate::model::wrap_angle;
+use crate::sim::SimError;
+use nalgebra::{Rotation3, Unit, Vector3};
+use rapier3d_f64::prelude::{
+    CCDSolver, ColliderSet, DefaultBroadPhase, ImpulseJointSet, IntegrationParameters,
+    IslandManager, MassProperties, MultibodyJointSet, NarrowPhase, PhysicsPipeline,
+    RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SoftBodySet, Vector,
+};
+
+/// The spatial MP's configuration: the support's pose and each loop's drum and end-effector
+/// rotations relative to it (unwrapped).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Config3 {
+    /// P, frame b [m].
+    pub p_b: Vector3<f64>,
+    /// ^bR_p of the support.
+    pub rot_bp: Rotation3<f64>,
+    /// φ_j, each drum relative to the support about its axis [rad].
+    pub phi: Vec<f64>,
+    /// ψ_j, each end-effector relative to the support about its axis [rad].
+    pub psi: Vec<f64>,
+}
+
+/// One cable's pull at an instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pull3 {
+    /// ℓ_i [m].
+    pub length: f64,
+    /// t_i ≥ 0 [N].
+    pub tension: f64,
+    /// Where the force acts, frame b [m].
+    pub point_b: Vector3<f64>,
+    /// Unit vector towards A_i, frame b.
+    pub u_b: Vector3<f64>,
+}
+
+/// What one evaluation of the force elements gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Report3 {
+    pub pulls: Vec<Pull3>,
+    /// The unbalanced wrench: the whole MP's force [N] and moment about P [N·m], then each
+    /// drum's and each end-effector's moment about its axis [N·m].
+    pub residual: Vec<f64>,
+    /// Kinetic energy of every body [J].
+    pub kinetic_energy: f64,
+}
+
+impl Report3 {
+    /// Largest component of the residual (N and N·m mixed).
+    pub fn residual_max(&self) -> f64 {
+        self.residual.iter().fold(0.0, |m, r| m.max(r.abs()))
+    }
+
+    pub fn tensions(&self) -> Vec<f64> {
+        self.pulls.iter().map(|p| p.tension).collect()
+    }
+}
+
+struct Rapier {
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    pipeline: PhysicsPipeline,
+    islands: IslandManager,
+    broad_phase: DefaultBroadPhase,
+    narrow_phase: NarrowPhase,
+    ccd: CCDSolver,
+    soft_bodies: SoftBodySet,
+    params: IntegrationParameters,
+    gravity: Vector,
+}
+
+/// The spatial MP's bodies, joints and force elements.
+pub struct SpatialWorld {
+    robot: SpatialRobot,
+    mechanism: SpatialMechanism,
+    contact: ContactModel,
+    rapier: Rapier,
+    support: RigidBodyHandle,
+    drums: Vec<RigidBodyHandle>,
+    end_effectors: Vec<RigidBodyHandle>,
+    /// Unstretched lengths L_i [m].
+    rest: Vec<f64>,
+    /// ℓ_i at the previous step (for ℓ̇).
+    previous_lengths: Option<Vec<f64>>,
+    /// The load moment on each end-effector [N·m].
+    load: Vec<f64>,
+    /// Unwrapped φ_j, ψ_j.
+    phi: Vec<f64>,
+    psi: Vec<f64>,
+    time: f64,
+    steps: usize,
+}
+
+fn part_mass(part: &SpatialPart, origin_p: &Vector3<f64>) -> MassProperties {
+    MassProperties::with_inertia_matrix(
+        to_glam(&(part.com_p - origin_p)),
+        part.mass,
+        mat_to_glam(&part.inertia_p),
+    )
+}
+
+/// The angle of the rotation `r` about the unit `axis` (r is taken to be a rotation about it).
+fn angle_about(r: &Rotation3<f64>, axis: &Unit<Vector3<f64>>) -> f64 {
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(r);
+    2.0 * q.imag().dot(axis).atan2(q.w)
+}
+
+impl SpatialWorld {
+    /// The world of `robot` with `mechanism`, time step `dt` [s], body damping `damping`
+    /// [1/s], at rest at `config` with unstretched lengths `rest` and loop loads `delta_t`.
+    pub fn new(
+        robot: &SpatialRobot,
+        mechanism: &SpatialMechanism,
+        contact: ContactModel,
+        dt: f64,
+    ) -> Self {
+        let mut bodies = RigidBodySet::new();
+        // The drum's and the end-effector's weights are applied on the support at their axes
+        // (see the module doc and `step`); the parts keep their mass and inertia.
+        let body = |part: &SpatialPart, origin: &Vector3<f64>, gravity: f64| {
+            RigidBodyBuilder::dynamic()
+                .can_sleep(false)
+                .gravity_scale(gravity)
+                .additional_mass_properties(part_mass(part, origin))
+                .build()
+        };
+        let support = bodies.insert(body(&mechanism.support, &Vector3::zeros(), 1.0));
+        let mut impulse_joints = ImpulseJointSet::new();
+        let mut drums = Vec::new();
+        let mut end_effectors = Vec::new();
+        for (lp, parts) in robot.loops.iter().zip(&mechanism.loops) {
+            let d = bodies.insert(body(&parts.drum, &lp.c_p, 0.0));
+            let e = bodies.insert(body(&parts.end_effector, &parts.end_effector.com_p, 0.0));
+            for (child, at_p, axis) in [
+                (d, lp.c_p, lp.axis_p),
+                (e, parts.end_effector.com_p, parts.ee_axis_p),
+            ] {
+                let joint = RevoluteJointBuilder::new(to_glam(&axis.into_inner()))
+                    .local_anchor1(to_glam(&at_p))
+                    .local_anchor2(Vector::ZERO)
+                    .contacts_enabled(false);
+                impulse_joints.insert(support, child, joint, true);
+            }
+            drums.push(d);
+            end_effectors.push(e);
+        }
+        let no_colliders = ColliderSet::new();
+        for h in std::iter::once(support)
+            .chain(drums.iter().copied())
+            .chain(end_effectors.iter().copied())
+        {
+            bodies[h].recompute_mass_properties_from_colliders(&no_colliders);
+        }
+        let params = IntegrationParameters {
+            dt,
+            num_solver_iterations: 1,
+            num_internal_pgs_iterations: crate::sim::world::JOINT_ITERATIONS,
+            ..Default::default()
+        };
+        let n = robot.loops.len();
+        Self {
+            robot: robot.clone(),
+            mechanism: mechanism.clone(),
+            contact,
+            rapier: Rapier {
+                bodies,
+                colliders: ColliderSet::new(),
+                impulse_joints,
+                multibody_joints: MultibodyJointSet::new(),
+                pipeline: PhysicsPipeline::new(),
+                islands: IslandManager::new(),
+                broad_phase: DefaultBroadPhase::new(),
+                narrow_phase: NarrowPhase::new(),
+                ccd: CCDSolver::new(),
+                soft_bodies: SoftBodySet::new(),
+                params,
+                gravity: to_glam(&robot.g_b),
+            },
+            support,
+            drums,
+            end_effectors,
+            rest: vec![0.0; robot.cables.len()],
+            previous_lengths: None,
+            load: vec![0.0; n],
+            phi: vec![0.0; n],
+            psi: vec![0.0; n],
+            time: 0.0,
+            steps: 0,
+        }
+    }
+
+    /// Places every body at `config`, at rest.
+    pub fn place(&mut self, config: &Config3) {
+        let rot = config.rot_bp;
+        let handles = self.handles();
+        let b = &mut self.rapier.bodies;
+        b[self.support].set_position(pose(&config.p_b, &rot), true);
+        for (j, (lp, parts)) in self
+            .robot
+            .loops
+            .iter()
+            .zip(&self.mechanism.loops)
+            .enumerate()
+        {
+            let phi = config.phi.get(j).copied().unwrap_or(0.0);
+            let psi = config.psi.get(j).copied().unwrap_or(0.0);
+            let rd = rot * Rotation3::from_axis_angle(&lp.axis_p, phi);
+            let re = rot * Rotation3::from_axis_angle(&parts.ee_axis_p, psi);
+            b[self.drums[j]].set_position(pose(&(config.p_b + rot * lp.c_p), &rd), true);
+            let ee_b = config.p_b + rot * parts.end_effector.com_p;
+            b[self.end_effectors[j]].set_position(pose(&ee_b, &re), true);
+            self.phi[j] = phi;
+            self.psi[j] = psi;
+        }
+        for h in handles {
+            b[h].set_linvel(Vector::ZERO, true);
+            b[h].set_angvel(Vector::ZERO, true);
+        }
+        self.previous_lengths = None;
+    }
+
+    fn handles(&self) -> Vec<RigidBodyHandle> {
+        std::iter::once(self.support)
+            .chain(self.drums.iter().copied())
+            .chain(self.end_effectors.iter().copied())
+            .collect()
+    }
+
+    /// Sets every body's linear and angular damping [1/s].
+    pub fn set_damping(&mut self, damping: f64) {
+        for h in self.handles() {
+            self.rapier.bodies[h].set_linear_damping(damping);
+            self.rapier.bodies[h].set_angular_damping(damping);
+        }
+    }
+
+    /// Stops every body (kinetic damping).
+    pub fn stop(&mut self) {
+        for h in self.handles() {
+            self.rapier.bodies[h].set_linvel(Vector::ZERO, true);
+            self.rapier.bodies[h].set_angvel(Vector::ZERO, true);
+        }
+    }
+
+    /// The winches' unstretched lengths.
+    pub fn set_rest_lengths(&mut self, rest: &[f64]) {
+        self.rest = rest.to_vec();
+    }
+
+    pub fn rest_lengths(&self) -> &[f64] {
+        &self.rest
+    }
+
+    /// The loop loads: δt for every loop (through the load moment on its end-effector).
+    pub fn set_delta_t(&mut self, delta_t: f64) {
+        for (j, lp) in self.robot.loops.iter().enumerate() {
+            let m_fr = -lp.radius * delta_t;
+            self.load[j] = m_fr / self.mechanism.loops[j].gear_ratio;
+        }
+    }
+
+    /// The current configuration.
+    pub fn config(&self) -> Config3 {
+        let b = &self.rapier.bodies[self.support];
+        Config3 {
+            p_b: from_glam(b.translation()),
+            rot_bp: rot_from_glam(b.rotation()),
+            phi: self.phi.clone(),
+            psi: self.psi.clone(),
+        }
+    }
+
+    /// ℓ_i of every cable at `config`; `None` where a drum strand has no tangent line.
+    pub fn lengths(&self, config: &Config3) -> Option<Vec<f64>> {
+        (0..self.robot.cables.len())
+            .map(|i| {
+                let line = self
+                    .robot
+                    .line(self.contact, i, &config.p_b, &config.rot_bp)?;
+                Some(match self.robot.loop_of(i) {
+                    Some((j, side)) => {
+                        let sr = if side == 0 { 1.0 } else { -1.0 } * self.robot.loops[j].radius;
+                        let arc = match self.contact {
+                            ContactModel::Wrap => -sr * line.arc,
+                            ContactModel::Fixed => 0.0,
+                        };
+                        line.free_length + arc + sr * config.phi[j]
+                    }
+                    None => line.free_length,
+                })
+            })
+            .collect()
+    }
+
+    /// The force elements at the current state (no step).
+    pub fn evaluate(&self) -> Result<Report3, SimError> {
+        let config = self.config();
+        let dt = self.rapier.params.dt;
+        let lengths = self.lengths(&config).ok_or_else(|| {
+            SimError::Architecture("a strand's exit came within the drum's radius".into())
+        })?;
+        let mut pulls = Vec::with_capacity(lengths.len());
+        for (i, c) in self.robot.cables.iter().enumerate() {
+            let line = self
+                .robot
+                .line(self.contact, i, &config.p_b, &config.rot_bp)
+                .ok_or_else(|| SimError::Architecture("a cable has no line of action".into()))?;
+            let l = lengths[i];
+            let rate = self
+                .previous_lengths
+                .as_ref()
+                .map_or(0.0, |prev| (l - prev[i]) / dt);
+            let stretch = l - self.rest[i];
+            let tension = if stretch > 0.0 {
+                (c.stiffness * stretch + c.damping * rate).max(0.0)
+            } else {
+                0.0
+            };
+            pulls.push(Pull3 {
+                length: l,
+                tension,
+                point_b: line.at_b,
+                u_b: line.u_b,
+            });
+        }
+        let bodies = &self.rapier.bodies;
+        let mut force = Vector3::zeros();
+        let mut moment = Vector3::zeros();
+        for (m, at_b) in self.weights(&config) {
+            force += self.robot.g_b * m;
+            moment += (at_b - config.p_b).cross(&(self.robot.g_b * m));
+        }
+        for p in &pulls {
+            force += p.u_b * p.tension;
+            moment += (p.point_b - config.p_b).cross(&(p.u_b * p.tension));
+        }
+        let mut residual = vec![force.x, force.y, force.z, moment.x, moment.y, moment.z];
+        let (drum_moments, ee_moments) = self.axial_moments(&config, &pulls);
+        residual.extend(drum_moments);
+        residual.extend(ee_moments);
+        let kinetic_energy = self
+            .handles()
+            .iter()
+            .map(|h| bodies[*h].kinetic_energy())
+            .sum();
+        Ok(Report3 {
+            pulls,
+            residual,
+            kinetic_energy,
+        })
+    }
+
+    /// Each part's mass and where its weight acts, frame b: the support's at its centre of mass
+    /// (rapier's gravity), each drum's and end-effector's on the support at its axis.
+    fn weights(&self, config: &Config3) -> Vec<(f64, Vector3<f64>)> {
+        let s = &self.rapier.bodies[self.support];
+        let mut w = vec![(s.mass(), from_glam(s.center_of_mass()))];
+        for parts in &self.mechanism.loops {
+            for part in [&parts.drum, &parts.end_effector] {
+                w.push((part.mass, config.p_b + config.rot_bp * part.com_p));
+            }
+        }
+        w
+    }
+
+    /// Each drum's and end-effector's moment about its axis from the strands, the gear (static
+    /// part) and the load [N·m].
+    fn axial_moments(&self, config: &Config3, pulls: &[Pull3]) -> (Vec<f64>, Vec<f64>) {
+        let mut drum = Vec::new();
+        let mut ee = Vec::new();
+        for (j, (lp, parts)) in self
+            .robot
+            .loops
+            .iter()
+            .zip(&self.mechanism.loops)
+            .enumerate()
+        {
+            let k_b = config.rot_bp * lp.axis_p.into_inner();
+            let c_b = config.p_b + config.rot_bp * lp.c_p;
+            let mut m = 0.0;
+            for (side, &i) in lp.strands.iter().enumerate() {
+                let sigma = if side == 0 { 1.0 } else { -1.0 };
+                let p = &pulls[i];
+                m += match self.contact {
+                    ContactModel::Fixed => -sigma * lp.radius * p.tension,
+                    ContactModel::Wrap => (p.point_b - c_b).cross(&(p.u_b * p.tension)).dot(&k_b),
+                };
+            }
+            let e = config.psi[j] - parts.gear_ratio * config.phi[j];
+            let tau = -parts.gear_stiffness * e;
+            drum.push(m - parts.gear_ratio * tau);
+            ee.push(tau + self.load[j]);
+        }
+        (drum, ee)
+    }
+
+    /// One time step; returns the report of the state it started from.
+    pub fn step(&mut self) -> Result<Report3, SimError> {
+        let report = self.evaluate()?;
+        let config = self.config();
+        let handles = self.handles();
+        let dt = self.rapier.params.dt;
+        let weights = self.weights(&config);
+        {
+            let bodies = &mut self.rapier.bodies;
+            for &h in &handles {
+                bodies[h].reset_forces(true);
+                bodies[h].reset_torques(true);
+            }
+            let s = self.support;
+            for (m, at_b) in weights.iter().skip(1) {
+                let w = self.robot.g_b * *m;
+                bodies[s].add_force_at_point(to_glam(&w), to_glam(at_b), true);
+            }
+            for (i, p) in report.pulls.iter().enumerate() {
+                let f = p.u_b * p.tension;
+                match self.robot.loop_of(i) {
+                    Some((j, side)) => {
+                        let lp = &self.robot.loops[j];
+                        let d = self.drums[j];
+                        let k_b = config.rot_bp * lp.axis_p.into_inner();
+                        let sigma = if side == 0 { 1.0 } else { -1.0 };
+                        match self.contact {
+                            ContactModel::Fixed => {
+                                bodies[s].add_force_at_point(
+                                    to_glam(&f),
+                                    to_glam(&p.point_b),
+                                    true,
+                                );
+                                let couple = k_b * (-sigma * lp.radius * p.tension);
+                                bodies[d].add_torque(to_glam(&couple), true);
+                                bodies[s].add_torque(to_glam(&(-couple)), true);
+                            }
+                            ContactModel::Wrap => {
+                                // The pull at T: its force and transverse moment on the support
+                                // at the drum's axis (the bearing's load), its moment about the
+                                // axis on the drum — no steady load through rapier's joint.
+                                let c_b = config.p_b + config.rot_bp * lp.c_p;
+                                bodies[s].add_force_at_point(to_glam(&f), to_glam(&c_b), true);
+                                let m = (p.point_b - c_b).cross(&f);
+                                let axial = k_b * m.dot(&k_b);
+                                bodies[d].add_torque(to_glam(&axial), true);
+                                bodies[s].add_torque(to_glam(&(m - axial)), true);
+                            }
+                        }
+                    }
+                    None => bodies[s].add_force_at_point(to_glam(&f), to_glam(&p.point_b), true),
+                }
+            }
+            for (j, (lp, parts)) in self
+                .robot
+                .loops
+                .iter()
+                .zip(&self.mechanism.loops)
+                .enumerate()
+            {
+                let kd = config.rot_bp * lp.axis_p.into_inner();
+                let ke = config.rot_bp * parts.ee_axis_p.into_inner();
+                let (d, e) = (self.drums[j], self.end_effectors[j]);
+                let wd = from_glam(bodies[d].angvel()) - from_glam(bodies[s].angvel());
+                let we = from_glam(bodies[e].angvel()) - from_glam(bodies[s].angvel());
+                let n = parts.gear_ratio;
+                let err = config.psi[j] - n * config.phi[j];
+                let err_rate = we.dot(&ke) - n * wd.dot(&kd);
+                let tau = -(parts.gear_stiffness * err + parts.gear_damping * err_rate);
+                let on_ee = ke * (tau + self.load[j]);
+                let on_drum = kd * (-n * tau);
+                bodies[e].add_torque(to_glam(&on_ee), true);
+                bodies[d].add_torque(to_glam(&on_drum), true);
+                bodies[s].add_torque(to_glam(&(-on_ee - on_drum)), true);
+            }
+        }
+        self.previous_lengths = Some(report.pulls.iter().map(|p| p.length).collect());
+        let r = &mut self.rapier;
+        r.pipeline.step(
+            r.gravity,
+            &r.params,
+            &mut r.islands,
+            &mut r.broad_phase,
+            &mut r.narrow_phase,
+            &mut r.bodies,
+            &mut r.colliders,
+            &mut r.impulse_joints,
+            &mut r.multibody_joints,
+            &mut r.soft_bodies,
+            &mut r.ccd,
+            &(),
+            &(),
+        );
+        // Unwrapped relative angles.
+        let rs = rot_from_glam(r.bodies[self.support].rotation());
+        for (j, (lp, parts)) in self
+            .robot
+            .loops
+            .iter()
+            .zip(&self.mechanism.loops)
+            .enumerate()
+        {
+            let rd = rs.inverse() * rot_from_glam(r.bodies[self.drums[j]].rotation());
+            let re = rs.inverse() * rot_from_glam(r.bodies[self.end_effectors[j]].rotation());
+            let a = angle_about(&rd, &lp.axis_p);
+            self.phi[j] += wrap_angle(a - wrap_angle(self.phi[j]));
+            let a = angle_about(&re, &parts.ee_axis_p);
+            self.psi[j] += wrap_angle(a - wrap_angle(self.psi[j]));
+        }
+        self.time += dt;
+        self.steps += 1;
+        let p = r.bodies[self.support].translation();
+        if !(p.is_finite() && report.kinetic_energy.is_finite()) {
+            return Err(SimError::Diverged {
+                time: self.time,
+                step: self.steps,
+            });
+        }
+        Ok(report)
+    }
+
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn robot(&self) -> &SpatialRobot {
+        &self.robot
+    }
+}
