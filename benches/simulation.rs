@@ -96,5 +96,55 @@ fn steps_per_second(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, settle_via_points, settle_warm, steps_per_second);
+/// The rapier3d simulation: one cold settle (a fresh settler: identity start, winch
+/// corrections) at the workspace centre of GRAB and of GRAB with its loop (drum model), and
+/// GRAB-with-loop's 20 path poses settled one after the other (warm starts), per pose.
+fn spatial_settle(c: &mut Criterion) {
+    use cableloop::scene::{AnyScene, SpatialScene};
+    use cableloop::sim3d::Settler3;
+    use nalgebra::Vector3;
+    let load = |name: &str| -> SpatialScene {
+        match AnyScene::load(format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap() {
+            AnyScene::Spatial(s) => *s,
+            AnyScene::Planar(_) => panic!("{name} is planar"),
+        }
+    };
+    let p = Vector3::new(-0.25, 1.18, -0.6);
+    let mut g = c.benchmark_group("spatial settle");
+    g.sample_size(20);
+    for (name, contact) in [
+        ("grab33.toml", ContactModel::Fixed),
+        ("grab33_loop.toml", ContactModel::Wrap),
+    ] {
+        let s = load(name);
+        let m = s.mechanism.clone().unwrap();
+        g.bench_function(format!("one cold settle, {name}"), |b| {
+            b.iter(|| {
+                let mut settler = Settler3::new(&s.robot, &m, contact, &s.simulation);
+                black_box(settler.settle(&p, 0.0).unwrap())
+            })
+        });
+    }
+    let s = load("grab33_loop.toml");
+    let m = s.mechanism.clone().unwrap();
+    g.bench_function("20 path poses warm, grab33_loop.toml", |b| {
+        b.iter(|| {
+            let mut settler = Settler3::new(&s.robot, &m, ContactModel::Wrap, &s.simulation);
+            for v in &s.via_b {
+                for &d in s.study.delta_t.iter() {
+                    black_box(settler.settle(v, d).unwrap());
+                }
+            }
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    settle_via_points,
+    settle_warm,
+    steps_per_second,
+    spatial_settle
+);
 criterion_main!(benches);

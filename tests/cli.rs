@@ -939,5 +939,44 @@ fn solve_on_a_spatial_scene() {
     assert!(s["equilibria"].as_array().unwrap().len() > 1);
     assert!(l[0].get("statics_wrap").is_none(), "GRAB has no loop");
     assert_bad_input(&["solve", grab, "--at=-0.25,1.18"], "X,Y,Z");
-    assert_bad_input(&["run", grab], "dimension");
+    assert_bad_input(&["map", grab], "dimension");
+}
+
+/// `run` on a spatial scene: results.csv with a row per via point and δt, the statics of both
+/// contact models and the simulation's settled pose within 0.01° of the statics; a 3-D
+/// recording (kept for CI's `rerun rrd verify`).
+#[test]
+fn run_on_a_spatial_scene() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let r = cableloop(&["run", scene, "--out", out.to_str().unwrap()]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    // 5 via points × 4 δt.
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 20);
+    for name in [
+        "angle_deg",
+        "parasitic_wrap_deg",
+        "t4_wrap",
+        "sim_error_deg",
+        "sim_t4",
+    ] {
+        assert!(header.contains(&name), "{name} missing: {header:?}");
+    }
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    for row in &rows {
+        let err: f64 = row[col("sim_error_deg")].parse().unwrap();
+        assert!(err < 0.01, "{row:?}");
+    }
+    assert!(!csv.contains("NaN") && !csv.to_lowercase().contains("inf"));
+    keep_recording(&out.join("recording.rrd"), "run_spatial");
 }

@@ -3,6 +3,7 @@
 use super::args::{ContactArgs, OutArgs, RecordArgs, SceneArgs};
 use super::progress::Progress;
 use super::report_written;
+use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::{Error, job, study};
 use clap::Args;
 use std::process::ExitCode;
@@ -24,7 +25,10 @@ pub struct RunArgs {
 
 impl RunArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
-        let scene = self.scene.load()?;
+        let scene = match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) => self.scene.checked(*s)?,
+            AnyScene::Spatial(s) => return self.run_spatial(&s),
+        };
         let sim = (!self.no_sim).then(|| self.contact.model(&scene));
         // Only the simulation reports progress.
         let poses = study::sim_study_poses(&scene, scene.path.sample().len());
@@ -34,6 +38,30 @@ impl RunArgs {
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
         let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
+        report_written(&dir, &outcome.notes, &written);
+        Ok(ExitCode::SUCCESS)
+    }
+}
+
+impl RunArgs {
+    /// `run` on a spatial scene: the statics and the rapier3d simulation at every via point
+    /// and δt.
+    fn run_spatial(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
+        let contact = self
+            .contact
+            .contact
+            .map_or(scene.simulation.contact, Into::into);
+        let sim = (!self.no_sim).then_some(contact);
+        let poses = if sim.is_some() {
+            scene.via_b.len() * scene.study.delta_t.len()
+        } else {
+            0
+        };
+        let progress = Progress::new(poses, "simulation");
+        let outcome = job::spatial::run_spatial(scene, sim, &|| progress.inc())?;
+        progress.finish();
+        let dir = self.out.make(&self.scene.scene)?;
+        let written = outcome.write(&dir, scene, !self.record.no_rrd)?;
         report_written(&dir, &outcome.notes, &written);
         Ok(ExitCode::SUCCESS)
     }

@@ -113,13 +113,6 @@ impl SolveArgs {
     /// `solve` on a spatial scene: every equilibrium over SO(3) at each --at X,Y,Z and δt,
     /// under the fixed anchor points and (with loops) the drum model.
     fn run_spatial(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
-        if self.sim {
-            return Err(Error::Arguments(
-                "solve: --sim is not available on a spatial scene yet (the rapier3d simulation \
-                 is not built)"
-                    .into(),
-            ));
-        }
         if self.points.is_some() {
             return Err(Error::Arguments(
                 "solve: --points reads X,Y rows; give a spatial scene's points with --at X,Y,Z"
@@ -147,16 +140,40 @@ impl SolveArgs {
             self.delta_t.clone()
         };
         let robot = &scene.robot;
+        let contact = self
+            .contact
+            .contact
+            .map_or(scene.simulation.contact, Into::into);
+        let mut settler = match (&scene.mechanism, self.sim) {
+            (Some(m), true) => Some(cableloop::sim3d::Settler3::new(
+                robot,
+                m,
+                contact,
+                &scene.simulation,
+            )),
+            (None, true) => return Err(cableloop::sim::SimError::NoMechanism.into()),
+            (_, false) => None,
+        };
         let mut stdout = std::io::BufWriter::new(std::io::stdout());
         let mut all_ok = true;
         for p in &all {
+            let sims = match settler.as_mut() {
+                Some(s) => Some(
+                    deltas
+                        .iter()
+                        .map(|&d| s.settle(p, d))
+                        .collect::<Result<Vec<_>, _>>()?,
+                ),
+                None => None,
+            };
             let fixed = study::spatial::solve_point(robot, ContactModel::Fixed, p, &deltas);
             let wrap = if robot.loops.is_empty() {
                 Vec::new()
             } else {
                 study::spatial::solve_point(robot, ContactModel::Wrap, p, &deltas)
             };
-            for (text, ok) in report::spatial_point_lines(robot, p, &fixed, &wrap)? {
+            let sims = sims.as_deref().map(|s| (s, contact));
+            for (text, ok) in report::spatial_point_lines(robot, p, &fixed, &wrap, sims)? {
                 all_ok &= ok;
                 stdout
                     .write_all(text.as_bytes())

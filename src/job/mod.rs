@@ -12,6 +12,7 @@ pub mod dynamic;
 pub mod map;
 pub mod optimize;
 pub mod run;
+pub mod spatial;
 
 pub use compensate::{CompensateOutcome, run_compensate};
 pub use dynamic::{DynamicOutcome, run_dynamic};

@@ -50,6 +50,11 @@ impl View {
         Self::new("2D", name)
     }
 
+    /// A 3-D spatial view.
+    pub fn spatial_3d(name: impl Into<String>) -> Self {
+        Self::new("3D", name)
+    }
+
     /// A time-series (plot) view.
     pub fn time_series(name: impl Into<String>) -> Self {
         Self::new("TimeSeries", name)

@@ -45,3 +45,13 @@ pub fn write_ringdown_recording(
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)
 }
+
+/// See the `rerun` build's `write_spatial_recording`.
+pub fn write_spatial_recording(
+    _path: &Path,
+    _scene: &crate::scene::SpatialScene,
+    _rows: &[crate::study::spatial::SpatialRow],
+    _sim: Option<crate::model::ContactModel>,
+) -> Result<(), RecordError> {
+    Err(RecordError::NotBuilt)
+}

@@ -35,10 +35,13 @@ mod map;
 mod ringdown;
 #[cfg(feature = "rerun")]
 mod run;
+#[cfg(feature = "rerun")]
+mod spatial;
 
 #[cfg(not(feature = "rerun"))]
 pub use disabled::{
     write_dynamic_recording, write_map_recording, write_ringdown_recording, write_run_recording,
+    write_spatial_recording,
 };
 #[cfg(feature = "rerun")]
 pub use dynamic::write_dynamic_recording;
@@ -48,6 +51,8 @@ pub use map::write_map_recording;
 pub use ringdown::write_ringdown_recording;
 #[cfg(feature = "rerun")]
 pub use run::write_run_recording;
+#[cfg(feature = "rerun")]
+pub use spatial::write_spatial_recording;
 
 #[cfg(feature = "rerun")]
 use std::path::Path;

@@ -26,6 +26,7 @@ mod ringdown;
 pub mod sketch;
 mod solve_json;
 mod spatial_json;
+mod spatial_results;
 mod summary;
 mod warnings;
 
@@ -46,6 +47,7 @@ pub use results::results_csv;
 pub use ringdown::ringdown_csv;
 pub use solve_json::{point_lines, query_json};
 pub use spatial_json::spatial_point_lines;
+pub use spatial_results::spatial_results_csv;
 pub use summary::{
     SimPathRow, SimPose, SimSummary, Summary, summary, summary_json, summary_markdown,
 };

@@ -112,22 +112,54 @@ fn statics_json<'a>(robot: &'a SpatialRobot, a: &SpatialAnswer) -> StaticsJson<'
 }
 
 #[derive(Serialize)]
+struct SimJson {
+    rpy_deg: [f64; 3],
+    quaternion: [f64; 4],
+    angle_deg: f64,
+    tensions: Vec<f64>,
+    /// The angle between the settled orientation and the statics' physical one under the
+    /// simulation's contact model.
+    error_deg: Option<f64>,
+    steps: usize,
+    slack: Vec<String>,
+}
+
+#[derive(Serialize)]
 struct QueryJson<'a> {
     p: [f64; 3],
     delta_t: f64,
     statics: StaticsJson<'a>,
     #[serde(skip_serializing_if = "Option::is_none")]
     statics_wrap: Option<StaticsJson<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sim: Option<SimJson>,
+}
+
+fn sim_json(s: &crate::sim3d::Settled3, analytic: Option<&SpatialEquilibrium>) -> SimJson {
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(&s.config.rot_bp);
+    let sign = if q.w < 0.0 { -1.0 } else { 1.0 };
+    SimJson {
+        rpy_deg: spatial::rpy(&s.config.rot_bp).map(f64::to_degrees),
+        quaternion: [sign * q.w, sign * q.i, sign * q.j, sign * q.k],
+        angle_deg: spatial::rotation_angle(&s.config.rot_bp).to_degrees(),
+        tensions: s.tensions.clone(),
+        error_deg: analytic
+            .map(|e| spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees()),
+        steps: s.steps,
+        slack: s.slack.clone(),
+    }
 }
 
 /// One JSON line per δt at one P, and whether its fixed-anchor statics has a physical
 /// equilibrium: `fixed[k]` and `wrap[k]` (empty for a robot without loops) are the answers
-/// for the k-th δt.
+/// for the k-th δt, `sims` (with `solve --sim`) the settled poses and the simulation's contact
+/// model.
 pub fn spatial_point_lines(
     robot: &SpatialRobot,
     p_b: &nalgebra::Vector3<f64>,
     fixed: &[SpatialAnswer],
     wrap: &[SpatialAnswer],
+    sims: Option<(&[crate::sim3d::Settled3], ContactModel)>,
 ) -> Result<Vec<(String, bool)>, super::ReportError> {
     fixed
         .iter()
@@ -138,6 +170,13 @@ pub fn spatial_point_lines(
                 delta_t: a.delta_t,
                 statics: statics_json(robot, a),
                 statics_wrap: wrap.get(k).map(|w| statics_json(robot, w)),
+                sim: sims.map(|(s, contact)| {
+                    let answer = match contact {
+                        ContactModel::Wrap => wrap.get(k).unwrap_or(a),
+                        ContactModel::Fixed => a,
+                    };
+                    sim_json(&s[k], answer.physical())
+                }),
             };
             let mut text = serde_json::to_string(&q)
                 .map_err(|e| super::ReportError::new("stdout", e.to_string()))?;

@@ -2,8 +2,9 @@
 //!
 //! For a target p of P and a loop load δt:
 //! 1. **Inverse model** (which does not know the orientation): the winch lengths are the
-//!    effective lengths at (p, R_ref) with the drums at their reference, R_ref the identity on
-//!    a cold start or the previous pose's *measured* orientation on a warm start.
+//!    effective lengths at (p, I) with the drums at their reference on a cold start; on a warm
+//!    start the MP starts at the previous pose's *measured* orientation and drum angles, and
+//!    the winches keep the previous pose's stretch: L ← L_prev + ℓ(p, R_prev) − ℓ(P_prev, R_prev).
 //! 2. **Settle**: step with body damping and **kinetic damping** (every body stopped at each
 //!    peak of the total kinetic energy, the dynamic-relaxation rule, while that energy is above
 //!    10⁴ times the threshold) until the kinetic energy and every component of the residual
@@ -50,7 +51,8 @@ pub struct Settled3 {
 pub struct Settler3 {
     world: SpatialWorld,
     settings: Simulation,
-    warm: Option<Config3>,
+    /// The previous pose's measured configuration and winch lengths.
+    warm: Option<(Config3, Vec<f64>)>,
 }
 
 impl Settler3 {
@@ -100,18 +102,35 @@ impl Settler3 {
     pub fn settle(&mut self, p_b: &Vector3<f64>, delta_t: f64) -> Result<Settled3, SimError> {
         let steps0 = self.world.steps();
         let n = self.world.robot().loops.len();
-        let start = match self.warm.take() {
-            Some(prev) => Config3 { p_b: *p_b, ..prev },
-            None => Config3 {
-                p_b: *p_b,
-                rot_bp: Rotation3::identity(),
-                phi: vec![0.0; n],
-                psi: vec![0.0; n],
-            },
-        };
         let no_tangent =
             || SimError::Architecture("a strand's exit is within its drum's radius".into());
-        let rest = self.world.lengths(&start).ok_or_else(no_tangent)?;
+        let (start, rest) = match self.warm.take() {
+            Some((prev, prev_rest)) => {
+                let start = Config3 {
+                    p_b: *p_b,
+                    ..prev.clone()
+                };
+                // Keep the previous pose's stretch: L ← L_prev + ℓ(p, R_prev) − ℓ(P_prev, R_prev).
+                let here = self.world.lengths(&start).ok_or_else(no_tangent)?;
+                let there = self.world.lengths(&prev).ok_or_else(no_tangent)?;
+                let rest = prev_rest
+                    .iter()
+                    .zip(here.iter().zip(&there))
+                    .map(|(l, (h, t))| l + h - t)
+                    .collect();
+                (start, rest)
+            }
+            None => {
+                let start = Config3 {
+                    p_b: *p_b,
+                    rot_bp: Rotation3::identity(),
+                    phi: vec![0.0; n],
+                    psi: vec![0.0; n],
+                };
+                let rest = self.world.lengths(&start).ok_or_else(no_tangent)?;
+                (start, rest)
+            }
+        };
         self.world.set_rest_lengths(&rest);
         self.world.set_delta_t(delta_t);
         self.world.place(&start);
@@ -139,7 +158,7 @@ impl Settler3 {
                         slack,
                     });
                 }
-                self.warm = Some(m.clone());
+                self.warm = Some((m.clone(), self.world.rest_lengths().to_vec()));
                 return Ok(Settled3 {
                     target_b: *p_b,
                     delta_t,

@@ -145,8 +145,8 @@ fn angle_about(r: &Rotation3<f64>, axis: &Unit<Vector3<f64>>) -> f64 {
 }
 
 impl SpatialWorld {
-    /// The world of `robot` with `mechanism`, time step `dt` [s], body damping `damping`
-    /// [1/s], at rest at `config` with unstretched lengths `rest` and loop loads `delta_t`.
+    /// The world of `robot` with `mechanism` under `contact`, time step `dt` [s]; place it
+    /// with [`Self::place`] and set its winches and loads before stepping.
     pub fn new(
         robot: &SpatialRobot,
         mechanism: &SpatialMechanism,
@@ -193,7 +193,11 @@ impl SpatialWorld {
         let params = IntegrationParameters {
             dt,
             num_solver_iterations: 1,
-            num_internal_pgs_iterations: crate::sim::world::JOINT_ITERATIONS,
+            // The joints carry only the parts' inertial loads (see the module doc): 2 joint
+            // iterations settle every scene's poses as closely as 8 (tests/spatial_sim.rs),
+            // in 0.9 of the time. The planar world's 8 are for its undamped dynamic runs,
+            // which the spatial simulation does not have yet.
+            num_internal_pgs_iterations: 2,
             ..Default::default()
         };
         let n = robot.loops.len();

@@ -63,3 +63,80 @@ pub fn solve_point(
         })
         .collect()
 }
+
+/// One row of a spatial path study: a via point and a δt.
+#[derive(Debug, Clone)]
+pub struct SpatialRow {
+    /// The via point's name.
+    pub via: String,
+    pub p_b: Vector3<f64>,
+    pub delta_t: f64,
+    /// The statics with fixed anchor points.
+    pub fixed: SpatialAnswer,
+    /// The drum model (only for a robot with loops).
+    pub wrap: Option<SpatialAnswer>,
+    /// The rapier3d simulation's settled pose (under `sim_contact`), or why it did not settle.
+    pub sim: Option<Result<crate::sim3d::Settled3, crate::sim::SimError>>,
+}
+
+impl SpatialRow {
+    /// The statics under `contact`.
+    pub fn answer(&self, contact: ContactModel) -> &SpatialAnswer {
+        match contact {
+            ContactModel::Wrap => self.wrap.as_ref().unwrap_or(&self.fixed),
+            ContactModel::Fixed => &self.fixed,
+        }
+    }
+}
+
+/// The study of a spatial scene along its path: at each via point and study δt, the statics
+/// under both contact models and (with `sim`, the contact model of the simulation) the
+/// rapier3d simulation settled there, warm-started from the previous pose. A pose that does not
+/// settle because a cable goes slack is kept as its error; any other failure is returned.
+pub fn run_spatial_path(
+    scene: &crate::scene::SpatialScene,
+    sim: Option<ContactModel>,
+    progress: crate::Progress,
+) -> Result<Vec<SpatialRow>, crate::Error> {
+    let robot = &scene.robot;
+    let deltas: Vec<f64> = scene.study.delta_t.to_vec();
+    let mut settler = match (sim, &scene.mechanism) {
+        (Some(contact), Some(m)) => Some(crate::sim3d::Settler3::new(
+            robot,
+            m,
+            contact,
+            &scene.simulation,
+        )),
+        (Some(_), None) => return Err(crate::sim::SimError::NoMechanism.into()),
+        (None, _) => None,
+    };
+    let mut rows = Vec::new();
+    for (v, name) in scene.via_b.iter().zip(&scene.via_names) {
+        let fixed = solve_point(robot, ContactModel::Fixed, v, &deltas);
+        let wrap =
+            (!robot.loops.is_empty()).then(|| solve_point(robot, ContactModel::Wrap, v, &deltas));
+        for (k, f) in fixed.into_iter().enumerate() {
+            let sim = match settler.as_mut() {
+                Some(s) => {
+                    let r = s.settle(v, deltas[k]);
+                    progress();
+                    match r {
+                        Err(e @ crate::sim::SimError::Unsettled { .. }) => Some(Err(e)),
+                        Err(e) => return Err(e.into()),
+                        Ok(x) => Some(Ok(x)),
+                    }
+                }
+                None => None,
+            };
+            rows.push(SpatialRow {
+                via: name.clone(),
+                p_b: *v,
+                delta_t: deltas[k],
+                fixed: f,
+                wrap: wrap.as_ref().map(|w| w[k].clone()),
+                sim,
+            });
+        }
+    }
+    Ok(rows)
+}

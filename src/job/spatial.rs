@@ -1,0 +1,69 @@
+//! `run` on a spatial scene: the statics at every via point and δt under both contact models,
+//! the rapier3d simulation settled there, `results.csv` and `recording.rrd` (a 3-D view).
+
+use super::Written;
+use crate::model::ContactModel;
+use crate::scene::SpatialScene;
+use crate::study::spatial::{SpatialRow, run_spatial_path};
+use crate::{Error, record, report};
+use std::path::Path;
+
+/// The study and what the user should be told about it.
+pub struct SpatialRunOutcome {
+    pub rows: Vec<SpatialRow>,
+    /// The simulation's contact model, when it ran.
+    pub sim: Option<ContactModel>,
+    pub notes: Vec<String>,
+}
+
+/// Runs the study (`sim`: the simulation's contact model, `None` to skip it).
+pub fn run_spatial(
+    scene: &SpatialScene,
+    sim: Option<ContactModel>,
+    progress: crate::Progress,
+) -> Result<SpatialRunOutcome, Error> {
+    let rows = run_spatial_path(scene, sim, progress)?;
+    let mut notes = Vec::new();
+    let no_physical: Vec<String> = rows
+        .iter()
+        .filter(|r| r.fixed.physical().is_none())
+        .map(|r| format!("{} at δt = {} N", r.via, r.delta_t))
+        .collect();
+    if !no_physical.is_empty() {
+        notes.push(format!(
+            "{} pose(s) have no taut, stable equilibrium (results.csv `slack`): {}",
+            no_physical.len(),
+            no_physical.join(", ")
+        ));
+    }
+    let unsettled = rows
+        .iter()
+        .filter(|r| matches!(r.sim, Some(Err(_))))
+        .count();
+    if unsettled > 0 {
+        notes.push(format!(
+            "{unsettled} pose(s) did not settle in the simulation (a cable went slack; \
+             results.csv `sim_slack`)"
+        ));
+    }
+    Ok(SpatialRunOutcome { rows, sim, notes })
+}
+
+impl SpatialRunOutcome {
+    /// Writes `dir/results.csv` and (with `rrd`) `dir/recording.rrd`; `dir` must exist.
+    pub fn write(&self, dir: &Path, scene: &SpatialScene, rrd: bool) -> Result<Written, Error> {
+        let mut w = Written::default();
+        let csv = report::spatial_results_csv(&scene.robot, &self.rows, self.sim)?;
+        w.file(dir, "results.csv", &csv)?;
+        if rrd {
+            let result = record::write_spatial_recording(
+                &dir.join("recording.rrd"),
+                scene,
+                &self.rows,
+                self.sim,
+            );
+            w.recording(result, "recording.rrd")?;
+        }
+        Ok(w)
+    }
+}

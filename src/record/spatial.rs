@@ -1,0 +1,340 @@
+//! `DIR/recording.rrd` of `cableloop run` on a spatial scene: the robot in a 3-D view, one
+//! pose (via point × δt) per step of the `pose` timeline, with the plots beside it.
+//!
+//! Entity tree (frame b, metres):
+//! - `world` — its view coordinates (z up, or y up when gravity lies along y);
+//! - `world/frame/exits` (A_i, labelled), `world/path`, `world/path/via` — static;
+//! - `world/mp/{support,com,drums,end_effectors}` — the simulated MP (or the statics' physical
+//!   equilibrium without the simulation): the support as the polygon of its anchors with
+//!   spokes to H, each drum as its rim with a mark turning with it, each end-effector as a
+//!   disc with a pointer;
+//! - `world/cables/<name>` — from A_i to where the cable pulls, coloured by tension, labelled;
+//! - `world/ghosts/{statics,statics_wrap}` — the analytic poses' support polygons;
+//! - `plots/parasitic/{statics,statics_wrap,sim}/dt<δt>`, `plots/tension/<name>`,
+//!   `plots/sim_error` — scalars on the same timeline.
+
+use super::blueprint::{Blueprint, Layout, View};
+use super::draw::{COM, DRUM, END_EFFECTOR, GHOST_WRAP, GHOST1, SLACK, SUPPORT, tension_color};
+use super::{RecordError, save_atomic};
+use crate::model::ContactModel;
+use crate::model::spatial::SpatialMechanism;
+use crate::scene::SpatialScene;
+use crate::solvers::spatial;
+use crate::study::spatial::SpatialRow;
+use nalgebra::{Rotation3, Unit, Vector3};
+use re_sdk_types::archetypes::{LineStrips3D, Points3D, Scalars, SeriesLines, ViewCoordinates};
+use re_sdk_types::components::Color;
+use std::path::Path;
+
+fn p3(v: &Vector3<f64>) -> [f32; 3] {
+    [v.x as f32, v.y as f32, v.z as f32]
+}
+
+fn dt_name(d: f64) -> String {
+    format!("dt{d}").replace('.', "_")
+}
+
+/// A circle of radius `r` about `centre` normal to `axis` (frame b), 33 points.
+fn circle(centre: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vec<[f32; 3]> {
+    let k = Unit::new_normalize(*axis);
+    let helper = if k.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let e1 = k.cross(&helper).normalize();
+    let e2 = k.cross(&e1);
+    (0..=32)
+        .map(|i| {
+            let a = i as f64 / 32.0 * std::f64::consts::TAU;
+            p3(&(centre + (e1 * a.cos() + e2 * a.sin()) * r))
+        })
+        .collect()
+}
+
+/// The blueprint: the 3-D view beside the parasitic inclination, the tensions and the
+/// simulation's error.
+fn blueprint() -> Blueprint {
+    Blueprint::new(Layout::Horizontal(
+        vec![
+            View::spatial_3d("robot").contents(["/world/**"]).into(),
+            Layout::Vertical(
+                vec![
+                    View::time_series("parasitic inclination [°] (rotation angle)")
+                        .origin("/plots/parasitic")
+                        .into(),
+                    View::time_series("tensions [N]")
+                        .origin("/plots/tension")
+                        .into(),
+                    View::time_series("simulation − statics [°]")
+                        .origin("/plots/sim_error")
+                        .into(),
+                ],
+                vec![],
+            ),
+        ],
+        vec![0.6, 0.4],
+    ))
+    .timeline("pose")
+}
+
+/// The support polygon (anchors in order, closed) at (`p_b`, `rot`).
+fn support_polygon(
+    scene: &SpatialScene,
+    p_b: &Vector3<f64>,
+    rot: &Rotation3<f64>,
+) -> Vec<[f32; 3]> {
+    let mut poly: Vec<[f32; 3]> = scene
+        .robot
+        .cables
+        .iter()
+        .map(|c| p3(&(p_b + rot * c.b_p)))
+        .collect();
+    if let Some(first) = poly.first().copied() {
+        poly.push(first);
+    }
+    poly
+}
+
+/// Writes the recording of a spatial path study.
+pub fn write_spatial_recording(
+    path: &Path,
+    scene: &SpatialScene,
+    rows: &[SpatialRow],
+    sim: Option<ContactModel>,
+) -> Result<(), RecordError> {
+    let robot = &scene.robot;
+    let contact = sim.unwrap_or(scene.simulation.contact);
+    let t_max = rows
+        .iter()
+        .filter_map(|r| r.fixed.physical())
+        .flat_map(|e| e.tensions.iter().copied())
+        .fold(1.0, f64::max);
+    save_atomic(path, |rec| {
+        blueprint().send(rec)?;
+        let z_up = robot.g_b.z.abs() >= robot.g_b.y.abs();
+        rec.log_static(
+            "world",
+            &if z_up {
+                ViewCoordinates::RIGHT_HAND_Z_UP()
+            } else {
+                ViewCoordinates::RIGHT_HAND_Y_UP()
+            },
+        )?;
+        rec.log_static(
+            "world/frame/exits",
+            &Points3D::new(robot.cables.iter().map(|c| p3(&c.a_b)))
+                .with_labels(
+                    robot
+                        .cables
+                        .iter()
+                        .enumerate()
+                        .map(|(i, c)| format!("A{} ({})", i + 1, c.name)),
+                )
+                .with_colors([Color::from_rgb(110, 110, 110)])
+                .with_radii([0.02]),
+        )?;
+        rec.log_static(
+            "world/path",
+            &LineStrips3D::new([scene.via_b.iter().map(p3).collect::<Vec<_>>()])
+                .with_colors([Color::from_rgb(110, 110, 160)])
+                .with_radii([0.004]),
+        )?;
+        rec.log_static(
+            "world/path/via",
+            &Points3D::new(scene.via_b.iter().map(p3))
+                .with_labels(scene.via_names.clone())
+                .with_colors([Color::from_rgb(160, 160, 220)])
+                .with_radii([0.012]),
+        )?;
+        let models: Vec<&str> = if robot.loops.is_empty() {
+            vec!["statics"]
+        } else {
+            vec!["statics", "statics_wrap"]
+        };
+        for d in scene.study.delta_t.iter().filter(|d| **d != 0.0) {
+            for m in models.iter().copied().chain(sim.map(|_| "sim")) {
+                rec.log_static(
+                    format!("plots/parasitic/{m}/{}", dt_name(*d)),
+                    &SeriesLines::new().with_names([format!("{m}, δt = {d} N")]),
+                )?;
+            }
+        }
+        for c in &robot.cables {
+            rec.log_static(
+                format!("plots/tension/{}", c.name),
+                &SeriesLines::new().with_names([format!("{} [N]", c.name)]),
+            )?;
+        }
+        for (k, r) in rows.iter().enumerate() {
+            rec.set_time_sequence("pose", k as i64);
+            let analytic = r.answer(contact).physical();
+            let settled = r.sim.as_ref().and_then(|s| s.as_ref().ok());
+            let drawn = match settled {
+                Some(s) => Some((
+                    s.config.p_b,
+                    s.config.rot_bp,
+                    s.config.phi.clone(),
+                    s.config.psi.clone(),
+                    s.tensions.clone(),
+                )),
+                None => analytic.map(|e| {
+                    let n = robot.loops.len();
+                    (
+                        r.p_b,
+                        e.rot_bp,
+                        vec![0.0; n],
+                        vec![0.0; n],
+                        e.tensions.clone(),
+                    )
+                }),
+            };
+            if let Some((p, rot, phi, psi, tensions)) = drawn {
+                log_mp(rec, scene, scene.mechanism.as_ref(), &p, &rot, &phi, &psi)?;
+                for (i, c) in robot.cables.iter().enumerate() {
+                    let to = robot
+                        .line(contact, i, &p, &rot)
+                        .map_or(p + rot * c.b_p, |l| l.at_b);
+                    let t = tensions[i];
+                    let color = if t > 0.0 {
+                        tension_color(t, t_max)
+                    } else {
+                        Color::from_unmultiplied_rgba(SLACK[0], SLACK[1], SLACK[2], SLACK[3])
+                    };
+                    rec.log(
+                        format!("world/cables/{}", c.name),
+                        &LineStrips3D::new([vec![p3(&c.a_b), p3(&to)]])
+                            .with_colors([color])
+                            .with_radii([0.004])
+                            .with_labels([format!("{} {t:.1} N", c.name)]),
+                    )?;
+                    rec.log(format!("plots/tension/{}", c.name), &Scalars::single(t))?;
+                }
+            }
+            for (name, answer, color) in [
+                ("statics", Some(&r.fixed), GHOST1),
+                ("statics_wrap", r.wrap.as_ref(), GHOST_WRAP),
+            ] {
+                if let Some(e) = answer.and_then(|a| a.physical()) {
+                    rec.log(
+                        format!("world/ghosts/{name}"),
+                        &LineStrips3D::new([support_polygon(scene, &r.p_b, &e.rot_bp)])
+                            .with_colors([Color::from_unmultiplied_rgba(
+                                color[0], color[1], color[2], color[3],
+                            )])
+                            .with_radii([0.003]),
+                    )?;
+                }
+            }
+            if r.delta_t != 0.0 {
+                let d = dt_name(r.delta_t);
+                for (name, answer) in [
+                    ("statics", Some(&r.fixed)),
+                    ("statics_wrap", r.wrap.as_ref()),
+                ] {
+                    if let Some(pr) = answer.and_then(|a| a.parasitic()) {
+                        rec.log(
+                            format!("plots/parasitic/{name}/{d}"),
+                            &Scalars::single(spatial::rotation_angle(&pr).to_degrees()),
+                        )?;
+                    }
+                }
+                // The simulation's parasitic inclination: from its own natural pose (δt = 0
+                // at the same via point).
+                let natural = rows
+                    .iter()
+                    .find(|x| x.via == r.via && x.delta_t == 0.0)
+                    .and_then(|x| x.sim.as_ref())
+                    .and_then(|s| s.as_ref().ok());
+                if let (Some(s), Some(n)) = (settled, natural) {
+                    let a = spatial::angle_between(&s.config.rot_bp, &n.config.rot_bp);
+                    rec.log(
+                        format!("plots/parasitic/sim/{d}"),
+                        &Scalars::single(a.to_degrees()),
+                    )?;
+                }
+            }
+            if let (Some(s), Some(e)) = (settled, analytic) {
+                let err = spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees();
+                rec.log("plots/sim_error", &Scalars::single(err))?;
+            }
+        }
+        Ok(())
+    })
+}
+
+/// The MP at a pose: support polygon and spokes, H, drums with their marks, end-effectors.
+#[allow(clippy::too_many_arguments)]
+fn log_mp(
+    rec: &rerun::RecordingStream,
+    scene: &SpatialScene,
+    mech: Option<&SpatialMechanism>,
+    p: &Vector3<f64>,
+    rot: &Rotation3<f64>,
+    phi: &[f64],
+    psi: &[f64],
+) -> rerun::RecordingStreamResult<()> {
+    let robot = &scene.robot;
+    let h = p + rot * robot.h_p;
+    let mut strips = vec![support_polygon(scene, p, rot)];
+    for c in &robot.cables {
+        strips.push(vec![p3(&h), p3(&(p + rot * c.b_p))]);
+    }
+    let rgba = |c: [u8; 4]| Color::from_unmultiplied_rgba(c[0], c[1], c[2], c[3]);
+    rec.log(
+        "world/mp/support",
+        &LineStrips3D::new(strips)
+            .with_colors([rgba(SUPPORT)])
+            .with_radii([0.005]),
+    )?;
+    rec.log(
+        "world/mp/com",
+        &Points3D::new([p3(&h)])
+            .with_labels(["H"])
+            .with_colors([rgba(COM)])
+            .with_radii([0.012]),
+    )?;
+    let mut drums = Vec::new();
+    let mut ees = Vec::new();
+    for (j, lp) in robot.loops.iter().enumerate() {
+        let k = rot * lp.axis_p.into_inner();
+        let c = p + rot * lp.c_p;
+        drums.push(circle(&c, &k, lp.radius));
+        // A mark from the centre to the rim, turning with the drum.
+        let e = rot
+            * Rotation3::from_axis_angle(&lp.axis_p, phi[j])
+            * (robot.cables[lp.strands[0]].b_p - lp.c_p);
+        drums.push(vec![p3(&c), p3(&(c + e))]);
+        if let Some(parts) = mech.and_then(|m| m.loops.get(j)) {
+            let ke = rot * parts.ee_axis_p.into_inner();
+            let ce = p + rot * parts.end_effector.com_p;
+            let radius = 0.06;
+            ees.push(circle(&ce, &ke, radius));
+            let helper = if parts.ee_axis_p.x.abs() < 0.9 {
+                Vector3::x()
+            } else {
+                Vector3::y()
+            };
+            let e0 = parts.ee_axis_p.cross(&helper).normalize() * radius;
+            let pointer = rot * Rotation3::from_axis_angle(&parts.ee_axis_p, psi[j]) * e0;
+            ees.push(vec![p3(&ce), p3(&(ce + pointer))]);
+        }
+    }
+    if !drums.is_empty() {
+        rec.log(
+            "world/mp/drums",
+            &LineStrips3D::new(drums)
+                .with_colors([rgba(DRUM)])
+                .with_radii([0.003]),
+        )?;
+    }
+    if !ees.is_empty() {
+        rec.log(
+            "world/mp/end_effectors",
+            &LineStrips3D::new(ees)
+                .with_colors([rgba(END_EFFECTOR)])
+                .with_radii([0.004]),
+        )?;
+    }
+    Ok(())
+}
