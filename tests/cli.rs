@@ -939,7 +939,7 @@ fn solve_on_a_spatial_scene() {
     assert!(s["equilibria"].as_array().unwrap().len() > 1);
     assert!(l[0].get("statics_wrap").is_none(), "GRAB has no loop");
     assert_bad_input(&["solve", grab, "--at=-0.25,1.18"], "X,Y,Z");
-    assert_bad_input(&["map", grab], "dimension");
+    assert_bad_input(&["simulate", grab], "dimension");
 }
 
 /// `run` on a spatial scene: results.csv with a row per via point and δt, the statics of both
@@ -979,4 +979,52 @@ fn run_on_a_spatial_scene() {
     }
     assert!(!csv.contains("NaN") && !csv.to_lowercase().contains("inf"));
     keep_recording(&out.join("recording.rrd"), "run_spatial");
+}
+
+/// `map` on a spatial scene over a box: map.csv with a row per grid point and δt, the drum
+/// model's columns named `_wrap`, no NaN; a 3-D map.rrd (kept for CI). A planar region on a
+/// spatial scene is refused.
+#[test]
+fn map_on_a_spatial_scene() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m");
+    let r = cableloop(&[
+        "map",
+        scene,
+        "--region=-0.6,0.1,0.7,1.6,-0.8,-0.2",
+        "--grid",
+        "4,3,2",
+        "--delta-t",
+        "0",
+        "--delta-t",
+        "20",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.starts_with("x,y,z,delta_t,roll_wrap_deg"),
+        "{header}"
+    );
+    assert_eq!(csv.lines().count(), 1 + 4 * 3 * 2 * 2);
+    assert!(!csv.contains("NaN") && !csv.to_lowercase().contains("inf"));
+    keep_recording(&out.join("map.rrd"), "map_spatial");
+    assert_bad_input(
+        &[
+            "map",
+            scene,
+            "--region=-1,1,0,1",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "X0,X1,Y0,Y1,Z0,Z1",
+    );
 }

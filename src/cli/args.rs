@@ -205,6 +205,55 @@ pub fn parse_region(s: &str) -> Result<Region, ArgError> {
     Region::new([v[0], v[1], v[2], v[3]]).map_err(|b| ArgError(format!("--region: {b}")))
 }
 
+/// `--region`: X0,X1,Y0,Y1 (a planar scene's map) or X0,X1,Y0,Y1,Z0,Z1 (a spatial scene's box;
+/// Z0 = Z1 with one z point for a plane).
+#[derive(Debug, Clone, Copy)]
+pub enum RegionArg {
+    Planar(Region),
+    Box([f64; 6]),
+}
+
+pub fn parse_region_arg(s: &str) -> Result<RegionArg, ArgError> {
+    let n = s.split(',').count();
+    if n != 6 {
+        return parse_region(s).map(RegionArg::Planar);
+    }
+    let v: Vec<f64> = numbers("--region", s, 6)?;
+    for (k, x) in v.iter().enumerate() {
+        values::finite(*x).map_err(|b| ArgError(format!("--region[{k}]: {b}")))?;
+    }
+    for (axis, k) in [("X", 0), ("Y", 2), ("Z", 4)] {
+        if v[k] > v[k + 1] {
+            return Err(ArgError(format!(
+                "--region: {axis}0 = {} must not exceed {axis}1 = {}",
+                v[k],
+                v[k + 1]
+            )));
+        }
+    }
+    Ok(RegionArg::Box([v[0], v[1], v[2], v[3], v[4], v[5]]))
+}
+
+/// `--grid`: NX,NY (a planar map) or NX,NY,NZ (a spatial one, each ≥ 1, at most 10⁶ points).
+#[derive(Debug, Clone, Copy)]
+pub enum GridArg {
+    Planar(Grid),
+    Spatial([usize; 3]),
+}
+
+pub fn parse_grid_arg(s: &str) -> Result<GridArg, ArgError> {
+    if s.split(',').count() != 3 {
+        return parse_grid(s).map(GridArg::Planar);
+    }
+    let v: Vec<usize> = numbers("--grid", s, 3)?;
+    if v.contains(&0) || v.iter().product::<usize>() > 1_000_000 {
+        return Err(ArgError(format!(
+            "--grid: each count must be ≥ 1 and their product at most 1000000, got {s}"
+        )));
+    }
+    Ok(GridArg::Spatial([v[0], v[1], v[2]]))
+}
+
 /// `--grid NX,NY`: a map grid (the scene's rule for `map.grid`).
 pub fn parse_grid(s: &str) -> Result<Grid, ArgError> {
     let v: Vec<usize> = numbers("--grid", s, 2)?;
@@ -278,6 +327,33 @@ mod tests {
         assert_eq!(
             parse_grid("-3,5").unwrap_err().0,
             "--grid: `-3` is not a valid number"
+        );
+    }
+
+    #[test]
+    fn spatial_regions_and_grids() {
+        assert!(matches!(
+            parse_region_arg("-1,1,0,2,-0.5,-0.5").unwrap(),
+            RegionArg::Box([-1.0, 1.0, 0.0, 2.0, -0.5, -0.5])
+        ));
+        assert!(matches!(
+            parse_region_arg("-1,1,0,2").unwrap(),
+            RegionArg::Planar(_)
+        ));
+        assert_eq!(
+            parse_region_arg("0,1,0,1,1,0").unwrap_err().0,
+            "--region: Z0 = 1 must not exceed Z1 = 0"
+        );
+        assert!(matches!(
+            parse_grid_arg("4,3,1").unwrap(),
+            GridArg::Spatial([4, 3, 1])
+        ));
+        assert!(parse_grid_arg("4,0,2").unwrap_err().0.contains("≥ 1"));
+        assert!(
+            parse_grid_arg("1000,1000,2")
+                .unwrap_err()
+                .0
+                .contains("1000000")
         );
     }
 

@@ -2,11 +2,13 @@
 //! the interference over a grid of positions of P.
 
 use super::args::{
-    ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_delta_t, parse_grid, parse_region,
+    ContactArgs, GridArg, OutArgs, RecordArgs, RegionArg, SceneArgs, parse_delta_t, parse_grid_arg,
+    parse_region_arg,
 };
 use super::progress::Progress;
 use super::{note, wrote};
-use cableloop::scene::{DeltaTs, Grid, Region};
+use cableloop::scene::DeltaTs;
+use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::study::MapSpec;
 use cableloop::{Error, job};
 use clap::Args;
@@ -18,12 +20,13 @@ pub struct MapArgs {
     scene: SceneArgs,
     #[command(flatten)]
     out: OutArgs,
-    /// X0,X1,Y0,Y1 in frame b [m] (write --region=-1.5,… for a negative X0).
-    #[arg(long, value_name = "X0,X1,Y0,Y1", allow_hyphen_values = true, value_parser = parse_region)]
-    region: Option<Region>,
-    /// NX,NY grid points.
-    #[arg(long, value_name = "NX,NY", value_parser = parse_grid)]
-    grid: Option<Grid>,
+    /// X0,X1,Y0,Y1 in frame b [m] (X0,X1,Y0,Y1,Z0,Z1 on a spatial scene; write
+    /// --region=-1.5,… for a negative X0).
+    #[arg(long, value_name = "X0,X1,Y0,Y1[,Z0,Z1]", allow_hyphen_values = true, value_parser = parse_region_arg)]
+    region: Option<RegionArg>,
+    /// NX,NY grid points (NX,NY,NZ on a spatial scene).
+    #[arg(long, value_name = "NX,NY[,NZ]", value_parser = parse_grid_arg)]
+    grid: Option<GridArg>,
     /// Loop tension difference [N]; repeat for more [default: the scene's map.delta_t].
     #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t)]
     delta_t: Vec<f64>,
@@ -38,14 +41,35 @@ pub struct MapArgs {
 
 impl MapArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
-        let scene = self.scene.load()?;
+        let scene = match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) => self.scene.checked(*s)?,
+            AnyScene::Spatial(s) => return self.run_spatial(&s),
+        };
+        let region = match self.region {
+            None => None,
+            Some(RegionArg::Planar(r)) => Some(r),
+            Some(RegionArg::Box(_)) => {
+                return Err(Error::Arguments(
+                    "map: --region takes X0,X1,Y0,Y1 on a planar scene".into(),
+                ));
+            }
+        };
+        let grid = match self.grid {
+            None => None,
+            Some(GridArg::Planar(g)) => Some(g),
+            Some(GridArg::Spatial(_)) => {
+                return Err(Error::Arguments(
+                    "map: --grid takes NX,NY on a planar scene".into(),
+                ));
+            }
+        };
         let delta_t = match self.delta_t.is_empty() {
             true => scene.map_delta_t().clone(),
             false => DeltaTs::new(self.delta_t.clone()).map_err(|b| Error::Arguments(b.0))?,
         };
         let spec = MapSpec {
-            region: self.region.unwrap_or_else(|| scene.map_region()).bounds(),
-            grid: self.grid.unwrap_or(scene.map.grid).size(),
+            region: region.unwrap_or_else(|| scene.map_region()).bounds(),
+            grid: grid.unwrap_or(scene.map.grid).size(),
             delta_t: delta_t.to_vec(),
             approach1: !self.approach2_only,
             contact: self.contact.model(&scene),
@@ -67,6 +91,83 @@ impl MapArgs {
             dir.join("map.csv").display(),
             outcome.cells.len(),
             figures,
+            if written.files.iter().any(|f| f == "map.rrd") {
+                ", map.rrd"
+            } else {
+                ""
+            }
+        ));
+        Ok(ExitCode::SUCCESS)
+    }
+}
+
+impl MapArgs {
+    /// `map` on a spatial scene: the statics' physical equilibrium over a box (or a plane) of
+    /// positions of P. Default region: the via points' bounding box grown by 0.2 m in x and y
+    /// at their mean height; default grid 21,21,1.
+    fn run_spatial(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
+        if self.approach2_only {
+            return Err(Error::Arguments(
+                "map: --approach2-only: Approach 2 is planar; a spatial scene has no ICR map"
+                    .into(),
+            ));
+        }
+        let region = match self.region {
+            Some(RegionArg::Box(b)) => b,
+            Some(RegionArg::Planar(_)) => {
+                return Err(Error::Arguments(
+                    "map: --region takes X0,X1,Y0,Y1,Z0,Z1 on a spatial scene".into(),
+                ));
+            }
+            None => {
+                let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+                for v in &scene.via_b {
+                    for k in 0..3 {
+                        lo[k] = lo[k].min(v[k]);
+                        hi[k] = hi[k].max(v[k]);
+                    }
+                }
+                let z = scene.via_b.iter().map(|v| v.z).sum::<f64>() / scene.via_b.len() as f64;
+                [lo[0] - 0.2, hi[0] + 0.2, lo[1] - 0.2, hi[1] + 0.2, z, z]
+            }
+        };
+        let grid = match self.grid {
+            Some(GridArg::Spatial(g)) => g,
+            Some(GridArg::Planar(_)) => {
+                return Err(Error::Arguments(
+                    "map: --grid takes NX,NY,NZ on a spatial scene".into(),
+                ));
+            }
+            None => [21, 21, 1],
+        };
+        let delta_t = if self.delta_t.is_empty() {
+            scene.study.delta_t.to_vec()
+        } else {
+            DeltaTs::new(self.delta_t.clone())
+                .map_err(|b| Error::Arguments(b.0))?
+                .to_vec()
+        };
+        let spec = cableloop::study::spatial::SpatialMapSpec {
+            region,
+            grid,
+            delta_t,
+            contact: self
+                .contact
+                .contact
+                .map_or(scene.simulation.contact, Into::into),
+        };
+        let dir = self.out.make(&self.scene.scene)?;
+        let progress = Progress::new(grid[1] * grid[2], "map");
+        let rrd = !self.record.no_rrd;
+        let (rows, written) =
+            job::spatial::run_spatial_map(&dir, scene, &spec, rrd, &|| progress.inc())?;
+        progress.finish();
+        for n in &written.notes {
+            note(n);
+        }
+        wrote(format!(
+            "{} ({rows} rows){}",
+            dir.join("map.csv").display(),
             if written.files.iter().any(|f| f == "map.rrd") {
                 ", map.rrd"
             } else {

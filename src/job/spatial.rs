@@ -67,3 +67,26 @@ impl SpatialRunOutcome {
         Ok(w)
     }
 }
+
+/// `map` on a spatial scene: the cells, `dir/map.csv` and (with `rrd`) `dir/map.rrd`.
+pub fn run_spatial_map(
+    dir: &Path,
+    scene: &SpatialScene,
+    spec: &crate::study::spatial::SpatialMapSpec,
+    rrd: bool,
+    progress: crate::Progress,
+) -> Result<(usize, Written), Error> {
+    let cells = crate::study::spatial::run_spatial_map(&scene.robot, spec, progress);
+    let mut w = Written::default();
+    w.file(
+        dir,
+        "map.csv",
+        &report::spatial_map_csv(&cells, spec.contact)?,
+    )?;
+    if rrd {
+        let result =
+            record::write_spatial_map_recording(&dir.join("map.rrd"), scene, &cells, &spec.delta_t);
+        w.recording(result, "map.rrd")?;
+    }
+    Ok((cells.len(), w))
+}

@@ -55,3 +55,13 @@ pub fn write_spatial_recording(
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)
 }
+
+/// See the `rerun` build's `write_spatial_map_recording`.
+pub fn write_spatial_map_recording(
+    _path: &Path,
+    _scene: &crate::scene::SpatialScene,
+    _cells: &[crate::study::spatial::SpatialMapCell],
+    _delta_t: &[f64],
+) -> Result<(), RecordError> {
+    Err(RecordError::NotBuilt)
+}

@@ -41,7 +41,7 @@ mod spatial;
 #[cfg(not(feature = "rerun"))]
 pub use disabled::{
     write_dynamic_recording, write_map_recording, write_ringdown_recording, write_run_recording,
-    write_spatial_recording,
+    write_spatial_map_recording, write_spatial_recording,
 };
 #[cfg(feature = "rerun")]
 pub use dynamic::write_dynamic_recording;
@@ -52,7 +52,7 @@ pub use ringdown::write_ringdown_recording;
 #[cfg(feature = "rerun")]
 pub use run::write_run_recording;
 #[cfg(feature = "rerun")]
-pub use spatial::write_spatial_recording;
+pub use spatial::{write_spatial_map_recording, write_spatial_recording};
 
 #[cfg(feature = "rerun")]
 use std::path::Path;

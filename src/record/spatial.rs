@@ -338,3 +338,75 @@ fn log_mp(
     }
     Ok(())
 }
+
+/// Writes `map.rrd` of a spatial map: the frame's exits and the path, and for each δt the
+/// grid's points coloured by the parasitic inclination's angle (viridis from the smallest to
+/// the largest defined value over every δt; grey where there is no physical equilibrium),
+/// each labelled entity `world/map/dt<δt>` (toggle them in the viewer).
+pub fn write_spatial_map_recording(
+    path: &Path,
+    scene: &SpatialScene,
+    cells: &[crate::study::spatial::SpatialMapCell],
+    delta_t: &[f64],
+) -> Result<(), RecordError> {
+    let robot = &scene.robot;
+    let values: Vec<f64> = cells.iter().filter_map(|c| c.parasitic).collect();
+    let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let span = if hi > lo { hi - lo } else { 1.0 };
+    save_atomic(path, |rec| {
+        Blueprint::new(Layout::Horizontal(
+            vec![View::spatial_3d(format!(
+                "θp angle over the map: {:.3}° (dark) to {:.3}° (yellow); grey: no physical equilibrium",
+                lo.to_degrees(),
+                hi.to_degrees()
+            ))
+            .contents(["/world/**"])
+            .into()],
+            vec![1.0],
+        ))
+        .send(rec)?;
+        let z_up = robot.g_b.z.abs() >= robot.g_b.y.abs();
+        rec.log_static(
+            "world",
+            &if z_up {
+                ViewCoordinates::RIGHT_HAND_Z_UP()
+            } else {
+                ViewCoordinates::RIGHT_HAND_Y_UP()
+            },
+        )?;
+        rec.log_static(
+            "world/frame/exits",
+            &Points3D::new(robot.cables.iter().map(|c| p3(&c.a_b)))
+                .with_labels(robot.cables.iter().map(|c| c.name.clone()))
+                .with_colors([Color::from_rgb(110, 110, 110)])
+                .with_radii([0.02]),
+        )?;
+        rec.log_static(
+            "world/path",
+            &LineStrips3D::new([scene.via_b.iter().map(p3).collect::<Vec<_>>()])
+                .with_colors([Color::from_rgb(110, 110, 160)])
+                .with_radii([0.004]),
+        )?;
+        for &d in delta_t {
+            let at: Vec<_> = cells.iter().filter(|c| c.delta_t == d).collect();
+            let colors: Vec<Color> = at
+                .iter()
+                .map(|c| match c.parasitic {
+                    Some(v) => {
+                        let [r, g, b] = crate::report::ramp((v - lo) / span);
+                        Color::from_rgb(r, g, b)
+                    }
+                    None => Color::from_rgb(200, 200, 200),
+                })
+                .collect();
+            rec.log_static(
+                format!("world/map/{}", dt_name(d)),
+                &Points3D::new(at.iter().map(|c| p3(&c.p_b)))
+                    .with_colors(colors)
+                    .with_radii([0.008]),
+            )?;
+        }
+        Ok(())
+    })
+}

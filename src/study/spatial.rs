@@ -140,3 +140,79 @@ pub fn run_spatial_path(
     }
     Ok(rows)
 }
+
+/// A map of a spatial scene: a box of positions of P (a plane when one count is 1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialMapSpec {
+    /// X0, X1, Y0, Y1, Z0, Z1 in frame b [m].
+    pub region: [f64; 6],
+    /// NX, NY, NZ (each ≥ 1; a count of 1 puts the points at the middle of its range).
+    pub grid: [usize; 3],
+    pub delta_t: Vec<f64>,
+    pub contact: ContactModel,
+}
+
+impl SpatialMapSpec {
+    /// The grid point (i, j, k), frame b.
+    pub fn point(&self, i: usize, j: usize, k: usize) -> Vector3<f64> {
+        let at = |lo: f64, hi: f64, n: usize, m: usize| {
+            if n == 1 {
+                0.5 * (lo + hi)
+            } else {
+                lo + (hi - lo) * m as f64 / (n - 1) as f64
+            }
+        };
+        let [x0, x1, y0, y1, z0, z1] = self.region;
+        let [nx, ny, nz] = self.grid;
+        Vector3::new(at(x0, x1, nx, i), at(y0, y1, ny, j), at(z0, z1, nz, k))
+    }
+}
+
+/// One cell of a spatial map: the statics' physical equilibrium at a P and δt.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialMapCell {
+    pub p_b: Vector3<f64>,
+    pub delta_t: f64,
+    /// The physical equilibrium's orientation.
+    pub rot_bp: Option<Rotation3<f64>>,
+    /// The angle of the parasitic inclination [rad].
+    pub parasitic: Option<f64>,
+    /// The smallest tension of the physical equilibrium [N].
+    pub min_tension: Option<f64>,
+    pub equilibria: usize,
+}
+
+/// Maps `spec` in parallel; cells with z outer, then y, x inner, δt innermost.
+pub fn run_spatial_map(
+    robot: &SpatialRobot,
+    spec: &SpatialMapSpec,
+    progress: crate::Progress,
+) -> Vec<SpatialMapCell> {
+    use rayon::prelude::*;
+    let [nx, ny, nz] = spec.grid;
+    (0..ny * nz)
+        .into_par_iter()
+        .flat_map_iter(|row| {
+            let (j, k) = (row % ny, row / ny);
+            let cells: Vec<SpatialMapCell> = (0..nx)
+                .flat_map(|i| {
+                    let p = spec.point(i, j, k);
+                    solve_point(robot, spec.contact, &p, &spec.delta_t)
+                        .into_iter()
+                        .map(move |a| SpatialMapCell {
+                            p_b: p,
+                            delta_t: a.delta_t,
+                            rot_bp: a.physical().map(|e| e.rot_bp),
+                            parasitic: a.parasitic().map(|r| spatial::rotation_angle(&r)),
+                            min_tension: a
+                                .physical()
+                                .map(|e| e.tensions.iter().copied().fold(f64::INFINITY, f64::min)),
+                            equilibria: a.equilibria.len(),
+                        })
+                })
+                .collect();
+            progress();
+            cells
+        })
+        .collect()
+}
