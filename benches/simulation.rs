@@ -120,7 +120,7 @@ fn spatial_settle(c: &mut Criterion) {
         let m = s.mechanism.clone().unwrap();
         g.bench_function(format!("one cold settle, {name}"), |b| {
             b.iter(|| {
-                let mut settler = Settler3::new(&s.robot, &m, contact, &s.simulation);
+                let mut settler = Settler3::new(&s.robot, &m, contact, &s.simulation, &p).unwrap();
                 black_box(settler.settle(&p, 0.0).unwrap())
             })
         });
@@ -129,7 +129,9 @@ fn spatial_settle(c: &mut Criterion) {
     let m = s.mechanism.clone().unwrap();
     g.bench_function("20 path poses warm, grab33_loop.toml", |b| {
         b.iter(|| {
-            let mut settler = Settler3::new(&s.robot, &m, ContactModel::Wrap, &s.simulation);
+            let mut settler =
+                Settler3::new(&s.robot, &m, ContactModel::Wrap, &s.simulation, &s.via_b[0])
+                    .unwrap();
             for v in &s.via_b {
                 for &d in s.study.delta_t.iter() {
                     black_box(settler.settle(v, d).unwrap());

@@ -988,25 +988,27 @@ fn run_on_a_spatial_scene() {
 fn map_on_a_spatial_scene() {
     let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
     let dir = tempfile::tempdir().unwrap();
+    // `map` over `region` on `grid` at the loads `dts` into `out`, which must succeed.
+    let map = |region: &str, grid: &str, dts: &[&str], out: &Path| {
+        let mut args = vec!["map", scene, region, "--grid", grid];
+        for d in dts {
+            args.extend(["--delta-t", d]);
+        }
+        args.extend(["--out", out.to_str().unwrap()]);
+        let r = cableloop(&args);
+        assert_eq!(
+            r.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&r.stderr)
+        );
+    };
     let out = dir.path().join("m");
-    let r = cableloop(&[
-        "map",
-        scene,
+    map(
         "--region=-0.6,0.1,0.7,1.6,-0.8,-0.2",
-        "--grid",
         "4,3,2",
-        "--delta-t",
-        "0",
-        "--delta-t",
-        "20",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
+        &["0", "20"],
+        &out,
     );
     let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
     let header = csv.lines().next().unwrap();
@@ -1017,6 +1019,19 @@ fn map_on_a_spatial_scene() {
     assert_eq!(csv.lines().count(), 1 + 4 * 3 * 2 * 2);
     assert!(!csv.contains("NaN") && !csv.to_lowercase().contains("inf"));
     keep_recording(&out.join("map.rrd"), "map_spatial");
+    assert!(
+        !out.join("map_thetap.png").exists(),
+        "a box has no plane to draw"
+    );
+    // A plane (one z point) also gets the planar map's figure of θp.
+    let plane = dir.path().join("p");
+    map(
+        "--region=-0.6,0.1,0.7,1.6,-0.4,-0.4",
+        "5,4,1",
+        &["20"],
+        &plane,
+    );
+    assert!(plane.join("map_thetap.png").exists());
     assert_bad_input(
         &[
             "map",

@@ -20,7 +20,8 @@ fn check(name: &str, contacts: &[ContactModel]) {
     let s = load(name);
     let mech = s.mechanism.as_ref().expect("a [mechanism]");
     for &contact in contacts {
-        let mut settler = Settler3::new(&s.robot, mech, contact, &s.simulation);
+        let mut settler =
+            Settler3::new(&s.robot, mech, contact, &s.simulation, &s.via_b[0]).unwrap();
         let mut worst: f64 = 0.0;
         let mut unsettled = 0;
         for v in &s.via_b {
@@ -91,4 +92,27 @@ fn the_planar_robot_in_3d_settles_on_the_statics() {
         "cirp2018_3d.toml",
         &[ContactModel::Fixed, ContactModel::Wrap],
     );
+}
+
+/// A time step too long for the stiffest mode is bad input. By hand for GRAB with its loop:
+/// the end-effector's gear mode has ω² ≈ k_g (1/I_e + n²/I_d) = 5000 (1/0.02 + 0.25/0.002)
+/// = 8.75e5, ω ≈ 935 rad/s, ζ ≈ c_g (1/I_e + n²/I_d) / (2ω) = 3 · 175 / 1870 ≈ 0.28; at
+/// dt = 1 ms (ω dt)² + 4ζ ω dt ≈ 0.87 + 1.05 = 1.9 < 3.6, at 2 ms 3.5 + 2.1 = 5.6 > 3.6.
+#[test]
+fn a_time_step_too_long_is_refused() {
+    let s = load("grab33_loop.toml");
+    let m = s.mechanism.as_ref().unwrap();
+    let mut settings = s.simulation;
+    settings.timestep = cableloop::scene::values::Positive::new(0.002).unwrap();
+    let err = Settler3::new(&s.robot, m, ContactModel::Wrap, &settings, &s.via_b[0])
+        .err()
+        .unwrap();
+    let cableloop::sim::SimError::TimestepTooLong { omega, max, .. } = err else {
+        panic!("{err}");
+    };
+    assert!((omega - 935.0).abs() < 60.0, "{omega}");
+    assert!(max > 0.001 && max < 0.002, "{max}");
+    assert!(err.is_bad_input());
+    settings.timestep = cableloop::scene::values::Positive::new(0.001).unwrap();
+    assert!(Settler3::new(&s.robot, m, ContactModel::Wrap, &settings, &s.via_b[0]).is_ok());
 }

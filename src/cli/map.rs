@@ -165,8 +165,9 @@ impl MapArgs {
         for n in &written.notes {
             note(n);
         }
+        let figures = written.files.iter().filter(|f| f.ends_with(".png")).count();
         wrote(format!(
-            "{} ({rows} rows){}",
+            "{} ({rows} rows), {figures} figure(s){}",
             dir.join("map.csv").display(),
             if written.files.iter().any(|f| f == "map.rrd") {
                 ", map.rrd"

@@ -150,7 +150,8 @@ impl SolveArgs {
                 m,
                 contact,
                 &scene.simulation,
-            )),
+                &all[0],
+            )?),
             (None, true) => return Err(cableloop::sim::SimError::NoMechanism.into()),
             (_, false) => None,
         };

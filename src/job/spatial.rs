@@ -83,6 +83,44 @@ pub fn run_spatial_map(
         "map.csv",
         &report::spatial_map_csv(&cells, spec.contact)?,
     )?;
+    // A plane (one z point) gets the planar map's figure: θp's angle at the last δt.
+    let [nx, ny, nz] = spec.grid;
+    if let (1, Some(&last)) = (nz, spec.delta_t.last())
+        && last != 0.0
+        && nx >= 2
+        && ny >= 2
+        && spec.region[0] < spec.region[1]
+        && spec.region[2] < spec.region[3]
+    {
+        let values = cells
+            .iter()
+            .filter(|c| c.delta_t == last)
+            .map(|c| c.parasitic.map(f64::to_degrees))
+            .collect();
+        let tag = match spec.contact {
+            ContactModel::Fixed => "",
+            ContactModel::Wrap => " (drum model)",
+        };
+        let layer = report::Layer {
+            name: "thetap".into(),
+            title: format!(
+                "parasitic inclination, rotation angle, δt = {last} N, z = {:.3} m{tag}",
+                spec.point(0, 0, 0).z
+            ),
+            unit: "θp [°]".into(),
+            values,
+        };
+        let via: Vec<(f64, f64)> = scene.via_b.iter().map(|v| (v.x, v.y)).collect();
+        let [x0, x1, y0, y1, _, _] = spec.region;
+        let figures = report::write_layer_figures(
+            dir,
+            [x0, x1, y0, y1],
+            [nx, ny],
+            (&via, &scene.via_names),
+            &[layer],
+        )?;
+        w.figures(&figures);
+    }
     if rrd {
         let result =
             record::write_spatial_map_recording(&dir.join("map.rrd"), scene, &cells, &spec.delta_t);

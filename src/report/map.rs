@@ -321,12 +321,27 @@ pub fn write_map_figures(
     spec: &MapSpec,
     layers: &[Layer],
 ) -> Result<Vec<PathBuf>, ReportError> {
+    let via: Vec<(f64, f64)> = scene.path.via_b.iter().map(|v| (v.x, v.y)).collect();
+    let path = (via.as_slice(), scene.path.via_names.as_slice());
+    write_layer_figures(dir, spec.region, spec.grid, path, layers)
+}
+
+/// One PNG per layer over the region `[x0, x1, y0, y1]` (frame b) on an `nx` × `ny` grid, with
+/// the path (x, y of its via points, and their names) drawn over it: the figures of
+/// [`write_map_figures`], and of a spatial map's plane.
+pub fn write_layer_figures(
+    dir: &Path,
+    region: [f64; 4],
+    grid: [usize; 2],
+    (via, via_names): (&[(f64, f64)], &[String]),
+    layers: &[Layer],
+) -> Result<Vec<PathBuf>, ReportError> {
     let mut out = Vec::new();
     for layer in layers {
         let path = dir.join(format!("map_{}.png", layer.name));
         super::figures::png(&path, |root| {
             let (main, bar) = root.split_horizontally(super::figures::SIZE.0 - 130);
-            let [x0, x1, y0, y1] = spec.region;
+            let [x0, x1, y0, y1] = region;
             let mut c = ChartBuilder::on(&main)
                 .caption(&layer.title, (super::figures::FONT, 18))
                 .margin(10)
@@ -340,7 +355,7 @@ pub fn write_map_figures(
                 .label_style((super::figures::FONT, 14))
                 .axis_desc_style((super::figures::FONT, 16))
                 .draw()?;
-            let [nx, ny] = spec.grid;
+            let [nx, ny] = grid;
             // At most 300 × 300 drawn cells (nearest grid point).
             let (dx, dy) = (nx.min(300), ny.min(300));
             let (lo, hi) = value_range(&layer.values);
@@ -362,12 +377,11 @@ pub fn write_map_figures(
                 }
             }
             c.draw_series(rects)?;
-            let via: Vec<(f64, f64)> = scene.path.via_b.iter().map(|v| (v.x, v.y)).collect();
-            c.draw_series(LineSeries::new(via.clone(), WHITE.stroke_width(4)))?;
-            c.draw_series(LineSeries::new(via.clone(), BLACK.stroke_width(2)))?;
+            c.draw_series(LineSeries::new(via.to_vec(), WHITE.stroke_width(4)))?;
+            c.draw_series(LineSeries::new(via.to_vec(), BLACK.stroke_width(2)))?;
             for (k, v) in via.iter().enumerate() {
                 c.draw_series([Text::new(
-                    scene.path.via_names[k].clone(),
+                    via_names[k].clone(),
                     (v.0 + 0.02, v.1 + 0.03),
                     (super::figures::FONT, 14).into_font(),
                 )])?;

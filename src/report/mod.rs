@@ -38,7 +38,7 @@ pub use error::ReportError;
 pub use figures::write_figures;
 pub use map::{
     Layer, MapCsvFile, layer_rgb, map_csv, map_layers, map_rows, ramp, value_range,
-    write_map_figures,
+    write_layer_figures, write_map_figures,
 };
 pub use modes::mode_json;
 pub use optimize::{

@@ -196,27 +196,70 @@ const MAX_STABILITY: f64 = 3.6;
 /// K = [[k_s r² + n² k_g, −n k_g], [−n k_g, k_g]] (k_s the strands' stiffness, k_g the gear's)
 /// and C of the same form with the dampings; each as (ω, ζ), ζ the modal damping ratio.
 fn drum_modes(robot: &Robot, mech: &Mechanism) -> [(f64, f64); 2] {
-    use nalgebra::{Matrix2, Vector2 as V2};
     let lp = &robot.loops[0];
-    let r2 = lp.radius * lp.radius;
-    let n = mech.gear_ratio;
     let sum = |f: &dyn Fn(&crate::model::Cable) -> f64| -> f64 {
         lp.strands.iter().map(|&i| f(&robot.cables[i])).sum()
     };
-    let (k_s, c_s) = (sum(&|c| c.stiffness), sum(&|c| c.damping));
+    drum_pair_modes(
+        (sum(&|c| c.stiffness), sum(&|c| c.damping)),
+        lp.radius,
+        mech.gear_ratio,
+        (mech.gear_stiffness, mech.gear_damping),
+        (mech.drum.inertia, mech.end_effector.inertia),
+    )
+}
+
+/// [`drum_modes`] from its numbers: the strands' total stiffness and damping, the drum radius,
+/// the gear ratio, the gear's stiffness and damping, and the drum's and end-effector's
+/// inertias about their axes (the planar and the spatial simulation alike).
+pub(crate) fn drum_pair_modes(
+    (k_s, c_s): (f64, f64),
+    radius: f64,
+    n: f64,
+    (k_g, c_g): (f64, f64),
+    (i_d, i_e): (f64, f64),
+) -> [(f64, f64); 2] {
+    use nalgebra::{Matrix2, Vector2 as V2};
+    let r2 = radius * radius;
     let pair = |strands: f64, gear: f64| {
         Matrix2::new(strands * r2 + n * n * gear, -n * gear, -n * gear, gear)
     };
-    let (k, c) = (pair(k_s, mech.gear_stiffness), pair(c_s, mech.gear_damping));
-    let m_half = V2::new(mech.drum.inertia.sqrt(), mech.end_effector.inertia.sqrt());
+    let (k, c) = (pair(k_s, k_g), pair(c_s, c_g));
+    let m_half = V2::new(i_d.sqrt(), i_e.sqrt());
     let a = Matrix2::from_fn(|i, j| k[(i, j)] / (m_half[i] * m_half[j]));
     let eig = a.symmetric_eigen();
     std::array::from_fn(|i| {
         let omega = eig.eigenvalues[i].max(0.0).sqrt();
         let v = eig.eigenvectors.column(i).component_div(&m_half);
-        let vm = v[0] * v[0] * mech.drum.inertia + v[1] * v[1] * mech.end_effector.inertia;
+        let vm = v[0] * v[0] * i_d + v[1] * v[1] * i_e;
         (omega, v.dot(&(c * v)) / (2.0 * omega * vm))
     })
+}
+
+/// A spring–damper oscillator's (ω, ζ).
+pub(crate) fn oscillator(k: f64, c: f64, inertia: f64) -> (f64, f64) {
+    let omega = (k / inertia).sqrt();
+    (omega, c / (2.0 * inertia * omega))
+}
+
+/// The first of `modes` that the time step `dt` does not integrate stably ([`MAX_STABILITY`]).
+pub(crate) fn check_modes(dt: f64, modes: &[(&'static str, (f64, f64))]) -> Result<(), SimError> {
+    for &(mode, (omega, zeta)) in modes {
+        let x = omega * dt;
+        let stability = x * x + 4.0 * zeta * x;
+        if stability > MAX_STABILITY {
+            let h_max = -2.0 * zeta + (4.0 * zeta * zeta + MAX_STABILITY).sqrt();
+            return Err(SimError::TimestepTooLong {
+                dt,
+                mode,
+                omega,
+                zeta,
+                stability,
+                max: h_max / omega,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Checks that the time step integrates the stiffest modes of the force elements stably (see
@@ -236,42 +279,25 @@ pub fn check_timestep(robot: &Robot, mech: &Mechanism, dt: f64) -> Result<(), Si
     let k_all: f64 = robot.cables.iter().map(|c| c.stiffness).sum();
     let c_all: f64 = robot.cables.iter().map(|c| c.damping).sum();
     let m = mech.total_mass();
-    let oscillator = |k: f64, c: f64, inertia: f64| {
-        let omega = (k / inertia).sqrt();
-        (omega, c / (2.0 * inertia * omega))
-    };
     let [slow, fast] = {
         let d = drum_modes(robot, mech);
         if d[0].0 <= d[1].0 { d } else { [d[1], d[0]] }
     };
-    let modes = [
-        (
-            "gear mesh (drum and end-effector on the gear and the strands)",
-            fast,
-        ),
-        ("drum on the loop strands (with the gear)", slow),
-        ("MP translation on the cables", oscillator(k_all, c_all, m)),
-        (
-            "MP rotation on the cables",
-            oscillator(k_rot, c_rot, i_total),
-        ),
-    ];
-    for (mode, (omega, zeta)) in modes {
-        let x = omega * dt;
-        let stability = x * x + 4.0 * zeta * x;
-        if stability > MAX_STABILITY {
-            let h_max = -2.0 * zeta + (4.0 * zeta * zeta + MAX_STABILITY).sqrt();
-            return Err(SimError::TimestepTooLong {
-                dt,
-                mode,
-                omega,
-                zeta,
-                stability,
-                max: h_max / omega,
-            });
-        }
-    }
-    Ok(())
+    check_modes(
+        dt,
+        &[
+            (
+                "gear mesh (drum and end-effector on the gear and the strands)",
+                fast,
+            ),
+            ("drum on the loop strands (with the gear)", slow),
+            ("MP translation on the cables", oscillator(k_all, c_all, m)),
+            (
+                "MP rotation on the cables",
+                oscillator(k_rot, c_rot, i_total),
+            ),
+        ],
+    )
 }
 
 impl SimWorld {

@@ -55,20 +55,104 @@ pub struct Settler3 {
     warm: Option<(Config3, Vec<f64>)>,
 }
 
+/// Checks that the time step integrates the spatial MP's stiffest modes stably, as the planar
+/// simulation does ([`crate::sim::check_timestep`]): per loop the drum and the end-effector on
+/// the strands and the gear (inertias about their axes), the whole MP's translation on the
+/// cables, and its three rotation modes about H on the cables with their modal damping, the
+/// cables' directions taken where the settling starts (P at `p_b`, level MP): K = Σ k m mᵀ,
+/// C = Σ c m mᵀ with m = (X − H) × u, against the inertia tensor about H. (Every lever
+/// |b − h| about the axis of least inertia bounds these from above, but refuses GRAB's 1 ms
+/// step, which runs stably.)
+pub fn check_timestep(
+    robot: &SpatialRobot,
+    mech: &SpatialMechanism,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    dt: f64,
+) -> Result<(), SimError> {
+    use crate::sim::world::{check_modes, drum_pair_modes, oscillator};
+    use nalgebra::Matrix3;
+    let h = robot.h_p;
+    let parts = std::iter::once(&mech.support)
+        .chain(mech.loops.iter().flat_map(|l| [&l.drum, &l.end_effector]));
+    let i_h = parts.fold(Matrix3::zeros(), |acc, p| {
+        let d = p.com_p - h;
+        acc + p.inertia_p + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * p.mass
+    });
+    let k_all: f64 = robot.cables.iter().map(|c| c.stiffness).sum();
+    let c_all: f64 = robot.cables.iter().map(|c| c.damping).sum();
+    let mut modes = vec![(
+        "MP translation on the cables",
+        oscillator(k_all, c_all, robot.mass),
+    )];
+    // The rotation modes: L⁻¹ K L⁻ᵀ with I_H = L Lᵀ.
+    let rot = Rotation3::identity();
+    let (mut k_rot, mut c_rot) = (Matrix3::zeros(), Matrix3::zeros());
+    for (i, c) in robot.cables.iter().enumerate() {
+        if let Some(line) = robot.line(contact, i, p_b, &rot) {
+            let m = (line.at_b - (p_b + h)).cross(&line.u_b);
+            k_rot += m * m.transpose() * c.stiffness;
+            c_rot += m * m.transpose() * c.damping;
+        }
+    }
+    if let Some(chol) = i_h.cholesky() {
+        let l = chol.l();
+        let l_inv = l.try_inverse().unwrap_or_else(Matrix3::identity);
+        let a = l_inv * k_rot * l_inv.transpose();
+        let eig = a.symmetric_eigen();
+        for k in 0..3 {
+            let omega = eig.eigenvalues[k].max(0.0).sqrt();
+            if omega == 0.0 {
+                continue;
+            }
+            let v = l_inv.transpose() * eig.eigenvectors.column(k);
+            let zeta = v.dot(&(c_rot * v)) / (2.0 * omega * v.dot(&(i_h * v)));
+            modes.push(("MP rotation on the cables", (omega, zeta)));
+        }
+    }
+    for (lp, parts) in robot.loops.iter().zip(&mech.loops) {
+        let about =
+            |i: &Matrix3<f64>, k: &nalgebra::Unit<Vector3<f64>>| k.dot(&(i * k.into_inner()));
+        let strands = |f: &dyn Fn(&crate::model::spatial::SpatialCable) -> f64| -> f64 {
+            lp.strands.iter().map(|&i| f(&robot.cables[i])).sum()
+        };
+        let [a, b] = drum_pair_modes(
+            (strands(&|c| c.stiffness), strands(&|c| c.damping)),
+            lp.radius,
+            parts.gear_ratio,
+            (parts.gear_stiffness, parts.gear_damping),
+            (
+                about(&parts.drum.inertia_p, &lp.axis_p),
+                about(&parts.end_effector.inertia_p, &parts.ee_axis_p),
+            ),
+        );
+        modes.push(("a drum and its end-effector (gear and strands)", a));
+        modes.push(("a drum and its end-effector (gear and strands)", b));
+    }
+    // The stiffest first: the error names the mode that limits the step most.
+    modes.sort_by(|x, y| y.1.0.total_cmp(&x.1.0));
+    check_modes(dt, &modes)
+}
+
 impl Settler3 {
+    /// A settler for `robot` with `mechanism` under `contact`; refuses a time step too long
+    /// for the MP's stiffest mode ([`check_timestep`], the cables' directions taken at
+    /// `start_b`, the first pose to settle).
     pub fn new(
         robot: &SpatialRobot,
         mechanism: &SpatialMechanism,
         contact: ContactModel,
         settings: &Simulation,
-    ) -> Self {
+        start_b: &Vector3<f64>,
+    ) -> Result<Self, SimError> {
+        check_timestep(robot, mechanism, contact, start_b, settings.timestep.get())?;
         let mut world = SpatialWorld::new(robot, mechanism, contact, settings.timestep.get());
         world.set_damping(settings.settle_damping.get());
-        Self {
+        Ok(Self {
             world,
             settings: *settings,
             warm: None,
-        }
+        })
     }
 
     /// Steps until quiet: kinetic energy and residual below the thresholds, velocities zeroed

@@ -106,7 +106,8 @@ pub fn run_spatial_path(
             m,
             contact,
             &scene.simulation,
-        )),
+            &scene.via_b[0],
+        )?),
         (Some(_), None) => return Err(crate::sim::SimError::NoMechanism.into()),
         (None, _) => None,
     };
