@@ -938,6 +938,25 @@ fn solve_on_a_spatial_scene() {
     assert_eq!(s["tensions"].as_array().unwrap().len(), 3);
     assert!(s["equilibria"].as_array().unwrap().len() > 1);
     assert!(l[0].get("statics_wrap").is_none(), "GRAB has no loop");
+    // With --sim: the settled pose beside the statics; above the exits (no taut equilibrium)
+    // the line says the simulation did not settle, and the exit status is 3.
+    let r = cableloop(&["solve", grab, "--at=-0.25,1.18,-0.6", "--at=0,1,2", "--sim"]);
+    assert_eq!(
+        r.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let l = lines(&r);
+    assert_eq!(l[0]["sim"]["settled"], true);
+    assert!(l[0]["sim"]["error_deg"].as_f64().unwrap() < 0.01);
+    assert_eq!(l[1]["sim"]["settled"], false);
+    assert!(
+        l[1]["sim"]["error"]
+            .as_str()
+            .unwrap()
+            .contains("did not settle")
+    );
     assert_bad_input(&["solve", grab, "--at=-0.25,1.18"], "X,Y,Z");
     assert_bad_input(&["simulate", grab], "dimension");
 }

@@ -158,13 +158,21 @@ impl SolveArgs {
         let mut stdout = std::io::BufWriter::new(std::io::stdout());
         let mut all_ok = true;
         for p in &all {
+            // A pose that does not settle (a slack cable, an unreachable P) is reported in its
+            // line; any other failure of the simulation ends the command.
             let sims = match settler.as_mut() {
-                Some(s) => Some(
-                    deltas
-                        .iter()
-                        .map(|&d| s.settle(p, d))
-                        .collect::<Result<Vec<_>, _>>()?,
-                ),
+                Some(s) => {
+                    let mut out = Vec::with_capacity(deltas.len());
+                    for &d in &deltas {
+                        match s.settle(p, d) {
+                            Err(e) if !matches!(e, cableloop::sim::SimError::Unsettled { .. }) => {
+                                return Err(e.into());
+                            }
+                            r => out.push(r),
+                        }
+                    }
+                    Some(out)
+                }
                 None => None,
             };
             let fixed = study::spatial::solve_point(robot, ContactModel::Fixed, p, &deltas);

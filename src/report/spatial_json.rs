@@ -113,6 +113,18 @@ fn statics_json<'a>(robot: &'a SpatialRobot, a: &SpatialAnswer) -> StaticsJson<'
 
 #[derive(Serialize)]
 struct SimJson {
+    /// Settled within the scene's thresholds and position tolerance; when not, only `slack`
+    /// and `error` are given.
+    settled: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+    #[serde(flatten)]
+    pose: Option<SimPoseJson>,
+    slack: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct SimPoseJson {
     rpy_deg: [f64; 3],
     quaternion: [f64; 4],
     angle_deg: f64,
@@ -121,7 +133,6 @@ struct SimJson {
     /// simulation's contact model.
     error_deg: Option<f64>,
     steps: usize,
-    slack: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -135,31 +146,56 @@ struct QueryJson<'a> {
     sim: Option<SimJson>,
 }
 
-fn sim_json(s: &crate::sim3d::Settled3, analytic: Option<&SpatialEquilibrium>) -> SimJson {
+fn sim_json(
+    s: &Result<crate::sim3d::Settled3, crate::sim::SimError>,
+    analytic: Option<&SpatialEquilibrium>,
+) -> SimJson {
+    let s = match s {
+        Ok(s) => s,
+        Err(e) => {
+            let slack = match e {
+                crate::sim::SimError::Unsettled { slack, .. } => slack.clone(),
+                _ => Vec::new(),
+            };
+            return SimJson {
+                settled: false,
+                error: Some(e.to_string()),
+                pose: None,
+                slack,
+            };
+        }
+    };
     let q = nalgebra::UnitQuaternion::from_rotation_matrix(&s.config.rot_bp);
     let sign = if q.w < 0.0 { -1.0 } else { 1.0 };
     SimJson {
-        rpy_deg: spatial::rpy(&s.config.rot_bp).map(f64::to_degrees),
-        quaternion: [sign * q.w, sign * q.i, sign * q.j, sign * q.k],
-        angle_deg: spatial::rotation_angle(&s.config.rot_bp).to_degrees(),
-        tensions: s.tensions.clone(),
-        error_deg: analytic
-            .map(|e| spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees()),
-        steps: s.steps,
+        settled: true,
+        error: None,
+        pose: Some(SimPoseJson {
+            rpy_deg: spatial::rpy(&s.config.rot_bp).map(f64::to_degrees),
+            quaternion: [sign * q.w, sign * q.i, sign * q.j, sign * q.k],
+            angle_deg: spatial::rotation_angle(&s.config.rot_bp).to_degrees(),
+            tensions: s.tensions.clone(),
+            error_deg: analytic
+                .map(|e| spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees()),
+            steps: s.steps,
+        }),
         slack: s.slack.clone(),
     }
 }
 
 /// One JSON line per δt at one P, and whether its fixed-anchor statics has a physical
 /// equilibrium: `fixed[k]` and `wrap[k]` (empty for a robot without loops) are the answers
-/// for the k-th δt, `sims` (with `solve --sim`) the settled poses and the simulation's contact
-/// model.
+/// for the k-th δt, `sims` (with `solve --sim`) the settled poses (or why each did not settle)
+/// and the simulation's contact model.
 pub fn spatial_point_lines(
     robot: &SpatialRobot,
     p_b: &nalgebra::Vector3<f64>,
     fixed: &[SpatialAnswer],
     wrap: &[SpatialAnswer],
-    sims: Option<(&[crate::sim3d::Settled3], ContactModel)>,
+    sims: Option<(
+        &[Result<crate::sim3d::Settled3, crate::sim::SimError>],
+        ContactModel,
+    )>,
 ) -> Result<Vec<(String, bool)>, super::ReportError> {
     fixed
         .iter()
