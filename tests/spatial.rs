@@ -167,20 +167,15 @@ fn the_hessian_is_the_potentials() {
         let mut q0 = nalgebra::DVector::zeros(n);
         q0.fixed_rows_mut::<3>(0).copy_from(&p);
         // The unstretched lengths and load moments of the equilibrium.
-        let lengths: Vec<f64> = {
-            let lines = robot.lines(contact, &p, &e.rot_bp).unwrap();
-            lines
-                .iter()
-                .enumerate()
-                .map(|(i, l)| {
-                    let arc = robot.loop_of(i).map_or(0.0, |(j, side)| {
-                        let sr = if side == 0 { 1.0 } else { -1.0 } * robot.loops[j].radius;
-                        -sr * l.arc
-                    });
-                    l.free_length + arc - e.tensions[i] / robot.cables[i].stiffness
-                })
-                .collect()
-        };
+        let lines = robot.lines(contact, &p, &e.rot_bp).unwrap();
+        let no_turn = vec![0.0; robot.loops.len()];
+        let lengths: Vec<f64> = lines
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                robot.effective_length(i, l, &no_turn) - e.tensions[i] / robot.cables[i].stiffness
+            })
+            .collect();
         let m_fr: Vec<f64> = robot
             .loops
             .iter()

@@ -4,7 +4,7 @@
 use cableloop::error::EXIT_BAD_INPUT;
 use cableloop::model::ContactModel;
 use cableloop::scene::values::{self, Grid, Region};
-use cableloop::scene::{Scene, SceneError, SceneFile};
+use cableloop::scene::{Scene, SceneFile};
 use cableloop::solvers::{approach1, approach2};
 use cableloop::{Error, report};
 use clap::{Args, ValueEnum};
@@ -46,12 +46,7 @@ impl SceneArgs {
     /// The scene's text, the file as parsed, and the validated scene (for `optimize`, which
     /// writes a changed copy of the text).
     pub fn read(&self) -> Result<(String, SceneFile, Scene), Error> {
-        let source = self.scene.display().to_string();
-        let text = std::fs::read_to_string(&self.scene).map_err(|e| SceneError {
-            file: source.clone(),
-            field: "(file)".into(),
-            problem: format!("cannot read: {e}"),
-        })?;
+        let (text, source) = cableloop::scene::read_text(&self.scene)?;
         let raw = cableloop::scene::parse(&text, &source)?;
         let scene = self.checked(Scene::from_file(&raw, &source)?)?;
         Ok((text, raw, scene))

@@ -276,8 +276,43 @@ impl SpatialRobot {
         w
     }
 
-    /// The effective length ℓ_i of each cable at generalised coordinates `q` (see the module
-    /// doc) about the orientation `rot0`; `None` where a line is undefined.
+    /// The effective length ℓ_i of cable `i` pulling along `line` with the drums turned by `phi`
+    /// relative to the support (see the module doc): the free length, minus σ r Δγ of the
+    /// wrapped arc (Δγ = 0 for a point anchor), plus σ r φ for a loop strand [m].
+    pub fn effective_length(&self, i: usize, line: &SpatialLine, phi: &[f64]) -> f64 {
+        match self.loop_of(i) {
+            Some((j, side)) => {
+                let sr = if side == 0 { 1.0 } else { -1.0 } * self.loops[j].radius;
+                line.free_length - sr * line.arc + sr * phi[j]
+            }
+            None => line.free_length,
+        }
+    }
+
+    /// Each loop's moment on its drum about the drum's axis from the strands' `tensions` along
+    /// `lines`: Σ [`Self::drum_arm`] t over its two strands [N·m].
+    pub fn drum_moments(
+        &self,
+        contact: ContactModel,
+        lines: &[SpatialLine],
+        tensions: &[f64],
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+    ) -> Vec<f64> {
+        (0..self.loops.len())
+            .map(|j| {
+                (0..2)
+                    .map(|side| {
+                        let i = self.loops[j].strands[side];
+                        self.drum_arm(contact, j, side, &lines[i], p_b, rot_bp) * tensions[i]
+                    })
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// The lines and effective lengths ℓ_i of every cable at generalised coordinates `q` about
+    /// the orientation `rot0`; `None` where a line is undefined.
     fn effective_lengths(
         &self,
         contact: ContactModel,
@@ -286,19 +321,11 @@ impl SpatialRobot {
     ) -> Option<(Vec<SpatialLine>, Vec<f64>)> {
         let (p_b, rot) = pose_of(q, rot0);
         let lines = self.lines(contact, &p_b, &rot)?;
+        let phi = q.as_slice()[6..].to_vec();
         let lengths = lines
             .iter()
             .enumerate()
-            .map(|(i, l)| {
-                let (arc, drum) = match self.loop_of(i) {
-                    Some((j, side)) => {
-                        let sr = if side == 0 { 1.0 } else { -1.0 } * self.loops[j].radius;
-                        (-sr * l.arc, sr * q[6 + j])
-                    }
-                    None => (0.0, 0.0),
-                };
-                l.free_length + arc + drum
-            })
+            .map(|(i, l)| self.effective_length(i, l, &phi))
             .collect();
         Some((lines, lengths))
     }
@@ -326,7 +353,7 @@ impl SpatialRobot {
     }
 
     /// ∇V at `q` (the generalised forces, sign reversed): the force and moment blocks are −W
-    /// with tensions t_i = k_i (ℓ_i − L_i), the drum block Σ σ r t − m_fr.
+    /// with tensions t_i = k_i (ℓ_i − L_i), each drum's −(the strands' moment about its axis) − m_fr.
     fn gradient(
         &self,
         contact: ContactModel,
@@ -349,13 +376,8 @@ impl SpatialRobot {
         for k in 0..6 {
             g[k] = -w[k];
         }
-        for (j, lp) in self.loops.iter().enumerate() {
-            let on_drum: f64 = (0..2)
-                .map(|side| {
-                    let i = lp.strands[side];
-                    self.drum_arm(contact, j, side, &lines[i], &p_b, &rot) * tensions[i]
-                })
-                .sum();
+        let on_drums = self.drum_moments(contact, &lines, &tensions, &p_b, &rot);
+        for (j, on_drum) in on_drums.iter().enumerate() {
             g[6 + j] = -on_drum - m_fr[j];
         }
         Some(g)
@@ -375,7 +397,7 @@ impl SpatialRobot {
         let n = 6 + self.loops.len();
         let mut q0 = DVector::zeros(n);
         q0.fixed_rows_mut::<3>(0).copy_from(p_b);
-        let (_, lengths) = self.effective_lengths(contact, &q0, rot_bp)?;
+        let (lines, lengths) = self.effective_lengths(contact, &q0, rot_bp)?;
         let rest: Vec<f64> = self
             .cables
             .iter()
@@ -383,19 +405,11 @@ impl SpatialRobot {
             .zip(tensions)
             .map(|((c, l), t)| l - t / c.stiffness)
             .collect();
-        let (lines, _) = self.effective_lengths(contact, &q0, rot_bp)?;
+        // The load moments that hold the drums there: m_fr = −(the strands' moment).
         let m_fr: Vec<f64> = self
-            .loops
+            .drum_moments(contact, &lines, tensions, p_b, rot_bp)
             .iter()
-            .enumerate()
-            .map(|(j, lp)| {
-                -(0..2)
-                    .map(|side| {
-                        let i = lp.strands[side];
-                        self.drum_arm(contact, j, side, &lines[i], p_b, rot_bp) * tensions[i]
-                    })
-                    .sum::<f64>()
-            })
+            .map(|m| -m)
             .collect();
         let h = 1e-6;
         let mut hess = DMatrix::zeros(n, n);

@@ -19,6 +19,13 @@ use crate::solvers::spatial::{self, SpatialEquilibrium};
 use crate::study::spatial::SpatialAnswer;
 use serde::Serialize;
 
+/// `rot` as a unit quaternion [w, x, y, z], the sign with w ≥ 0.
+fn wxyz(rot: &nalgebra::Rotation3<f64>) -> [f64; 4] {
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(rot);
+    let s = if q.w < 0.0 { -1.0 } else { 1.0 };
+    [s * q.w, s * q.i, s * q.j, s * q.k]
+}
+
 #[derive(Serialize)]
 struct EquilibriumJson {
     rpy_deg: [f64; 3],
@@ -35,12 +42,9 @@ struct EquilibriumJson {
 
 impl EquilibriumJson {
     fn new(robot: &SpatialRobot, e: &SpatialEquilibrium) -> Self {
-        let q = e.quaternion();
-        // One sign of the quaternion: w ≥ 0.
-        let s = if q.w < 0.0 { -1.0 } else { 1.0 };
         Self {
             rpy_deg: spatial::rpy(&e.rot_bp).map(f64::to_degrees),
-            quaternion: [s * q.w, s * q.i, s * q.j, s * q.k],
+            quaternion: wxyz(&e.rot_bp),
             angle_deg: spatial::rotation_angle(&e.rot_bp).to_degrees(),
             tensions: e.tensions.clone(),
             lengths: e.lengths.clone(),
@@ -165,14 +169,12 @@ fn sim_json(
             };
         }
     };
-    let q = nalgebra::UnitQuaternion::from_rotation_matrix(&s.config.rot_bp);
-    let sign = if q.w < 0.0 { -1.0 } else { 1.0 };
     SimJson {
         settled: true,
         error: None,
         pose: Some(SimPoseJson {
             rpy_deg: spatial::rpy(&s.config.rot_bp).map(f64::to_degrees),
-            quaternion: [sign * q.w, sign * q.i, sign * q.j, sign * q.k],
+            quaternion: wxyz(&s.config.rot_bp),
             angle_deg: spatial::rotation_angle(&s.config.rot_bp).to_degrees(),
             tensions: s.tensions.clone(),
             error_deg: analytic

@@ -89,13 +89,7 @@ impl SceneError {
 impl Scene {
     /// Reads and validates a scene file.
     pub fn load(path: impl AsRef<std::path::Path>) -> Result<Self, SceneError> {
-        let path = path.as_ref();
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
-            file: file.clone(),
-            field: "(file)".into(),
-            problem: format!("cannot read: {e}"),
-        })?;
+        let (text, file) = read_text(path.as_ref())?;
         Self::from_toml(&text, &file)
     }
 
@@ -157,13 +151,7 @@ pub enum AnyScene {
 impl AnyScene {
     /// Reads and validates a scene file of either dimension (its `dimension`, default 2).
     pub fn load(path: impl AsRef<std::path::Path>) -> Result<Self, SceneError> {
-        let path = path.as_ref();
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
-            file: file.clone(),
-            field: "(file)".into(),
-            problem: format!("cannot read: {e}"),
-        })?;
+        let (text, file) = read_text(path.as_ref())?;
         Self::from_toml(&text, &file)
     }
 
@@ -176,6 +164,17 @@ impl AnyScene {
             _ => Ok(Self::Planar(Box::new(Scene::from_toml(text, file)?))),
         }
     }
+}
+
+/// A scene file's text and its name for errors.
+pub fn read_text(path: &std::path::Path) -> Result<(String, String), SceneError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+        file: file.clone(),
+        field: "(file)".into(),
+        problem: format!("cannot read: {e}"),
+    })?;
+    Ok((text, file))
 }
 
 /// The scene text's `dimension`: 2 (the default) or 3; the error names the field.

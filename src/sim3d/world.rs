@@ -34,7 +34,7 @@
 
 use crate::convert::dim3::{from_glam, mat_to_glam, pose, rot_from_glam, to_glam};
 use crate::model::ContactModel;
-use crate::model::spatial::{SpatialMechanism, SpatialPart, SpatialRobot};
+use crate::model::spatial::{SpatialLine, SpatialMechanism, SpatialPart, SpatialRobot};
 use crate::model::wrap_angle;
 use crate::sim::SimError;
 use nalgebra::{Rotation3, Unit, Vector3};
@@ -69,6 +69,9 @@ pub struct Pull3 {
     pub point_b: Vector3<f64>,
     /// Unit vector towards A_i, frame b.
     pub u_b: Vector3<f64>,
+    /// A strand's moment about its drum's axis, [`SpatialRobot::drum_arm`] × t (0 for a plain
+    /// cable) [N·m]: on the drum, its opposite on the support.
+    pub drum_couple: f64,
 }
 
 /// What one evaluation of the force elements gives.
@@ -315,61 +318,83 @@ impl SpatialWorld {
 
     /// ℓ_i of every cable at `config`; `None` where a drum strand has no tangent line.
     pub fn lengths(&self, config: &Config3) -> Option<Vec<f64>> {
-        (0..self.robot.cables.len())
-            .map(|i| {
-                let line = self
-                    .robot
-                    .line(self.contact, i, &config.p_b, &config.rot_bp)?;
-                Some(match self.robot.loop_of(i) {
-                    Some((j, side)) => {
-                        let sr = if side == 0 { 1.0 } else { -1.0 } * self.robot.loops[j].radius;
-                        let arc = match self.contact {
-                            ContactModel::Wrap => -sr * line.arc,
-                            ContactModel::Fixed => 0.0,
-                        };
-                        line.free_length + arc + sr * config.phi[j]
-                    }
-                    None => line.free_length,
-                })
-            })
+        let lines = self
+            .robot
+            .lines(self.contact, &config.p_b, &config.rot_bp)?;
+        Some(self.lengths_along(&lines, config))
+    }
+
+    fn lengths_along(&self, lines: &[SpatialLine], config: &Config3) -> Vec<f64> {
+        lines
+            .iter()
+            .enumerate()
+            .map(|(i, l)| self.robot.effective_length(i, l, &config.phi))
             .collect()
     }
 
     /// The force elements at the current state (no step).
     pub fn evaluate(&self) -> Result<Report3, SimError> {
-        let config = self.config();
+        self.evaluate_at(&self.config())
+    }
+
+    /// The force elements at `config`, the current configuration.
+    fn evaluate_at(&self, config: &Config3) -> Result<Report3, SimError> {
         let dt = self.rapier.params.dt;
-        let lengths = self.lengths(&config).ok_or_else(|| {
-            SimError::Architecture("a strand's exit came within the drum's radius".into())
-        })?;
-        let mut pulls = Vec::with_capacity(lengths.len());
-        for (i, c) in self.robot.cables.iter().enumerate() {
-            let line = self
-                .robot
-                .line(self.contact, i, &config.p_b, &config.rot_bp)
-                .ok_or_else(|| SimError::Architecture("a cable has no line of action".into()))?;
-            let l = lengths[i];
-            let rate = self
-                .previous_lengths
-                .as_ref()
-                .map_or(0.0, |prev| (l - prev[i]) / dt);
-            let stretch = l - self.rest[i];
-            let tension = if stretch > 0.0 {
-                (c.stiffness * stretch + c.damping * rate).max(0.0)
-            } else {
-                0.0
-            };
-            pulls.push(Pull3 {
-                length: l,
+        let lines = self
+            .robot
+            .lines(self.contact, &config.p_b, &config.rot_bp)
+            .ok_or_else(|| {
+                SimError::Architecture("a strand's exit came within the drum's radius".into())
+            })?;
+        let lengths = self.lengths_along(&lines, config);
+        let tensions: Vec<f64> = self
+            .robot
+            .cables
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let rate = self
+                    .previous_lengths
+                    .as_ref()
+                    .map_or(0.0, |prev| (lengths[i] - prev[i]) / dt);
+                let stretch = lengths[i] - self.rest[i];
+                if stretch > 0.0 {
+                    (c.stiffness * stretch + c.damping * rate).max(0.0)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let mut couples = vec![0.0; lines.len()];
+        for (j, lp) in self.robot.loops.iter().enumerate() {
+            for (side, &i) in lp.strands.iter().enumerate() {
+                let arm = self.robot.drum_arm(
+                    self.contact,
+                    j,
+                    side,
+                    &lines[i],
+                    &config.p_b,
+                    &config.rot_bp,
+                );
+                couples[i] = arm * tensions[i];
+            }
+        }
+        let pulls: Vec<Pull3> = lines
+            .iter()
+            .zip(&lengths)
+            .zip(tensions.iter().zip(&couples))
+            .map(|((line, &length), (&tension, &drum_couple))| Pull3 {
+                length,
                 tension,
                 point_b: line.at_b,
                 u_b: line.u_b,
-            });
-        }
+                drum_couple,
+            })
+            .collect();
         let bodies = &self.rapier.bodies;
         let mut force = Vector3::zeros();
         let mut moment = Vector3::zeros();
-        for (m, at_b) in self.weights(&config) {
+        for (m, at_b) in self.weights(config) {
             force += self.robot.g_b * m;
             moment += (at_b - config.p_b).cross(&(self.robot.g_b * m));
         }
@@ -378,7 +403,7 @@ impl SpatialWorld {
             moment += (p.point_b - config.p_b).cross(&(p.u_b * p.tension));
         }
         let mut residual = vec![force.x, force.y, force.z, moment.x, moment.y, moment.z];
-        let (drum_moments, ee_moments) = self.axial_moments(&config, &pulls);
+        let (drum_moments, ee_moments) = self.axial_moments(config, &pulls);
         residual.extend(drum_moments);
         residual.extend(ee_moments);
         let kinetic_energy = self
@@ -418,17 +443,7 @@ impl SpatialWorld {
             .zip(&self.mechanism.loops)
             .enumerate()
         {
-            let k_b = config.rot_bp * lp.axis_p.into_inner();
-            let c_b = config.p_b + config.rot_bp * lp.c_p;
-            let mut m = 0.0;
-            for (side, &i) in lp.strands.iter().enumerate() {
-                let sigma = if side == 0 { 1.0 } else { -1.0 };
-                let p = &pulls[i];
-                m += match self.contact {
-                    ContactModel::Fixed => -sigma * lp.radius * p.tension,
-                    ContactModel::Wrap => (p.point_b - c_b).cross(&(p.u_b * p.tension)).dot(&k_b),
-                };
-            }
+            let m: f64 = lp.strands.iter().map(|&i| pulls[i].drum_couple).sum();
             let e = config.psi[j] - parts.gear_ratio * config.phi[j];
             let tau = -parts.gear_stiffness * e;
             drum.push(m - parts.gear_ratio * tau);
@@ -439,8 +454,8 @@ impl SpatialWorld {
 
     /// One time step; returns the report of the state it started from.
     pub fn step(&mut self) -> Result<Report3, SimError> {
-        let report = self.evaluate()?;
         let config = self.config();
+        let report = self.evaluate_at(&config)?;
         let handles = self.handles();
         let dt = self.rapier.params.dt;
         let weights = self.weights(&config);
@@ -455,39 +470,18 @@ impl SpatialWorld {
                 let w = self.robot.g_b * *m;
                 bodies[s].add_force_at_point(to_glam(&w), to_glam(at_b), true);
             }
+            // Every pull acts on the support where the cable pulls (B_i, or T_i on the drum:
+            // the bearing at the axis carries its force and its moment across the axis), and
+            // a strand's moment about its drum's axis moves to the drum — no steady load
+            // through rapier's joint.
             for (i, p) in report.pulls.iter().enumerate() {
                 let f = p.u_b * p.tension;
-                match self.robot.loop_of(i) {
-                    Some((j, side)) => {
-                        let lp = &self.robot.loops[j];
-                        let d = self.drums[j];
-                        let k_b = config.rot_bp * lp.axis_p.into_inner();
-                        let sigma = if side == 0 { 1.0 } else { -1.0 };
-                        match self.contact {
-                            ContactModel::Fixed => {
-                                bodies[s].add_force_at_point(
-                                    to_glam(&f),
-                                    to_glam(&p.point_b),
-                                    true,
-                                );
-                                let couple = k_b * (-sigma * lp.radius * p.tension);
-                                bodies[d].add_torque(to_glam(&couple), true);
-                                bodies[s].add_torque(to_glam(&(-couple)), true);
-                            }
-                            ContactModel::Wrap => {
-                                // The pull at T: its force and transverse moment on the support
-                                // at the drum's axis (the bearing's load), its moment about the
-                                // axis on the drum — no steady load through rapier's joint.
-                                let c_b = config.p_b + config.rot_bp * lp.c_p;
-                                bodies[s].add_force_at_point(to_glam(&f), to_glam(&c_b), true);
-                                let m = (p.point_b - c_b).cross(&f);
-                                let axial = k_b * m.dot(&k_b);
-                                bodies[d].add_torque(to_glam(&axial), true);
-                                bodies[s].add_torque(to_glam(&(m - axial)), true);
-                            }
-                        }
-                    }
-                    None => bodies[s].add_force_at_point(to_glam(&f), to_glam(&p.point_b), true),
+                bodies[s].add_force_at_point(to_glam(&f), to_glam(&p.point_b), true);
+                if let Some((j, _)) = self.robot.loop_of(i) {
+                    let k_b = config.rot_bp * self.robot.loops[j].axis_p.into_inner();
+                    let couple = k_b * p.drum_couple;
+                    bodies[self.drums[j]].add_torque(to_glam(&couple), true);
+                    bodies[s].add_torque(to_glam(&(-couple)), true);
                 }
             }
             for (j, (lp, parts)) in self
