@@ -510,9 +510,11 @@ fn simulate_writes_the_dynamic_run() {
         .map(|r| f(r, "psi_deg") - f(&rows[0], "psi_deg"))
         .collect();
     let peak = psi.iter().fold(0.0f64, |m, p| m.max(p.abs()));
-    assert!((peak - 720.0).abs() < 10.0, "the EE turned {peak}° at most");
+    // Measured: 720.15° and back to −0.30°; before the winch table was relabelled to the start's
+    // drum angle the drum's drift along the table brought it back ~8° off.
+    assert!((peak - 720.0).abs() < 2.0, "the EE turned {peak}° at most");
     assert!(
-        psi.last().unwrap().abs() < 10.0,
+        psi.last().unwrap().abs() < 1.0,
         "and came back to {}",
         psi.last().unwrap()
     );
@@ -958,7 +960,61 @@ fn solve_on_a_spatial_scene() {
             .contains("did not settle")
     );
     assert_bad_input(&["solve", grab, "--at=-0.25,1.18"], "X,Y,Z");
-    assert_bad_input(&["simulate", grab], "dimension");
+    assert_bad_input(&["simulate", grab, "--release-from", "1"], "--release-from");
+}
+
+/// `simulate` on a spatial scene: dynamic.csv with a row per 10 ms (rests included), the orientation as
+/// roll-pitch-yaw and the distance from the statics at the measured P, the end-effector's
+/// command and measurement; a 3-D recording (kept for CI's `rerun rrd verify`). A path of one
+/// via point cannot be travelled: exit 2 naming `path.via`.
+#[test]
+fn simulate_on_a_spatial_scene() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let r = cableloop(&["simulate", scene, "--duration", "6", "--out", out]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let text = std::fs::read_to_string(dir.path().join("dynamic.csv")).unwrap();
+    assert!(!text.contains("NaN") && !text.to_lowercase().contains("inf"));
+    if cfg!(feature = "rerun") {
+        keep_recording(&dir.path().join("dynamic.rrd"), "simulate_spatial");
+    }
+    let (header, rows) = csv_rows(&text);
+    // 6 s of travel and the scene's 2 s rest at each of its 5 via points, at 100 rows a second.
+    assert_eq!(rows.len(), (6 + 5 * 2) * 100 + 1);
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("{name} in {header:?}"))
+    };
+    let f = |row: &Vec<String>, name: &str| row[col(name)].parse::<f64>().unwrap();
+    let last = rows.last().unwrap();
+    // The scene's contact model is the drum's: the statics columns say so.
+    assert!(f(last, "from_statics_wrap_deg") < 1.0);
+    assert!(f(last, "parasitic_sim_wrap_deg") > 0.1);
+    let turned = rows
+        .iter()
+        .map(|r| f(r, "loop_psi_deg") - f(&rows[0], "loop_psi_deg"))
+        .fold(0.0f64, f64::max);
+    assert!((turned - 720.0).abs() < 2.0, "{turned}");
+    for c in ["px", "py", "pz", "roll_deg", "pitch_deg", "yaw_deg", "t4"] {
+        col(c);
+    }
+    let one = dir.path().join("one.toml");
+    let text = std::fs::read_to_string(scene).unwrap();
+    let line = text.lines().find(|l| l.starts_with("via = ")).unwrap();
+    let t = text.replace(line, "via = [[-0.5, 0.8, -0.2]]");
+    std::fs::write(&one, t).unwrap();
+    assert_bad_input(
+        &["simulate", one.to_str().unwrap(), "--out", out],
+        "path.via",
+    );
 }
 
 /// `run` on a spatial scene: results.csv with a row per via point and δt, the statics of both

@@ -394,3 +394,32 @@ fn the_dynamic_run_rests_on_the_quasi_static_answer() {
         assert_eq!(checked, scene.path.via_b.len(), "{contact}: rests checked");
     }
 }
+
+/// With rests at the via points, the end-effector's clock τ starts and stops with P: at each end
+/// of every rest its rate is zero to O(h²), so ψ(τ) leaves and reaches each rest at zero speed.
+/// (A clock at a constant rate between rests has dτ/dt = 1/duration there, 0.071 /s here:
+/// ψ stopped dead and the drum's impulse spiked the strand tensions from 24 to 90 N on
+/// `grab33_loop.toml`.)
+#[test]
+fn the_end_effector_clock_stops_smoothly_at_every_rest() {
+    use cableloop::sim::dynamic::run_phase;
+    let scene = common::cirp2018();
+    let via_s = scene.path.via_s();
+    let (duration, dwell, h) = (14.0, 6.0, 1e-4);
+    let mut checked = 0;
+    let mut t = 0.0;
+    let mut last = run_phase(0.0, duration, dwell, &via_s);
+    while t < duration + dwell * via_s.len() as f64 {
+        t += h;
+        let now = run_phase(t, duration, dwell, &via_s);
+        if now.resting != last.resting {
+            // A boundary: the rate on the travelling side, over one step.
+            let rate = (now.tau - last.tau).abs() / h;
+            assert!(rate < 1e-4, "t = {t}: dτ/dt = {rate}");
+            checked += 1;
+        }
+        last = now;
+    }
+    // Each inner via point has two boundaries, the first and last one each.
+    assert_eq!(checked, 2 * (via_s.len() - 1));
+}

@@ -3,10 +3,12 @@
 README) and checks them against the CSV files written by the same run.
 
     python tests/rrd_roundtrip.py OUT_DIR DELTA_T
+    python tests/rrd_roundtrip.py --spatial-dynamic OUT_DIR
 
 OUT_DIR holds results.csv, recording.rrd (from `cableloop run`) and dynamic.csv, dynamic.rrd
 (from `cableloop simulate`); DELTA_T is the δt the recording draws (the README's "Viewing
-results"). Exits non-zero, naming the series, on any mismatch.
+results"). With `--spatial-dynamic`, OUT_DIR holds dynamic.csv and dynamic.rrd of `simulate` on
+a spatial scene with one loop named `loop`. Exits non-zero, naming the series, on any mismatch.
 """
 import csv
 import math
@@ -47,7 +49,39 @@ def check(name: str, logged: dict, expected: dict, tol: float = 1e-12) -> None:
     print(f"ok {name}: {len(expected)} values, max |difference| {worst:.3g}")
 
 
+def by_row(rrd: Path, entity: str, rows: list) -> dict:
+    """{row: value} of `entity` on sim_time, its times matched to the rows' time_s."""
+    logged = series(rrd, entity, "sim_time")
+    times = sorted(logged)
+    if len(times) != len(rows):
+        sys.exit(f"{rrd} {entity}: {len(times)} values for {len(rows)} rows of dynamic.csv")
+    for t, r in zip(times, rows):
+        if abs(t * 1e-9 - float(r["time_s"])) > 1e-6:
+            sys.exit(f"{rrd} {entity}: time {t * 1e-9} s against dynamic.csv {r['time_s']}")
+    return {k: logged[t] for k, t in enumerate(times)}
+
+
+def spatial_dynamic(out: Path) -> None:
+    rrd = out / "dynamic.rrd"
+    if not RrdReader(str(rrd)).blueprints():
+        sys.exit(f"{rrd}: no blueprint")
+    rows = list(csv.DictReader(open(out / "dynamic.csv")))
+    suffix = "_wrap" if "from_statics_wrap_deg" in rows[0] else ""
+    for entity, key in [
+        ("/plots/orientation/from_statics", f"from_statics{suffix}_deg"),
+        ("/plots/orientation/parasitic_sim", f"parasitic_sim{suffix}_deg"),
+        ("/plots/ee/loop/psi", "loop_psi_deg"),
+        ("/plots/ee/loop/psi_cmd", "loop_psi_cmd_deg"),
+        ("/plots/tension/C1", "t1"),
+    ]:
+        check(f"spatial dynamic {entity}", by_row(rrd, entity, rows),
+              {k: float(r[key]) for k, r in enumerate(rows)})
+
+
 def main() -> None:
+    if sys.argv[1] == "--spatial-dynamic":
+        spatial_dynamic(Path(sys.argv[2]))
+        return
     out, shown = Path(sys.argv[1]), float(sys.argv[2])
     rows = list(csv.DictReader(open(out / "results.csv")))
     rrd = out / "recording.rrd"

@@ -116,3 +116,119 @@ fn a_time_step_too_long_is_refused() {
     settings.timestep = cableloop::scene::values::Positive::new(0.001).unwrap();
     assert!(Settler3::new(&s.robot, m, ContactModel::Wrap, &settings, &s.via_b[0]).is_ok());
 }
+
+/// The spatial dynamic run of the planar robot written in 3-D (`cirp2018_3d.toml`: z = 0,
+/// drum axis along z) reproduces the planar dynamic run of `cirp2018.toml` on rapier2d — two
+/// engines, two worlds, the same laws (P V1 → V7 in 30 s, the end-effector two turns out and
+/// back, δt = 20 N). At every recorded instant (3001): P within 1e-5 m, θ (the yaw) within
+/// 1e-3° while it swings over ±11°, roll and pitch zero to 1e-9°, each tension within 0.01 N,
+/// and the end-effector's turn ψ − ψ(0) within 5e-3° while it runs to 720°. (Measured: P
+/// 1.4e-6 m, θ 7.2e-5°, tensions 6.5e-4 N, ψ 4.0e-4°; with the winch rate left out of the
+/// spatial cables' damping the tensions differ by 394 N and ψ by 0.84°.) The drums' absolute angles differ (a drum settles
+/// wherever its cold start leaves it), so ψ is compared from the start.
+#[test]
+fn the_spatial_dynamic_run_reproduces_the_planar_one() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let planar = cableloop::scene::Scene::load(format!("{dir}/scenes/cirp2018.toml")).unwrap();
+    let s = load("cirp2018_3d.toml");
+    assert_eq!(planar.dynamic, s.dynamic, "the same [dynamic] laws");
+    let contact = ContactModel::Fixed;
+    let (rows2, _) = cableloop::sim::run_dynamic(
+        &planar.robot,
+        planar.mechanism.as_ref().unwrap(),
+        &planar.simulation,
+        &planar.dynamic,
+        &planar.path,
+        contact,
+        &|| {},
+    )
+    .unwrap();
+    let (rows3, _) = cableloop::sim3d::run_dynamic3(
+        &s.robot,
+        s.mechanism.as_ref().unwrap(),
+        &s.simulation,
+        &s.dynamic,
+        &s.via_b,
+        contact,
+        &|| {},
+    )
+    .unwrap();
+    assert_eq!(rows2.len(), 3001);
+    assert_eq!(rows2.len(), rows3.len());
+    let (a0, b0) = (&rows2[0].config, &rows3[0].config);
+    let mut worst = [0.0f64; 5];
+    let mut swing = 0.0f64;
+    for (a, b) in rows2.iter().zip(&rows3) {
+        assert_eq!(a.time, b.time);
+        let (ca, cb) = (&a.config, &b.config);
+        let [roll, pitch, yaw] = spatial::rpy(&cb.rot_bp);
+        let dp = ((ca.p_b.x - cb.p_b.x).powi(2) + (ca.p_b.y - cb.p_b.y).powi(2)).sqrt();
+        let dt = a
+            .tensions
+            .iter()
+            .zip(&b.tensions)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        let dpsi = ((ca.psi - a0.psi) - (cb.psi[0] - b0.psi[0])).abs();
+        for (w, x) in worst.iter_mut().zip([
+            dp + cb.p_b.z.abs(),
+            (ca.theta - yaw).abs().to_degrees(),
+            roll.abs().max(pitch.abs()).to_degrees(),
+            dt,
+            dpsi.to_degrees(),
+        ]) {
+            *w = w.max(x);
+        }
+        swing = swing.max(ca.theta.abs().to_degrees());
+    }
+    let peak = rows3
+        .iter()
+        .map(|r| (r.config.psi[0] - b0.psi[0]).to_degrees())
+        .fold(0.0, f64::max);
+    assert!(swing > 10.0 && (peak - 720.0).abs() < 1.0, "{swing} {peak}");
+    eprintln!("worst |ΔP|, Δθ°, roll/pitch°, Δt N, Δψ°: {worst:?}");
+    for (w, bound) in worst.iter().zip([1e-5, 1e-3, 1e-9, 1e-2, 5e-3]) {
+        assert!(w < &bound, "{worst:?}");
+    }
+}
+
+/// The end-effector of GRAB with its loop follows its command in the dynamic run: two turns out
+/// (ψ − ψ(0) peaks at 720° within 1°) and back to its start within 0.5° (measured 0.11°), the drum turning
+/// 1/n as far; the winch table is relabelled to the start's drum angle (without it the planar
+/// run came back 8.4° off). The MP ends at the last via point within 1 mm.
+#[test]
+fn the_spatial_end_effector_follows_its_command() {
+    let s = load("grab33_loop.toml");
+    let mech = s.mechanism.as_ref().unwrap();
+    let mut dynamic = s.dynamic;
+    dynamic.duration = cableloop::scene::values::Positive::new(12.0).unwrap();
+    let (rows, start) = cableloop::sim3d::run_dynamic3(
+        &s.robot,
+        mech,
+        &s.simulation,
+        &dynamic,
+        &s.via_b,
+        ContactModel::Wrap,
+        &|| {},
+    )
+    .unwrap();
+    let psi0 = start.config.psi[0];
+    let turn: Vec<f64> = rows
+        .iter()
+        .map(|r| (r.config.psi[0] - psi0).to_degrees())
+        .collect();
+    let peak = turn.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let end = *turn.last().unwrap();
+    let last = rows.last().unwrap();
+    let n = mech.loops[0].gear_ratio;
+    let drum = (last.config.phi[0] - start.config.phi[0]).to_degrees();
+    eprintln!("peak {peak}°, end {end}°, drum {drum}°");
+    assert!((peak - 720.0).abs() < 1.0, "peak {peak}°");
+    assert!(end.abs() < 0.5, "came back to {end}°");
+    let max_drum = rows
+        .iter()
+        .map(|r| (r.config.phi[0] - start.config.phi[0]).to_degrees().abs())
+        .fold(0.0, f64::max);
+    assert!((max_drum - 720.0 / n.abs()).abs() < 2.0, "drum {max_drum}°");
+    assert!((last.config.p_b - s.via_b.last().unwrap()).norm() < 1e-3);
+}

@@ -6,6 +6,7 @@ use super::args::{
 use super::progress::Progress;
 use super::{note, wrote};
 use cableloop::scene::values::Positive;
+use cableloop::scene::{AnyScene, Dynamic, Scene, SpatialScene};
 use cableloop::study::modes::{ModesError, Release, modes_at, ring_down};
 use cableloop::{Error, job, record, report};
 use clap::Args;
@@ -47,13 +48,14 @@ pub struct SimulateArgs {
 
 impl SimulateArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
+        let mut scene = match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) => self.scene.checked(*s)?,
+            AnyScene::Spatial(s) => return self.run_spatial(*s),
+        };
         if let Some(k) = self.release_from {
-            return self.release(k);
+            return self.release(k, scene);
         }
-        let mut scene = self.scene.load()?;
-        if let Some(d) = self.duration {
-            scene.dynamic.duration = Positive::new(d).map_err(|b| Error::Arguments(b.0))?;
-        }
+        self.set_duration(&mut scene.dynamic)?;
         let timestep = scene.simulation.timestep.get();
         let units = cableloop::sim::dynamic::progress_units(
             &scene.dynamic,
@@ -65,25 +67,64 @@ impl SimulateArgs {
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
         let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
-        for n in outcome.notes.iter().chain(&written.notes) {
-            note(n);
-        }
-        if written.files.iter().any(|f| f == "dynamic.rrd") {
-            wrote(dir.join("dynamic.rrd").display());
-        }
-        wrote(format!(
-            "{} ({} rows)",
-            dir.join("dynamic.csv").display(),
-            outcome.study.samples.len()
-        ));
+        tell(&dir, &outcome.notes, &written, outcome.study.samples.len());
         Ok(ExitCode::SUCCESS)
     }
 }
 
+/// What a dynamic run wrote into `dir`: its notes, the recording, dynamic.csv with its rows.
+fn tell(dir: &std::path::Path, notes: &[String], written: &job::Written, rows: usize) {
+    for n in notes.iter().chain(&written.notes) {
+        note(n);
+    }
+    if written.files.iter().any(|f| f == "dynamic.rrd") {
+        wrote(dir.join("dynamic.rrd").display());
+    }
+    wrote(format!(
+        "{} ({rows} rows)",
+        dir.join("dynamic.csv").display()
+    ));
+}
+
 impl SimulateArgs {
+    /// `--duration` into the scene's `[dynamic]`.
+    fn set_duration(&self, dynamic: &mut Dynamic) -> Result<(), Error> {
+        if let Some(d) = self.duration {
+            dynamic.duration = Positive::new(d).map_err(|b| Error::Arguments(b.0))?;
+        }
+        Ok(())
+    }
+
+    /// The dynamic run of a spatial scene: dynamic.csv and dynamic.rrd.
+    fn run_spatial(&self, mut scene: SpatialScene) -> Result<ExitCode, Error> {
+        if self.release_from.is_some() {
+            return Err(Error::Arguments(
+                "--release-from: the ring-down is not built for spatial scenes yet (the \
+                 dynamic run is)"
+                    .into(),
+            ));
+        }
+        self.set_duration(&mut scene.dynamic)?;
+        let contact = self
+            .contact
+            .contact
+            .map_or(scene.simulation.contact, Into::into);
+        let units = cableloop::sim::dynamic::progress_units(
+            &scene.dynamic,
+            scene.via_b.len(),
+            scene.simulation.timestep.get(),
+        );
+        let progress = Progress::new(units, "dynamic run");
+        let outcome = job::spatial::run_spatial_dynamic(&scene, contact, &|| progress.inc())?;
+        progress.finish();
+        let dir = self.out.make(&self.scene.scene)?;
+        let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
+        tell(&dir, &outcome.notes, &written, outcome.study.samples.len());
+        Ok(ExitCode::SUCCESS)
+    }
+
     /// `--release-from K`.
-    fn release(&self, k: usize) -> Result<ExitCode, Error> {
-        let scene = self.scene.load()?;
+    fn release(&self, k: usize, scene: Scene) -> Result<ExitCode, Error> {
         if !(self.amplitude.is_finite() && self.amplitude > 0.0) {
             return Err(Error::Arguments(format!(
                 "--amplitude: must be a number > 0, got {}",

@@ -128,3 +128,58 @@ pub fn run_spatial_map(
     }
     Ok((cells.len(), w))
 }
+
+/// `simulate` on a spatial scene: the dynamic run with the statics beside it, and its CSV.
+pub struct SpatialDynamicOutcome {
+    pub study: crate::study::spatial_dynamic::SpatialDynamicStudy,
+    /// dynamic.csv.
+    pub csv: Vec<u8>,
+    pub notes: Vec<String>,
+}
+
+/// Runs the spatial scene's `[dynamic]` section under `contact`; `progress` is called per
+/// [`crate::sim::dynamic::progress_units`].
+pub fn run_spatial_dynamic(
+    scene: &SpatialScene,
+    contact: ContactModel,
+    progress: crate::Progress,
+) -> Result<SpatialDynamicOutcome, Error> {
+    let study = crate::study::spatial_dynamic::run_spatial_dynamic_study(scene, contact, progress)?;
+    let csv = report::spatial_dynamic_csv(&scene.robot, &study)?;
+    let mut notes = Vec::new();
+    let slack_rows = study
+        .samples
+        .iter()
+        .filter(|s| s.row.tensions.iter().any(|t| *t <= 0.0))
+        .count();
+    if slack_rows > 0 {
+        notes.push(format!(
+            "{slack_rows} row(s) of dynamic.csv have a slack cable (column `slack`)"
+        ));
+    }
+    let no_statics = study.samples.iter().filter(|s| s.loaded.is_none()).count();
+    if no_statics > 0 {
+        notes.push(format!(
+            "at {no_statics} row(s) of dynamic.csv the statics has no taut, stable equilibrium \
+             at the measured P (empty `from_statics` cells)"
+        ));
+    }
+    Ok(SpatialDynamicOutcome { study, csv, notes })
+}
+
+impl SpatialDynamicOutcome {
+    /// Writes `dir/dynamic.csv` and (with `rrd`) `dir/dynamic.rrd`; `dir` must exist.
+    pub fn write(&self, dir: &Path, scene: &SpatialScene, rrd: bool) -> Result<Written, Error> {
+        let mut w = Written::default();
+        w.file(dir, "dynamic.csv", &self.csv)?;
+        if rrd {
+            let result = record::write_spatial_dynamic_recording(
+                &dir.join("dynamic.rrd"),
+                scene,
+                &self.study,
+            );
+            w.recording(result, "dynamic.rrd")?;
+        }
+        Ok(w)
+    }
+}

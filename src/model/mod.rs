@@ -16,7 +16,7 @@ pub mod dynamics;
 mod geometry;
 pub mod interference;
 mod mechanism;
-mod path;
+pub mod path;
 mod robot;
 pub mod spatial;
 pub mod stability;

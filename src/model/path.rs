@@ -1,6 +1,37 @@
 //! The prescribed path of P: a polyline through via points, sampled by arc length.
 
-use nalgebra::Vector2;
+use nalgebra::{SVector, Vector2};
+
+/// Cumulative arc length at every via point of a polyline in any dimension [m]; the first is 0.
+pub fn cumulative<const D: usize>(via: &[SVector<f64, D>]) -> Vec<f64> {
+    let mut acc = vec![0.0];
+    for w in via.windows(2) {
+        acc.push(acc.last().copied().unwrap_or(0.0) + (w[1] - w[0]).norm());
+    }
+    acc
+}
+
+/// The normalised arc length (0 at the first via point, 1 at the last) of each via point.
+pub fn normalised<const D: usize>(via: &[SVector<f64, D>]) -> Vec<f64> {
+    let acc = cumulative(via);
+    let total = acc.last().copied().unwrap_or(1.0);
+    acc.iter().map(|a| a / total).collect()
+}
+
+/// The point of the polyline `via` at normalised arc length `s` ∈ [0, 1] (clamped), `acc` its
+/// [`cumulative`] lengths.
+pub fn point_on<const D: usize>(via: &[SVector<f64, D>], acc: &[f64], s: f64) -> SVector<f64, D> {
+    let total = acc.last().copied().unwrap_or(0.0);
+    let target = s.clamp(0.0, 1.0) * total;
+    for (k, w) in via.windows(2).enumerate() {
+        let (s0, s1) = (acc[k], acc[k + 1]);
+        if target <= s1 || k + 2 == via.len() {
+            let f = ((target - s0) / (s1 - s0)).clamp(0.0, 1.0);
+            return w[0] + (w[1] - w[0]) * f;
+        }
+    }
+    via[0]
+}
 
 /// A validated polyline path in frame b.
 #[derive(Debug, Clone, PartialEq)]
@@ -23,13 +54,8 @@ pub struct PathSample {
 }
 
 impl Path {
-    /// Cumulative arc length at every via point [m]; the first is 0.
     fn cumulative(&self) -> Vec<f64> {
-        let mut acc = vec![0.0];
-        for w in self.via_b.windows(2) {
-            acc.push(acc.last().copied().unwrap_or(0.0) + (w[1] - w[0]).norm());
-        }
-        acc
+        cumulative(&self.via_b)
     }
 
     /// Total length [m].
@@ -39,9 +65,7 @@ impl Path {
 
     /// Normalised arc length of each via point.
     pub fn via_s(&self) -> Vec<f64> {
-        let acc = self.cumulative();
-        let total = acc.last().copied().unwrap_or(1.0);
-        acc.iter().map(|a| a / total).collect()
+        normalised(&self.via_b)
     }
 
     /// Each via point's name with its normalised arc length (the marks of the figures).
@@ -56,16 +80,7 @@ impl Path {
 
     /// [`Self::point_at`] with the cumulative lengths already computed.
     fn point_on(&self, acc: &[f64], s: f64) -> Vector2<f64> {
-        let total = acc.last().copied().unwrap_or(0.0);
-        let target = s.clamp(0.0, 1.0) * total;
-        for (k, w) in self.via_b.windows(2).enumerate() {
-            let (s0, s1) = (acc[k], acc[k + 1]);
-            if target <= s1 || k + 2 == self.via_b.len() {
-                let f = ((target - s0) / (s1 - s0)).clamp(0.0, 1.0);
-                return w[0] + (w[1] - w[0]) * f;
-            }
-        }
-        self.via_b[0]
+        point_on(&self.via_b, acc, s)
     }
 
     /// `samples` points equally spaced in arc length, the first and last via points included.

@@ -12,8 +12,8 @@
 //! its threads end with the call.
 
 use re_sdk_types::blueprint::archetypes::{
-    ContainerBlueprint, PanelBlueprint, TimePanelBlueprint, ViewBlueprint, ViewContents,
-    ViewportBlueprint,
+    ContainerBlueprint, EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint,
+    ViewContents, ViewportBlueprint,
 };
 use re_sdk_types::blueprint::components::{
     ColumnShare, ContainerKind, IncludedContent, PanelState, QueryExpression, RootContainer,
@@ -33,6 +33,8 @@ pub(crate) struct View {
     name: String,
     origin: String,
     contents: Vec<String>,
+    /// A 3-D view's eye: its position and the point it looks at (frame b).
+    eye: Option<([f32; 3], [f32; 3])>,
 }
 
 impl View {
@@ -42,7 +44,15 @@ impl View {
             name: name.into(),
             origin: "/".into(),
             contents: vec!["$origin/**".into()],
+            eye: None,
         }
+    }
+
+    /// A 3-D view's eye at `position`, looking at `target` (an orbit about it), frame b [m].
+    #[must_use]
+    pub fn eye(mut self, position: [f32; 3], target: [f32; 3]) -> Self {
+        self.eye = Some((position, target));
+        self
     }
 
     /// A 2-D spatial view.
@@ -164,6 +174,14 @@ impl Blueprint {
                     .iter()
                     .map(|q| QueryExpression(q.as_str().into()));
                 bp.log(format!("{path}/ViewContents"), &ViewContents::new(queries))?;
+                if let Some((position, target)) = v.eye {
+                    bp.log(
+                        format!("{path}/EyeControls3D"),
+                        &EyeControls3D::new()
+                            .with_position(position)
+                            .with_look_target(target),
+                    )?;
+                }
                 bp.log(
                     path.as_str(),
                     &ViewBlueprint::new(ViewClass(v.class.into()))

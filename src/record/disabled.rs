@@ -65,3 +65,12 @@ pub fn write_spatial_map_recording(
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)
 }
+
+/// See the `rerun` build's `write_spatial_dynamic_recording`.
+pub fn write_spatial_dynamic_recording(
+    _path: &Path,
+    _scene: &crate::scene::SpatialScene,
+    _study: &crate::study::spatial_dynamic::SpatialDynamicStudy,
+) -> Result<(), RecordError> {
+    Err(RecordError::NotBuilt)
+}

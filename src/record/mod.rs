@@ -37,11 +37,13 @@ mod ringdown;
 mod run;
 #[cfg(feature = "rerun")]
 mod spatial;
+#[cfg(feature = "rerun")]
+mod spatial_dynamic;
 
 #[cfg(not(feature = "rerun"))]
 pub use disabled::{
     write_dynamic_recording, write_map_recording, write_ringdown_recording, write_run_recording,
-    write_spatial_map_recording, write_spatial_recording,
+    write_spatial_dynamic_recording, write_spatial_map_recording, write_spatial_recording,
 };
 #[cfg(feature = "rerun")]
 pub use dynamic::write_dynamic_recording;
@@ -53,6 +55,8 @@ pub use ringdown::write_ringdown_recording;
 pub use run::write_run_recording;
 #[cfg(feature = "rerun")]
 pub use spatial::{write_spatial_map_recording, write_spatial_recording};
+#[cfg(feature = "rerun")]
+pub use spatial_dynamic::write_spatial_dynamic_recording;
 
 #[cfg(feature = "rerun")]
 use std::path::Path;

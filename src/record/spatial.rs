@@ -26,16 +26,16 @@ use re_sdk_types::archetypes::{LineStrips3D, Points3D, Scalars, SeriesLines, Vie
 use re_sdk_types::components::Color;
 use std::path::Path;
 
-fn p3(v: &Vector3<f64>) -> [f32; 3] {
+pub(super) fn p3(v: &Vector3<f64>) -> [f32; 3] {
     [v.x as f32, v.y as f32, v.z as f32]
 }
 
-fn dt_name(d: f64) -> String {
+pub(super) fn dt_name(d: f64) -> String {
     format!("dt{d}").replace('.', "_")
 }
 
 /// A circle of radius `r` about `centre` normal to `axis` (frame b), 33 points.
-fn circle(centre: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vec<[f32; 3]> {
+pub(super) fn circle(centre: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vec<[f32; 3]> {
     let k = Unit::new_normalize(*axis);
     let helper = if k.x.abs() < 0.9 {
         Vector3::x()
@@ -54,10 +54,13 @@ fn circle(centre: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vec<[f32; 3]> {
 
 /// The blueprint: the 3-D view beside the parasitic inclination, the tensions and the
 /// simulation's error.
-fn blueprint() -> Blueprint {
+fn blueprint(eye: ([f32; 3], [f32; 3])) -> Blueprint {
     Blueprint::new(Layout::Horizontal(
         vec![
-            View::spatial_3d("robot").contents(["/world/**"]).into(),
+            View::spatial_3d("robot")
+                .contents(["/world/**"])
+                .eye(eye.0, eye.1)
+                .into(),
             Layout::Vertical(
                 vec![
                     View::time_series("parasitic inclination [°] (rotation angle)")
@@ -79,7 +82,7 @@ fn blueprint() -> Blueprint {
 }
 
 /// The support polygon (anchors in order, closed) at (`p_b`, `rot`).
-fn support_polygon(
+pub(super) fn support_polygon(
     scene: &SpatialScene,
     p_b: &Vector3<f64>,
     rot: &Rotation3<f64>,
@@ -94,6 +97,107 @@ fn support_polygon(
         poly.push(first);
     }
     poly
+}
+
+/// An eye for the 3-D view that frames the MP along its path: it looks at the path's centre
+/// from the side and above (away from gravity), as far as 1.5 times the larger of the path's
+/// extent and the MP's (a view fitted to the whole frame showed GRAB's MP as a speck).
+pub(super) fn eye(scene: &SpatialScene) -> ([f32; 3], [f32; 3]) {
+    let via = &scene.via_b;
+    let (lo, hi) = via.iter().fold(
+        (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), v| (lo.inf(v), hi.sup(v)),
+    );
+    let centre = (lo + hi) / 2.0;
+    let mp = scene
+        .robot
+        .cables
+        .iter()
+        .map(|c| (c.b_p - scene.robot.h_p).norm())
+        .fold(0.0, f64::max);
+    let reach = 1.5 * (hi - lo).norm().max(4.0 * mp);
+    let up = -scene.robot.g_b.normalize();
+    let side = if up.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let across = up.cross(&side).normalize();
+    let dir = (side * 0.6 - across * 0.8 + up * 0.5).normalize();
+    (p3(&(centre + dir * reach)), p3(&centre))
+}
+
+/// What does not move: the view coordinates of `world` (z up, or y up when gravity lies
+/// along y), the exits A_i (labelled), the path and its via points.
+pub(super) fn log_static_scene(
+    rec: &rerun::RecordingStream,
+    scene: &SpatialScene,
+) -> rerun::RecordingStreamResult<()> {
+    let robot = &scene.robot;
+    let z_up = robot.g_b.z.abs() >= robot.g_b.y.abs();
+    rec.log_static(
+        "world",
+        &if z_up {
+            ViewCoordinates::RIGHT_HAND_Z_UP()
+        } else {
+            ViewCoordinates::RIGHT_HAND_Y_UP()
+        },
+    )?;
+    rec.log_static(
+        "world/frame/exits",
+        &Points3D::new(robot.cables.iter().map(|c| p3(&c.a_b)))
+            .with_labels(
+                robot
+                    .cables
+                    .iter()
+                    .enumerate()
+                    .map(|(i, c)| format!("A{} ({})", i + 1, c.name)),
+            )
+            .with_colors([Color::from_rgb(110, 110, 110)])
+            .with_radii([0.02]),
+    )?;
+    rec.log_static(
+        "world/path",
+        &LineStrips3D::new([scene.via_b.iter().map(p3).collect::<Vec<_>>()])
+            .with_colors([Color::from_rgb(110, 110, 160)])
+            .with_radii([0.004]),
+    )?;
+    rec.log_static(
+        "world/path/via",
+        &Points3D::new(scene.via_b.iter().map(p3))
+            .with_labels(scene.via_names.clone())
+            .with_colors([Color::from_rgb(160, 160, 220)])
+            .with_radii([0.012]),
+    )
+}
+
+/// The cables at a pose: from A_i to where each pulls (`to_b`), coloured by tension (grey when
+/// slack), labelled with it.
+pub(super) fn log_cables(
+    rec: &rerun::RecordingStream,
+    scene: &SpatialScene,
+    to_b: &[Vector3<f64>],
+    tensions: &[f64],
+    t_max: f64,
+) -> rerun::RecordingStreamResult<()> {
+    for ((c, to), &t) in scene.robot.cables.iter().zip(to_b).zip(tensions) {
+        let color = if t > 0.0 {
+            tension_color(t, t_max)
+        } else {
+            Color::from_unmultiplied_rgba(SLACK[0], SLACK[1], SLACK[2], SLACK[3])
+        };
+        rec.log(
+            format!("world/cables/{}", c.name),
+            &LineStrips3D::new([vec![p3(&c.a_b), p3(to)]])
+                .with_colors([color])
+                .with_radii([0.004])
+                .with_labels([format!("{} {t:.1} N", c.name)]),
+        )?;
+    }
+    Ok(())
 }
 
 /// Writes the recording of a spatial path study.
@@ -111,42 +215,8 @@ pub fn write_spatial_recording(
         .flat_map(|e| e.tensions.iter().copied())
         .fold(1.0, f64::max);
     save_atomic(path, |rec| {
-        blueprint().send(rec)?;
-        let z_up = robot.g_b.z.abs() >= robot.g_b.y.abs();
-        rec.log_static(
-            "world",
-            &if z_up {
-                ViewCoordinates::RIGHT_HAND_Z_UP()
-            } else {
-                ViewCoordinates::RIGHT_HAND_Y_UP()
-            },
-        )?;
-        rec.log_static(
-            "world/frame/exits",
-            &Points3D::new(robot.cables.iter().map(|c| p3(&c.a_b)))
-                .with_labels(
-                    robot
-                        .cables
-                        .iter()
-                        .enumerate()
-                        .map(|(i, c)| format!("A{} ({})", i + 1, c.name)),
-                )
-                .with_colors([Color::from_rgb(110, 110, 110)])
-                .with_radii([0.02]),
-        )?;
-        rec.log_static(
-            "world/path",
-            &LineStrips3D::new([scene.via_b.iter().map(p3).collect::<Vec<_>>()])
-                .with_colors([Color::from_rgb(110, 110, 160)])
-                .with_radii([0.004]),
-        )?;
-        rec.log_static(
-            "world/path/via",
-            &Points3D::new(scene.via_b.iter().map(p3))
-                .with_labels(scene.via_names.clone())
-                .with_colors([Color::from_rgb(160, 160, 220)])
-                .with_radii([0.012]),
-        )?;
+        blueprint(eye(scene)).send(rec)?;
+        log_static_scene(rec, scene)?;
         let models: Vec<&str> = if robot.loops.is_empty() {
             vec!["statics"]
         } else {
@@ -191,24 +261,19 @@ pub fn write_spatial_recording(
             };
             if let Some((p, rot, phi, psi, tensions)) = drawn {
                 log_mp(rec, scene, scene.mechanism.as_ref(), &p, &rot, &phi, &psi)?;
-                for (i, c) in robot.cables.iter().enumerate() {
-                    let to = robot
-                        .line(contact, i, &p, &rot)
-                        .map_or(p + rot * c.b_p, |l| l.at_b);
-                    let t = tensions[i];
-                    let color = if t > 0.0 {
-                        tension_color(t, t_max)
-                    } else {
-                        Color::from_unmultiplied_rgba(SLACK[0], SLACK[1], SLACK[2], SLACK[3])
-                    };
-                    rec.log(
-                        format!("world/cables/{}", c.name),
-                        &LineStrips3D::new([vec![p3(&c.a_b), p3(&to)]])
-                            .with_colors([color])
-                            .with_radii([0.004])
-                            .with_labels([format!("{} {t:.1} N", c.name)]),
-                    )?;
-                    rec.log(format!("plots/tension/{}", c.name), &Scalars::single(t))?;
+                let to: Vec<Vector3<f64>> = robot
+                    .cables
+                    .iter()
+                    .enumerate()
+                    .map(|(i, c)| {
+                        robot
+                            .line(contact, i, &p, &rot)
+                            .map_or(p + rot * c.b_p, |l| l.at_b)
+                    })
+                    .collect();
+                log_cables(rec, scene, &to, &tensions, t_max)?;
+                for (c, t) in robot.cables.iter().zip(&tensions) {
+                    rec.log(format!("plots/tension/{}", c.name), &Scalars::single(*t))?;
                 }
             }
             for (name, answer, color) in [
@@ -265,7 +330,7 @@ pub fn write_spatial_recording(
 
 /// The MP at a pose: support polygon and spokes, H, drums with their marks, end-effectors.
 #[allow(clippy::too_many_arguments)]
-fn log_mp(
+pub(super) fn log_mp(
     rec: &rerun::RecordingStream,
     scene: &SpatialScene,
     mech: Option<&SpatialMechanism>,
@@ -349,7 +414,6 @@ pub fn write_spatial_map_recording(
     cells: &[crate::study::spatial::SpatialMapCell],
     delta_t: &[f64],
 ) -> Result<(), RecordError> {
-    let robot = &scene.robot;
     let values: Vec<f64> = cells.iter().filter_map(|c| c.parasitic).collect();
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -366,28 +430,7 @@ pub fn write_spatial_map_recording(
             vec![1.0],
         ))
         .send(rec)?;
-        let z_up = robot.g_b.z.abs() >= robot.g_b.y.abs();
-        rec.log_static(
-            "world",
-            &if z_up {
-                ViewCoordinates::RIGHT_HAND_Z_UP()
-            } else {
-                ViewCoordinates::RIGHT_HAND_Y_UP()
-            },
-        )?;
-        rec.log_static(
-            "world/frame/exits",
-            &Points3D::new(robot.cables.iter().map(|c| p3(&c.a_b)))
-                .with_labels(robot.cables.iter().map(|c| c.name.clone()))
-                .with_colors([Color::from_rgb(110, 110, 110)])
-                .with_radii([0.02]),
-        )?;
-        rec.log_static(
-            "world/path",
-            &LineStrips3D::new([scene.via_b.iter().map(p3).collect::<Vec<_>>()])
-                .with_colors([Color::from_rgb(110, 110, 160)])
-                .with_radii([0.004]),
-        )?;
+        log_static_scene(rec, scene)?;
         for &d in delta_t {
             let at: Vec<_> = cells.iter().filter(|c| c.delta_t == d).collect();
             let colors: Vec<Color> = at

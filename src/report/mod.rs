@@ -25,6 +25,7 @@ mod results;
 mod ringdown;
 pub mod sketch;
 mod solve_json;
+mod spatial_dynamic;
 mod spatial_json;
 mod spatial_map;
 mod spatial_results;
@@ -47,6 +48,7 @@ pub use optimize::{
 pub use results::results_csv;
 pub use ringdown::ringdown_csv;
 pub use solve_json::{point_lines, query_json};
+pub use spatial_dynamic::spatial_dynamic_csv;
 pub use spatial_json::spatial_point_lines;
 pub use spatial_map::spatial_map_csv;
 pub use spatial_results::spatial_results_csv;

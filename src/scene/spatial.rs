@@ -3,13 +3,14 @@
 //! The same sections as a planar scene with 3-vectors: `[platform]` (mass, `com` ^p h, gravity
 //! in frame b), `[[cables]]` (`exit` ^b a_i, `anchor` ^p b_i, `stiffness`), `[[loops]]` (the
 //! planar fields plus `drum_axis`, frame p), `[path]` (via points in frame b), `[study]` and
-//! `[simulation]` (its `contact` is the statics' contact model). Each value is checked while it
+//! `[simulation]` (its `contact` is the statics' contact model), `[dynamic]` (the planar
+//! section: its δt acts on every loop, its turns on every end-effector). Each value is checked while it
 //! is read ([`Finite`], [`Positive`]); the rules that span fields (names, strands on their
 //! drum's rim, the count of unknowns) are checked by [`SpatialScene::from_file`], each naming
 //! its field.
 
 use super::values::{Finite, NonNegative, Positive};
-use super::{SceneError, Simulation, Study};
+use super::{Dynamic, SceneError, Simulation, Study};
 use crate::model::spatial::{
     SpatialCable, SpatialLoop, SpatialLoopParts, SpatialMechanism, SpatialPart, SpatialRobot,
 };
@@ -57,6 +58,10 @@ pub struct SpatialSceneFile {
     pub study: Study,
     #[serde(default)]
     pub simulation: Simulation,
+    /// The timed run of `cableloop simulate` (its δt acts on every loop, its turns on every
+    /// end-effector).
+    #[serde(default)]
+    pub dynamic: Dynamic,
     /// The MP's parts for the simulation; without it the simulation is not available.
     #[serde(default)]
     pub mechanism: Option<SpatialMechanismFile>,
@@ -202,6 +207,7 @@ pub struct SpatialScene {
     pub via_names: Vec<String>,
     pub study: Study,
     pub simulation: Simulation,
+    pub dynamic: Dynamic,
     /// `None` without a `[mechanism]` section (no simulation then).
     pub mechanism: Option<SpatialMechanism>,
 }
@@ -332,6 +338,7 @@ impl SpatialScene {
             via_names,
             study: raw.study.clone(),
             simulation: raw.simulation,
+            dynamic: raw.dynamic,
             mechanism,
         })
     }

@@ -13,9 +13,9 @@
 //!   τ = ½ and back at τ = 1, so the drum at φ = φ_0 + ψ/n;
 //! - winch lengths from a feed-forward table made by the simulation itself: before the run,
 //!   the MP is settled (quasi-statically, under the same δt) at [`FEEDFORWARD_POINTS`] points
-//!   equally spaced in s, and the settled winch lengths are interpolated in s (cubic Hermite, so
-//!   the winch speeds are continuous); the loop's
-//!   differential σ r φ(τ) is added to the strands. No analytic θ enters. (Feeding the
+//!   equally spaced in s, the settled winch lengths are relabelled to the start's drum angle
+//!   and interpolated in s (cubic Hermite, so the winch speeds are continuous,
+//!   [`FeedForward`]); the loop's differential σ r φ(τ) is added to the strands. No analytic θ enters. (Feeding the
 //!   measured θ back into the inverse model instead excites the MP's pendulum mode.)
 
 use super::SimError;
@@ -88,8 +88,9 @@ pub struct RunPhase {
     pub s: f64,
     /// P is resting at a via point.
     pub resting: bool,
-    /// The travelling time so far over the travel's duration, τ ∈ [0, 1]: the clock of the
-    /// end-effector's law, which stands still while P rests.
+    /// The clock of the end-effector's law, τ ∈ [0, 1]: with rests, the travelling time of the
+    /// segments before plus the segment's share by P's cycloid, over the travel's duration; it
+    /// stands still while P rests.
     pub tau: f64,
 }
 
@@ -123,7 +124,11 @@ pub fn run_phase(t: f64, duration: f64, dwell: f64, via_s: &[f64]) -> RunPhase {
             return RunPhase {
                 s: via_s[k] + (via_s[k + 1] - via_s[k]) * cycloid(u),
                 resting: false,
-                tau: (travelled + t - t0 - dwell) / duration,
+                // The end-effector's clock runs by the same cycloid as P on the segment, so
+                // that it starts and stops with P at rest (a clock running at a constant rate
+                // between rests stopped ψ dead at each rest, and the drum's impulse spiked the
+                // strands' tensions).
+                tau: (travelled + travel * cycloid(u)) / duration,
             };
         }
         t0 += dwell + travel;
@@ -144,6 +149,77 @@ pub fn run_length(dynamic: &Dynamic, via_points: usize) -> f64 {
 /// The end-effector's commanded rotation ψ(τ) for `turns` turns out and back [rad].
 pub fn ee_law(tau: f64, turns: f64) -> f64 {
     TAU * turns * 0.5 * (1.0 - (TAU * tau).cos())
+}
+
+/// The feed-forward table of winch lengths: settled rest lengths at [`FEEDFORWARD_POINTS`]
+/// values of s equally spaced on [0, 1], interpolated by cubic Hermite (Catmull–Rom) in s. It
+/// is C¹, so that the winch speeds have no jumps at the table's knots (linear interpolation
+/// made the cable damping spike there). Shared by the planar and the spatial dynamic runs.
+pub struct FeedForward {
+    /// `table[j][i]`: cable i's rest length at s = j / (points − 1), every drum at its
+    /// reference angle [m].
+    table: Vec<Vec<f64>>,
+}
+
+/// One settled pose of the table: the winch lengths and the drums' angles φ_l relative to the
+/// support that the settling ended at.
+pub struct Entry {
+    pub rest_lengths: Vec<f64>,
+    pub drum_angles: Vec<f64>,
+}
+
+impl FeedForward {
+    /// The table from its settled `entries` (at least 2, s from 0 to 1), each relabelled to
+    /// the drums at `reference` (the start's φ): a strand i of loop l (`strands[i]` =
+    /// `Some((l, σ_i r_l))`) gets L_i + σ_i r_l (φ_ref − φ_l), the winch length that holds the
+    /// same stretch with the drum there (ℓ_i holds + σ_i r φ). A drum is free to settle at any
+    /// angle (the loop's strand lengths fix only its balance), and warm-started settles drift
+    /// along the table: without this relabelling the drift passed into the end-effector,
+    /// which came back from its turns 8.4° off its start on the default scene.
+    pub fn new(entries: Vec<Entry>, strands: &[Option<(usize, f64)>], reference: &[f64]) -> Self {
+        debug_assert!(entries.len() >= 2);
+        let table = entries
+            .into_iter()
+            .map(|e| {
+                e.rest_lengths
+                    .iter()
+                    .zip(strands)
+                    .map(|(l, s)| match s {
+                        Some((lp, sr)) => l + sr * (reference[*lp] - e.drum_angles[*lp]),
+                        None => *l,
+                    })
+                    .collect()
+            })
+            .collect();
+        Self { table }
+    }
+
+    /// The rest lengths at `s` (clamped to [0, 1]).
+    pub fn lookup(&self, s: f64) -> Vec<f64> {
+        let t = &self.table;
+        let m = t.len();
+        let h = 1.0 / (m - 1) as f64;
+        let slope = |j: usize, i: usize| -> f64 {
+            let (a, b) = (j.saturating_sub(1), (j + 1).min(m - 1));
+            (t[b][i] - t[a][i]) / ((b - a) as f64 * h)
+        };
+        let x = s.clamp(0.0, 1.0) * (m - 1) as f64;
+        let j = (x.floor() as usize).min(m - 2);
+        let u = x - j as f64;
+        let (h00, h10) = (
+            2.0 * u.powi(3) - 3.0 * u * u + 1.0,
+            u.powi(3) - 2.0 * u * u + u,
+        );
+        let (h01, h11) = (-2.0 * u.powi(3) + 3.0 * u * u, u.powi(3) - u * u);
+        (0..t[j].len())
+            .map(|i| {
+                h00 * t[j][i]
+                    + h10 * h * slope(j, i)
+                    + h01 * t[j + 1][i]
+                    + h11 * h * slope(j + 1, i)
+            })
+            .collect()
+    }
 }
 
 /// Units of work [`run_dynamic`] reports to its progress: each pose of the feed-forward table,
@@ -169,7 +245,7 @@ pub fn run_dynamic(
     // The feed-forward table, settled from the end back to the start so that the settler is
     // left at the start pose.
     let mut settler = Settler::new(robot, mechanism, settings, contact)?;
-    let mut table: Vec<Vec<f64>> = vec![Vec::new(); FEEDFORWARD_POINTS];
+    let mut entries = Vec::with_capacity(FEEDFORWARD_POINTS);
     let mut start = None;
     for j in (0..FEEDFORWARD_POINTS).rev() {
         let s = j as f64 / (FEEDFORWARD_POINTS - 1) as f64;
@@ -183,39 +259,18 @@ pub fn run_dynamic(
                 slack: settled.slack.clone(),
             });
         }
-        table[j] = settled.rest_lengths.clone();
+        entries.push(Entry {
+            rest_lengths: settled.rest_lengths.clone(),
+            drum_angles: vec![settled.config.phi],
+        });
         progress();
         start = Some(settled);
     }
+    entries.reverse();
     let start = start.expect("FEEDFORWARD_POINTS > 0");
     let mut world = settler.into_world();
     world.set_body_damping(dynamic.body_damping.get());
     let dt = world.timestep();
-    // Cubic Hermite (Catmull–Rom) interpolation in s: C¹, so that the winch speeds have no
-    // jumps at the table's knots (linear interpolation made the cable damping spike there).
-    let h = 1.0 / (FEEDFORWARD_POINTS - 1) as f64;
-    let slope = |j: usize, i: usize| -> f64 {
-        let (a, b) = (j.saturating_sub(1), (j + 1).min(FEEDFORWARD_POINTS - 1));
-        (table[b][i] - table[a][i]) / ((b - a) as f64 * h)
-    };
-    let lookup = |s: f64| -> Vec<f64> {
-        let x = s.clamp(0.0, 1.0) * (FEEDFORWARD_POINTS - 1) as f64;
-        let j = (x.floor() as usize).min(FEEDFORWARD_POINTS - 2);
-        let u = x - j as f64;
-        let (h00, h10) = (
-            2.0 * u.powi(3) - 3.0 * u * u + 1.0,
-            u.powi(3) - 2.0 * u * u + u,
-        );
-        let (h01, h11) = (-2.0 * u.powi(3) + 3.0 * u * u, u.powi(3) - u * u);
-        (0..table[j].len())
-            .map(|i| {
-                h00 * table[j][i]
-                    + h10 * h * slope(j, i)
-                    + h01 * table[j + 1][i]
-                    + h11 * h * slope(j + 1, i)
-            })
-            .collect()
-    };
     let sigma_r: Vec<f64> = world
         .cables
         .iter()
@@ -224,6 +279,13 @@ pub fn run_dynamic(
             super::Attachment::Support => 0.0,
         })
         .collect();
+    let strands: Vec<Option<(usize, f64)>> = world
+        .cables
+        .iter()
+        .zip(&sigma_r)
+        .map(|(c, sr)| matches!(c.attachment, super::Attachment::Strand { .. }).then_some((0, *sr)))
+        .collect();
+    let feed = FeedForward::new(entries, &strands, &[start.config.phi]);
     let n = mechanism.gear_ratio;
     let length = run_length(dynamic, path.via_b.len());
     let steps = (length / dt).round() as usize;
@@ -239,7 +301,8 @@ pub fn run_dynamic(
         let p_cmd_b = path.point_at(s);
         let psi_cmd = ee_law(phase.tau, dynamic.ee_turns.get());
         let state = world.state();
-        let rest: Vec<f64> = lookup(s)
+        let rest: Vec<f64> = feed
+            .lookup(s)
             .iter()
             .zip(&sigma_r)
             .map(|(l, sr)| l + sr * psi_cmd / n)

@@ -6,11 +6,14 @@
 //!   elements with winches, stepped together;
 //! - [`settle`]: the quasi-static study of one pose (settling with kinetic damping, winch
 //!   corrections from the measured position).
+//! - [`dynamic`]: the timed run along the path (the planar run's laws).
 //!
-//! Not built yet: the timed (dynamic) run and the ring-down of the planar simulation.
+//! Not built yet: the planar simulation's ring-down (`simulate --release-from`).
 
+pub mod dynamic;
 pub mod settle;
 pub mod world;
 
+pub use dynamic::{DynamicRow3, run_dynamic3};
 pub use settle::{Settled3, Settler3};
 pub use world::{Config3, Pull3, Report3, SpatialWorld};

@@ -155,6 +155,11 @@ impl Settler3 {
         })
     }
 
+    /// The world, left at the last settled pose (the dynamic run's start).
+    pub fn into_world(self) -> SpatialWorld {
+        self.world
+    }
+
     /// Steps until quiet: kinetic energy and residual below the thresholds, velocities zeroed
     /// at each peak of the kinetic energy. The last report, or an error after `max_steps`.
     fn run_until_settled(&mut self) -> Result<(Report3, bool), SimError> {

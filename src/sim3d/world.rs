@@ -122,6 +122,8 @@ pub struct SpatialWorld {
     end_effectors: Vec<RigidBodyHandle>,
     /// Unstretched lengths L_i [m].
     rest: Vec<f64>,
+    /// The winches' rates L̇_i [m/s] (the cable damping acts on ℓ̇ − L̇).
+    winch_rate: Vec<f64>,
     /// ℓ_i at the previous step (for ℓ̇).
     previous_lengths: Option<Vec<f64>>,
     /// The load moment on each end-effector [N·m].
@@ -198,8 +200,8 @@ impl SpatialWorld {
             num_solver_iterations: 1,
             // The joints carry only the parts' inertial loads (see the module doc): 2 joint
             // iterations settle every scene's poses as closely as 8 (tests/spatial_sim.rs),
-            // in 0.9 of the time. The planar world's 8 are for its undamped dynamic runs,
-            // which the spatial simulation does not have yet.
+            // in 0.9 of the time. The dynamic run sets the planar world's 8
+            // ([`Self::set_joint_iterations`]).
             num_internal_pgs_iterations: 2,
             ..Default::default()
         };
@@ -226,6 +228,7 @@ impl SpatialWorld {
             drums,
             end_effectors,
             rest: vec![0.0; robot.cables.len()],
+            winch_rate: vec![0.0; robot.cables.len()],
             previous_lengths: None,
             load: vec![0.0; n],
             phi: vec![0.0; n],
@@ -288,9 +291,36 @@ impl SpatialWorld {
         }
     }
 
-    /// The winches' unstretched lengths.
+    /// The winches' unstretched lengths, the winches at rest.
     pub fn set_rest_lengths(&mut self, rest: &[f64]) {
         self.rest = rest.to_vec();
+        self.winch_rate.iter_mut().for_each(|r| *r = 0.0);
+    }
+
+    /// The winches' unstretched lengths L_i [m] and their rates L̇_i [m/s] while they run.
+    pub fn set_winches(&mut self, rest: &[f64], rate: &[f64]) {
+        self.rest = rest.to_vec();
+        self.winch_rate = rate.to_vec();
+    }
+
+    /// The joints' solver iterations (2 by default; see [`Self::new`]).
+    pub fn set_joint_iterations(&mut self, iterations: usize) {
+        self.rapier.params.num_internal_pgs_iterations = iterations;
+    }
+
+    /// The time step [s].
+    pub fn timestep(&self) -> f64 {
+        self.rapier.params.dt
+    }
+
+    /// Each loop's gear error ψ_j − n_j φ_j at `config` [rad].
+    pub fn gear_errors(&self, config: &Config3) -> Vec<f64> {
+        self.mechanism
+            .loops
+            .iter()
+            .enumerate()
+            .map(|(j, parts)| config.psi[j] - parts.gear_ratio * config.phi[j])
+            .collect()
     }
 
     pub fn rest_lengths(&self) -> &[f64] {
@@ -356,7 +386,8 @@ impl SpatialWorld {
                 let rate = self
                     .previous_lengths
                     .as_ref()
-                    .map_or(0.0, |prev| (lengths[i] - prev[i]) / dt);
+                    .map_or(0.0, |prev| (lengths[i] - prev[i]) / dt)
+                    - self.winch_rate[i];
                 let stretch = lengths[i] - self.rest[i];
                 if stretch > 0.0 {
                     (c.stiffness * stretch + c.damping * rate).max(0.0)

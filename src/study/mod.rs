@@ -3,7 +3,8 @@
 //! - [`pose`]: one pose with its physical branch, for a statics model ([`Models`]);
 //! - [`points`]: many poses at once (`cableloop solve`), and the simulation settling them;
 //! - [`path`]: the scene's path study over every δt; [`sim_path`]: the same in the simulation;
-//! - [`dynamic`]: the dynamic run with the matching statics beside it;
+//! - [`dynamic`]: the dynamic run with the matching statics beside it; [`spatial_dynamic`]:
+//!   the same for a spatial scene;
 //! - [`interference`]: the interference of a run or a dynamic run, checked once;
 //! - [`modes`]: the MP's natural frequencies at a pose, and the simulation released from a
 //!   mode;
@@ -21,6 +22,7 @@ pub mod points;
 pub mod pose;
 pub mod sim_path;
 pub mod spatial;
+pub mod spatial_dynamic;
 
 pub use compensate::{
     Compensation, CompensationRow, Method, Status, compensation_rows, run_compensation,
