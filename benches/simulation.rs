@@ -140,6 +140,30 @@ fn spatial_settle(c: &mut Criterion) {
         })
     });
     g.finish();
+    // The dynamic run alone (no statics beside it): the 61-pose winch table, then 10 s of
+    // travel without rests (10,000 steps of 1 ms).
+    let mut g = c.benchmark_group("spatial dynamic");
+    g.sample_size(10);
+    let mut dynamic = s.dynamic;
+    dynamic.duration = cableloop::scene::values::Positive::new(10.0).unwrap();
+    dynamic.dwell = cableloop::scene::values::NonNegative::new(0.0).unwrap();
+    g.bench_function("table and 10 s, grab33_loop.toml", |b| {
+        b.iter(|| {
+            black_box(
+                cableloop::sim3d::run_dynamic3(
+                    &s.robot,
+                    &m,
+                    &s.simulation,
+                    &dynamic,
+                    &s.via_b,
+                    ContactModel::Wrap,
+                    &|| {},
+                )
+                .unwrap(),
+            )
+        })
+    });
+    g.finish();
 }
 
 criterion_group!(

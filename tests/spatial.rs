@@ -99,7 +99,8 @@ fn the_planar_robot_in_3d_reproduces_approach1() {
 }
 
 /// Random designs around GRAB: the covering of [`spatial::SEEDS`] seeds finds every equilibrium
-/// that one 16 times denser finds (orientations within 1e-9 rad, the same tensions).
+/// that one 16 times denser finds (orientations within 1e-9 rad, the same tensions), while a
+/// covering of a quarter as many seeds misses some (the comparison is not blind).
 #[test]
 fn a_denser_covering_finds_no_more_equilibria() {
     use rand_xoshiro::rand_core::{RngCore, SeedableRng};
@@ -109,6 +110,7 @@ fn a_denser_covering_finds_no_more_equilibria() {
         lo + (hi - lo) * (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut total = 0;
+    let mut sparse_misses = 0;
     for design in 0..24 {
         let mut r = base.robot.clone();
         for c in &mut r.cables {
@@ -120,6 +122,11 @@ fn a_denser_covering_finds_no_more_equilibria() {
         let p = Vector3::new(uni(-0.6, 0.2), uni(0.6, 1.7), uni(-0.8, 0.0));
         let found = spatial::solve(&r, ContactModel::Fixed, &p, 0.0);
         let dense = spatial::solve_seeded(&r, ContactModel::Fixed, &p, 0.0, 16 * spatial::SEEDS);
+        // The comparison can fail: a quarter of the covering misses equilibria here.
+        let few = spatial::solve_seeded(&r, ContactModel::Fixed, &p, 0.0, spatial::SEEDS / 4);
+        if few.len() < dense.len() {
+            sparse_misses += 1;
+        }
         assert_eq!(found.len(), dense.len(), "design {design} at {p:?}");
         for d in &dense {
             let same = found
@@ -130,6 +137,8 @@ fn a_denser_covering_finds_no_more_equilibria() {
         total += dense.len();
     }
     assert!(total >= 48, "{total}");
+    // Measured: 16 seeds miss on 7 of the 24 designs, 32 seeds on 2.
+    assert!(sparse_misses > 0, "16 seeds found every equilibrium too");
 }
 
 /// The stability Hessian (central differences of the analytic generalised forces) against
