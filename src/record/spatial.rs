@@ -99,12 +99,11 @@ pub(super) fn support_polygon(
     poly
 }
 
-/// An eye for the 3-D view that frames the MP along its path: it looks at the path's centre
-/// from the side and above (away from gravity), as far as 1.5 times the larger of the path's
-/// extent and the MP's (a view fitted to the whole frame showed GRAB's MP as a speck).
-pub(super) fn eye(scene: &SpatialScene) -> ([f32; 3], [f32; 3]) {
-    let via = &scene.via_b;
-    let (lo, hi) = via.iter().fold(
+/// An eye for the 3-D view that frames the MP over `points` (the path, a map's grid): it looks
+/// at their centre from the side and above (away from gravity), as far as 1.5 times the larger
+/// of their extent and the MP's (a view fitted to the whole frame showed GRAB's MP as a speck).
+pub(super) fn eye(scene: &SpatialScene, points: &[Vector3<f64>]) -> ([f32; 3], [f32; 3]) {
+    let (lo, hi) = points.iter().fold(
         (
             Vector3::repeat(f64::INFINITY),
             Vector3::repeat(f64::NEG_INFINITY),
@@ -215,7 +214,7 @@ pub fn write_spatial_recording(
         .flat_map(|e| e.tensions.iter().copied())
         .fold(1.0, f64::max);
     save_atomic(path, |rec| {
-        blueprint(eye(scene)).send(rec)?;
+        blueprint(eye(scene, &scene.via_b)).send(rec)?;
         log_static_scene(rec, scene)?;
         let models: Vec<&str> = if robot.loops.is_empty() {
             vec!["statics"]
@@ -418,6 +417,8 @@ pub fn write_spatial_map_recording(
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let span = if hi > lo { hi - lo } else { 1.0 };
+    let grid: Vec<Vector3<f64>> = cells.iter().map(|c| c.p_b).collect();
+    let view = eye(scene, &grid);
     save_atomic(path, |rec| {
         Blueprint::new(Layout::Horizontal(
             vec![View::spatial_3d(format!(
@@ -426,6 +427,7 @@ pub fn write_spatial_map_recording(
                 hi.to_degrees()
             ))
             .contents(["/world/**"])
+            .eye(view.0, view.1)
             .into()],
             vec![1.0],
         ))

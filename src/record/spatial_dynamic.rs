@@ -73,7 +73,7 @@ pub fn write_spatial_dynamic_recording(
         .fold(1.0, f64::max);
     let loops = !robot.loops.is_empty();
     save_atomic(path, |rec| {
-        blueprint(loops, super::spatial::eye(scene)).send(rec)?;
+        blueprint(loops, super::spatial::eye(scene, &scene.via_b)).send(rec)?;
         log_static_scene(rec, scene)?;
         let mut cols = Columns::default();
         series_style(
