@@ -52,7 +52,8 @@ pub enum Command {
     /// Runs the dynamic mode: P travels the path while the end-effector turns out and back;
     /// writes DIR/dynamic.csv.
     #[command(
-        after_help = "Example:\n  cableloop simulate scenes/cirp2018.toml --duration 30\n\n\
+        after_help = "Example:\n  cableloop simulate scenes/cirp2018.toml --duration 30\n  \
+        cableloop simulate scenes/grab33_loop.toml   # a spatial scene (rapier3d)\n\n\
         Settles the start, then runs the scene's [dynamic] section in the simulation; writes \
         DIR/dynamic.csv (one row per 1/sample_rate s) and DIR/dynamic.rrd (open it with \
         `rerun DIR/dynamic.rrd`). Exit status: 0 done, 2 bad scene or \
