@@ -235,8 +235,8 @@ pub fn parse(text: &str, file: &str) -> Result<SceneFile, SceneError> {
         return Err(SceneError {
             file: file.to_string(),
             field: "dimension".into(),
-            problem: "this is a spatial scene (dimension = 3); so far `cableloop solve`, `run` \
-                      and `map` read spatial scenes"
+            problem: "this is a spatial scene (dimension = 3); so far `cableloop solve`, `run`, \
+                      `simulate` and `map` read spatial scenes"
                 .into(),
         });
     }
