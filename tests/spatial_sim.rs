@@ -192,10 +192,12 @@ fn the_spatial_dynamic_run_reproduces_the_planar_one() {
     }
 }
 
-/// The end-effector of GRAB with its loop follows its command in the dynamic run: two turns out
-/// (ψ − ψ(0) peaks at 720° within 1°) and back to its start within 0.5° (measured 0.11°), the drum turning
-/// 1/n as far; the winch table is relabelled to the start's drum angle (without it the planar
-/// run came back 8.4° off). The MP ends at the last via point within 1 mm.
+/// The end-effector of GRAB with its loop follows its command in the dynamic run (the scene's
+/// `[dynamic]`, 12 s of travel, 2 s rests): two turns out (ψ − ψ(0) peaks at 720° within 1°) and
+/// back to its start within 0.5°, the drum turning 1/n as far. Measured: peak 719.65°, back to
+/// 0.006°. The winch table is relabelled to the start's drum angle; without that it peaks at
+/// 735.0° and comes back 7.0° off, and this test fails. The MP ends at the last via point
+/// within 1 mm.
 #[test]
 fn the_spatial_end_effector_follows_its_command() {
     let s = load("grab33_loop.toml");

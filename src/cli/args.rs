@@ -4,7 +4,7 @@
 use cableloop::error::EXIT_BAD_INPUT;
 use cableloop::model::ContactModel;
 use cableloop::scene::values::{self, Grid, Region};
-use cableloop::scene::{Scene, SceneFile};
+use cableloop::scene::{Scene, SceneFile, Simulation};
 use cableloop::solvers::{approach1, approach2};
 use cableloop::{Error, report};
 use clap::{Args, ValueEnum};
@@ -75,10 +75,9 @@ pub struct ContactArgs {
 }
 
 impl ContactArgs {
-    /// `--contact`, else the scene's.
-    pub fn model(&self, scene: &Scene) -> ContactModel {
-        self.contact
-            .map_or(scene.simulation.contact, ContactModel::from)
+    /// `--contact`, else the scene's `simulation.contact` (planar or spatial).
+    pub fn model(&self, settings: &Simulation) -> ContactModel {
+        self.contact.map_or(settings.contact, ContactModel::from)
     }
 }
 

@@ -22,7 +22,9 @@ impl CompensateArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = self.scene.load()?;
         let progress = Progress::new(study::compensation_rows(&scene), "compensation");
-        let outcome = job::run_compensate(&scene, self.contact.model(&scene), &|| progress.inc())?;
+        let outcome = job::run_compensate(&scene, self.contact.model(&scene.simulation), &|| {
+            progress.inc()
+        })?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
         let written = outcome.write(&dir, &scene)?;

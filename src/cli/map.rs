@@ -72,7 +72,7 @@ impl MapArgs {
             grid: grid.unwrap_or(scene.map.grid).size(),
             delta_t: delta_t.to_vec(),
             approach1: !self.approach2_only,
-            contact: self.contact.model(&scene),
+            contact: self.contact.model(&scene.simulation),
             mechanism: scene.mechanism,
         };
         // A robot the map refuses leaves no output directory behind.
@@ -151,10 +151,7 @@ impl MapArgs {
             region,
             grid,
             delta_t,
-            contact: self
-                .contact
-                .contact
-                .map_or(scene.simulation.contact, Into::into),
+            contact: self.contact.model(&scene.simulation),
         };
         let dir = self.out.make(&self.scene.scene)?;
         let progress = Progress::new(grid[1] * grid[2], "map");

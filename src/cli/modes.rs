@@ -35,7 +35,7 @@ impl ModesArgs {
         } else {
             self.delta_t.clone()
         };
-        let contact = self.contact.model(&scene);
+        let contact = self.contact.model(&scene.simulation);
         let queries: Vec<(Vector2<f64>, f64)> = self
             .at
             .iter()

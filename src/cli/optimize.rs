@@ -28,7 +28,7 @@ impl OptimizeArgs {
         let source = self.scene.scene.display().to_string();
         let evaluations = scene.optimize.as_ref().map_or(0, optimize::evaluations);
         let progress = Progress::new(evaluations, "optimising");
-        let contact = self.contact.model(&scene);
+        let contact = self.contact.model(&scene.simulation);
         let outcome =
             job::run_optimize(&text, &raw, &scene, &source, contact, !self.no_sim, &|| {
                 progress.inc()

@@ -29,7 +29,7 @@ impl RunArgs {
             AnyScene::Planar(s) => self.scene.checked(*s)?,
             AnyScene::Spatial(s) => return self.run_spatial(&s),
         };
-        let sim = (!self.no_sim).then(|| self.contact.model(&scene));
+        let sim = (!self.no_sim).then(|| self.contact.model(&scene.simulation));
         // Only the simulation reports progress.
         let poses = study::sim_study_poses(&scene, scene.path.sample().len());
         let progress = Progress::new(poses, "simulation");
@@ -47,10 +47,7 @@ impl RunArgs {
     /// `run` on a spatial scene: the statics and the rapier3d simulation at every via point
     /// and δt.
     fn run_spatial(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
-        let contact = self
-            .contact
-            .contact
-            .map_or(scene.simulation.contact, Into::into);
+        let contact = self.contact.model(&scene.simulation);
         let sim = (!self.no_sim).then_some(contact);
         let poses = if sim.is_some() {
             scene.via_b.len() * scene.study.delta_t.len()

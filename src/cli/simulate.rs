@@ -63,7 +63,9 @@ impl SimulateArgs {
             timestep,
         );
         let progress = Progress::new(units, "dynamic run");
-        let outcome = job::run_dynamic(&scene, self.contact.model(&scene), &|| progress.inc())?;
+        let outcome = job::run_dynamic(&scene, self.contact.model(&scene.simulation), &|| {
+            progress.inc()
+        })?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
         let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
@@ -105,10 +107,7 @@ impl SimulateArgs {
             ));
         }
         self.set_duration(&mut scene.dynamic)?;
-        let contact = self
-            .contact
-            .contact
-            .map_or(scene.simulation.contact, Into::into);
+        let contact = self.contact.model(&scene.simulation);
         let units = cableloop::sim::dynamic::progress_units(
             &scene.dynamic,
             scene.via_b.len(),
@@ -135,7 +134,7 @@ impl SimulateArgs {
             .at
             .map_or(scene.path.via_b[0], |p| nalgebra::Vector2::new(p[0], p[1]));
         let delta_t = self.delta_t.unwrap_or(scene.dynamic.delta_t.get());
-        let contact = self.contact.model(&scene);
+        let contact = self.contact.model(&scene.simulation);
         let mode = k.checked_sub(1).ok_or(ModesError::NoSuchMode(k))?;
         // 40 kept instants per period of the mode.
         let probe = modes_at(

@@ -65,7 +65,7 @@ impl SolveArgs {
         };
         let sims = if self.sim {
             let progress = Progress::new(all.len() * deltas.len(), "simulation");
-            let contact = self.contact.model(&scene);
+            let contact = self.contact.model(&scene.simulation);
             let s = study::settle_points(&scene, &all, &deltas, contact, &|| progress.inc())?;
             progress.finish();
             Some(s)
@@ -140,10 +140,7 @@ impl SolveArgs {
             self.delta_t.clone()
         };
         let robot = &scene.robot;
-        let contact = self
-            .contact
-            .contact
-            .map_or(scene.simulation.contact, Into::into);
+        let contact = self.contact.model(&scene.simulation);
         let mut settler = match (&scene.mechanism, self.sim) {
             (Some(m), true) => Some(cableloop::sim3d::Settler3::new(
                 robot,

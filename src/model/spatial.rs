@@ -137,6 +137,11 @@ pub struct SpatialLine {
     pub arc: f64,
 }
 
+/// σ of a loop's strand by its side: +1 for the first strand, −1 for the second.
+pub fn sigma(side: usize) -> f64 {
+    if side == 0 { 1.0 } else { -1.0 }
+}
+
 impl SpatialRobot {
     /// `(loop index, 0 for the first strand / 1 for the second)` when cable `i` is a strand.
     pub fn loop_of(&self, i: usize) -> Option<(usize, usize)> {
@@ -144,6 +149,13 @@ impl SpatialRobot {
             .iter()
             .enumerate()
             .find_map(|(j, l)| l.strands.iter().position(|&s| s == i).map(|side| (j, side)))
+    }
+
+    /// `(loop index, σ r)` when cable `i` is a strand: σ = +1 for the first strand, −1 for the
+    /// second ([`sigma`]), r its drum's radius [m].
+    pub fn strand_sigma_r(&self, i: usize) -> Option<(usize, f64)> {
+        self.loop_of(i)
+            .map(|(j, side)| (j, sigma(side) * self.loops[j].radius))
     }
 
     /// Weight of the MP, frame b [N].
@@ -191,7 +203,7 @@ impl SpatialRobot {
             });
         };
         let lp = &self.loops[j];
-        let sigma = if side == 0 { 1.0 } else { -1.0 };
+        let sigma = sigma(side);
         let r = lp.radius;
         let k_b = rot_bp * lp.axis_p.into_inner();
         let c_b = p_b + rot_bp * lp.c_p;
@@ -236,7 +248,7 @@ impl SpatialRobot {
         rot_bp: &Rotation3<f64>,
     ) -> f64 {
         let lp = &self.loops[j];
-        let sigma = if side == 0 { 1.0 } else { -1.0 };
+        let sigma = sigma(side);
         match contact {
             ContactModel::Fixed => -sigma * lp.radius,
             ContactModel::Wrap => {
@@ -280,11 +292,8 @@ impl SpatialRobot {
     /// relative to the support (see the module doc): the free length, minus σ r Δγ of the
     /// wrapped arc (Δγ = 0 for a point anchor), plus σ r φ for a loop strand [m].
     pub fn effective_length(&self, i: usize, line: &SpatialLine, phi: &[f64]) -> f64 {
-        match self.loop_of(i) {
-            Some((j, side)) => {
-                let sr = if side == 0 { 1.0 } else { -1.0 } * self.loops[j].radius;
-                line.free_length - sr * line.arc + sr * phi[j]
-            }
+        match self.strand_sigma_r(i) {
+            Some((j, sr)) => line.free_length - sr * line.arc + sr * phi[j],
             None => line.free_length,
         }
     }

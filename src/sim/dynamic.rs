@@ -151,14 +151,22 @@ pub fn ee_law(tau: f64, turns: f64) -> f64 {
     TAU * turns * 0.5 * (1.0 - (TAU * tau).cos())
 }
 
-/// The feed-forward table of winch lengths: settled rest lengths at [`FEEDFORWARD_POINTS`]
-/// values of s equally spaced on [0, 1], interpolated by cubic Hermite (Catmull–Rom) in s. It
-/// is C¹, so that the winch speeds have no jumps at the table's knots (linear interpolation
-/// made the cable damping spike there). Shared by the planar and the spatial dynamic runs.
+/// The winches' command: a feed-forward table of rest lengths settled at [`FEEDFORWARD_POINTS`]
+/// values of s equally spaced on [0, 1], interpolated by cubic Hermite (Catmull–Rom) in s, plus
+/// each loop's differential for the end-effectors' turn. The interpolation is C¹, so that the
+/// winch speeds have no jumps at the table's knots (linear interpolation made the cable damping
+/// spike there). Shared by the planar and the spatial dynamic runs.
 pub struct FeedForward {
     /// `table[j][i]`: cable i's rest length at s = j / (points − 1), every drum at its
     /// reference angle [m].
     table: Vec<Vec<f64>>,
+    /// σ_i r_l / n_l for a strand i of loop l, 0 for a plain cable: the winch length that turns
+    /// the end-effector by one radian relative to the support at constant stretch [m/rad].
+    drive: Vec<f64>,
+    /// The previous command, for the winch rates.
+    previous: Option<Vec<f64>>,
+    /// The time step [s].
+    dt: f64,
 }
 
 /// One settled pose of the table: the winch lengths and the drums' angles φ_l relative to the
@@ -169,14 +177,21 @@ pub struct Entry {
 }
 
 impl FeedForward {
-    /// The table from its settled `entries` (at least 2, s from 0 to 1), each relabelled to
-    /// the drums at `reference` (the start's φ): a strand i of loop l (`strands[i]` =
-    /// `Some((l, σ_i r_l))`) gets L_i + σ_i r_l (φ_ref − φ_l), the winch length that holds the
-    /// same stretch with the drum there (ℓ_i holds + σ_i r φ). A drum is free to settle at any
-    /// angle (the loop's strand lengths fix only its balance), and warm-started settles drift
-    /// along the table: without this relabelling the drift passed into the end-effector,
-    /// which came back from its turns 8.4° off its start on the default scene.
-    pub fn new(entries: Vec<Entry>, strands: &[Option<(usize, f64)>], reference: &[f64]) -> Self {
+    /// The command from the table's settled `entries` (at least 2, s from 0 to 1), each
+    /// relabelled to the drums at `reference` (the start's φ): a strand i of loop l
+    /// (`strands[i]` = `Some((l, σ_i r_l))`) gets L_i + σ_i r_l (φ_ref − φ_l), the winch length
+    /// that holds the same stretch with the drum there (ℓ_i holds + σ_i r φ). A drum is free to
+    /// settle at any angle (the loop's strand lengths fix only its balance), and warm-started
+    /// settles drift along the table: without this relabelling the drift passed into the
+    /// end-effector, which came back from its turns 8.4° off its start on the default scene.
+    /// `gear_ratio[l]` is loop l's n; `dt` the run's time step.
+    pub fn new(
+        entries: Vec<Entry>,
+        strands: &[Option<(usize, f64)>],
+        reference: &[f64],
+        gear_ratio: &[f64],
+        dt: f64,
+    ) -> Self {
         debug_assert!(entries.len() >= 2);
         let table = entries
             .into_iter()
@@ -191,11 +206,41 @@ impl FeedForward {
                     .collect()
             })
             .collect();
-        Self { table }
+        let drive = strands
+            .iter()
+            .map(|s| s.map_or(0.0, |(lp, sr)| sr / gear_ratio[lp]))
+            .collect();
+        Self {
+            table,
+            drive,
+            previous: None,
+            dt,
+        }
     }
 
-    /// The rest lengths at `s` (clamped to [0, 1]).
-    pub fn lookup(&self, s: f64) -> Vec<f64> {
+    /// The winches at the next step, P at `s` and the end-effectors turned by `psi` from the
+    /// start: the rest lengths [m] and their rates [m/s] (zero at the first step).
+    pub fn winches(&mut self, s: f64, psi: f64) -> (Vec<f64>, Vec<f64>) {
+        let rest: Vec<f64> = self
+            .lookup(s)
+            .iter()
+            .zip(&self.drive)
+            .map(|(l, d)| l + d * psi)
+            .collect();
+        let rate = match &self.previous {
+            Some(before) => rest
+                .iter()
+                .zip(before)
+                .map(|(l, b)| (l - b) / self.dt)
+                .collect(),
+            None => vec![0.0; rest.len()],
+        };
+        self.previous = Some(rest.clone());
+        (rest, rate)
+    }
+
+    /// The table's rest lengths at `s` (clamped to [0, 1]).
+    fn lookup(&self, s: f64) -> Vec<f64> {
         let t = &self.table;
         let m = t.len();
         let h = 1.0 / (m - 1) as f64;
@@ -222,12 +267,46 @@ impl FeedForward {
     }
 }
 
+/// The run's clock: its steps of `dt` over [`run_length`] and which of them are recorded (one
+/// per 1/`sample_rate` s, and the last).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clock {
+    pub dt: f64,
+    /// Steps in the run; the instants are k dt for k = 0..=steps.
+    pub steps: usize,
+    /// Every how many steps a row is recorded.
+    pub every: usize,
+}
+
+impl Clock {
+    pub fn new(dynamic: &Dynamic, via_points: usize, dt: f64) -> Self {
+        Self {
+            dt,
+            steps: (run_length(dynamic, via_points) / dt).round() as usize,
+            every: ((1.0 / (dynamic.sample_rate.get() * dt)).round() as usize).max(1),
+        }
+    }
+
+    /// The time of instant `k` [s].
+    pub fn time(&self, k: usize) -> f64 {
+        k as f64 * self.dt
+    }
+
+    /// Instant `k` is a row of the run.
+    pub fn recorded(&self, k: usize) -> bool {
+        k.is_multiple_of(self.every) || k == self.steps
+    }
+
+    /// The number of rows.
+    pub fn rows(&self) -> usize {
+        self.steps / self.every + 1 + usize::from(!self.steps.is_multiple_of(self.every))
+    }
+}
+
 /// Units of work [`run_dynamic`] reports to its progress: each pose of the feed-forward table,
 /// then each recorded instant.
 pub fn progress_units(dynamic: &Dynamic, via_points: usize, dt: f64) -> usize {
-    let steps = (run_length(dynamic, via_points) / dt).round() as usize;
-    let every = ((1.0 / (dynamic.sample_rate.get() * dt)).round() as usize).max(1);
-    FEEDFORWARD_POINTS + steps / every + 1
+    FEEDFORWARD_POINTS + Clock::new(dynamic, via_points, dt).rows()
 }
 
 /// Runs the dynamic mode; `progress` is called once per feed-forward pose and once per
@@ -271,55 +350,44 @@ pub fn run_dynamic(
     let mut world = settler.into_world();
     world.set_body_damping(dynamic.body_damping.get());
     let dt = world.timestep();
-    let sigma_r: Vec<f64> = world
-        .cables
-        .iter()
-        .map(|c| match c.attachment {
-            super::Attachment::Strand { sigma, radius, .. } => sigma * radius,
-            super::Attachment::Support => 0.0,
-        })
-        .collect();
     let strands: Vec<Option<(usize, f64)>> = world
         .cables
         .iter()
-        .zip(&sigma_r)
-        .map(|(c, sr)| matches!(c.attachment, super::Attachment::Strand { .. }).then_some((0, *sr)))
+        .map(|c| match c.attachment {
+            super::Attachment::Strand { sigma, radius, .. } => Some((0, sigma * radius)),
+            super::Attachment::Support => None,
+        })
         .collect();
-    let feed = FeedForward::new(entries, &strands, &[start.config.phi]);
-    let n = mechanism.gear_ratio;
-    let length = run_length(dynamic, path.via_b.len());
-    let steps = (length / dt).round() as usize;
-    let every = ((1.0 / (dynamic.sample_rate.get() * dt)).round() as usize).max(1);
+    let mut feed = FeedForward::new(
+        entries,
+        &strands,
+        &[start.config.phi],
+        &[mechanism.gear_ratio],
+        dt,
+    );
+    let clock = Clock::new(dynamic, path.via_b.len(), dt);
     let [s1, s2] = robot.loops[0].strands;
     let via_s = path.via_s();
-    let mut rows = Vec::with_capacity(steps / every + 2);
-    let mut prev_rest = start.rest_lengths.clone();
-    for k in 0..=steps {
-        let time = k as f64 * dt;
+    let mut rows = Vec::with_capacity(clock.rows());
+    for k in 0..=clock.steps {
+        let time = clock.time(k);
         let phase = run_phase(time, dynamic.duration.get(), dynamic.dwell.get(), &via_s);
         let (s, resting) = (phase.s, phase.resting);
-        let p_cmd_b = path.point_at(s);
         let psi_cmd = ee_law(phase.tau, dynamic.ee_turns.get());
         let state = world.state();
-        let rest: Vec<f64> = feed
-            .lookup(s)
-            .iter()
-            .zip(&sigma_r)
-            .map(|(l, sr)| l + sr * psi_cmd / n)
-            .collect();
-        for ((c, l), before) in world.cables.iter_mut().zip(&rest).zip(&prev_rest) {
+        let (rest, rate) = feed.winches(s, psi_cmd);
+        for ((c, l), r) in world.cables.iter_mut().zip(&rest).zip(&rate) {
             c.winch.rest_length = *l;
-            c.winch.rate = if k == 0 { 0.0 } else { (l - before) / dt };
+            c.winch.rate = *r;
         }
-        prev_rest.clone_from(&rest);
-        if k % every == 0 || k == steps {
+        if clock.recorded(k) {
             let report = world.evaluate(&state);
             let tensions = report.tensions();
             rows.push(DynamicRow {
                 time,
                 s,
                 resting,
-                p_cmd_b,
+                p_cmd_b: path.point_at(s),
                 psi_cmd: start.config.psi + psi_cmd,
                 config: state.config,
                 delta_t_measured: tensions[s2] - tensions[s1],
@@ -331,7 +399,7 @@ pub fn run_dynamic(
             });
             progress();
         }
-        if k < steps {
+        if k < clock.steps {
             world.step()?;
         }
     }

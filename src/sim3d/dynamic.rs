@@ -15,7 +15,7 @@ use crate::model::path;
 use crate::model::spatial::{SpatialMechanism, SpatialRobot};
 use crate::scene::{Dynamic, Simulation};
 use crate::sim::SimError;
-use crate::sim::dynamic::{Entry, FEEDFORWARD_POINTS, FeedForward, ee_law, run_length, run_phase};
+use crate::sim::dynamic::{Clock, Entry, FEEDFORWARD_POINTS, FeedForward, ee_law, run_phase};
 use nalgebra::Vector3;
 
 /// Joint iterations during the run: the planar world's (the parts' inertial loads pass through
@@ -100,59 +100,33 @@ pub fn run_dynamic3(
     }
     entries.reverse();
     let start = start.expect("FEEDFORWARD_POINTS > 0");
-    let mut strands = vec![None; robot.cables.len()];
-    for (l, lp) in robot.loops.iter().enumerate() {
-        for (side, &i) in lp.strands.iter().enumerate() {
-            let sigma = if side == 0 { 1.0 } else { -1.0 };
-            strands[i] = Some((l, sigma * lp.radius));
-        }
-    }
-    let feed = FeedForward::new(entries, &strands, &start.config.phi);
     let mut world = settler.into_world();
     world.set_damping(dynamic.body_damping.get());
     world.set_joint_iterations(DYNAMIC_JOINT_ITERATIONS);
     let dt = world.timestep();
-    // σ r / n of each cable: the winch length that turns the drum by ψ/n at constant stretch.
-    let drive: Vec<f64> = strands
-        .iter()
-        .map(|s| s.map_or(0.0, |(l, sr)| sr / mechanism.loops[l].gear_ratio))
+    let strands: Vec<Option<(usize, f64)>> = (0..robot.cables.len())
+        .map(|i| robot.strand_sigma_r(i))
         .collect();
-    let length = run_length(dynamic, via_b.len());
-    let steps = (length / dt).round() as usize;
-    let every = ((1.0 / (dynamic.sample_rate.get() * dt)).round() as usize).max(1);
+    let gear_ratio: Vec<f64> = mechanism.loops.iter().map(|l| l.gear_ratio).collect();
+    let mut feed = FeedForward::new(entries, &strands, &start.config.phi, &gear_ratio, dt);
+    let clock = Clock::new(dynamic, via_b.len(), dt);
     let via_s = path::normalised(via_b);
-    let mut rows = Vec::with_capacity(steps / every + 2);
-    let mut prev_rest = start.rest_lengths.clone();
-    for k in 0..=steps {
-        let time = k as f64 * dt;
+    let mut rows = Vec::with_capacity(clock.rows());
+    for k in 0..=clock.steps {
+        let time = clock.time(k);
         let phase = run_phase(time, dynamic.duration.get(), dynamic.dwell.get(), &via_s);
         let psi = ee_law(phase.tau, dynamic.ee_turns.get());
-        let rest: Vec<f64> = feed
-            .lookup(phase.s)
-            .iter()
-            .zip(&drive)
-            .map(|(l, d)| l + d * psi)
-            .collect();
-        let rate: Vec<f64> = if k == 0 {
-            vec![0.0; rest.len()]
-        } else {
-            rest.iter()
-                .zip(&prev_rest)
-                .map(|(l, b)| (l - b) / dt)
-                .collect()
-        };
+        let (rest, rate) = feed.winches(phase.s, psi);
         world.set_winches(&rest, &rate);
-        prev_rest.clone_from(&rest);
-        let record = k % every == 0 || k == steps;
-        // The report a step returns is of the state it starts from: the row's instant.
-        let report = if k < steps {
-            let config = world.config();
-            let report = world.step()?;
-            record.then_some((config, report))
+        // A row is the state an instant starts from: the report a step returns is of that
+        // state; the last instant is evaluated without a step.
+        let config = clock.recorded(k).then(|| world.config());
+        let report = if k < clock.steps {
+            world.step()?
         } else {
-            Some((world.config(), world.evaluate()?))
+            world.evaluate()?
         };
-        if let Some((config, report)) = report.filter(|_| record) {
+        if let Some(config) = config {
             let tensions = report.tensions();
             rows.push(DynamicRow3 {
                 time,
