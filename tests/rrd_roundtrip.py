@@ -50,7 +50,8 @@ def check(name: str, logged: dict, expected: dict, tol: float = 1e-12) -> None:
 
 
 def by_row(rrd: Path, entity: str, rows: list) -> dict:
-    """{row: value} of `entity` on sim_time, its times matched to the rows' time_s."""
+    """{row: value} of `entity` on sim_time (a duration in nanoseconds), its times matched to
+    the rows' time_s in order."""
     logged = series(rrd, entity, "sim_time")
     times = sorted(logged)
     if len(times) != len(rows):
@@ -107,15 +108,7 @@ def main() -> None:
               column(at_d, "thetap1_wrap_deg"))
     dyn = out / "dynamic.rrd"
     drows = list(csv.DictReader(open(out / "dynamic.csv")))
-    logged = series(dyn, "/plots/theta/sim", "sim_time")
-    # sim_time is a duration in nanoseconds; match rows by order.
-    times = sorted(logged)
-    if len(times) != len(drows):
-        sys.exit(f"dynamic.rrd: {len(times)} θ values for {len(drows)} rows of dynamic.csv")
-    for t, r in zip(times, drows):
-        if abs(t * 1e-9 - float(r["time_s"])) > 1e-6:
-            sys.exit(f"dynamic.rrd: time {t * 1e-9} s against dynamic.csv {r['time_s']}")
-    check("dynamic plots/theta/sim", {k: logged[t] for k, t in enumerate(times)},
+    check("dynamic plots/theta/sim", by_row(dyn, "/plots/theta/sim", drows),
           {k: float(r["theta_deg"]) for k, r in enumerate(drows)})
 
 

@@ -36,15 +36,9 @@ pub fn run_dynamic(
     {
         notes.push(w);
     }
-    let slack_rows = samples
-        .iter()
-        .filter(|s| s.row.tensions.iter().any(|t| *t <= 0.0))
-        .count();
-    if slack_rows > 0 {
-        notes.push(format!(
-            "{slack_rows} row(s) of dynamic.csv have a slack cable (column `slack`)"
-        ));
-    }
+    notes.extend(super::slack_rows_note(
+        samples.iter().map(|s| s.row.tensions.as_slice()),
+    ));
     Ok(DynamicOutcome { study, csv, notes })
 }
 

@@ -23,6 +23,13 @@ pub use run::{RunOutcome, run_path};
 use crate::Error;
 use crate::record::RecordError;
 
+/// The note of a dynamic run some of whose rows (their `tensions`) have a slack cable.
+fn slack_rows_note<'a>(rows: impl Iterator<Item = &'a [f64]>) -> Option<String> {
+    let slack_rows = rows.filter(|t| t.iter().any(|t| *t <= 0.0)).count();
+    (slack_rows > 0)
+        .then(|| format!("{slack_rows} row(s) of dynamic.csv have a slack cable (column `slack`)"))
+}
+
 /// What `write` put into the directory, and what to tell the user about it.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct Written {

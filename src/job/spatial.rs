@@ -147,16 +147,9 @@ pub fn run_spatial_dynamic(
     let study = crate::study::spatial_dynamic::run_spatial_dynamic_study(scene, contact, progress)?;
     let csv = report::spatial_dynamic_csv(&scene.robot, &study)?;
     let mut notes = Vec::new();
-    let slack_rows = study
-        .samples
-        .iter()
-        .filter(|s| s.row.tensions.iter().any(|t| *t <= 0.0))
-        .count();
-    if slack_rows > 0 {
-        notes.push(format!(
-            "{slack_rows} row(s) of dynamic.csv have a slack cable (column `slack`)"
-        ));
-    }
+    notes.extend(super::slack_rows_note(
+        study.samples.iter().map(|s| s.row.tensions.as_slice()),
+    ));
     let no_statics = study.samples.iter().filter(|s| s.loaded.is_none()).count();
     if no_statics > 0 {
         notes.push(format!(

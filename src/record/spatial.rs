@@ -52,33 +52,44 @@ pub(super) fn circle(centre: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vec<
         .collect()
 }
 
-/// The blueprint: the 3-D view beside the parasitic inclination, the tensions and the
-/// simulation's error.
-fn blueprint(eye: ([f32; 3], [f32; 3])) -> Blueprint {
+/// A spatial recording's layout: the robot in a 3-D view (its eye from [`eye`]) beside the
+/// `plots`, one above the other, on `timeline`.
+pub(super) fn robot_beside(
+    eye: ([f32; 3], [f32; 3]),
+    plots: Vec<Layout>,
+    timeline: &'static str,
+) -> Blueprint {
     Blueprint::new(Layout::Horizontal(
         vec![
             View::spatial_3d("robot")
                 .contents(["/world/**"])
                 .eye(eye.0, eye.1)
                 .into(),
-            Layout::Vertical(
-                vec![
-                    View::time_series("parasitic inclination [°] (rotation angle)")
-                        .origin("/plots/parasitic")
-                        .into(),
-                    View::time_series("tensions [N]")
-                        .origin("/plots/tension")
-                        .into(),
-                    View::time_series("simulation − statics [°]")
-                        .origin("/plots/sim_error")
-                        .into(),
-                ],
-                vec![],
-            ),
+            Layout::Vertical(plots, vec![]),
         ],
         vec![0.6, 0.4],
     ))
-    .timeline("pose")
+    .timeline(timeline)
+}
+
+/// The blueprint: the 3-D view beside the parasitic inclination, the tensions and the
+/// simulation's error.
+fn blueprint(eye: ([f32; 3], [f32; 3])) -> Blueprint {
+    robot_beside(
+        eye,
+        vec![
+            View::time_series("parasitic inclination [°] (rotation angle)")
+                .origin("/plots/parasitic")
+                .into(),
+            View::time_series("tensions [N]")
+                .origin("/plots/tension")
+                .into(),
+            View::time_series("simulation − statics [°]")
+                .origin("/plots/sim_error")
+                .into(),
+        ],
+        "pose",
+    )
 }
 
 /// The support polygon (anchors in order, closed) at (`p_b`, `rot`).

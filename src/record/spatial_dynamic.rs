@@ -12,10 +12,10 @@
 //! - `plots/orientation/{from_statics,parasitic_sim}`, `plots/tension/<name>`,
 //!   `plots/ee/<loop>/{psi,psi_cmd}` — scalars, sent column-wise.
 
-use super::blueprint::{Blueprint, Layout, View};
+use super::blueprint::{Blueprint, View};
 use super::columns::{Columns, Timeline};
 use super::draw::{GHOST1, series_style};
-use super::spatial::{log_cables, log_mp, log_static_scene, p3, support_polygon};
+use super::spatial::{log_cables, log_mp, log_static_scene, p3, robot_beside, support_polygon};
 use super::{RecordError, save_atomic};
 use crate::scene::SpatialScene;
 use crate::solvers::spatial;
@@ -42,17 +42,7 @@ fn blueprint(loops: bool, eye: ([f32; 3], [f32; 3])) -> Blueprint {
                 .into(),
         );
     }
-    Blueprint::new(Layout::Horizontal(
-        vec![
-            View::spatial_3d("robot")
-                .contents(["/world/**"])
-                .eye(eye.0, eye.1)
-                .into(),
-            Layout::Vertical(plots, vec![]),
-        ],
-        vec![0.6, 0.4],
-    ))
-    .timeline("sim_time")
+    robot_beside(eye, plots, "sim_time")
 }
 
 /// Writes the recording of a spatial dynamic run.

@@ -81,14 +81,10 @@ fn rows(
         row.extend(r.tensions.iter().map(|t| num(Some(*t))));
         row.push(num(Some(r.delta_t_measured)));
         row.push(num(Some(r.kinetic_energy)));
-        let slack: Vec<&str> = r
-            .tensions
-            .iter()
-            .zip(&robot.cables)
-            .filter(|(t, _)| **t <= 0.0)
-            .map(|(_, c)| c.name.as_str())
-            .collect();
-        row.push(slack.join(";"));
+        row.push(super::slack_cell(
+            &r.tensions,
+            robot.cables.iter().map(|c| c.name.as_str()),
+        ));
         if let Some(i) = interference {
             row.push(super::results::interference_cell(&i[row_index]));
         }

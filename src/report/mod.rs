@@ -65,6 +65,17 @@ pub(crate) fn num(v: Option<f64>) -> String {
         .unwrap_or_default()
 }
 
+/// A `slack` cell: the names of the cables whose tension is not positive, `;`-separated.
+pub(crate) fn slack_cell<'a>(tensions: &[f64], names: impl IntoIterator<Item = &'a str>) -> String {
+    let slack: Vec<&str> = tensions
+        .iter()
+        .zip(names)
+        .filter(|(t, _)| **t <= 0.0)
+        .map(|(_, n)| n)
+        .collect();
+    slack.join(";")
+}
+
 /// Radians to degrees, keeping `None` as `None`.
 pub(crate) fn deg(v: Option<f64>) -> Option<f64> {
     v.map(f64::to_degrees)
