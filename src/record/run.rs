@@ -57,8 +57,11 @@ pub fn write_run_recording(
         let tension_paths: Vec<_> = (0..robot.cables.len())
             .map(|i| format!("plots/tension/t{}", i + 1))
             .collect();
-        let mut cols = Columns::default();
-        let c = &mut cols;
+        // The plots first, then the drawn robot: each set is sent as soon as it is complete, so
+        // that Rerun's file writer encodes the plots' chunks while the robot is drawn (the
+        // writer's thread is the recording's critical path).
+        let mut plots = Columns::default();
+        let c = &mut plots;
         draw::series_style(c, "plots/theta/sim", "θ simulated [°]");
         draw::series_style(c, "plots/theta/approach1", "θ Approach 1 [°]");
         draw::series_style(c, "plots/theta/approach2", "θ Approach 2 [°]");
@@ -79,6 +82,53 @@ pub fn write_run_recording(
                 draw::series_style(c, ps, &format!("θp sim, δt = {dt} N [°]"));
             }
         }
+        let deg = |v: Option<f64>| v.map(f64::to_degrees);
+        for k in 0..study.samples.len() {
+            let tk = k as f64;
+            let a = &track.answers[k];
+            let w = &track_w.answers[k];
+            let settled = sim_track.map(|s| &s.samples[k]);
+            plots.scalar("plots/theta/approach1", tk, deg(a.theta1()));
+            plots.scalar("plots/theta/approach2", tk, deg(a.theta2()));
+            plots.scalar("plots/theta/approach1_wrap", tk, deg(w.theta1()));
+            if let Some(r) = settled {
+                let theta = r.ok().then(|| r.config.theta.to_degrees());
+                plots.scalar("plots/theta/sim", tk, theta);
+                for (path, t) in tension_paths.iter().zip(&r.tensions) {
+                    plots.scalar(path, tk, Some(*t));
+                }
+                plots.scalar("plots/delta_t/measured", tk, Some(r.delta_t_measured));
+            } else if let Some(e) = a.equilibrium() {
+                for (path, t) in tension_paths.iter().zip(&e.tensions) {
+                    plots.scalar(path, tk, Some(*t));
+                }
+            }
+            for (jj, t) in study.loaded.iter().enumerate() {
+                if t.delta_t == 0.0 {
+                    continue;
+                }
+                let [p1_path, p2_path, pw_path, sim_path] = &thetap_paths[jj];
+                let (p1, p2) = parasitic(&study.natural.answers[k], &t.answers[k]);
+                plots.scalar(p1_path, tk, deg(p1));
+                plots.scalar(p2_path, tk, deg(p2));
+                let pw = drum
+                    .loaded
+                    .iter()
+                    .find(|x| x.delta_t == t.delta_t)
+                    .and_then(|x| parasitic(&drum.natural.answers[k], &x.answers[k]).0);
+                plots.scalar(pw_path, tk, deg(pw));
+                if let Some(s) = sim {
+                    let (r, n) = (&s.loaded[jj].samples[k], &s.natural.samples[k]);
+                    let tp = (r.ok() && n.ok())
+                        .then(|| angle_diff(r.config.theta, n.config.theta).to_degrees());
+                    plots.scalar(sim_path, tk, tp);
+                }
+            }
+        }
+        plots.send(rec, Timeline::Sequence("path"))?;
+
+        let mut cols = Columns::default();
+        let c = &mut cols;
         draw::mp_style(c, "world/mp");
         draw::cable_style(c, robot);
         draw::ghost_style(c, "world/ghosts/approach1_wrap", GHOST_WRAP);
@@ -133,43 +183,6 @@ pub fn write_run_recording(
                 draw::push_ghost(&mut cols, "world/ghosts/approach2", tk, &ghost);
                 if let Some(i) = root.icr_b {
                     cols.point("world/mp/icr", tk, xy(&i));
-                }
-            }
-            let deg = |v: Option<f64>| v.map(f64::to_degrees);
-            cols.scalar("plots/theta/approach1", tk, deg(a.theta1()));
-            cols.scalar("plots/theta/approach2", tk, deg(a.theta2()));
-            cols.scalar("plots/theta/approach1_wrap", tk, deg(w.theta1()));
-            if let Some(r) = settled {
-                let theta = r.ok().then(|| r.config.theta.to_degrees());
-                cols.scalar("plots/theta/sim", tk, theta);
-                for (path, t) in tension_paths.iter().zip(&r.tensions) {
-                    cols.scalar(path, tk, Some(*t));
-                }
-                cols.scalar("plots/delta_t/measured", tk, Some(r.delta_t_measured));
-            } else if let Some(e) = a.equilibrium() {
-                for (path, t) in tension_paths.iter().zip(&e.tensions) {
-                    cols.scalar(path, tk, Some(*t));
-                }
-            }
-            for (jj, t) in study.loaded.iter().enumerate() {
-                if t.delta_t == 0.0 {
-                    continue;
-                }
-                let [p1_path, p2_path, pw_path, sim_path] = &thetap_paths[jj];
-                let (p1, p2) = parasitic(&study.natural.answers[k], &t.answers[k]);
-                cols.scalar(p1_path, tk, deg(p1));
-                cols.scalar(p2_path, tk, deg(p2));
-                let pw = drum
-                    .loaded
-                    .iter()
-                    .find(|x| x.delta_t == t.delta_t)
-                    .and_then(|x| parasitic(&drum.natural.answers[k], &x.answers[k]).0);
-                cols.scalar(pw_path, tk, deg(pw));
-                if let Some(s) = sim {
-                    let (r, n) = (&s.loaded[jj].samples[k], &s.natural.samples[k]);
-                    let tp = (r.ok() && n.ok())
-                        .then(|| angle_diff(r.config.theta, n.config.theta).to_degrees());
-                    cols.scalar(sim_path, tk, tp);
                 }
             }
         }
