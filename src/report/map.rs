@@ -34,18 +34,20 @@ pub fn map_rows(cells: &[MapCell]) -> Result<Vec<u8>, ReportError> {
 /// says which statics model gave it.
 ///
 /// The file is a temporary one beside the target, its header written at creation, rows
-/// appended as they come ([`map_rows`]) and handed to the disk every 32 MB (so that the sync at
-/// [`MapCsvFile::finish`] has little left to wait for), then synced and renamed over the
-/// target — an interrupted map never leaves a partial `map.csv`. [`map_csv`] makes the same
+/// appended as they come ([`map_rows`]) and written past the page cache in whole 4 MiB
+/// buffers ([`super::direct`]; through the page cache, handed to the disk every 32 MB, where the
+/// file system refuses that), then synced and renamed over the target — an interrupted map never leaves a partial `map.csv`. [`map_csv`] makes the same
 /// bytes in memory.
 pub struct MapCsvFile {
     path: std::path::PathBuf,
     tmp: tempfile::NamedTempFile,
+    out: super::direct::BlockWriter,
     unsynced: usize,
 }
 
 impl MapCsvFile {
-    /// Bytes written between two hand-overs to the disk.
+    /// Bytes written through the page cache between two hand-overs to the disk (where the
+    /// file system refuses `O_DIRECT`, [`super::direct`]).
     const SYNC_EVERY: usize = 32 << 20;
 
     pub fn create(path: &Path, contact: ContactModel) -> Result<Self, ReportError> {
@@ -54,6 +56,7 @@ impl MapCsvFile {
         let header = header_row(contact).map_err(|e| fail(e.to_string()))?;
         let mut file = Self {
             path: path.to_path_buf(),
+            out: super::direct::BlockWriter::new(tmp.as_file()),
             tmp,
             unsynced: 0,
         };
@@ -63,20 +66,25 @@ impl MapCsvFile {
 
     /// Appends rows.
     pub fn write(&mut self, bytes: &[u8]) -> Result<(), ReportError> {
-        use std::io::Write;
         let fail = |e: std::io::Error| ReportError::new(self.path.display(), e.to_string());
-        self.tmp.as_file().write_all(bytes).map_err(fail)?;
-        self.unsynced += bytes.len();
-        if self.unsynced >= Self::SYNC_EVERY {
-            self.tmp.as_file().sync_data().map_err(fail)?;
-            self.unsynced = 0;
+        self.out
+            .write(self.tmp.as_file_mut(), bytes)
+            .map_err(fail)?;
+        if !self.out.is_direct() {
+            self.unsynced += bytes.len();
+            if self.unsynced >= Self::SYNC_EVERY {
+                self.tmp.as_file().sync_data().map_err(fail)?;
+                self.unsynced = 0;
+            }
         }
         Ok(())
     }
 
-    /// Syncs and renames the file over its target.
-    pub fn finish(self) -> Result<(), ReportError> {
+    /// Writes the last bytes, syncs and renames the file over its target.
+    pub fn finish(mut self) -> Result<(), ReportError> {
         let path = self.path;
+        let fail = |e: std::io::Error| ReportError::new(path.display(), e.to_string());
+        self.out.finish(self.tmp.as_file_mut()).map_err(fail)?;
         super::publish(self.tmp, &path).map_err(|e| ReportError::new(path.display(), e))
     }
 }

@@ -15,6 +15,7 @@
 mod atomic;
 mod compensation;
 mod decimal;
+mod direct;
 mod dynamic;
 mod error;
 mod figures;
