@@ -161,35 +161,45 @@ mod tests {
     use std::io::{Seek, SeekFrom};
 
     /// Bytes of every length class (empty, under a block, across blocks, across buffers) come
-    /// back identical, whatever the writes' sizes.
+    /// back identical, whatever the writes' sizes, past the page cache and through it.
     #[test]
     fn the_file_holds_exactly_the_bytes_written() {
         let dir = tempfile::tempdir_in(env!("CARGO_MANIFEST_DIR")).unwrap();
         let buffer = BlockWriter::BLOCKS * BLOCK;
-        for total in [
-            0,
-            1,
-            BLOCK - 1,
-            BLOCK,
-            BLOCK + 7,
-            buffer - 1,
-            buffer,
-            2 * buffer + 4095,
-        ] {
-            let bytes: Vec<u8> = (0..total).map(|i| (i * 7 + i / 251) as u8).collect();
-            let path = dir.path().join(format!("f{total}"));
-            let mut file = File::create(&path).unwrap();
-            let mut w = BlockWriter::new(&file);
-            let mut sizes = [1usize, 4095, 10_000, 3 << 20].into_iter().cycle();
-            let mut at = 0;
-            while at < total {
-                let n = sizes.next().unwrap().min(total - at);
-                w.write(&mut file, &bytes[at..at + n]).unwrap();
-                at += n;
+        for direct in [true, false] {
+            for total in [
+                0,
+                1,
+                BLOCK - 1,
+                BLOCK,
+                BLOCK + 7,
+                buffer - 1,
+                buffer,
+                2 * buffer + 4095,
+            ] {
+                let bytes: Vec<u8> = (0..total).map(|i| (i * 7 + i / 251) as u8).collect();
+                let path = dir.path().join(format!("f{total}_{direct}"));
+                let mut file = File::create(&path).unwrap();
+                let mut w = BlockWriter::new(&file);
+                if !direct {
+                    set_direct(&file, false);
+                    w.direct = false;
+                }
+                let mut sizes = [1usize, 4095, 10_000, 3 << 20].into_iter().cycle();
+                let mut at = 0;
+                while at < total {
+                    let n = sizes.next().unwrap().min(total - at);
+                    w.write(&mut file, &bytes[at..at + n]).unwrap();
+                    at += n;
+                }
+                w.finish(&mut file).unwrap();
+                assert_eq!(file.seek(SeekFrom::End(0)).unwrap(), total as u64);
+                assert_eq!(
+                    std::fs::read(&path).unwrap(),
+                    bytes,
+                    "{total} bytes, {direct}"
+                );
             }
-            w.finish(&mut file).unwrap();
-            assert_eq!(file.seek(SeekFrom::End(0)).unwrap(), total as u64);
-            assert_eq!(std::fs::read(&path).unwrap(), bytes, "{total} bytes");
         }
     }
 
