@@ -150,10 +150,45 @@ impl Points3 {
 
     /// [`Points3::g_parts`] at every point of the grid at once: the same operations on each
     /// (so the same doubles), written as one branch-free loop over struct-of-arrays inputs
-    /// that the compiler turns into SIMD; the flag is `false` where a strand has no length or
-    /// g is not finite (the caller then asks [`Kernel::g_parts`] for that point).
+    /// and outputs, with the loop's strands as constants ([`Self::grid_of`]), so that the
+    /// compiler turns it into SIMD; the flag is `false` where a strand has no length or g is
+    /// not finite (the caller then asks [`Kernel::g_parts`] for that point).
     fn g_grid(&self, s: &[f64], c: &[f64]) -> Vec<(f64, f64, bool)> {
-        s.iter().zip(c).map(|(&s, &c)| self.at(s, c)).collect()
+        match (self.first, self.second) {
+            (0, 1) => self.grid_of::<0, 1>(s, c),
+            (1, 0) => self.grid_of::<1, 0>(s, c),
+            (0, 2) => self.grid_of::<0, 2>(s, c),
+            (2, 0) => self.grid_of::<2, 0>(s, c),
+            (1, 2) => self.grid_of::<1, 2>(s, c),
+            (2, 1) => self.grid_of::<2, 1>(s, c),
+            _ => s.iter().zip(c).map(|(&s, &c)| self.at(s, c)).collect(),
+        }
+    }
+
+    /// [`Self::g_grid`] with the strands `F`, `G` known to the compiler. A strand index that
+    /// is a run-time value made `r0[first]` a load from a per-point array and kept the loop
+    /// scalar (`perf annotate`: `mulsd`, `sqrtsd`); with constants the arrays are registers.
+    fn grid_of<const F: usize, const G: usize>(
+        &self,
+        s: &[f64],
+        c: &[f64],
+    ) -> Vec<(f64, f64, bool)> {
+        let n = s.len().min(c.len());
+        let (mut g0, mut g1, mut l1, mut l2) =
+            (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        for (((((g0, g1), l1), l2), &s), &c) in g0
+            .iter_mut()
+            .zip(g1.iter_mut())
+            .zip(l1.iter_mut())
+            .zip(l2.iter_mut())
+            .zip(s)
+            .zip(c)
+        {
+            (*g0, *g1, *l1, *l2) = self.at_of::<F, G>(s, c);
+        }
+        (0..n)
+            .map(|k| (g0[k], g1[k], ok(g0[k], g1[k], l1[k], l2[k])))
+            .collect()
     }
 
     /// (det A′ · M0, det A′ · M1), see [`cofactor_g`]; `None` where a strand has no length or
@@ -164,9 +199,24 @@ impl Points3 {
     }
 
     /// g0, g1 at (sin θ, cos θ), and whether both strands have a length and g is finite:
-    /// straight-line arithmetic, inlined into [`Points3::g_grid`]'s loop.
-    #[inline(always)]
+    /// [`Self::at_of`] for this loop's strands (one body for the grid and single points).
     fn at(&self, s: f64, c: f64) -> (f64, f64, bool) {
+        let (g0, g1, l1, l2) = match (self.first, self.second) {
+            (0, 1) => self.at_of::<0, 1>(s, c),
+            (1, 0) => self.at_of::<1, 0>(s, c),
+            (0, 2) => self.at_of::<0, 2>(s, c),
+            (2, 0) => self.at_of::<2, 0>(s, c),
+            (1, 2) => self.at_of::<1, 2>(s, c),
+            (2, 1) => self.at_of::<2, 1>(s, c),
+            _ => return (f64::NAN, f64::NAN, false),
+        };
+        (g0, g1, ok(g0, g1, l1, l2))
+    }
+
+    /// g0, g1 and the strand lengths l_F, l_G at (sin θ, cos θ): straight-line arithmetic,
+    /// inlined into [`Self::grid_of`]'s loop.
+    #[inline(always)]
+    fn at_of<const F: usize, const G: usize>(&self, s: f64, c: f64) -> (f64, f64, f64, f64) {
         let mut r0 = [0.0; 3];
         let mut r1 = [0.0; 3];
         let mut arm = [0.0; 3];
@@ -181,19 +231,22 @@ impl Points3 {
             r1[i] = dy;
             arm[i] = px * dy - py * dx;
         }
-        let (f, g) = (self.first, self.second);
-        let l1 = (r0[f] * r0[f] + r1[f] * r1[f]).sqrt();
-        let l2 = (r0[g] * r0[g] + r1[g] * r1[g]).sqrt();
+        let l1 = (r0[F] * r0[F] + r1[F] * r1[F]).sqrt();
+        let l2 = (r0[G] * r0[G] + r1[G] * r1[G]).sqrt();
         let mut r2 = [0.0; 3];
-        r2[f] = -l1;
-        r2[g] = l2;
+        r2[F] = -l1;
+        r2[G] = l2;
         let h = self.h_p;
         let (hx, hy) = (c * h.x + -s * h.y, s * h.x + c * h.y);
         let weight_moment = hx * self.weight.y - hy * self.weight.x;
         let (g0, g1) = cofactor_g(r0, r1, r2, arm, self.weight, weight_moment);
-        let ok = l1 > 0.0 && l2 > 0.0 && g0.is_finite() && g1.is_finite();
-        (g0, g1, ok)
+        (g0, g1, l1, l2)
     }
+}
+
+/// Whether g0, g1 can be used: both strands have a length and both are finite.
+fn ok(g0: f64, g1: f64, l1: f64, l2: f64) -> bool {
+    l1 > 0.0 && l2 > 0.0 && g0.is_finite() && g1.is_finite()
 }
 
 /// g = (det A · M0, det A · M1) of a 3 × 3 A given by its rows, without an inverse: det A · t =
@@ -606,4 +659,93 @@ fn equilibrium_at(
         stable,
         hessian_min_eig,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The paper's robot with its cables in the order `order` (new index k holds old cable
+    /// `order[k]`), the loop's strands renumbered with them: the same robot.
+    fn permuted(order: [usize; 3]) -> Robot {
+        let scene =
+            crate::scene::Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml"))
+                .unwrap();
+        let mut robot = scene.robot;
+        let old = robot.cables.clone();
+        robot.cables = order.iter().map(|&i| old[i].clone()).collect();
+        let at = |i: usize| order.iter().position(|&k| k == i).unwrap();
+        let [f, s] = robot.loops[0].strands;
+        robot.loops[0].strands = [at(f), at(s)];
+        robot
+    }
+
+    /// For all six orders of the loop's strands (each (first, second) pair of the
+    /// monomorphised grid loop): the grid loop gives the very doubles of the single-point body
+    /// at every grid point, and these are the general path's g (A built from unit vectors by
+    /// `Kernel::system`, no length scaling) times Π l_i, the positive factor of `Points3`'s
+    /// scaling, to 1e-9. A grid loop with its strands swapped fails both (its g0 is that of
+    /// another robot).
+    #[test]
+    fn the_grid_loop_is_the_single_point_body_and_the_general_g_for_every_strand_order() {
+        let orders = [
+            [0, 1, 2],
+            [1, 0, 2],
+            [0, 2, 1],
+            [2, 0, 1],
+            [1, 2, 0],
+            [2, 1, 0],
+        ];
+        let mut pairs = Vec::new();
+        for order in orders {
+            let robot = permuted(order);
+            pairs.push(robot.loops[0].strands);
+            for p_b in [
+                Vector2::new(0.0, 1.0),
+                Vector2::new(-0.9, 0.4),
+                Vector2::new(1.1, 2.2),
+            ] {
+                let anchors = robot.anchors(ContactModel::Fixed);
+                let p3 = Points3::new(&robot, &anchors, &p_b).unwrap();
+                let general = Kernel {
+                    robot: &robot,
+                    anchors: anchors.clone(),
+                    p_b,
+                    points3: None,
+                };
+                let (s, c) = grid_sc();
+                for ((&s, &c), (g0, g1, ok)) in s.iter().zip(c).zip(p3.g_grid(s, c)) {
+                    let one = p3.at(s, c);
+                    assert_eq!(
+                        (g0.to_bits(), g1.to_bits(), ok),
+                        (one.0.to_bits(), one.1.to_bits(), one.2)
+                    );
+                    assert!(ok, "{order:?} at {p_b:?}");
+                    let (e0, e1) = general.g_parts3(s, c).unwrap();
+                    let lengths: f64 = robot
+                        .cables
+                        .iter()
+                        .zip(&p3.b_p)
+                        .map(|(cable, b)| {
+                            let rot = crate::model::rot_bp(s.atan2(c));
+                            (cable.a_b - p_b - rot * b).norm()
+                        })
+                        .product();
+                    let scale = g0.abs().max(g1.abs()).max(1e-300);
+                    assert!(
+                        (g0 - e0 * lengths).abs() <= 1e-9 * scale,
+                        "{order:?}: {g0} vs {}",
+                        e0 * lengths
+                    );
+                    assert!(
+                        (g1 - e1 * lengths).abs() <= 1e-9 * scale,
+                        "{order:?}: {g1} vs {}",
+                        e1 * lengths
+                    );
+                }
+            }
+        }
+        pairs.sort();
+        assert_eq!(pairs, [[0, 1], [0, 2], [1, 0], [1, 2], [2, 0], [2, 1]]);
+    }
 }
