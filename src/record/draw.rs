@@ -24,6 +24,16 @@ pub(crate) const GHOST1: [u8; 4] = [90, 170, 255, 160];
 pub(crate) const GHOST2: [u8; 4] = [255, 150, 60, 160];
 pub(crate) const GHOST_WRAP: [u8; 4] = [80, 220, 140, 160];
 pub(crate) const SLACK: [u8; 4] = [120, 120, 120, 255];
+/// The exit points A_i, the path and its via points (the planar and the spatial recordings
+/// alike).
+pub(crate) const EXIT: [u8; 4] = [110, 110, 110, 255];
+pub(crate) const PATH: [u8; 4] = [110, 110, 160, 255];
+pub(crate) const VIA: [u8; 4] = [160, 160, 220, 255];
+
+/// The label of the exit point of cable `i` named `name`: `A1 (C1)`.
+pub(crate) fn exit_label(i: usize, name: &str) -> String {
+    format!("A{} ({name})", i + 1)
+}
 
 /// Tension colour: blue at 0, through green, to red at `t_max`.
 pub(crate) fn tension_color(t: f64, t_max: f64) -> Color {
@@ -179,22 +189,22 @@ pub(crate) fn log_static_scene(
                     .cables
                     .iter()
                     .enumerate()
-                    .map(|(i, c)| format!("A{} ({})", i + 1, c.name)),
+                    .map(|(i, c)| exit_label(i, &c.name)),
             )
-            .with_colors([Color::from_rgb(110, 110, 110)])
+            .with_colors([EXIT])
             .with_radii([0.025]),
     )?;
     rec.log_static(
         "world/path",
         &LineStrips2D::new([strip(&path.via_b)])
-            .with_colors([Color::from_rgb(110, 110, 160)])
+            .with_colors([PATH])
             .with_radii([0.004]),
     )?;
     rec.log_static(
         "world/path/via",
         &Points2D::new(strip(&path.via_b))
             .with_labels(path.via_names.clone())
-            .with_colors([Color::from_rgb(160, 160, 220)])
+            .with_colors([VIA])
             .with_radii([0.015]),
     )?;
     Ok(())

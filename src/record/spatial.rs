@@ -14,7 +14,10 @@
 //!   `plots/sim_error` — scalars on the same timeline.
 
 use super::blueprint::{Blueprint, Layout, View};
-use super::draw::{COM, DRUM, END_EFFECTOR, GHOST_WRAP, GHOST1, SLACK, SUPPORT, tension_color};
+use super::draw::{
+    COM, DRUM, END_EFFECTOR, EXIT, GHOST_WRAP, GHOST1, PATH, SLACK, SUPPORT, VIA, exit_label,
+    tension_color,
+};
 use super::{RecordError, save_atomic};
 use crate::model::ContactModel;
 use crate::model::spatial::SpatialMechanism;
@@ -164,22 +167,22 @@ pub(super) fn log_static_scene(
                     .cables
                     .iter()
                     .enumerate()
-                    .map(|(i, c)| format!("A{} ({})", i + 1, c.name)),
+                    .map(|(i, c)| exit_label(i, &c.name)),
             )
-            .with_colors([Color::from_rgb(110, 110, 110)])
+            .with_colors([EXIT])
             .with_radii([0.02]),
     )?;
     rec.log_static(
         "world/path",
         &LineStrips3D::new([scene.via_b.iter().map(p3).collect::<Vec<_>>()])
-            .with_colors([Color::from_rgb(110, 110, 160)])
+            .with_colors([PATH])
             .with_radii([0.004]),
     )?;
     rec.log_static(
         "world/path/via",
         &Points3D::new(scene.via_b.iter().map(p3))
             .with_labels(scene.via_names.clone())
-            .with_colors([Color::from_rgb(160, 160, 220)])
+            .with_colors([VIA])
             .with_radii([0.012]),
     )
 }

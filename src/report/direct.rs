@@ -100,7 +100,7 @@ impl BlockWriter {
                 Ok(n) => at += n,
                 Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
                 // The file system took the flag but not the write: on through the page cache.
-                Err(e) if direct && e.raw_os_error() == Some(EINVAL) => {
+                Err(e) if direct && e.kind() == std::io::ErrorKind::InvalidInput => {
                     set_direct(file, false);
                     self.direct = false;
                 }
@@ -116,11 +116,8 @@ impl BlockWriter {
     /// Writes what is left (the tail shorter than a block goes through the page cache) and
     /// clears `O_DIRECT`. The caller syncs the file.
     pub fn finish(mut self, file: &mut File) -> std::io::Result<()> {
-        let whole = self.len - self.len % BLOCK;
-        if self.direct && whole > 0 {
-            self.drain(file, whole)?;
-        }
         if self.direct {
+            self.drain(file, self.len - self.len % BLOCK)?;
             set_direct(file, false);
             self.direct = false;
         }
@@ -128,11 +125,6 @@ impl BlockWriter {
         self.drain(file, len)
     }
 }
-
-#[cfg(target_os = "linux")]
-const EINVAL: i32 = rustix::io::Errno::INVAL.raw_os_error();
-#[cfg(not(target_os = "linux"))]
-const EINVAL: i32 = 22;
 
 /// Sets (`on`) or clears `O_DIRECT` on `file`; whether it is set afterwards.
 #[cfg(target_os = "linux")]

@@ -35,9 +35,9 @@ pub fn map_rows(cells: &[MapCell]) -> Result<Vec<u8>, ReportError> {
 ///
 /// The file is a temporary one beside the target, its header written at creation, rows
 /// appended as they come ([`map_rows`]) and written past the page cache in whole 4 MiB
-/// buffers ([`super::direct`]; through the page cache, handed to the disk every 32 MB, where the
-/// file system refuses that), then synced and renamed over the target — an interrupted map never leaves a partial `map.csv`. [`map_csv`] makes the same
-/// bytes in memory.
+/// buffers ([`super::direct`]; through the page cache, handed to the disk every 32 MB, where
+/// the file system refuses that), then synced and renamed over the target — an interrupted map
+/// never leaves a partial `map.csv`. [`map_csv`] makes the same bytes in memory.
 pub struct MapCsvFile {
     path: std::path::PathBuf,
     tmp: tempfile::NamedTempFile,
