@@ -37,6 +37,32 @@ def series(rrd: Path, entity: str, timeline: str) -> dict:
     return out
 
 
+def series_name(rrd: Path, entity: str, timeline: str) -> str:
+    """The name Rerun's time-series view gives the series at `entity`: the SeriesLines name
+    logged at the entity's first time (its rows carry it there, and latest-at holds it at every
+    later time). Exits when it is missing or logged later than the first value."""
+    first = None
+    for chunk in RrdReader(str(rrd)).stream().collect().stream():
+        if str(chunk.entity_path) != entity or chunk.is_static:
+            continue
+        batch = chunk.to_record_batch()
+        cols = batch.schema.names
+        if timeline not in cols:
+            continue
+        times = batch.column(cols.index(timeline))
+        names = (batch.column(cols.index("SeriesLines:names")).to_pylist()
+                 if "SeriesLines:names" in cols else [None] * batch.num_rows)
+        for k in range(batch.num_rows):
+            t = times[k].value if hasattr(times[k], "value") else times[k].as_py()
+            if first is None or t < first[0]:
+                first = (t, names[k])
+    if first is None or not first[1]:
+        sys.exit(f"{rrd} {entity}: no series name at its first time {first and first[0]}")
+    name = first[1][0]
+    print(f"ok {entity}: named {name!r} from its first time on")
+    return name
+
+
 def check(name: str, logged: dict, expected: dict, tol: float = 1e-12) -> None:
     if set(logged) != set(expected):
         missing = sorted(set(expected) - set(logged))[:5]
@@ -98,8 +124,19 @@ def main() -> None:
           column(at, "theta2_deg"))
     check("plots/theta/approach1_wrap", series(rrd, "/plots/theta/approach1_wrap", "path"),
           column(at, "theta1_wrap_deg"))
+    for entity, label in [
+        ("/plots/theta/sim", "θ simulated [°]"),
+        ("/plots/theta/approach1", "θ Approach 1 [°]"),
+        ("/plots/theta/approach2", "θ Approach 2 [°]"),
+        ("/plots/theta/approach1_wrap", "θ drum model (wrap) [°]"),
+    ]:
+        if series_name(rrd, entity, "path") != label:
+            sys.exit(f"{rrd} {entity}: named {series_name(rrd, entity, 'path')!r}, not {label!r}")
     for d in sorted({float(r["delta_t"]) for r in rows} - {0.0}):
         name = ("dt%g" % d).replace(".", "_")
+        label = "θp1, δt = %g N [°]" % d
+        if series_name(rrd, f"/plots/thetap/approach1/{name}", "path") != label:
+            sys.exit(f"{rrd} /plots/thetap/approach1/{name}: not named {label!r}")
         at_d = [r for r in rows if float(r["delta_t"]) == d]
         check(f"plots/thetap/approach1/{name}",
               series(rrd, f"/plots/thetap/approach1/{name}", "path"), column(at_d, "thetap1_deg"))

@@ -5,17 +5,24 @@
 //! cost of thousands of small chunks.
 //!
 //! An entity's style, the components that do not change along the timeline (colours, radii,
-//! a series' name, fixed labels), travels in the same chunk as its rows, repeated on each row
-//! ([`Columns::style`]): one chunk per entity instead of a static chunk beside the temporal
-//! one. What a viewer shows is the same (a style on every row is the style at every time); what
-//! it saves is the per-chunk work of Rerun's file writer (encoding a chunk's schema, indexing it
-//! in the footer): `recording.rrd` has 55 chunks instead of 90.
+//! a series' name, fixed labels), travels in the same chunk as its rows, on the first row only
+//! and null (not logged) on the others ([`Columns::style`]): one chunk per entity instead of a
+//! static chunk beside the temporal one. What a viewer shows is the same as with the style on
+//! every row: Rerun joins an entity's components by latest-at, so a component logged at the
+//! entity's first time holds at every later time, and its time-series view takes a series'
+//! name from the first row that has one, bootstrapping a zoomed range by latest-at
+//! (`re_view_time_series::series_query::collect_series_name`, 0.36). What it saves is the
+//! per-chunk work of Rerun's file writer (encoding a chunk's schema, indexing it in the
+//! footer: `recording.rrd` has 55 chunks instead of 90) and the bytes of a style repeated on
+//! every row (a series' name was a quarter of the recording's bytes before compression).
 
 use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D, Scalars};
 use re_sdk_types::components::Color;
 use re_sdk_types::{AsComponents, SerializedComponentBatch, SerializedComponentColumn};
 use rerun::RecordingStream;
-use rerun::external::arrow::compute::concat;
+use rerun::external::arrow::array::{Array, ListArray};
+use rerun::external::arrow::buffer::{NullBuffer, OffsetBuffer};
+use rerun::external::arrow::datatypes::Field;
 use rerun::log::TimeColumn;
 use std::collections::BTreeMap;
 
@@ -69,21 +76,28 @@ fn rows<'a, T: Default>(map: &'a mut BTreeMap<String, T>, path: &str) -> &'a mut
     map.get_mut(path).expect("inserted above")
 }
 
-/// `batch` on each of `rows` rows: a column whose every row holds the whole batch.
-fn repeated(
-    batch: &SerializedComponentBatch,
-    rows: usize,
-) -> Result<SerializedComponentColumn, re_sdk_types::SerializationError> {
-    let values = concat(&vec![batch.array.as_ref(); rows])?;
-    SerializedComponentBatch::new(values, batch.descriptor.clone())
-        .partitioned(std::iter::repeat_n(batch.array.len(), rows))
+/// `batch` on the first of `rows` rows and null on the others: a column in which the style
+/// is logged once, at the entity's first time (an empty list instead of null would log "no
+/// value" on every later row).
+fn on_first_row(batch: &SerializedComponentBatch, rows: usize) -> SerializedComponentColumn {
+    let field = Field::new_list_field(batch.array.data_type().clone(), true);
+    let later = rows.saturating_sub(1);
+    let lengths = std::iter::once(batch.array.len()).chain(std::iter::repeat_n(0, later));
+    let logged = std::iter::once(true).chain(std::iter::repeat_n(false, later));
+    let list = ListArray::new(
+        field.into(),
+        OffsetBuffer::from_lengths(lengths),
+        batch.array.clone(),
+        Some(NullBuffer::from_iter(logged)),
+    );
+    SerializedComponentColumn::new(list, batch.descriptor.clone())
 }
 
 impl Columns {
     /// The style of the entity at `path`: components of an archetype (`update_fields()` with
-    /// the style's fields) that hold at every time. They are sent with the entity's rows,
-    /// repeated on each ([`Self::send`]); an entity that gets no rows is not sent at all. A
-    /// style names none of the components its rows carry.
+    /// the style's fields) that hold at every time. They are sent with the entity's rows, on
+    /// the first ([`Self::send`]); an entity that gets no rows is not sent at all. A style
+    /// names none of the components its rows carry.
     pub fn style(&mut self, path: &str, style: &impl AsComponents) {
         rows(&mut self.styles, path).extend(style.as_serialized_batches());
     }
@@ -93,12 +107,12 @@ impl Columns {
         styles: &mut BTreeMap<String, Vec<SerializedComponentBatch>>,
         path: &str,
         n: usize,
-    ) -> Result<Vec<SerializedComponentColumn>, re_sdk_types::SerializationError> {
+    ) -> Vec<SerializedComponentColumn> {
         styles
             .remove(path)
             .unwrap_or_default()
             .iter()
-            .map(|b| repeated(b, n))
+            .map(|b| on_first_row(b, n))
             .collect()
     }
 
@@ -161,7 +175,7 @@ impl Columns {
         let styles = &mut self.styles;
         for (path, (times, values)) in self.scalars {
             let ones = vec![1; times.len()];
-            let style = Self::style_columns(styles, &path, times.len())?;
+            let style = Self::style_columns(styles, &path, times.len());
             let data = Scalars::update_fields()
                 .with_scalars(values)
                 .columns(ones)?;
@@ -172,13 +186,13 @@ impl Columns {
             if !r.colors.is_empty() {
                 strips = strips.with_colors(r.colors).with_labels(r.labels);
             }
-            let style = Self::style_columns(styles, &path, r.times.len())?;
+            let style = Self::style_columns(styles, &path, r.times.len());
             let data = strips.columns(r.lengths)?;
             rec.send_columns(path, [timeline.column(&r.times)], data.chain(style))?;
         }
         for (path, (times, points)) in self.points {
             let ones = vec![1; times.len()];
-            let style = Self::style_columns(styles, &path, times.len())?;
+            let style = Self::style_columns(styles, &path, times.len());
             let data = Points2D::update_fields()
                 .with_positions(points)
                 .columns(ones)?;
@@ -186,7 +200,7 @@ impl Columns {
         }
         for (path, (times, origins, vectors)) in self.arrows {
             let ones = vec![1; times.len()];
-            let style = Self::style_columns(styles, &path, times.len())?;
+            let style = Self::style_columns(styles, &path, times.len());
             let data = Arrows2D::update_fields()
                 .with_origins(origins)
                 .with_vectors(vectors)
@@ -194,5 +208,31 @@ impl Columns {
             rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use re_sdk_types::archetypes::SeriesLines;
+
+    /// The style is the whole batch on row 0, and every later row is null, i.e. not logged, so
+    /// that latest-at finds row 0's value at every time. A style repeated on every row fails
+    /// the null count and an empty list on later rows fails the validity check.
+    #[test]
+    fn a_style_is_logged_on_the_first_row_and_absent_on_the_others() {
+        let style = SeriesLines::new().with_names(["θ Approach 1 [°]"]);
+        let batch = &style.as_serialized_batches()[0];
+        let column = on_first_row(batch, 4);
+        let list = &column.list_array;
+        assert_eq!(list.len(), 4);
+        assert!(list.is_valid(0));
+        assert_eq!(list.value(0).as_ref(), batch.array.as_ref());
+        assert_eq!(list.null_count(), 3);
+        assert!((1..4).all(|k| list.is_null(k) && list.value_length(k) == 0));
+        assert_eq!(column.descriptor, batch.descriptor);
+        // One row: the style alone, no nulls.
+        let one = on_first_row(batch, 1).list_array;
+        assert_eq!((one.len(), one.null_count()), (1, 0));
     }
 }
