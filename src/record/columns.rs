@@ -81,9 +81,8 @@ fn rows<'a, T: Default>(map: &'a mut BTreeMap<String, T>, path: &str) -> &'a mut
 /// value" on every later row).
 fn on_first_row(batch: &SerializedComponentBatch, rows: usize) -> SerializedComponentColumn {
     let field = Field::new_list_field(batch.array.data_type().clone(), true);
-    let later = rows.saturating_sub(1);
-    let lengths = std::iter::once(batch.array.len()).chain(std::iter::repeat_n(0, later));
-    let logged = std::iter::once(true).chain(std::iter::repeat_n(false, later));
+    let lengths = (0..rows).map(|k| if k == 0 { batch.array.len() } else { 0 });
+    let logged = (0..rows).map(|k| k == 0);
     let list = ListArray::new(
         field.into(),
         OffsetBuffer::from_lengths(lengths),
@@ -231,8 +230,9 @@ mod tests {
         assert_eq!(list.null_count(), 3);
         assert!((1..4).all(|k| list.is_null(k) && list.value_length(k) == 0));
         assert_eq!(column.descriptor, batch.descriptor);
-        // One row: the style alone, no nulls.
+        // One row: the style alone, no nulls. No rows: an empty column, not one row.
         let one = on_first_row(batch, 1).list_array;
         assert_eq!((one.len(), one.null_count()), (1, 0));
+        assert_eq!(on_first_row(batch, 0).list_array.len(), 0);
     }
 }
