@@ -1,16 +1,22 @@
 //! The layout a recording opens with: the robot in 2-D beside its plots.
 //!
-//! The layout is written as Rerun's blueprint archetypes (viewport, containers, views, panels)
-//! logged into a blueprint store of its own, whose messages then go into the recording
-//! ([`Blueprint::send`]). It does not go through `rerun::blueprint::Blueprint::send`: in re_sdk
-//! 0.36.3 that call builds the blueprint in a `MemorySink` whose storage holds the sink's own
-//! `RecordingStream` (a reference cycle), so every call leaves two threads alive for the rest of
-//! the process — a batcher woken every 200 ms and its forwarder — with their buffers. A process
-//! that writes recordings in a loop (a Python session, the recording benchmark) gathered 1,000
-//! such threads after 500 recordings, and each recording was written ~1.3 × slower for their
-//! wake-ups. The sink here holds only the messages it collects, so the blueprint's store and
-//! its threads end with the call.
+//! The layout is written as Rerun's blueprint archetypes (viewport, containers, views, panels),
+//! one chunk per entity of a blueprint store of its own, whose messages then go into the
+//! recording ([`Blueprint::send`]). The chunks are built here, as `rerun::blueprint::Blueprint`
+//! builds them through a `RecordingStream` of its own, but without one:
+//! - in re_sdk 0.36.3 that call builds the blueprint in a `MemorySink` whose storage holds the
+//!   sink's own `RecordingStream` (a reference cycle), so every call left two threads alive for
+//!   the rest of the process (a batcher woken every 200 ms and its forwarder) with their
+//!   buffers: a Python session or the recording benchmark gathered 1,000 such threads after
+//!   500 recordings;
+//! - a stream of our own (with a sink that only collects) started and joined those two threads
+//!   for each recording, 0.85 ms before the first message reached the file writer, whose
+//!   thread is the recording's critical path;
+//! - a stream stamps every row with `log_time` as well as the `blueprint` timeline the viewer
+//!   reads, and the second timeline cost the writer 2 M instructions per recording (its
+//!   chunks' schemas and the footer's manifest, 4 % of the writer's work).
 
+use re_sdk_types::AsComponents;
 use re_sdk_types::blueprint::archetypes::{
     ContainerBlueprint, EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint,
     ViewContents, ViewportBlueprint,
@@ -21,11 +27,11 @@ use re_sdk_types::blueprint::components::{
 };
 use re_sdk_types::components::Name;
 use re_sdk_types::datatypes::{Float32, Uuid};
-use rerun::external::re_log_types::{BlueprintActivationCommand, RecordingId};
-use rerun::log::LogMsg;
-use rerun::sink::{LogSink, SinkFlushError};
-use rerun::{RecordingStream, RecordingStreamBuilder, RecordingStreamResult};
-use std::sync::{Arc, Mutex};
+use rerun::external::re_log_types::{
+    BlueprintActivationCommand, SetStoreInfo, StoreId, StoreInfo, StoreKind, StoreSource,
+};
+use rerun::log::{Chunk, LogMsg, RowId};
+use rerun::{RecordingStream, RecordingStreamResult, TimePoint, Timeline};
 
 /// A view of the layout, in the viewer's terms: its class, title, origin and contents.
 pub(crate) struct View {
@@ -113,15 +119,37 @@ pub(crate) struct Blueprint {
     timeline: Option<&'static str>,
 }
 
-/// The messages logged to the blueprint store, and nothing else.
-struct Collect(Arc<Mutex<Vec<LogMsg>>>);
+/// The messages of a blueprint store: its store info, then one chunk per entity, each one row
+/// at `blueprint` = 0 (the timeline the viewer reads a blueprint on).
+struct Store {
+    id: StoreId,
+    msgs: Vec<LogMsg>,
+}
 
-impl LogSink for Collect {
-    fn send(&self, msg: LogMsg) {
-        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(msg);
+impl Store {
+    fn new(id: StoreId, source: StoreSource) -> Self {
+        let info = SetStoreInfo {
+            row_id: *RowId::new(),
+            info: StoreInfo::new(id.clone(), source),
+        };
+        Self {
+            id,
+            msgs: vec![LogMsg::SetStoreInfo(info)],
+        }
     }
 
-    fn flush_blocking(&self, _timeout: std::time::Duration) -> Result<(), SinkFlushError> {
+    /// Logs `archetype` at `path`.
+    fn log(
+        &mut self,
+        path: impl AsRef<str>,
+        archetype: &impl AsComponents,
+    ) -> RecordingStreamResult<()> {
+        let at = TimePoint::default().with(Timeline::new_sequence("blueprint"), 0);
+        let chunk = Chunk::builder(path.as_ref())
+            .with_archetype(RowId::new(), at, archetype)
+            .build()?;
+        self.msgs
+            .push(LogMsg::ArrowMsg(self.id.clone(), chunk.to_arrow_msg()?));
         Ok(())
     }
 }
@@ -160,7 +188,7 @@ impl Blueprint {
 
     /// Logs `node` and its children; returns its entity path (`container/…` or `view/…`).
     fn log_node(
-        bp: &RecordingStream,
+        bp: &mut Store,
         node: &Layout,
         next: &mut u32,
     ) -> RecordingStreamResult<(String, Uuid)> {
@@ -217,15 +245,16 @@ impl Blueprint {
     /// Sends the layout into `rec` as a blueprint that the viewer makes active and the default
     /// for cableloop's recordings.
     pub fn send(&self, rec: &RecordingStream) -> RecordingStreamResult<()> {
-        let collected = Arc::new(Mutex::new(Vec::new()));
-        let bp = RecordingStreamBuilder::new(super::APPLICATION_ID)
-            .recording_id(RecordingId::random())
-            .blueprint()
-            .buffered()?;
-        bp.set_sink(Box::new(Collect(collected.clone())));
-        bp.set_time_sequence("blueprint", 0);
+        // The recording's own source (the SDK and its compiler), as a stream would record it.
+        let source = rec
+            .store_info()
+            .map_or(StoreSource::Unknown, |info| info.store_source);
+        let bp = &mut Store::new(
+            StoreId::random(StoreKind::Blueprint, super::APPLICATION_ID),
+            source,
+        );
         let mut next = 0;
-        let (_, root) = Self::log_node(&bp, &self.root, &mut next)?;
+        let (_, root) = Self::log_node(bp, &self.root, &mut next)?;
         bp.log(
             "viewport",
             &ViewportBlueprint::new().with_root_container(RootContainer(root)),
@@ -239,21 +268,12 @@ impl Blueprint {
                 &TimePanelBlueprint::new().with_timeline(TimelineName(t.into())),
             )?;
         }
-        let blueprint_id = bp.store_info().map(|i| i.store_id.clone());
-        // Dropping the store's only handle flushes its batcher into `collected` and joins its
-        // threads.
-        drop(bp);
-        let msgs = std::mem::take(&mut *collected.lock().unwrap_or_else(|e| e.into_inner()));
-        if let Some(blueprint_id) = blueprint_id {
-            rec.send_blueprint(
-                msgs,
-                BlueprintActivationCommand {
-                    blueprint_id,
-                    make_active: true,
-                    make_default: true,
-                },
-            );
-        }
+        let activation = BlueprintActivationCommand {
+            blueprint_id: bp.id.clone(),
+            make_active: true,
+            make_default: true,
+        };
+        rec.send_blueprint(std::mem::take(&mut bp.msgs), activation);
         Ok(())
     }
 }
@@ -356,6 +376,7 @@ pub(crate) fn map_blueprint(layers: &[&str]) -> Blueprint {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rerun::RecordingStreamBuilder;
 
     #[test]
     fn node_ids_are_distinct_uuids_in_the_viewers_text_form() {
@@ -371,6 +392,65 @@ mod tests {
             .map(|i| u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).unwrap())
             .collect();
         assert_eq!(back, a.bytes);
+    }
+
+    /// What the viewer needs of a blueprint store, as the SDK's own `Blueprint::send` writes
+    /// it: its store info first (a blueprint store, the recording's source), one chunk per
+    /// entity with one row at `blueprint` = 0 and no other timeline (a stream of our own added
+    /// `log_time` to each), the viewport naming a container that is logged, and the command
+    /// that makes it the active and default blueprint last.
+    #[test]
+    fn a_blueprint_is_a_store_info_its_chunks_and_the_activation() {
+        let (rec, storage) = RecordingStreamBuilder::new(super::super::APPLICATION_ID)
+            .memory()
+            .unwrap();
+        run_blueprint(20.0).send(&rec).unwrap();
+        rec.flush_blocking().unwrap();
+        let source = rec.store_info().unwrap().store_source;
+        let msgs: Vec<LogMsg> = storage
+            .take()
+            .into_iter()
+            .filter(|m| m.store_id().kind() == StoreKind::Blueprint)
+            .collect();
+        let LogMsg::SetStoreInfo(info) = &msgs[0] else {
+            panic!("the blueprint store does not start with its info");
+        };
+        let id = &info.info.store_id;
+        assert_eq!(info.info.store_source, source);
+        let LogMsg::BlueprintActivationCommand(cmd) = msgs.last().unwrap() else {
+            panic!("the blueprint does not end with its activation");
+        };
+        assert!(cmd.blueprint_id == *id && cmd.make_active && cmd.make_default);
+        let chunks: Vec<Chunk> = msgs[1..msgs.len() - 1]
+            .iter()
+            .map(|m| match m {
+                LogMsg::ArrowMsg(store, arrow) if store == id => {
+                    Chunk::from_arrow_msg(arrow).unwrap()
+                }
+                other => panic!("not a chunk of the blueprint store: {other:?}"),
+            })
+            .collect();
+        // 4 views and their contents, 2 containers, the viewport, 3 panels.
+        assert_eq!(chunks.len(), 14);
+        for c in &chunks {
+            assert_eq!(c.num_rows(), 1, "{}", c.entity_path());
+            let names: Vec<String> = c.timelines().keys().map(|n| n.to_string()).collect();
+            assert_eq!(names, ["blueprint"], "{}", c.entity_path());
+            let time = c.timelines().values().next().unwrap().times_raw()[0];
+            assert_eq!(time, 0, "{}", c.entity_path());
+        }
+        let paths: Vec<String> = chunks.iter().map(|c| c.entity_path().to_string()).collect();
+        for p in [
+            "/viewport",
+            "/time_panel",
+            "/blueprint_panel",
+            "/selection_panel",
+        ] {
+            assert!(paths.iter().any(|x| x == p), "{p} missing from {paths:?}");
+        }
+        // The root container is the first node (id 0), which the viewport names.
+        let root = format!("/container/{}", node_id(0).1);
+        assert!(paths.contains(&root), "{root} missing from {paths:?}");
     }
 
     /// The reason this module exists: writing a blueprint leaves no thread behind (Rerun's own
