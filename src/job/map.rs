@@ -73,7 +73,7 @@ pub fn run_map_into(
             Ok(false)
         });
         let cells = study::run_map_batches(&scene.robot, &spec, check.as_ref(), progress, |b| {
-            let bytes = report::map_rows(b)?;
+            let bytes = report::map_rows(b);
             // The writer only hangs up on an error, which its join below reports.
             let _ = tx.send(Some(bytes));
             Ok::<(), Error>(())

@@ -29,11 +29,12 @@ fn may_tie(v: f64) -> bool {
     f64::from(significant) + 2.3219 * f64::from(-e) < 61.0
 }
 
-/// Appends `v` (finite) to `out` as `format!("{v}")` would.
-pub fn push_display(out: &mut String, v: f64) {
+/// Appends `v` (finite) to `out` as `format!("{v}")` would (ASCII bytes).
+pub fn push_display(out: &mut Vec<u8>, v: f64) {
     debug_assert!(v.is_finite());
     if may_tie(v) {
-        use std::fmt::Write as _;
+        use std::io::Write as _;
+        // Writing to a `Vec` cannot fail.
         let _ = write!(out, "{v}");
         return;
     }
@@ -43,19 +44,37 @@ pub fn push_display(out: &mut String, v: f64) {
         Some(rest) => (true, rest),
         None => (false, s),
     };
-    // ryu writes `d.ddd`, `d.dddeX` or `deX`; gather the digits and where the point goes.
-    let (mantissa, exp) = match s.split_once('e') {
-        Some((m, e)) => (m, e.parse::<i32>().unwrap_or(0)),
-        None => (s, 0),
-    };
-    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    // ryu writes `d.ddd`, `d.dddeX` or `deX` (also `0.000ddd` and `ddd.ddd`); gather the digits
+    // and where the point goes, in one pass over the bytes (finding `e` and `.` with `str`
+    // searches was a tenth of the map's formatting).
     let mut digits = [0u8; 40];
     let mut n = 0;
-    for &d in int.as_bytes().iter().chain(frac.as_bytes()) {
-        digits[n] = d;
-        n += 1;
+    let mut int_len = 0;
+    let mut in_fraction = false;
+    let mut exp = 0i32;
+    let bytes = s.as_bytes();
+    for (i, &b) in bytes.iter().enumerate() {
+        match b {
+            b'0'..=b'9' => {
+                digits[n] = b;
+                n += 1;
+                if !in_fraction {
+                    int_len += 1;
+                }
+            }
+            b'.' => in_fraction = true,
+            _ => {
+                // `e`, then the exponent, maybe negative.
+                let (sign, rest) = match bytes.get(i + 1) {
+                    Some(b'-') => (-1, &bytes[i + 2..]),
+                    _ => (1, &bytes[i + 1..]),
+                };
+                exp = sign * rest.iter().fold(0i32, |e, &d| 10 * e + i32::from(d - b'0'));
+                break;
+            }
+        }
     }
-    let mut point = int.len() as i32 + exp;
+    let mut point = int_len + exp;
     // Leading zeros move the point; trailing zeros are not printed by `Display`.
     let mut start = 0;
     while start < n && digits[start] == b'0' {
@@ -66,29 +85,26 @@ pub fn push_display(out: &mut String, v: f64) {
         n -= 1;
     }
     if negative {
-        out.push('-');
+        out.push(b'-');
     }
     let digits = &digits[start..n];
     if digits.is_empty() {
-        out.push('0');
+        out.push(b'0');
         return;
-    }
-    fn text(d: &[u8]) -> &str {
-        std::str::from_utf8(d).unwrap_or("")
     }
     let len = digits.len() as i32;
     if point <= 0 {
-        out.push_str("0.");
-        (0..-point).for_each(|_| out.push('0'));
-        out.push_str(text(digits));
+        out.extend_from_slice(b"0.");
+        out.resize(out.len() + (-point) as usize, b'0');
+        out.extend_from_slice(digits);
     } else if point >= len {
-        out.push_str(text(digits));
-        (0..point - len).for_each(|_| out.push('0'));
+        out.extend_from_slice(digits);
+        out.resize(out.len() + (point - len) as usize, b'0');
     } else {
         let (a, b) = digits.split_at(point as usize);
-        out.push_str(text(a));
-        out.push('.');
-        out.push_str(text(b));
+        out.extend_from_slice(a);
+        out.push(b'.');
+        out.extend_from_slice(b);
     }
 }
 
@@ -99,9 +115,9 @@ mod tests {
     use rand_xoshiro::rand_core::{RngCore, SeedableRng};
 
     fn same(v: f64) {
-        let mut s = String::new();
+        let mut s = Vec::new();
         push_display(&mut s, v);
-        assert_eq!(s, format!("{v}"), "{v:e}");
+        assert_eq!(String::from_utf8(s).unwrap(), format!("{v}"), "{v:e}");
     }
 
     #[test]

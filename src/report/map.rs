@@ -9,16 +9,12 @@ use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// The rows of `map.csv` for `cells` (no header), formatted in parallel chunks.
-pub fn map_rows(cells: &[MapCell]) -> Result<Vec<u8>, ReportError> {
+pub fn map_rows(cells: &[MapCell]) -> Vec<u8> {
     use rayon::prelude::*;
-    let chunks: Vec<Vec<u8>> = cells
-        .par_chunks(4096)
-        .map(rows)
-        .collect::<Result<_, _>>()
-        .map_err(|e| ReportError::new("map.csv", e.to_string()))?;
+    let chunks: Vec<Vec<u8>> = cells.par_chunks(4096).map(rows).collect();
     let mut out = Vec::with_capacity(chunks.iter().map(Vec::len).sum());
     chunks.iter().for_each(|c| out.extend_from_slice(c));
-    Ok(out)
+    out
 }
 
 /// `map.csv` being written. Columns `x,y,delta_t,thetan1_deg,thetan2_deg,thetam1_deg,
@@ -92,7 +88,7 @@ impl MapCsvFile {
 /// The text of `map.csv` in memory (the same bytes [`MapCsvFile`] writes).
 pub fn map_csv(cells: &[MapCell], contact: ContactModel) -> Result<Vec<u8>, ReportError> {
     let mut out = header_row(contact).map_err(|e| ReportError::new("map.csv", e))?;
-    out.extend_from_slice(&map_rows(cells)?);
+    out.extend_from_slice(&map_rows(cells));
     Ok(out)
 }
 
@@ -127,25 +123,27 @@ fn header(contact: ContactModel) -> Vec<String> {
     ]
 }
 
-fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
-    let mut w = csv::WriterBuilder::new()
-        .has_headers(false)
-        .from_writer(Vec::with_capacity(cells.len() * 200));
-    // One buffer reused for every field (a String per field was a third of the writing time);
-    // numbers through ryu, written as `Display` writes them (`decimal`).
-    let mut buf = String::with_capacity(32);
-    let mut num = |w: &mut csv::Writer<Vec<u8>>, v: Option<f64>| {
-        buf.clear();
+/// The rows of `cells`, written as the `csv` crate writes them (fields joined by `,`, a field
+/// quoted only where it holds `,`, `"`, CR or LF, with its quotes doubled; `\n` after each
+/// row) but straight into the buffer: every field but two is a number, a flag or a count,
+/// which never needs quotes, and the `csv` writer's per-field state machine and scan for
+/// special bytes were 10 % of an Approach 2 map's instructions. The two text fields (a
+/// cable's name, the interfering pairs) go through [`push_text`]; a unit test compares the
+/// rows with the `csv` crate's on names that need quoting.
+fn rows(cells: &[MapCell]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(cells.len() * 200);
+    // Numbers through ryu, written as `Display` writes them (`decimal`); empty when missing.
+    let num = |out: &mut Vec<u8>, v: Option<f64>| {
         if let Some(v) = v.filter(|x| x.is_finite()) {
-            super::decimal::push_display(&mut buf, v);
+            super::decimal::push_display(out, v);
         }
-        w.write_field(buf.as_bytes())
+        out.push(b',');
     };
     let deg = |v: Option<f64>| v.map(f64::to_degrees);
-    let flag = |b: bool| if b { "true" } else { "false" };
+    let flag = |b: bool| if b { &b"true,"[..] } else { &b"false,"[..] };
     for c in cells {
         for v in [Some(c.p_b.x), Some(c.p_b.y), Some(c.delta_t)] {
-            num(&mut w, v)?;
+            num(&mut out, v);
         }
         for v in [
             deg(c.thetan1),
@@ -155,28 +153,57 @@ fn rows(cells: &[MapCell]) -> Result<Vec<u8>, csv::Error> {
             deg(c.thetap1()),
             deg(c.thetap2()),
         ] {
-            num(&mut w, v)?;
+            num(&mut out, v);
         }
-        w.write_field(flag(c.taut))?;
-        w.write_field(flag(c.stable))?;
-        w.write_field(c.equilibria.to_string())?;
-        num(&mut w, deg(c.theta2_minus_theta1()))?;
-        num(&mut w, c.capacity)?;
+        out.extend_from_slice(flag(c.taut));
+        out.extend_from_slice(flag(c.stable));
+        push_count(&mut out, c.equilibria);
+        out.push(b',');
+        num(&mut out, deg(c.theta2_minus_theta1()));
+        num(&mut out, c.capacity);
         let limit = match &c.capacity_limit {
             Some(CapacityLimit::Slack(name)) => name.as_str(),
             Some(CapacityLimit::Fold) => "fold",
             Some(CapacityLimit::Unbounded) => "unbounded",
             None => "",
         };
-        w.write_field(limit)?;
-        match c.interference.as_deref() {
-            Some(list) => w.write_field(super::results::interference_cell(list))?,
-            None => w.write_field("")?,
+        push_text(&mut out, limit);
+        out.push(b',');
+        if let Some(list) = c.interference.as_deref() {
+            push_text(&mut out, &super::results::interference_cell(list));
         }
-        num(&mut w, c.lowest_frequency)?;
-        w.write_record(None::<&[u8]>)?;
+        out.push(b',');
+        if let Some(v) = c.lowest_frequency.filter(|x| x.is_finite()) {
+            super::decimal::push_display(&mut out, v);
+        }
+        out.push(b'\n');
     }
-    w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
+    out
+}
+
+/// `n` in decimal.
+fn push_count(out: &mut Vec<u8>, n: usize) {
+    use std::io::Write as _;
+    // Writing to a `Vec` cannot fail.
+    let _ = write!(out, "{n}");
+}
+
+/// A text field as the `csv` crate writes it by default (`QuoteStyle::Necessary`, doubled
+/// quotes): in quotes where it holds a comma, a quote, CR or LF.
+fn push_text(out: &mut Vec<u8>, text: &str) {
+    let special = |b: &u8| matches!(b, b',' | b'"' | b'\r' | b'\n');
+    if !text.as_bytes().iter().any(special) {
+        out.extend_from_slice(text.as_bytes());
+        return;
+    }
+    out.push(b'"');
+    for &b in text.as_bytes() {
+        if b == b'"' {
+            out.push(b'"');
+        }
+        out.push(b);
+    }
+    out.push(b'"');
 }
 
 /// One mapped quantity on the grid: values row by row (y growing), `None` where undefined.
@@ -421,4 +448,107 @@ pub fn write_layer_figures(
         out.push(path);
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+
+    /// The rows as the `csv` crate writes them, field by field: the reference [`rows`] is
+    /// checked against.
+    fn rows_by_csv(cells: &[MapCell]) -> Vec<u8> {
+        let mut w = csv::WriterBuilder::new()
+            .has_headers(false)
+            .from_writer(Vec::new());
+        let text = |v: Option<f64>| {
+            v.filter(|x| x.is_finite())
+                .map(|v| format!("{v}"))
+                .unwrap_or_default()
+        };
+        let deg = |v: Option<f64>| v.map(f64::to_degrees);
+        for c in cells {
+            let limit = match &c.capacity_limit {
+                Some(CapacityLimit::Slack(name)) => name.clone(),
+                Some(CapacityLimit::Fold) => "fold".into(),
+                Some(CapacityLimit::Unbounded) => "unbounded".into(),
+                None => String::new(),
+            };
+            let record = [
+                text(Some(c.p_b.x)),
+                text(Some(c.p_b.y)),
+                text(Some(c.delta_t)),
+                text(deg(c.thetan1)),
+                text(deg(c.thetan2)),
+                text(deg(c.thetam1)),
+                text(deg(c.thetam2)),
+                text(deg(c.thetap1())),
+                text(deg(c.thetap2())),
+                c.taut.to_string(),
+                c.stable.to_string(),
+                c.equilibria.to_string(),
+                text(deg(c.theta2_minus_theta1())),
+                text(c.capacity),
+                limit,
+                c.interference
+                    .as_deref()
+                    .map(super::super::results::interference_cell)
+                    .unwrap_or_default(),
+                text(c.lowest_frequency),
+            ];
+            w.write_record(&record).unwrap();
+        }
+        w.into_inner().unwrap()
+    }
+
+    fn cell(k: usize) -> MapCell {
+        let a = 0.1 + k as f64 * 0.37;
+        MapCell {
+            p_b: Vector2::new(-1.5 + 0.003 * k as f64, 0.25 - a),
+            delta_t: [0.0, 20.0, 2.5][k % 3],
+            thetan1: (!k.is_multiple_of(4)).then_some(0.01 * a),
+            thetan2: (!k.is_multiple_of(5)).then_some(-0.02 * a),
+            thetam1: (!k.is_multiple_of(3)).then_some(0.011 * a),
+            thetam2: Some(-0.019 * a),
+            taut: k.is_multiple_of(2),
+            stable: k.is_multiple_of(3),
+            equilibria: k % 11,
+            capacity: (!k.is_multiple_of(6)).then_some(1e3 / a),
+            capacity_limit: match k % 5 {
+                0 => None,
+                1 => Some(CapacityLimit::Fold),
+                2 => Some(CapacityLimit::Unbounded),
+                3 => Some(CapacityLimit::Slack("C1".into())),
+                // A scene's cable names are free text.
+                _ => Some(CapacityLimit::Slack(
+                    ["a,b", "say \"hi\"", "two\nlines", "x\ry"][k % 4].into(),
+                )),
+            },
+            interference: match k % 4 {
+                0 => None,
+                1 => Some(vec![]),
+                2 => Some(vec!["C3×support".into(), "C1×C2".into()]),
+                _ => Some(vec!["C\"1×C,2".into()]),
+            },
+            lowest_frequency: (!k.is_multiple_of(7)).then_some(0.9 + a),
+        }
+    }
+
+    /// Every field, present and missing, and text fields that need quotes (commas, quotes,
+    /// CR, LF): the same bytes as the `csv` crate's. Without the quoting, or with a field
+    /// dropped or out of order, the comparison fails.
+    #[test]
+    fn rows_are_written_as_the_csv_crate_writes_them() {
+        let cells: Vec<MapCell> = (0..400).map(cell).collect();
+        let ours = rows(&cells);
+        let theirs = rows_by_csv(&cells);
+        assert!(
+            ours.windows(2).any(|w| w == b"\"\""),
+            "no doubled quote was written"
+        );
+        assert_eq!(
+            String::from_utf8(ours).unwrap(),
+            String::from_utf8(theirs).unwrap()
+        );
+    }
 }

@@ -16,6 +16,7 @@
 use super::{ArchitectureError, HalfTan};
 use crate::model::Robot;
 use crate::model::wrap_angle;
+use arrayvec::ArrayVec;
 use nalgebra::Vector2;
 use std::f64::consts::PI;
 
@@ -238,37 +239,45 @@ pub fn solve(
 }
 
 /// The θ of [`solve`]'s roots alone (sorted, in (−π, π]), without their ICRs: what a
-/// workspace map needs.
+/// workspace map needs, without a heap allocation.
 pub fn angles(
     robot: &Robot,
     p_b: &Vector2<f64>,
     delta_t: f64,
-) -> Result<Vec<f64>, ArchitectureError> {
+) -> Result<Angles, ArchitectureError> {
     let lay = layout(robot)?;
     Ok(angles_of(&polynomial_with(robot, &lay, p_b, delta_t)))
 }
 
-/// θ = 2 atan t of every real root t of Eq. (31), and θ = π where the leading coefficient
-/// vanishes (the root at t = ∞), sorted, wrapped to (−π, π].
-fn angles_of(coefficients: &[f64; 7]) -> Vec<f64> {
-    let mut thetas = real_roots(coefficients)
-        .into_iter()
+/// At most 6 real roots, and θ = π: the angles of one (p, δt), on the stack.
+pub type Angles = ArrayVec<f64, 8>;
+
+fn angles_of(coefficients: &[f64; 7]) -> Angles {
+    let mut thetas: Angles = roots_of(coefficients)
+        .iter()
         .map(|t| 2.0 * t.atan())
-        .collect::<Vec<_>>();
+        .collect();
     let cmax = coefficients.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
     if cmax > 0.0 && coefficients[6].abs() <= LEADING_ZERO * cmax {
         thetas.push(PI);
     }
     thetas.sort_by(f64::total_cmp);
-    thetas.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
-    thetas.into_iter().map(wrap_angle).collect()
+    // `Vec::dedup_by`: each angle against the last one kept.
+    let mut kept = Angles::new();
+    for t in thetas {
+        let duplicate = kept.last().is_some_and(|k| (t - k).abs() < 1e-12);
+        if !duplicate {
+            kept.push(t);
+        }
+    }
+    kept.into_iter().map(wrap_angle).collect()
 }
 
-/// Divides Σ p_i tⁱ (degree `deg`) by (t² + 1): the quotient's coefficients and the remainder
-/// `[r0, r1]`.
-fn deflate_unit_circle(p: &[f64], deg: usize) -> (Vec<f64>, [f64; 2]) {
+/// Divides Σ p_i tⁱ (degree `deg`, 3 ≤ `deg` ≤ 6) by (t² + 1): the quotient's coefficients
+/// (degree `deg` − 2, the first `deg` − 1 of the array) and the remainder `[r0, r1]`.
+fn deflate_unit_circle(p: &[f64], deg: usize) -> ([f64; 5], [f64; 2]) {
     // p_i = q_{i-2} + q_i, from the top down.
-    let mut q = vec![0.0; deg - 1];
+    let mut q = [0.0; 5];
     for i in (2..=deg).rev() {
         let above = if i < deg - 1 { q[i] } else { 0.0 };
         q[i - 2] = p[i] - above;
@@ -291,40 +300,59 @@ fn deflate_unit_circle(p: &[f64], deg: usize) -> (Vec<f64>, [f64; 2]) {
 /// if it does not, the full degree-6 polynomial is used) and find the quartic's roots: at most
 /// four real roots, in half the work.
 pub fn real_roots(c: &[f64; 7]) -> Vec<f64> {
+    roots_of(c).to_vec()
+}
+
+/// [`real_roots`] on the stack.
+fn roots_of(c: &[f64; 7]) -> ArrayVec<f64, 8> {
+    let mut out = ArrayVec::new();
     let cmax = c.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     if cmax == 0.0 || !cmax.is_finite() {
-        return Vec::new();
+        return out;
     }
     let mut deg = 6;
     while deg > 0 && c[deg].abs() <= LEADING_ZERO * cmax {
         deg -= 1;
     }
     if deg == 0 {
-        return Vec::new();
+        return out;
     }
-    let mut work: Vec<f64> = c[..=deg].to_vec();
+    let mut work = [0.0; 7];
+    work[..=deg].copy_from_slice(&c[..=deg]);
+    let mut work_deg = deg;
     if deg >= 3 {
-        let (q, rem) = deflate_unit_circle(&work, deg);
+        let (q, rem) = deflate_unit_circle(&c[..=deg], deg);
+        let q = &q[..deg - 1];
         let qmax = q.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         let qdeg_ok = q.last().is_some_and(|l| l.abs() > LEADING_ZERO * qmax);
         if rem[0].abs().max(rem[1].abs()) <= 1e-10 * cmax && qdeg_ok {
-            work = q;
+            work[..q.len()].copy_from_slice(q);
+            work_deg = deg - 2;
         }
     }
     let poly = |t: f64| super::poly_roots::eval(&c[..=deg], t);
-    let mut out = super::poly_roots::real_roots(&work);
-    for t in &mut out {
+    let mut found = [0.0; super::poly_roots::MAX_DEGREE + 2];
+    let n = super::poly_roots::push_roots(&work[..=work_deg], &mut found);
+    for &root in &found[..n] {
+        // Up to three Newton steps on the undeflated polynomial, each kept only if it lowers
+        // |p|; the value at the step is the next step's start (it was evaluated twice).
+        let mut t = root;
+        let (mut p, mut dp) = poly(t);
         for _ in 0..3 {
-            let (p, dp) = poly(*t);
             if dp == 0.0 {
                 break;
             }
-            let next = *t - p / dp;
-            if !next.is_finite() || poly(next).0.abs() >= p.abs() {
+            let next = t - p / dp;
+            if !next.is_finite() {
                 break;
             }
-            *t = next;
+            let (p_next, dp_next) = poly(next);
+            if p_next.abs() >= p.abs() {
+                break;
+            }
+            (t, p, dp) = (next, p_next, dp_next);
         }
+        out.push(t);
     }
     out.sort_by(f64::total_cmp);
     out

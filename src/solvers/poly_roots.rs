@@ -113,8 +113,9 @@ pub fn real_roots(c: &[f64]) -> Vec<f64> {
     out[..n].to_vec()
 }
 
-/// Writes the roots of `c` (ascending) into `out`, returns how many. No allocation.
-fn push_roots(c: &[f64], out: &mut [f64]) -> usize {
+/// Writes the roots of `c` (ascending) into `out` (at least `c.len() + 1` long), returns how
+/// many. No allocation.
+pub(crate) fn push_roots(c: &[f64], out: &mut [f64]) -> usize {
     let deg = c.len() - 1;
     assert!(deg <= MAX_DEGREE, "degree {deg} above {MAX_DEGREE}");
     let lead = c[deg];
