@@ -249,12 +249,12 @@ impl Blueprint {
         let source = rec
             .store_info()
             .map_or(StoreSource::Unknown, |info| info.store_source);
-        let bp = &mut Store::new(
+        let mut bp = Store::new(
             StoreId::random(StoreKind::Blueprint, super::APPLICATION_ID),
             source,
         );
         let mut next = 0;
-        let (_, root) = Self::log_node(bp, &self.root, &mut next)?;
+        let (_, root) = Self::log_node(&mut bp, &self.root, &mut next)?;
         bp.log(
             "viewport",
             &ViewportBlueprint::new().with_root_container(RootContainer(root)),
@@ -269,11 +269,11 @@ impl Blueprint {
             )?;
         }
         let activation = BlueprintActivationCommand {
-            blueprint_id: bp.id.clone(),
+            blueprint_id: bp.id,
             make_active: true,
             make_default: true,
         };
-        rec.send_blueprint(std::mem::take(&mut bp.msgs), activation);
+        rec.send_blueprint(bp.msgs, activation);
         Ok(())
     }
 }

@@ -133,10 +133,13 @@ fn header(contact: ContactModel) -> Vec<String> {
 fn rows(cells: &[MapCell]) -> Vec<u8> {
     let mut out = Vec::with_capacity(cells.len() * 200);
     // Numbers through ryu, written as `Display` writes them (`decimal`); empty when missing.
-    let num = |out: &mut Vec<u8>, v: Option<f64>| {
+    let value = |out: &mut Vec<u8>, v: Option<f64>| {
         if let Some(v) = v.filter(|x| x.is_finite()) {
             super::decimal::push_display(out, v);
         }
+    };
+    let num = |out: &mut Vec<u8>, v: Option<f64>| {
+        value(out, v);
         out.push(b',');
     };
     let deg = |v: Option<f64>| v.map(f64::to_degrees);
@@ -173,9 +176,7 @@ fn rows(cells: &[MapCell]) -> Vec<u8> {
             push_text(&mut out, &super::results::interference_cell(list));
         }
         out.push(b',');
-        if let Some(v) = c.lowest_frequency.filter(|x| x.is_finite()) {
-            super::decimal::push_display(&mut out, v);
-        }
+        value(&mut out, c.lowest_frequency);
         out.push(b'\n');
     }
     out

@@ -35,25 +35,26 @@ pub fn check_architecture(robot: &Robot) -> Result<(), ArchitectureError> {
 }
 
 fn layout(robot: &Robot) -> Result<Layout, ArchitectureError> {
-    let plain = robot.plain_cables();
-    if robot.loops.len() != 1 || plain.len() != 1 {
-        return Err(ArchitectureError {
+    // The plain cable found without collecting the plain cables: a map asks for the layout
+    // twice per cell ([`angles`]).
+    let mut plain = (0..robot.cables.len()).filter(|&i| robot.loop_of(i).is_none());
+    match (robot.loops.as_slice(), plain.next(), plain.next()) {
+        ([l], Some(plain), None) => Ok(Layout {
+            first: l.strands[0],
+            second: l.strands[1],
+            plain,
+            radius: l.radius,
+        }),
+        _ => Err(ArchitectureError {
             approach: "Approach 2",
             reason: format!(
                 "as printed it needs exactly one cable loop and one plain cable; this robot has \
                  {} loop(s) and {} plain cable(s)",
                 robot.loops.len(),
-                plain.len()
+                robot.plain_cables().len()
             ),
-        });
+        }),
     }
-    let l = &robot.loops[0];
-    Ok(Layout {
-        first: l.strands[0],
-        second: l.strands[1],
-        plain: plain[0],
-        radius: l.radius,
-    })
 }
 
 /// A line λ x + μ y + ν = 0 whose coefficients are linear forms `[f0, fc, fs]` in (cos θ, sin θ).
