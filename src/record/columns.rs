@@ -24,7 +24,7 @@ use rerun::external::arrow::array::{Array, ListArray};
 use rerun::external::arrow::buffer::{NullBuffer, OffsetBuffer};
 use rerun::external::arrow::datatypes::Field;
 use rerun::log::TimeColumn;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 
 /// The timeline the rows are indexed on.
 #[derive(Debug, Clone, Copy)]
@@ -61,19 +61,50 @@ type ArrowRows = (Vec<f64>, Vec<[f32; 2]>, Vec<[f32; 2]>);
 /// Rows gathered per entity path.
 #[derive(Default)]
 pub(crate) struct Columns {
-    scalars: BTreeMap<String, (Vec<f64>, Vec<f64>)>,
-    strips: BTreeMap<String, StripRows>,
-    points: BTreeMap<String, (Vec<f64>, Vec<[f32; 2]>)>,
-    arrows: BTreeMap<String, ArrowRows>,
+    scalars: Table<(Vec<f64>, Vec<f64>)>,
+    strips: Table<StripRows>,
+    points: Table<(Vec<f64>, Vec<[f32; 2]>)>,
+    arrows: Table<ArrowRows>,
     styles: BTreeMap<String, Vec<SerializedComponentBatch>>,
 }
 
-/// The rows of `path` in `map`, created on first use.
-fn rows<'a, T: Default>(map: &'a mut BTreeMap<String, T>, path: &str) -> &'a mut T {
-    if !map.contains_key(path) {
-        map.insert(path.to_owned(), T::default());
+/// The rows of each entity path, found by one hash of the path per sample (a `BTreeMap` of
+/// paths compared a dozen strings per sample, a fifth of the recording's calling thread), and
+/// handed out sorted by path, the order the chunks are sent in.
+struct Table<T> {
+    index: HashMap<String, usize>,
+    rows: Vec<(String, T)>,
+}
+
+impl<T> Default for Table<T> {
+    fn default() -> Self {
+        Self {
+            index: HashMap::new(),
+            rows: Vec::new(),
+        }
     }
-    map.get_mut(path).expect("inserted above")
+}
+
+impl<T: Default> Table<T> {
+    /// The rows of `path`, created on first use.
+    fn rows(&mut self, path: &str) -> &mut T {
+        let k = match self.index.get(path) {
+            Some(&k) => k,
+            None => {
+                self.index.insert(path.to_owned(), self.rows.len());
+                self.rows.push((path.to_owned(), T::default()));
+                self.rows.len() - 1
+            }
+        };
+        &mut self.rows[k].1
+    }
+
+    /// Every path's rows, sorted by path.
+    fn sorted(self) -> Vec<(String, T)> {
+        let mut rows = self.rows;
+        rows.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+        rows
+    }
 }
 
 /// `batch` on the first of `rows` rows and null on the others: a column in which the style
@@ -98,7 +129,10 @@ impl Columns {
     /// the first ([`Self::send`]); an entity that gets no rows is not sent at all. A style
     /// names none of the components its rows carry.
     pub fn style(&mut self, path: &str, style: &impl AsComponents) {
-        rows(&mut self.styles, path).extend(style.as_serialized_batches());
+        self.styles
+            .entry(path.to_owned())
+            .or_default()
+            .extend(style.as_serialized_batches());
     }
 
     /// The style columns of `path` for `n` rows (none without a style).
@@ -118,7 +152,7 @@ impl Columns {
     /// A scalar at time `t`; nothing when `value` is missing or not finite.
     pub fn scalar(&mut self, path: &str, t: f64, value: Option<f64>) {
         if let Some(v) = value.filter(|v| v.is_finite()) {
-            let (times, values) = rows(&mut self.scalars, path);
+            let (times, values) = self.scalars.rows(path);
             times.push(t);
             values.push(v);
         }
@@ -126,7 +160,7 @@ impl Columns {
 
     /// Line strips at time `t`, styled by the entity's static components.
     pub fn strips(&mut self, path: &str, t: f64, strips: Vec<Vec<[f32; 2]>>) {
-        let r = rows(&mut self.strips, path);
+        let r = self.strips.rows(path);
         r.times.push(t);
         r.lengths.push(strips.len());
         r.strips.extend(strips);
@@ -141,7 +175,7 @@ impl Columns {
         color: Color,
         label: String,
     ) {
-        let r = rows(&mut self.strips, path);
+        let r = self.strips.rows(path);
         r.times.push(t);
         r.lengths.push(1);
         r.strips.push(strip);
@@ -151,14 +185,14 @@ impl Columns {
 
     /// One point at time `t`, styled by the entity's static components.
     pub fn point(&mut self, path: &str, t: f64, at: [f32; 2]) {
-        let (times, points) = rows(&mut self.points, path);
+        let (times, points) = self.points.rows(path);
         times.push(t);
         points.push(at);
     }
 
     /// One arrow at time `t`, styled by the entity's static components.
     pub fn arrow(&mut self, path: &str, t: f64, origin: [f32; 2], vector: [f32; 2]) {
-        let (times, origins, vectors) = rows(&mut self.arrows, path);
+        let (times, origins, vectors) = self.arrows.rows(path);
         times.push(t);
         origins.push(origin);
         vectors.push(vector);
@@ -172,7 +206,7 @@ impl Columns {
         timeline: Timeline,
     ) -> rerun::RecordingStreamResult<()> {
         let styles = &mut self.styles;
-        for (path, (times, values)) in self.scalars {
+        for (path, (times, values)) in self.scalars.sorted() {
             let ones = vec![1; times.len()];
             let style = Self::style_columns(styles, &path, times.len());
             let data = Scalars::update_fields()
@@ -180,7 +214,7 @@ impl Columns {
                 .columns(ones)?;
             rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }
-        for (path, r) in self.strips {
+        for (path, r) in self.strips.sorted() {
             let mut strips = LineStrips2D::update_fields().with_strips(r.strips);
             if !r.colors.is_empty() {
                 strips = strips.with_colors(r.colors).with_labels(r.labels);
@@ -189,7 +223,7 @@ impl Columns {
             let data = strips.columns(r.lengths)?;
             rec.send_columns(path, [timeline.column(&r.times)], data.chain(style))?;
         }
-        for (path, (times, points)) in self.points {
+        for (path, (times, points)) in self.points.sorted() {
             let ones = vec![1; times.len()];
             let style = Self::style_columns(styles, &path, times.len());
             let data = Points2D::update_fields()
@@ -197,7 +231,7 @@ impl Columns {
                 .columns(ones)?;
             rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }
-        for (path, (times, origins, vectors)) in self.arrows {
+        for (path, (times, origins, vectors)) in self.arrows.sorted() {
             let ones = vec![1; times.len()];
             let style = Self::style_columns(styles, &path, times.len());
             let data = Arrows2D::update_fields()

@@ -36,6 +36,8 @@ mod ringdown;
 #[cfg(feature = "rerun")]
 mod run;
 #[cfg(feature = "rerun")]
+mod sink;
+#[cfg(feature = "rerun")]
 mod spatial;
 #[cfg(feature = "rerun")]
 mod spatial_dynamic;
@@ -77,7 +79,8 @@ pub const APPLICATION_ID: &str = "cableloop";
 
 #[cfg(feature = "rerun")]
 /// Writes a recording atomically: into a temporary file beside `path`, flushed, then renamed,
-/// so that an interrupted run never leaves a truncated recording at `path`.
+/// so that an interrupted run never leaves a truncated recording at `path`. The file is written
+/// by [`sink::RrdSink`] (Rerun's format; the encoding off the writer's thread).
 pub(crate) fn save_atomic(
     path: &Path,
     log: impl FnOnce(&rerun::RecordingStream) -> rerun::RecordingStreamResult<()>,
@@ -88,12 +91,31 @@ pub(crate) fn save_atomic(
     };
     let tmp = crate::report::temp_beside(path, ".rrd.tmp")
         .map_err(|e| fail(format!("cannot create a temporary file: {e}")))?;
-    let rec = rerun::RecordingStreamBuilder::new(APPLICATION_ID)
-        .save(tmp.path())
+    let file = tmp
+        .as_file()
+        .try_clone()
+        .map_err(|e| fail(format!("cannot open the temporary file: {e}")))?;
+    let early = file
+        .try_clone()
+        .map_err(|e| fail(format!("cannot open the temporary file: {e}")))?;
+    let (sink, finished) = sink::RrdSink::new(file, Some(early))
+        .map_err(|e| fail(format!("cannot start the writer: {e}")))?;
+    // The builder's store info (application id, a new recording id, the SDK as source) and
+    // batcher settings, as `RecordingStreamBuilder::save` would use them; the builder's
+    // `enabled` (the `RERUN` variable) is not asked: a recording asked for is written.
+    let (_enabled, store_info, properties, batcher, hooks, _blueprint) =
+        rerun::RecordingStreamBuilder::new(APPLICATION_ID).into_args();
+    let rec = rerun::RecordingStream::new(store_info, properties, batcher, hooks, Box::new(sink))
         .map_err(|e| fail(e.to_string()))?;
     log(&rec).map_err(|e| fail(e.to_string()))?;
     rec.flush_blocking().map_err(|e| fail(e.to_string()))?;
+    // Dropping the stream drops the sink, which joins its writer: the footer is written then.
     drop(rec);
+    match finished.result() {
+        Some(Ok(())) => {}
+        Some(Err(e)) => return Err(fail(e)),
+        None => return Err(fail("the recording's writer did not finish".into())),
+    }
     crate::report::publish(tmp, path)
         .map_err(|e| fail(format!("cannot rename the temporary file: {e}")))
 }

@@ -58,8 +58,9 @@ pub fn write_run_recording(
             .map(|i| format!("plots/tension/t{}", i + 1))
             .collect();
         // The plots first, then the drawn robot: each set is sent as soon as it is complete, so
-        // that Rerun's file writer encodes the plots' chunks while the robot is drawn (the
-        // writer's thread is the recording's critical path).
+        // that the sink's encoders (`record/sink.rs`) take the plots' chunks while the robot is
+        // drawn. (Drawing the two sets on two threads with `rayon::join` was measured: no gain
+        // on the 2 cores, which the encoders already fill.)
         let mut plots = Columns::default();
         let c = &mut plots;
         draw::series_style(c, "plots/theta/sim", "θ simulated [°]");

@@ -13,6 +13,16 @@ const MARGIN: f64 = 0.02;
 pub const EE_POINTER: f64 = 0.12;
 /// Segments of the drum circle.
 const CIRCLE_SEGMENTS: usize = 48;
+/// The drum circle's points on the unit circle, closed (computed once: a recording draws the
+/// drum at every sample, and these sines and cosines were a tenth of its calling thread).
+static UNIT_CIRCLE: std::sync::LazyLock<Vec<Vector2<f64>>> = std::sync::LazyLock::new(|| {
+    (0..=CIRCLE_SEGMENTS)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / CIRCLE_SEGMENTS as f64;
+            Vector2::new(a.cos(), a.sin())
+        })
+        .collect()
+});
 
 /// The robot drawn at one configuration.
 #[derive(Debug, Clone, PartialEq)]
@@ -82,12 +92,7 @@ pub fn sketch(
     let (drum, drum_mark) = match robot.loops.first() {
         Some(l) => {
             let c = to_b(&l.c_p);
-            let circle = (0..=CIRCLE_SEGMENTS)
-                .map(|k| {
-                    let a = std::f64::consts::TAU * k as f64 / CIRCLE_SEGMENTS as f64;
-                    c + Vector2::new(a.cos(), a.sin()) * l.radius
-                })
-                .collect();
+            let circle = UNIT_CIRCLE.iter().map(|u| c + u * l.radius).collect();
             let a = theta + phi;
             (circle, [c, c + Vector2::new(a.cos(), a.sin()) * l.radius])
         }

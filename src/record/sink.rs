@@ -1,0 +1,483 @@
+//! The `.rrd` file sink of every cableloop recording: Rerun's file format, written as Rerun's
+//! own `FileSink` writes it, with the encoding moved off the file writer's thread.
+//!
+//! Rerun's `FileSink` does everything on one thread of its own: each message is encoded
+//! (Arrow IPC, then LZ4) and parsed back for the footer's manifest, and the footer is built
+//! when the stream closes. For `recording.rrd` that thread was the whole critical path (48 M
+//! instructions per recording, against 21 M for the caller that builds the chunks and 2 M for
+//! the SDK's forwarding thread that hands them to the sink). Rerun's own encoder says where the
+//! time could go (`re_log_encoding` 0.36, `Encoder::extend`: "TODO: call `.to_transport` in
+//! parallel").
+//!
+//! This sink splits the same work:
+//! - [`LogSink::send`] (on the SDK's forwarding thread) queues the message for the writer and
+//!   hands it to one of the sink's encoder threads (one per core), which encodes it
+//!   (`ToTransport`, with the LZ4 compression `FileSink` uses) and parses its record batch for
+//!   the manifest (`re_sorbet::ChunkBatch`), as `FileSink` does;
+//! - the sink's writer thread takes the encodings in the order the messages were sent, appends
+//!   the bytes (through a 256 KB buffer: `FileSink` makes one `write` per message), feeds each
+//!   chunk and its byte span to the store's manifest builder (`RrdManifestBuilder`, exactly the
+//!   calls of the encoder's own footer state), builds a store's manifest as soon as the store
+//!   is complete (the blueprint, when its activation command arrives), and at the end writes
+//!   the footer. At the first flush (all data written) it starts the file's `sync_data` on a
+//!   thread of its own, so the device's write-back overlaps the footer's build and the final
+//!   sync (`report::publish`) has only the footer left.
+//!
+//! The bytes are those of Rerun's `Encoder` fed the same messages (tested below: identical for
+//! one store, identical but for the footer's manifest order, which Rerun leaves to a `HashMap`,
+//! for two). The two `unsafe` calls are the encoder's public API for writing pre-encoded messages
+//! and one's own footer; neither touches memory unsafely, both ask the caller to keep the stream
+//! consistent, which the comments at each call say how we do.
+
+use rerun::external::crossbeam;
+use rerun::external::re_log_encoding::{
+    CrateVersion, EncodeError, Encoder, EncodingOptions, RawRrdManifest, RrdFooter,
+    RrdManifestBuilder, ToTransport,
+};
+use rerun::external::re_log_types::{LogMsg, StoreId};
+use rerun::sink::{LogSink, SinkFlushError};
+use std::collections::HashMap;
+use std::io::{BufWriter, Write};
+use std::sync::mpsc::{Receiver, Sender, SyncSender, channel, sync_channel};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::Duration;
+
+/// The options `FileSink` writes with: protobuf framing, LZ4 ("we always compress on disk").
+const OPTIONS: EncodingOptions = EncodingOptions::PROTOBUF_COMPRESSED;
+
+/// A message encoded for the file, with what its store's manifest needs of it.
+struct Encoded {
+    transport: <LogMsg as ToTransport>::Output,
+    /// The chunk of a data message (`ArrowMsg`) and its store.
+    chunk: Option<(StoreId, re_sorbet::ChunkBatch)>,
+    /// The store this message completes (a blueprint's activation command).
+    completes: Option<StoreId>,
+}
+
+/// A message's encoding, done by one of the encoders, delivered once.
+type Pending = Receiver<Result<Encoded, String>>;
+
+/// What the writer is asked to do, in the order the messages were sent.
+enum Command {
+    /// Append this message when its encoding arrives.
+    Write(Pending),
+    Flush(SyncSender<Result<(), String>>),
+}
+
+/// A message for an encoder thread, and where its encoding goes.
+type Job = (LogMsg, SyncSender<Result<Encoded, String>>);
+
+/// How the writer ended: `None` while it runs (or was never joined), then its result.
+#[derive(Default)]
+pub(crate) struct Finished(Mutex<Option<Result<(), String>>>);
+
+impl Finished {
+    fn set(&self, result: Result<(), String>) {
+        *self.0.lock().unwrap_or_else(|e| e.into_inner()) = Some(result);
+    }
+
+    /// The writer's result once it has written the footer (or failed); `None` while it runs.
+    /// Dropping the recording stream drops the sink, which joins the writer, so after the drop
+    /// this is `Some`.
+    pub(crate) fn result(&self) -> Option<Result<(), String>> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).clone()
+    }
+}
+
+/// Writes an `.rrd` stream to `W` (a file; a `Vec<u8>` in the tests).
+pub(crate) struct RrdSink {
+    tx: Mutex<Option<Sender<Command>>>,
+    jobs: Mutex<Option<crossbeam::channel::Sender<Job>>>,
+    writer: Option<JoinHandle<()>>,
+    encoders: Vec<JoinHandle<()>>,
+    /// The first error of `send` (the writer never sees the message then).
+    send_error: Mutex<Option<String>>,
+    finished: Arc<Finished>,
+}
+
+impl RrdSink {
+    /// Starts the writer on `out`; `finished` says when the footer is written. `file`, the file
+    /// behind `out` if there is one, is synced once the data are written (at the first flush),
+    /// while the footer is built, so that the caller's final sync has only the footer left.
+    pub(crate) fn new<W: Write + Send + 'static>(
+        out: W,
+        file: Option<std::fs::File>,
+    ) -> std::io::Result<(Self, Arc<Finished>)> {
+        let (tx, rx) = channel();
+        let (jobs, jobs_rx) = crossbeam::channel::unbounded::<Job>();
+        let finished = Arc::new(Finished::default());
+        let report = Arc::clone(&finished);
+        let writer = std::thread::Builder::new()
+            .name("cableloop_rrd_writer".into())
+            .spawn(move || report.set(write_stream(out, file, &rx)))?;
+        let n = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let encoders = (0..n)
+            .map(|k| {
+                let jobs = jobs_rx.clone();
+                std::thread::Builder::new()
+                    .name(format!("cableloop_rrd_encoder_{k}"))
+                    .spawn(move || {
+                        for (msg, done) in jobs {
+                            done.send(encode(&msg)).ok();
+                        }
+                    })
+            })
+            .collect::<std::io::Result<_>>()?;
+        let sink = Self {
+            tx: Mutex::new(Some(tx)),
+            jobs: Mutex::new(Some(jobs)),
+            writer: Some(writer),
+            encoders,
+            send_error: Mutex::new(None),
+            finished: Arc::clone(&finished),
+        };
+        Ok((sink, finished))
+    }
+
+    fn command(&self, cmd: Command) -> bool {
+        let tx = self.tx.lock().unwrap_or_else(|e| e.into_inner());
+        tx.as_ref().is_some_and(|tx| tx.send(cmd).is_ok())
+    }
+
+    fn fail(&self, message: String) {
+        let mut e = self.send_error.lock().unwrap_or_else(|e| e.into_inner());
+        e.get_or_insert(message);
+    }
+}
+
+/// Encodes `msg` as `FileSink`'s encoder would, and parses its chunk as the encoder's footer
+/// state does (`re_log_encoding` 0.36, `Encoder::append` and `FooterState::append`).
+fn encode(msg: &LogMsg) -> Result<Encoded, String> {
+    let transport = msg
+        .to_transport(OPTIONS.compression)
+        .map_err(|e| format!("cannot encode a message: {e}"))?;
+    let (chunk, completes) = match msg {
+        LogMsg::ArrowMsg(store, m) => {
+            let batch = re_sorbet::ChunkBatch::try_from(&m.batch)
+                .map_err(|e| format!("cannot index a chunk for the footer: {e}"))?;
+            (Some((store.clone(), batch)), None)
+        }
+        LogMsg::BlueprintActivationCommand(cmd) => (None, Some(cmd.blueprint_id.clone())),
+        LogMsg::SetStoreInfo(_) => (None, None),
+    };
+    Ok(Encoded {
+        transport,
+        chunk,
+        completes,
+    })
+}
+
+/// The writer thread: every message in order, then the footer with each store's manifest;
+/// `file` is synced at the first flush, on a thread of its own, joined before this returns.
+fn write_stream<W: Write>(
+    out: W,
+    file: Option<std::fs::File>,
+    rx: &Receiver<Command>,
+) -> Result<(), String> {
+    let mut syncing = None;
+    let written = write_messages(out, file, rx, &mut syncing);
+    let synced = match syncing.map(JoinHandle::join) {
+        Some(Ok(Err(e))) => Err(format!("cannot sync the recording: {e}")),
+        Some(Err(_)) => Err("the recording's sync panicked".into()),
+        _ => Ok(()),
+    };
+    written.and(synced)
+}
+
+fn write_messages<W: Write>(
+    out: W,
+    mut file: Option<std::fs::File>,
+    rx: &Receiver<Command>,
+    syncing: &mut Option<JoinHandle<std::io::Result<()>>>,
+) -> Result<(), String> {
+    let err = |e: EncodeError| format!("cannot write the recording: {e}");
+    // One `write` per message, as `FileSink` (unbuffered) does, costs a system call each;
+    // a buffer makes them a few.
+    let buffered = BufWriter::with_capacity(1 << 18, out);
+    let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, OPTIONS, buffered).map_err(err)?;
+    let mut building: HashMap<StoreId, RrdManifestBuilder> = HashMap::new();
+    let mut built: HashMap<StoreId, RawRrdManifest> = HashMap::new();
+    let build = |store: StoreId, b: RrdManifestBuilder| {
+        b.build(store)
+            .map_err(|e| format!("cannot build the footer's manifest: {e}"))
+    };
+    for cmd in rx {
+        match cmd {
+            Command::Write(pending) => {
+                let e = pending
+                    .recv()
+                    .map_err(|_| "an encoder of the recording stopped".to_owned())??;
+                // SAFETY (a contract on the stream, not on memory): the message must be encoded
+                // with the encoder's settings; `encode` uses the same `OPTIONS`. The call turns
+                // the encoder's own footer off, which is why the manifests are built here.
+                let (span, size) = unsafe { encoder.append_transport_without_footer(&e.transport) }
+                    .map_err(err)?;
+                if let Some((store, batch)) = e.chunk {
+                    if built.contains_key(&store) {
+                        return Err(format!("a chunk of store {store:?} after it was complete"));
+                    }
+                    building
+                        .entry(store)
+                        .or_default()
+                        .append(&batch, span, size)
+                        .map_err(|e| format!("cannot index a chunk for the footer: {e}"))?;
+                }
+                if let Some(store) = e.completes
+                    && let Some(b) = building.remove(&store)
+                {
+                    let manifest = build(store.clone(), b)?;
+                    built.insert(store, manifest);
+                }
+            }
+            Command::Flush(done) => {
+                let flushed = encoder.flush_blocking().map_err(err);
+                if flushed.is_ok()
+                    && let Some(f) = file.take()
+                {
+                    // The device's write-back of the data overlaps the footer's build.
+                    *syncing = Some(std::thread::spawn(move || f.sync_data()));
+                }
+                done.send(flushed).ok();
+            }
+        }
+    }
+    for (store, b) in building {
+        let manifest = build(store.clone(), b)?;
+        built.insert(store, manifest);
+    }
+    let footer = RrdFooter { manifests: built };
+    // SAFETY (a contract on the stream): the footer must describe the stream; its manifests
+    // are built from every data message appended above, with the spans the encoder returned,
+    // by the same `RrdManifestBuilder` calls as the encoder's own footer state.
+    unsafe { encoder.finish_with_custom_footer(&footer) }.map_err(err)?;
+    encoder.flush_blocking().map_err(err)?;
+    let buffered = encoder.into_inner().map_err(err)?;
+    let mut out = buffered
+        .into_inner()
+        .map_err(|e| format!("cannot write the recording: {}", e.error()))?;
+    out.flush()
+        .map_err(|e| format!("cannot write the recording: {e}"))
+}
+
+impl LogSink for RrdSink {
+    /// Queues `msg` for the writer and hands it to an encoder: messages are encoded in
+    /// parallel and appended in the order they were sent.
+    fn send(&self, msg: LogMsg) {
+        let (done, pending) = sync_channel(1);
+        let queued = self.command(Command::Write(pending));
+        let jobs = self.jobs.lock().unwrap_or_else(|e| e.into_inner());
+        if !queued || jobs.as_ref().is_none_or(|j| j.send((msg, done)).is_err()) {
+            self.fail("the recording's writer stopped".into());
+        }
+    }
+
+    fn flush_blocking(&self, timeout: Duration) -> Result<(), SinkFlushError> {
+        if let Some(message) = self
+            .send_error
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
+        {
+            return Err(SinkFlushError::Failed { message });
+        }
+        let (done, flushed) = sync_channel(1);
+        let gone = || SinkFlushError::Failed {
+            message: match self.finished.result() {
+                Some(Err(e)) => e,
+                _ => "the recording's writer stopped".into(),
+            },
+        };
+        if !self.command(Command::Flush(done)) {
+            return Err(gone());
+        }
+        match flushed.recv_timeout(timeout) {
+            Ok(r) => r.map_err(|message| SinkFlushError::Failed { message }),
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Err(SinkFlushError::Timeout),
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => Err(gone()),
+        }
+    }
+
+    /// Like `FileSink`: the footer is written when the sink is dropped.
+    fn defers_finalization_to_shutdown(&self) -> bool {
+        true
+    }
+}
+
+impl Drop for RrdSink {
+    fn drop(&mut self) {
+        self.jobs.lock().unwrap_or_else(|e| e.into_inner()).take();
+        self.tx.lock().unwrap_or_else(|e| e.into_inner()).take();
+        let joined = self.writer.take().map(JoinHandle::join);
+        for e in self.encoders.drain(..) {
+            e.join().ok();
+        }
+        // A failed `send` left a stream without that message, whatever the writer then made of
+        // the rest; a writer that panicked never said how it ended.
+        if let Some(message) = self
+            .send_error
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .take()
+        {
+            self.finished.set(Err(message));
+        } else if let Some(Err(_)) = joined {
+            self.finished
+                .set(Err("the recording's writer panicked".into()));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use re_sdk_types::archetypes::{Points2D, Scalars};
+    use rerun::RecordingStreamBuilder;
+    use rerun::external::re_log_types::StoreKind;
+    use rerun::log::TimeColumn;
+
+    /// A `Write` into a buffer the test keeps, failing once `limit` bytes are written.
+    #[derive(Clone)]
+    struct Shared(Arc<Mutex<Vec<u8>>>, usize);
+
+    impl Write for Shared {
+        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+            let mut v = self.0.lock().unwrap();
+            if v.len() + buf.len() > self.1 {
+                return Err(std::io::Error::other("disk full"));
+            }
+            v.extend_from_slice(buf);
+            Ok(buf.len())
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+
+    /// The messages of a small recording as the SDK sends them to its sink: the recording's
+    /// store info and properties, the run's blueprint (store info, 14 chunks, activation), a
+    /// static chunk and columns of two entities.
+    fn messages() -> Vec<LogMsg> {
+        let (rec, storage) = RecordingStreamBuilder::new(super::super::APPLICATION_ID)
+            .memory()
+            .unwrap();
+        super::super::blueprint::run_blueprint(20.0)
+            .send(&rec)
+            .unwrap();
+        rec.log_static("world/frame", &Points2D::new([[0.0, 1.0], [2.0, 1.0]]))
+            .unwrap();
+        for (path, scale) in [("plots/a", 1.0), ("plots/b", -2.0)] {
+            let t = TimeColumn::new_sequence("path", 0..50);
+            let v: Vec<f64> = (0..50).map(|k| scale * f64::from(k).sin()).collect();
+            let data = Scalars::update_fields()
+                .with_scalars(v)
+                .columns(vec![1; 50])
+                .unwrap();
+            rec.send_columns(path, [t], data).unwrap();
+        }
+        rec.set_time_sequence("path", 3);
+        rec.log("world/p", &Points2D::new([[0.5, 0.5]])).unwrap();
+        rec.flush_blocking().unwrap();
+        storage.take()
+    }
+
+    /// What Rerun's own encoder writes for `msgs`, with or without its footer.
+    fn rerun_encoder(msgs: &[LogMsg], footer: bool) -> Vec<u8> {
+        let mut e = Encoder::new_eager(CrateVersion::LOCAL, OPTIONS, Vec::new()).unwrap();
+        if !footer {
+            e.do_not_emit_footer();
+        }
+        for m in msgs {
+            e.append(m).unwrap();
+        }
+        e.finish().unwrap();
+        e.into_inner().unwrap()
+    }
+
+    /// What this sink writes for `msgs` (flushed midway, as `save_atomic` flushes).
+    fn this_sink(msgs: &[LogMsg], limit: usize) -> (Vec<u8>, Result<(), String>) {
+        let out = Shared(Arc::default(), limit);
+        let (sink, finished) = RrdSink::new(out.clone(), None).unwrap();
+        let half = msgs.len() / 2;
+        for m in &msgs[..half] {
+            sink.send(m.clone());
+        }
+        let flushed = sink.flush_blocking(Duration::from_secs(60));
+        for m in &msgs[half..] {
+            sink.send(m.clone());
+        }
+        drop(sink);
+        let result = finished
+            .result()
+            .expect("dropping the sink joins its writer");
+        if flushed.is_err() {
+            assert!(
+                result.is_err(),
+                "a failed flush, then a footer reported as written"
+            );
+        }
+        let bytes = out.0.lock().unwrap().clone();
+        (bytes, result)
+    }
+
+    /// Rerun's encoder writes the same stream twice with different footers (a footer's
+    /// schemas carry metadata maps, which Arrow's IPC writes in a `HashMap`'s order, and the
+    /// manifests of several stores come in a `HashMap`'s order too), so a footer is compared by
+    /// its length, and everything before it byte for byte. `rerun rrd verify` (CI) reads every
+    /// chunk of the real recordings through their footers' byte spans, and fails on a span that
+    /// is off by 8 bytes (tried).
+    fn assert_written_as_rerun_writes(msgs: &[LogMsg], what: &str) {
+        let chunks = msgs
+            .iter()
+            .filter(|m| matches!(m, LogMsg::ArrowMsg(..)))
+            .count();
+        assert!(chunks >= 4, "{what}: {chunks} chunks");
+        let (ours, result) = this_sink(msgs, usize::MAX);
+        result.unwrap();
+        let data = rerun_encoder(msgs, false);
+        let whole = rerun_encoder(msgs, true);
+        assert!(whole.len() > data.len() + 1000, "{what}: no footer");
+        let first = ours.iter().zip(&data).position(|(a, b)| a != b);
+        assert_eq!(first, None, "{what}: the messages differ");
+        assert_eq!(ours.len(), whole.len(), "{what}: the footer differs");
+    }
+
+    /// Each store alone: the recording builds its manifest at the end; the blueprint, at its
+    /// activation command (early). Encoded on other threads, appended in order, indexed by the
+    /// same builder calls: a difference in order, compression, framing or in what a manifest
+    /// holds shows here.
+    #[test]
+    fn each_store_is_written_as_rerun_writes_it() {
+        let msgs = messages();
+        for kind in [StoreKind::Recording, StoreKind::Blueprint] {
+            let one: Vec<LogMsg> = msgs
+                .iter()
+                .filter(|m| m.store_id().kind() == kind)
+                .cloned()
+                .collect();
+            assert_written_as_rerun_writes(&one, &format!("{kind:?}"));
+        }
+    }
+
+    /// Both stores, interleaved as the SDK sends them.
+    #[test]
+    fn a_recording_and_its_blueprint_are_written_as_rerun_writes_them() {
+        let msgs = messages();
+        let kinds = |k| msgs.iter().filter(|m| m.store_id().kind() == k).count();
+        assert!(kinds(StoreKind::Recording) >= 4 && kinds(StoreKind::Blueprint) >= 4);
+        assert_written_as_rerun_writes(&msgs, "both stores");
+    }
+
+    /// A write that fails (a full disk) is an error of the writer, and of the flush when it
+    /// comes before: never a footer reported as written.
+    #[test]
+    fn a_failed_write_is_reported() {
+        let msgs = messages();
+        let whole = rerun_encoder(&msgs, true).len();
+        for limit in [0, 1000, whole / 2, whole - 10] {
+            let (_, result) = this_sink(&msgs, limit);
+            let e = result.expect_err("a stream that could not be written");
+            assert!(e.contains("disk full"), "{limit}: {e}");
+        }
+    }
+}
