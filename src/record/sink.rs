@@ -85,10 +85,11 @@ impl Finished {
     }
 }
 
-/// Writes an `.rrd` stream to `W` (a file; a `Vec<u8>` in the tests).
+/// Writes an `.rrd` stream to the `out` of [`RrdSink::new`] (a file; a buffer in the tests).
 pub(crate) struct RrdSink {
-    tx: Mutex<Option<Sender<Command>>>,
-    jobs: Mutex<Option<crossbeam::channel::Sender<Job>>>,
+    /// The writer's and the encoders' queues (both senders are `Sync`); taken when dropped.
+    tx: Option<Sender<Command>>,
+    jobs: Option<crossbeam::channel::Sender<Job>>,
     writer: Option<JoinHandle<()>>,
     encoders: Vec<JoinHandle<()>>,
     /// The first error of `send` (the writer never sees the message then).
@@ -125,8 +126,8 @@ impl RrdSink {
             })
             .collect::<std::io::Result<_>>()?;
         let sink = Self {
-            tx: Mutex::new(Some(tx)),
-            jobs: Mutex::new(Some(jobs)),
+            tx: Some(tx),
+            jobs: Some(jobs),
             writer: Some(writer),
             encoders,
             send_error: Mutex::new(None),
@@ -136,8 +137,7 @@ impl RrdSink {
     }
 
     fn command(&self, cmd: Command) -> bool {
-        let tx = self.tx.lock().unwrap_or_else(|e| e.into_inner());
-        tx.as_ref().is_some_and(|tx| tx.send(cmd).is_ok())
+        self.tx.as_ref().is_some_and(|tx| tx.send(cmd).is_ok())
     }
 
     fn fail(&self, message: String) {
@@ -266,8 +266,12 @@ impl LogSink for RrdSink {
     fn send(&self, msg: LogMsg) {
         let (done, pending) = sync_channel(1);
         let queued = self.command(Command::Write(pending));
-        let jobs = self.jobs.lock().unwrap_or_else(|e| e.into_inner());
-        if !queued || jobs.as_ref().is_none_or(|j| j.send((msg, done)).is_err()) {
+        if !queued
+            || self
+                .jobs
+                .as_ref()
+                .is_none_or(|j| j.send((msg, done)).is_err())
+        {
             self.fail("the recording's writer stopped".into());
         }
     }
@@ -306,8 +310,8 @@ impl LogSink for RrdSink {
 
 impl Drop for RrdSink {
     fn drop(&mut self) {
-        self.jobs.lock().unwrap_or_else(|e| e.into_inner()).take();
-        self.tx.lock().unwrap_or_else(|e| e.into_inner()).take();
+        self.jobs.take();
+        self.tx.take();
         let joined = self.writer.take().map(JoinHandle::join);
         for e in self.encoders.drain(..) {
             e.join().ok();
