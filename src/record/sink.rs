@@ -23,11 +23,12 @@
 //!   thread of its own, so the device's write-back overlaps the footer's build and the final
 //!   sync (`report::publish`) has only the footer left.
 //!
-//! The bytes are those of Rerun's `Encoder` fed the same messages (tested below: identical for
-//! one store, identical but for the footer's manifest order, which Rerun leaves to a `HashMap`,
-//! for two). The two `unsafe` calls are the encoder's public API for writing pre-encoded messages
-//! and one's own footer; neither touches memory unsafely, both ask the caller to keep the stream
-//! consistent, which the comments at each call say how we do.
+//! The bytes are those of Rerun's `Encoder` fed the same messages up to the footer, and the
+//! footer reads back (by Rerun's footer reader) as the same manifests (tested below; Rerun's
+//! own footer bytes, even their length, differ from one encoding to the next). The two
+//! `unsafe` calls are the encoder's public API for writing pre-encoded messages and one's own
+//! footer; neither touches memory unsafely, both ask the caller to keep the stream consistent,
+//! which the comments at each call say how we do.
 
 use rerun::external::crossbeam;
 use rerun::external::re_log_encoding::{
@@ -424,12 +425,28 @@ mod tests {
         (bytes, result)
     }
 
-    /// Rerun's encoder writes the same stream twice with different footers (a footer's
-    /// schemas carry metadata maps, which Arrow's IPC writes in a `HashMap`'s order, and the
-    /// manifests of several stores come in a `HashMap`'s order too), so a footer is compared by
-    /// its length, and everything before it byte for byte. `rerun rrd verify` (CI) reads every
-    /// chunk of the real recordings through their footers' byte spans, and fails on a span that
-    /// is off by 8 bytes (tried).
+    /// The footer of an `.rrd` stream, read back by Rerun's own footer reader.
+    fn footer(bytes: &[u8]) -> RrdFooter {
+        use std::task::{Context, Poll, Waker};
+        let mut file = tempfile::tempfile().unwrap();
+        file.write_all(bytes).unwrap();
+        // The reader is `async`; on a file it reads with `pread` and never waits.
+        let read = std::pin::pin!(rerun::external::re_log_encoding::read_rrd_footer(&file));
+        match read.poll(&mut Context::from_waker(Waker::noop())) {
+            Poll::Ready(footer) => footer.unwrap().expect("a stream with a footer"),
+            Poll::Pending => panic!("reading the footer of a file waited"),
+        }
+    }
+
+    /// Everything before the footer is compared byte for byte, the footer by what Rerun's
+    /// reader reads of it: Rerun's encoder writes the same stream with footers of different
+    /// bytes, even of different lengths (51,430 or 51,494 bytes for both stores of
+    /// `messages()`, measured over 40 encodings: a footer's schemas carry metadata maps, which
+    /// Arrow's IPC writes in a `HashMap`'s order, and the manifests of several stores come in a
+    /// `HashMap`'s order too). Each store's manifest is compared whole: its schema, the
+    /// schema's hash and every column (each chunk's id, entity, byte offset and sizes, and its
+    /// time ranges). `rerun rrd verify` (CI) reads every chunk of the real recordings through
+    /// their footers' byte spans, and fails on a span that is off by 8 bytes (tried).
     fn assert_written_as_rerun_writes(msgs: &[LogMsg], what: &str) {
         let chunks = msgs
             .iter()
@@ -441,9 +458,60 @@ mod tests {
         let data = rerun_encoder(msgs, false);
         let whole = rerun_encoder(msgs, true);
         assert!(whole.len() > data.len() + 1000, "{what}: no footer");
+        assert!(ours.len() > data.len() + 1000, "{what}: no footer of ours");
         let first = ours.iter().zip(&data).position(|(a, b)| a != b);
         assert_eq!(first, None, "{what}: the messages differ");
-        assert_eq!(ours.len(), whole.len(), "{what}: the footer differs");
+        assert_same_footer(&ours, &whole, what);
+    }
+
+    /// The footers of `ours` and `theirs` hold the same stores with the same manifests: each
+    /// manifest's schema and hash, and every column of its data (each chunk's id, entity, byte
+    /// offset and sizes, and its time ranges). Fields and columns are compared by name: the
+    /// manifest builder gathers a schema's fields in a `HashMap` (`re_sorbet::SchemaBuilder`),
+    /// so their order differs between two encodings of one stream.
+    fn assert_same_footer(ours: &[u8], theirs: &[u8], what: &str) {
+        let (ours, theirs) = (footer(ours), footer(theirs));
+        let stores = |f: &RrdFooter| {
+            let mut s: Vec<_> = f.manifests.keys().map(|s| format!("{s:?}")).collect();
+            s.sort();
+            s
+        };
+        assert_eq!(
+            stores(&ours),
+            stores(&theirs),
+            "{what}: the footers' stores"
+        );
+        let sorted = |schema: &rerun::external::arrow::datatypes::Schema| {
+            let mut fields = schema.fields().to_vec();
+            fields.sort();
+            fields
+        };
+        let columns = |batch: &rerun::external::arrow::array::RecordBatch| {
+            let mut c: Vec<_> = batch
+                .schema()
+                .fields()
+                .iter()
+                .zip(batch.columns())
+                .map(|(f, a)| (f.clone(), a.to_data()))
+                .collect();
+            c.sort_by(|a, b| a.0.cmp(&b.0));
+            c
+        };
+        for (store, m) in &theirs.manifests {
+            let o = &ours.manifests[store];
+            let w = format!("{what}: {store:?}");
+            assert_eq!(
+                sorted(&o.sorbet_schema),
+                sorted(&m.sorbet_schema),
+                "{w}: schema"
+            );
+            assert_eq!(
+                o.sorbet_schema_sha256, m.sorbet_schema_sha256,
+                "{w}: schema's hash"
+            );
+            assert_eq!(o.data.num_rows(), m.data.num_rows(), "{w}: chunks");
+            assert_eq!(columns(&o.data), columns(&m.data), "{w}: manifest");
+        }
     }
 
     /// Each store alone: the recording builds its manifest at the end; the blueprint, at its
@@ -473,12 +541,15 @@ mod tests {
     }
 
     /// A write that fails (a full disk) is an error of the writer, and of the flush when it
-    /// comes before: never a footer reported as written.
+    /// comes before: never a footer reported as written. The limits are set on the data, whose
+    /// bytes are fixed (the footer's length is not, see `assert_written_as_rerun_writes`):
+    /// before the first message, in the data, and 10 bytes into the footer, which is written
+    /// after the last flush, so that only the writer's result can tell.
     #[test]
     fn a_failed_write_is_reported() {
         let msgs = messages();
-        let whole = rerun_encoder(&msgs, true).len();
-        for limit in [0, 1000, whole / 2, whole - 10] {
+        let data = rerun_encoder(&msgs, false).len();
+        for limit in [0, 1000, data / 2, data + 10] {
             let (_, result) = this_sink(&msgs, limit);
             let e = result.expect_err("a stream that could not be written");
             assert!(e.contains("disk full"), "{limit}: {e}");
