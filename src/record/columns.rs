@@ -16,8 +16,9 @@
 //! footer: `recording.rrd` has 55 chunks instead of 90) and the bytes of a style repeated on
 //! every row (a series' name was a quarter of the recording's bytes before compression).
 
-use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D, Scalars};
-use re_sdk_types::components::Color;
+use re_sdk_types::archetypes::{LineStrips2D, Points2D, Scalars, Transform3D};
+use re_sdk_types::components::{Color, RotationAxisAngle};
+use re_sdk_types::datatypes::Angle;
 use re_sdk_types::{AsComponents, SerializedComponentBatch, SerializedComponentColumn};
 use rerun::RecordingStream;
 use rerun::external::arrow::array::{Array, ListArray};
@@ -55,8 +56,8 @@ struct StripRows {
     labels: Vec<String>,
 }
 
-/// Arrows of one entity: times, origins and vectors.
-type ArrowRows = (Vec<f64>, Vec<[f32; 2]>, Vec<[f32; 2]>);
+/// Planar poses of one entity: times, translations and rotations about z [m, rad].
+type PoseRows = (Vec<f64>, Vec<[f32; 3]>, Vec<f32>);
 
 /// Rows gathered per entity path.
 #[derive(Default)]
@@ -64,7 +65,7 @@ pub(crate) struct Columns {
     scalars: Table<(Vec<f64>, Vec<f64>)>,
     strips: Table<StripRows>,
     points: Table<(Vec<f64>, Vec<[f32; 2]>)>,
-    arrows: Table<ArrowRows>,
+    poses: Table<PoseRows>,
     styles: BTreeMap<String, Vec<SerializedComponentBatch>>,
 }
 
@@ -158,12 +159,19 @@ impl Columns {
         }
     }
 
-    /// Line strips at time `t`, styled by the entity's static components.
-    pub fn strips(&mut self, path: &str, t: f64, strips: Vec<Vec<[f32; 2]>>) {
-        let r = self.strips.rows(path);
-        r.times.push(t);
-        r.lengths.push(strips.len());
-        r.strips.extend(strips);
+    /// A whole series at once: `(t, value)` rows, the missing and non-finite values left out;
+    /// the path is looked up once, not once per sample as with [`Self::scalar`].
+    /// A series without a single value is not created (as with [`Self::scalar`]).
+    pub fn series(&mut self, path: &str, rows: impl IntoIterator<Item = (f64, Option<f64>)>) {
+        let (times, values): (Vec<f64>, Vec<f64>) = rows
+            .into_iter()
+            .filter_map(|(t, value)| Some((t, value.filter(|v| v.is_finite())?)))
+            .unzip();
+        if !times.is_empty() {
+            let (all_times, all_values) = self.scalars.rows(path);
+            all_times.extend(times);
+            all_values.extend(values);
+        }
     }
 
     /// One line strip at time `t` with its own colour and label.
@@ -190,12 +198,14 @@ impl Columns {
         points.push(at);
     }
 
-    /// One arrow at time `t`, styled by the entity's static components.
-    pub fn arrow(&mut self, path: &str, t: f64, origin: [f32; 2], vector: [f32; 2]) {
-        let (times, origins, vectors) = self.arrows.rows(path);
+    /// The pose of the entity's own frame in its parent's at time `t`: the origin at `at`, the
+    /// axes turned by `angle` about z [m, rad]. Rerun applies it to the entity's geometry and
+    /// to its children's (a `Transform3D`: translation and axis–angle rotation).
+    pub fn pose(&mut self, path: &str, t: f64, at: [f32; 2], angle: f64) {
+        let (times, translations, angles) = self.poses.rows(path);
         times.push(t);
-        origins.push(origin);
-        vectors.push(vector);
+        translations.push([at[0], at[1], 0.0]);
+        angles.push(angle as f32);
     }
 
     /// Sends every entity's rows on `timeline` with its style, one `send_columns` call (one
@@ -231,12 +241,15 @@ impl Columns {
                 .columns(ones)?;
             rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }
-        for (path, (times, origins, vectors)) in self.arrows.sorted() {
+        for (path, (times, translations, angles)) in self.poses.sorted() {
             let ones = vec![1; times.len()];
             let style = Self::style_columns(styles, &path, times.len());
-            let data = Arrows2D::update_fields()
-                .with_origins(origins)
-                .with_vectors(vectors)
+            let rotations = angles
+                .iter()
+                .map(|&a| RotationAxisAngle::new([0.0, 0.0, 1.0], Angle::from_radians(a)));
+            let data = Transform3D::update_fields()
+                .with_many_translation(translations)
+                .with_many_rotation_axis_angle(rotations)
                 .columns(ones)?;
             rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }

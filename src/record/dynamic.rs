@@ -3,7 +3,6 @@
 use super::columns::{Columns, Timeline};
 use super::draw::{self, xy};
 use super::{RecordError, blueprint, save_atomic};
-use crate::report::sketch::sketch;
 use crate::scene::Scene;
 use crate::study::DynamicStudy;
 use re_sdk_types::archetypes::Points2D;
@@ -47,7 +46,7 @@ pub fn write_dynamic_recording(
         series("plots/tension/delta_t", "δt measured [N]");
         series("plots/ee/psi", "ψ measured [°]");
         series("plots/ee/psi_cmd", "ψ commanded [°]");
-        draw::mp_style(&mut cols, "world/mp");
+        let mp = draw::MpDrawing::new(&mut cols, "world/mp", robot, ee_p);
         draw::cable_style(&mut cols, robot);
         cols.style(
             "world/p_cmd",
@@ -56,15 +55,16 @@ pub fn write_dynamic_recording(
                 .with_colors([Color::from_rgb(255, 80, 80)])
                 .with_radii([0.01]),
         );
+        let cable_paths: Vec<_> = robot.cables.iter().map(draw::cable_path).collect();
         for d in samples.iter() {
             let r = &d.row;
             let c = &r.config;
             let t = r.time;
-            let s = sketch(robot, ee_p, &c.p_b, c.theta, c.phi, c.psi);
-            draw::push_mp(&mut cols, "world/mp", t, &s);
+            mp.push(&mut cols, t, &c.p_b, (c.theta, c.phi, c.psi));
             for (i, cable) in robot.cables.iter().enumerate() {
                 let line = (&cable.a_b, &r.pull_points_b[i]);
-                draw::push_cable(&mut cols, &cable.name, t, line, Some(r.tensions[i]), t_max);
+                let who = (cable_paths[i].as_str(), cable.name.as_str());
+                draw::push_cable(&mut cols, who, t, line, Some(r.tensions[i]), t_max);
             }
             cols.point("world/p_cmd", t, xy(&r.p_cmd_b));
             let deg = |v: Option<f64>| v.map(f64::to_degrees);

@@ -9,6 +9,9 @@
 //!   there is no simulation), `world/cables/<name>` — coloured by tension and labelled with it;
 //! - `world/ghosts/{approach1,approach2,approach1_wrap}` — the analytic poses' support
 //!   outlines (the paper's two approaches and the drum model);
+//! - the support, drum and end-effector (and the ghosts) are rigid bodies: each outline is
+//!   logged once in the body's own frame (the support's in frame p) and posed in frame b at
+//!   every sample by a `Transform3D` (`draw::MpDrawing`);
 //! - `plots/...` — scalars on the same timeline.
 //!
 //! Timelines: `path` (the sample index along the path) for `cableloop run`, `sim_time` (seconds

@@ -4,7 +4,6 @@
 use super::columns::{Columns, Timeline};
 use super::draw::{self, xy};
 use super::{RecordError, blueprint, save_atomic};
-use crate::report::sketch::sketch;
 use crate::scene::Scene;
 use crate::study::modes::RingDown;
 use re_sdk_types::archetypes::Points2D;
@@ -45,16 +44,17 @@ pub fn write_ringdown_recording(
                 .with_labels(["P at rest"])
                 .with_radii([0.008]),
         )?;
-        draw::mp_style(&mut cols, "world/mp");
+        let mp = draw::MpDrawing::new(&mut cols, "world/mp", robot, ee_p);
         draw::cable_style(&mut cols, robot);
+        let cable_paths: Vec<_> = robot.cables.iter().map(draw::cable_path).collect();
         for s in &ring.samples {
             let c = &s.config;
             let t = s.time;
-            let sk = sketch(robot, ee_p, &c.p_b, c.theta, c.phi, c.psi);
-            draw::push_mp(&mut cols, "world/mp", t, &sk);
+            mp.push(&mut cols, t, &c.p_b, (c.theta, c.phi, c.psi));
             for (i, cable) in robot.cables.iter().enumerate() {
                 let line = (&cable.a_b, &s.pull_points_b[i]);
-                draw::push_cable(&mut cols, &cable.name, t, line, Some(s.tensions[i]), t_max);
+                let who = (cable_paths[i].as_str(), cable.name.as_str());
+                draw::push_cable(&mut cols, who, t, line, Some(s.tensions[i]), t_max);
             }
             cols.scalar("plots/mode/eta", t, Some(s.eta));
             cols.scalar("plots/theta/sim", t, Some(c.theta.to_degrees()));

@@ -5,11 +5,16 @@ use super::columns::{Columns, Timeline};
 use super::draw::{self, GHOST_WRAP, GHOST1, GHOST2, ICR, xy};
 use super::{RecordError, blueprint, save_atomic};
 use crate::model::angle_diff;
-use crate::report::sketch::{sketch, support_b, support_outline_p};
+use crate::report::sketch::support_outline_p;
 use crate::scene::Scene;
 use crate::study::{PathStudy, SimStudy, parasitic};
 use re_sdk_types::archetypes::Points2D;
 use std::path::Path;
+
+/// The rows of a series along the path: `(k, f(k))` for each of the `n` samples.
+fn along(n: usize, f: impl Fn(usize) -> Option<f64>) -> impl Iterator<Item = (f64, Option<f64>)> {
+    (0..n).map(move |k| (k as f64, f(k)))
+}
 
 /// Entity-path-safe name of a δt: `dt20`, `dt2_5`, `dt-5`.
 fn dt_name(d: f64) -> String {
@@ -57,6 +62,7 @@ pub fn write_run_recording(
         let tension_paths: Vec<_> = (0..robot.cables.len())
             .map(|i| format!("plots/tension/t{}", i + 1))
             .collect();
+        let cable_paths: Vec<_> = robot.cables.iter().map(draw::cable_path).collect();
         // The plots first, then the drawn robot: each set is sent as soon as it is complete, so
         // that the sink's encoders (`record/sink.rs`) take the plots' chunks while the robot is
         // drawn. (Drawing the two sets on two threads with `rayon::join` was measured: no gain
@@ -84,57 +90,80 @@ pub fn write_run_recording(
             }
         }
         let deg = |v: Option<f64>| v.map(f64::to_degrees);
-        for k in 0..study.samples.len() {
-            let tk = k as f64;
-            let a = &track.answers[k];
-            let w = &track_w.answers[k];
-            let settled = sim_track.map(|s| &s.samples[k]);
-            plots.scalar("plots/theta/approach1", tk, deg(a.theta1()));
-            plots.scalar("plots/theta/approach2", tk, deg(a.theta2()));
-            plots.scalar("plots/theta/approach1_wrap", tk, deg(w.theta1()));
-            if let Some(r) = settled {
-                let theta = r.ok().then(|| r.config.theta.to_degrees());
-                plots.scalar("plots/theta/sim", tk, theta);
-                for (path, t) in tension_paths.iter().zip(&r.tensions) {
-                    plots.scalar(path, tk, Some(*t));
-                }
-                plots.scalar("plots/delta_t/measured", tk, Some(r.delta_t_measured));
-            } else if let Some(e) = a.equilibrium() {
-                for (path, t) in tension_paths.iter().zip(&e.tensions) {
-                    plots.scalar(path, tk, Some(*t));
-                }
+        // Series by series, each path looked up once (`Columns::series`).
+        let n = study.samples.len();
+        plots.series(
+            "plots/theta/approach1",
+            along(n, |k| deg(track.answers[k].theta1())),
+        );
+        plots.series(
+            "plots/theta/approach2",
+            along(n, |k| deg(track.answers[k].theta2())),
+        );
+        plots.series(
+            "plots/theta/approach1_wrap",
+            along(n, |k| deg(track_w.answers[k].theta1())),
+        );
+        for (i, path) in tension_paths.iter().enumerate() {
+            plots.series(
+                path,
+                along(n, |k| match sim_track {
+                    Some(s) => Some(s.samples[k].tensions[i]),
+                    None => track.answers[k].equilibrium().map(|e| e.tensions[i]),
+                }),
+            );
+        }
+        if let Some(s) = sim_track {
+            plots.series(
+                "plots/theta/sim",
+                along(n, |k| {
+                    let r = &s.samples[k];
+                    r.ok().then(|| r.config.theta.to_degrees())
+                }),
+            );
+            plots.series(
+                "plots/delta_t/measured",
+                along(n, |k| Some(s.samples[k].delta_t_measured)),
+            );
+        }
+        for (jj, t) in study.loaded.iter().enumerate() {
+            if t.delta_t == 0.0 {
+                continue;
             }
-            for (jj, t) in study.loaded.iter().enumerate() {
-                if t.delta_t == 0.0 {
-                    continue;
-                }
-                let [p1_path, p2_path, pw_path, sim_path] = &thetap_paths[jj];
-                let (p1, p2) = parasitic(&study.natural.answers[k], &t.answers[k]);
-                plots.scalar(p1_path, tk, deg(p1));
-                plots.scalar(p2_path, tk, deg(p2));
-                let pw = drum
-                    .loaded
-                    .iter()
-                    .find(|x| x.delta_t == t.delta_t)
-                    .and_then(|x| parasitic(&drum.natural.answers[k], &x.answers[k]).0);
-                plots.scalar(pw_path, tk, deg(pw));
-                if let Some(s) = sim {
-                    let (r, n) = (&s.loaded[jj].samples[k], &s.natural.samples[k]);
-                    let tp = (r.ok() && n.ok())
-                        .then(|| angle_diff(r.config.theta, n.config.theta).to_degrees());
-                    plots.scalar(sim_path, tk, tp);
-                }
+            let [p1_path, p2_path, pw_path, sim_path] = &thetap_paths[jj];
+            let pair = |k: usize| parasitic(&study.natural.answers[k], &t.answers[k]);
+            plots.series(p1_path, along(n, |k| deg(pair(k).0)));
+            plots.series(p2_path, along(n, |k| deg(pair(k).1)));
+            if let Some(x) = drum.loaded.iter().find(|x| x.delta_t == t.delta_t) {
+                plots.series(
+                    pw_path,
+                    along(n, |k| {
+                        deg(parasitic(&drum.natural.answers[k], &x.answers[k]).0)
+                    }),
+                );
+            }
+            if let Some(s) = sim {
+                let (loaded, natural) = (&s.loaded[jj].samples, &s.natural.samples);
+                plots.series(
+                    sim_path,
+                    along(n, |k| {
+                        let (r, n) = (&loaded[k], &natural[k]);
+                        (r.ok() && n.ok())
+                            .then(|| angle_diff(r.config.theta, n.config.theta).to_degrees())
+                    }),
+                );
             }
         }
         plots.send(rec, Timeline::Sequence("path"))?;
 
         let mut cols = Columns::default();
         let c = &mut cols;
-        draw::mp_style(c, "world/mp");
+        let outline_p = support_outline_p(robot, ee_p);
+        let mp = draw::MpDrawing::new(c, "world/mp", robot, ee_p);
         draw::cable_style(c, robot);
-        draw::ghost_style(c, "world/ghosts/approach1_wrap", GHOST_WRAP);
-        draw::ghost_style(c, "world/ghosts/approach1", GHOST1);
-        draw::ghost_style(c, "world/ghosts/approach2", GHOST2);
+        draw::ghost_style(c, "world/ghosts/approach1_wrap", &outline_p, GHOST_WRAP);
+        draw::ghost_style(c, "world/ghosts/approach1", &outline_p, GHOST1);
+        draw::ghost_style(c, "world/ghosts/approach2", &outline_p, GHOST2);
         c.style(
             "world/mp/icr",
             &Points2D::update_fields()
@@ -142,7 +171,6 @@ pub fn write_run_recording(
                 .with_colors([ICR])
                 .with_radii([0.015]),
         );
-        let outline_p = support_outline_p(robot, ee_p);
         for k in 0..study.samples.len() {
             let tk = k as f64;
             let a = &track.answers[k];
@@ -155,8 +183,7 @@ pub fn write_run_recording(
                 None => a.branch_equilibrium().map(|e| (a.p_b, e.theta, 0.0, 0.0)),
             };
             if let Some((p, theta, phi, psi)) = pose {
-                let s = sketch(robot, ee_p, &p, theta, phi, psi);
-                draw::push_mp(&mut cols, "world/mp", tk, &s);
+                mp.push(&mut cols, tk, &p, (theta, phi, psi));
                 let contact = sim.map_or(crate::model::ContactModel::Fixed, |x| x.contact);
                 let rot = crate::model::rot_bp(theta);
                 for (i, c) in robot.cables.iter().enumerate() {
@@ -167,21 +194,31 @@ pub fn write_run_recording(
                     let to = robot
                         .anchor(contact, i)
                         .line(&c.a_b, &p, &rot)
-                        .map_or(s.anchors[i], |l| l.at_b);
-                    draw::push_cable(&mut cols, &c.name, tk, (&c.a_b, &to), tension, t_max);
+                        .map_or_else(|| p + rot * c.b_p, |l| l.at_b);
+                    draw::push_cable(
+                        &mut cols,
+                        (cable_paths[i].as_str(), c.name.as_str()),
+                        tk,
+                        (&c.a_b, &to),
+                        tension,
+                        t_max,
+                    );
                 }
             }
             if let Some(e) = w.branch_equilibrium() {
-                let ghost = support_b(&outline_p, &w.p_b, e.theta);
-                draw::push_ghost(&mut cols, "world/ghosts/approach1_wrap", tk, &ghost);
+                draw::push_ghost(
+                    &mut cols,
+                    "world/ghosts/approach1_wrap",
+                    tk,
+                    &w.p_b,
+                    e.theta,
+                );
             }
             if let Some(e) = a.branch_equilibrium() {
-                let ghost = support_b(&outline_p, &a.p_b, e.theta);
-                draw::push_ghost(&mut cols, "world/ghosts/approach1", tk, &ghost);
+                draw::push_ghost(&mut cols, "world/ghosts/approach1", tk, &a.p_b, e.theta);
             }
             if let Some(root) = a.root2() {
-                let ghost = support_b(&outline_p, &a.p_b, root.theta);
-                draw::push_ghost(&mut cols, "world/ghosts/approach2", tk, &ghost);
+                draw::push_ghost(&mut cols, "world/ghosts/approach2", tk, &a.p_b, root.theta);
                 if let Some(i) = root.icr_b {
                     cols.point("world/mp/icr", tk, xy(&i));
                 }

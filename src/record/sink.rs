@@ -11,31 +11,37 @@
 //!
 //! This sink splits the same work:
 //! - [`LogSink::send`] (on the SDK's forwarding thread) queues the message for the writer and
-//!   hands it to one of the sink's encoder threads (one per core), which encodes it
-//!   (`ToTransport`, with the LZ4 compression `FileSink` uses) and parses its record batch for
-//!   the manifest (`re_sorbet::ChunkBatch`), as `FileSink` does;
+//!   hands it to one of the sink's encoder threads (one per core), which parses a chunk's
+//!   record batch for the manifest (`re_sorbet::ChunkBatch`), as `FileSink` does, and encodes
+//!   the message (with the LZ4 compression `FileSink` uses): a chunk's transport message is
+//!   built from that parse ([`arrow_msg_transport`]; Rerun's `to_transport` parses the batch
+//!   again only for its `is_static` flag), the other messages by `ToTransport`;
 //! - the sink's writer thread takes the encodings in the order the messages were sent, appends
 //!   the bytes (through a 256 KB buffer: `FileSink` makes one `write` per message), feeds each
 //!   chunk and its byte span to the store's manifest builder (`RrdManifestBuilder`, exactly the
-//!   calls of the encoder's own footer state), builds a store's manifest as soon as the store
-//!   is complete (the blueprint, when its activation command arrives), and at the end writes
-//!   the footer. At the first flush (all data written) it starts the file's `sync_data` on a
-//!   thread of its own, so the device's write-back overlaps the footer's build and the final
-//!   sync (`report::publish`) has only the footer left.
+//!   calls of the encoder's own footer state), hands a complete store's manifest (the
+//!   blueprint's, when its activation command arrives) to a thread that builds and encodes it
+//!   while the writer goes on, and at the end writes the footer, framed as Rerun's encoder
+//!   frames it ([`write_footer`]). At the first flush (all data written) it starts the file's
+//!   `sync_data` on a thread of its own, so the device's write-back overlaps the footer's build
+//!   and the final sync (`report::publish`) has only the footer left.
 //!
 //! The bytes are those of Rerun's `Encoder` fed the same messages up to the footer, and the
 //! footer reads back (by Rerun's footer reader) as the same manifests (tested below; Rerun's
-//! own footer bytes, even their length, differ from one encoding to the next). The two
-//! `unsafe` calls are the encoder's public API for writing pre-encoded messages and one's own
-//! footer; neither touches memory unsafely, both ask the caller to keep the stream consistent,
-//! which the comments at each call say how we do.
+//! own footer bytes, even their length, differ from one encoding to the next). The one
+//! `unsafe` call is the encoder's public API for writing pre-encoded messages; it does not
+//! touch memory unsafely, it asks the caller to keep the stream consistent, which the comment
+//! at the call says how we do.
 
+use re_protos::log_msg::v1alpha1 as proto;
+use rerun::external::arrow::ipc::writer::StreamWriter;
 use rerun::external::crossbeam;
+use rerun::external::re_log_encoding::external::lz4_flex;
 use rerun::external::re_log_encoding::{
-    CrateVersion, EncodeError, Encoder, EncodingOptions, RawRrdManifest, RrdFooter,
-    RrdManifestBuilder, ToTransport,
+    Compression, CrateVersion, Encodable, EncodeError, Encoder, EncodingOptions, MessageHeader,
+    MessageKind, RrdManifestBuilder, StreamFooter, ToTransport,
 };
-use rerun::external::re_log_types::{LogMsg, StoreId};
+use rerun::external::re_log_types::{ArrowMsg, LogMsg, StoreId};
 use rerun::sink::{LogSink, SinkFlushError};
 use std::collections::HashMap;
 use std::io::{BufWriter, Write};
@@ -149,24 +155,71 @@ impl RrdSink {
 
 /// Encodes `msg` as `FileSink`'s encoder would, and parses its chunk as the encoder's footer
 /// state does (`re_log_encoding` 0.36, `Encoder::append` and `FooterState::append`).
+///
+/// A data message's transport is built by [`arrow_msg_transport`] from the chunk parsed here
+/// for the manifest: Rerun's `to_transport` parses the same record batch once more only to say
+/// whether the chunk is static (`re_sorbet::is_static_chunk`), a fifth of the encoders' time.
 fn encode(msg: &LogMsg) -> Result<Encoded, String> {
-    let transport = msg
-        .to_transport(OPTIONS.compression)
-        .map_err(|e| format!("cannot encode a message: {e}"))?;
-    let (chunk, completes) = match msg {
+    match msg {
         LogMsg::ArrowMsg(store, m) => {
             let batch = re_sorbet::ChunkBatch::try_from(&m.batch)
                 .map_err(|e| format!("cannot index a chunk for the footer: {e}"))?;
-            (Some((store.clone(), batch)), None)
+            let transport = arrow_msg_transport(store, m, batch.is_static())
+                .map_err(|e| format!("cannot encode a message: {e}"))?;
+            Ok(Encoded {
+                transport,
+                chunk: Some((store.clone(), batch)),
+                completes: None,
+            })
         }
-        LogMsg::BlueprintActivationCommand(cmd) => (None, Some(cmd.blueprint_id.clone())),
-        LogMsg::SetStoreInfo(_) => (None, None),
+        LogMsg::BlueprintActivationCommand(cmd) => Ok(Encoded {
+            transport: to_transport(msg)?,
+            chunk: None,
+            completes: Some(cmd.blueprint_id.clone()),
+        }),
+        LogMsg::SetStoreInfo(_) => Ok(Encoded {
+            transport: to_transport(msg)?,
+            chunk: None,
+            completes: None,
+        }),
+    }
+}
+
+fn to_transport(msg: &LogMsg) -> Result<<LogMsg as ToTransport>::Output, String> {
+    msg.to_transport(OPTIONS.compression)
+        .map_err(|e| format!("cannot encode a message: {e}"))
+}
+
+/// A data message in its transport form, as Rerun's `to_transport` builds it
+/// (`re_log_encoding` 0.36, `arrow_msg_app_to_transport` and `encode_arrow`): the record batch
+/// as an Arrow IPC stream (schema, batch, end), LZ4-compressed as a block, with its
+/// uncompressed size; `is_static` is the parsed chunk's, where Rerun parses the batch again
+/// for it. The unit tests compare the bytes with Rerun's encoder's.
+fn arrow_msg_transport(
+    store: &StoreId,
+    m: &ArrowMsg,
+    is_static: bool,
+) -> Result<<LogMsg as ToTransport>::Output, Box<dyn std::error::Error>> {
+    let mut ipc = Vec::new();
+    {
+        let mut w = StreamWriter::try_new(&mut ipc, m.batch.schema_ref().as_ref())?;
+        w.write(&m.batch)?;
+        w.finish()?;
+    }
+    let uncompressed_size = u64::try_from(ipc.len())?;
+    let payload = match OPTIONS.compression {
+        Compression::Off => ipc,
+        Compression::LZ4 => lz4_flex::block::compress(&ipc),
     };
-    Ok(Encoded {
-        transport,
-        chunk,
-        completes,
-    })
+    Ok(proto::log_msg::Msg::ArrowMsg(proto::ArrowMsg {
+        store_id: Some(store.clone().into()),
+        chunk_id: Some(m.chunk_id.into()),
+        compression: re_protos::common::v1alpha1::Compression::from(OPTIONS.compression) as i32,
+        uncompressed_size,
+        encoding: proto::Encoding::ArrowIpc as i32,
+        payload: payload.into(),
+        is_static: Some(is_static),
+    }))
 }
 
 /// The writer thread: every message in order, then the footer with each store's manifest;
@@ -186,6 +239,32 @@ fn write_stream<W: Write>(
     written.and(synced)
 }
 
+/// A `Write` that counts the bytes written through it: the footer's frame gives its own
+/// offset in the stream.
+struct Counting<W> {
+    inner: W,
+    written: u64,
+}
+
+impl<W: Write> Write for Counting<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let n = self.inner.write(buf)?;
+        self.written += n as u64;
+        Ok(n)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
+}
+
+/// A store's manifest in its transport form, built and encoded (`to_transport`, with its
+/// sanity check) as the encoder's own footer does it.
+fn encode_manifest(store: StoreId, b: RrdManifestBuilder) -> Result<proto::RrdManifest, String> {
+    b.build(store)
+        .and_then(|m| m.to_transport(()))
+        .map_err(|e| format!("cannot build the footer's manifest: {e}"))
+}
+
 fn write_messages<W: Write>(
     out: W,
     mut file: Option<std::fs::File>,
@@ -195,14 +274,16 @@ fn write_messages<W: Write>(
     let err = |e: EncodeError| format!("cannot write the recording: {e}");
     // One `write` per message, as `FileSink` (unbuffered) does, costs a system call each;
     // a buffer makes them a few.
-    let buffered = BufWriter::with_capacity(1 << 18, out);
-    let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, OPTIONS, buffered).map_err(err)?;
-    let mut building: HashMap<StoreId, RrdManifestBuilder> = HashMap::new();
-    let mut built: HashMap<StoreId, RawRrdManifest> = HashMap::new();
-    let build = |store: StoreId, b: RrdManifestBuilder| {
-        b.build(store)
-            .map_err(|e| format!("cannot build the footer's manifest: {e}"))
+    let counting = Counting {
+        inner: BufWriter::with_capacity(1 << 18, out),
+        written: 0,
     };
+    let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, OPTIONS, counting).map_err(err)?;
+    let mut building: HashMap<StoreId, RrdManifestBuilder> = HashMap::new();
+    // A complete store's manifest is built and encoded on a thread of its own while the
+    // writer goes on (the blueprint's, long before the recording's last chunk).
+    let mut complete: HashMap<StoreId, JoinHandle<Result<proto::RrdManifest, String>>> =
+        HashMap::new();
     for cmd in rx {
         match cmd {
             Command::Write(pending) => {
@@ -215,7 +296,7 @@ fn write_messages<W: Write>(
                 let (span, size) = unsafe { encoder.append_transport_without_footer(&e.transport) }
                     .map_err(err)?;
                 if let Some((store, batch)) = e.chunk {
-                    if built.contains_key(&store) {
+                    if complete.contains_key(&store) {
                         return Err(format!("a chunk of store {store:?} after it was complete"));
                     }
                     building
@@ -227,8 +308,12 @@ fn write_messages<W: Write>(
                 if let Some(store) = e.completes
                     && let Some(b) = building.remove(&store)
                 {
-                    let manifest = build(store.clone(), b)?;
-                    built.insert(store, manifest);
+                    let id = store.clone();
+                    let encoding = std::thread::Builder::new()
+                        .name("cableloop_rrd_manifest".into())
+                        .spawn(move || encode_manifest(id, b))
+                        .map_err(|e| format!("cannot start the footer's thread: {e}"))?;
+                    complete.insert(store, encoding);
                 }
             }
             Command::Flush(done) => {
@@ -243,22 +328,52 @@ fn write_messages<W: Write>(
             }
         }
     }
+    let mut manifests = Vec::new();
     for (store, b) in building {
-        let manifest = build(store.clone(), b)?;
-        built.insert(store, manifest);
+        manifests.push(encode_manifest(store, b)?);
     }
-    let footer = RrdFooter { manifests: built };
-    // SAFETY (a contract on the stream): the footer must describe the stream; its manifests
-    // are built from every data message appended above, with the spans the encoder returned,
-    // by the same `RrdManifestBuilder` calls as the encoder's own footer state.
-    unsafe { encoder.finish_with_custom_footer(&footer) }.map_err(err)?;
-    encoder.flush_blocking().map_err(err)?;
-    let buffered = encoder.into_inner().map_err(err)?;
-    let mut out = buffered
+    for (_, encoding) in complete {
+        manifests.push(
+            encoding
+                .join()
+                .map_err(|_| "the footer's thread panicked".to_owned())??,
+        );
+    }
+    let mut counting = encoder.into_inner().map_err(err)?;
+    write_footer(&mut counting, &proto::RrdFooter { manifests })
+        .map_err(|e| format!("cannot write the recording: {e}"))?;
+    let mut out = counting
+        .inner
         .into_inner()
         .map_err(|e| format!("cannot write the recording: {}", e.error()))?;
     out.flush()
         .map_err(|e| format!("cannot write the recording: {e}"))
+}
+
+/// The stream's end, framed as Rerun's encoder frames it (`re_log_encoding` 0.36,
+/// `Encoder::finish_impl`): the `End` message's header, the footer (its manifests in any
+/// order: Rerun's own come from a `HashMap`), and the stream footer that points at it with its
+/// checksum.
+fn write_footer<W: Write>(
+    w: &mut Counting<W>,
+    footer: &proto::RrdFooter,
+) -> Result<(), Box<dyn std::error::Error>> {
+    use re_protos::external::prost::Message as _;
+    let mut header = Vec::new();
+    MessageHeader {
+        kind: MessageKind::End,
+        len: footer.encoded_len() as u64,
+    }
+    .to_rrd_bytes(&mut header)?;
+    w.write_all(&header)?;
+    let footer_offset = w.written;
+    let mut bytes = Vec::new();
+    footer.to_rrd_bytes(&mut bytes)?;
+    w.write_all(&bytes)?;
+    let mut stream_footer = Vec::new();
+    StreamFooter::from_rrd_footer_bytes(footer_offset, &bytes).to_rrd_bytes(&mut stream_footer)?;
+    w.write_all(&stream_footer)?;
+    Ok(())
 }
 
 impl LogSink for RrdSink {
@@ -338,6 +453,7 @@ mod tests {
     use super::*;
     use re_sdk_types::archetypes::{Points2D, Scalars};
     use rerun::RecordingStreamBuilder;
+    use rerun::external::re_log_encoding::RrdFooter;
     use rerun::external::re_log_types::StoreKind;
     use rerun::log::TimeColumn;
 

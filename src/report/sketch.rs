@@ -69,11 +69,11 @@ pub fn support_outline_p(robot: &Robot, ee_p: Option<Vector2<f64>>) -> Vec<Vecto
     ]
 }
 
-/// The support outline `outline_p` (frame p, from [`support_outline_p`]) with the support at
-/// (`p_b`, θ), in frame b [m]: a ghost pose, without computing the rest of the sketch.
-pub fn support_b(outline_p: &[Vector2<f64>], p_b: &Vector2<f64>, theta: f64) -> Vec<Vector2<f64>> {
-    let rot = rot_bp(theta);
-    outline_p.iter().map(|v| p_b + rot * v).collect()
+/// The drum's outline in its own frame (origin at its centre C, x axis along its mark): the
+/// closed circle of `radius` and the mark from C to the rim [m].
+pub fn drum_outline(radius: f64) -> (Vec<Vector2<f64>>, [Vector2<f64>; 2]) {
+    let circle = UNIT_CIRCLE.iter().map(|u| u * radius).collect();
+    (circle, [Vector2::zeros(), Vector2::new(radius, 0.0)])
 }
 
 /// The robot with the support at (`p_b`, θ), the (first) drum turned by φ and the
