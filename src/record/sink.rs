@@ -257,12 +257,34 @@ impl<W: Write> Write for Counting<W> {
     }
 }
 
-/// A store's manifest in its transport form, built and encoded (`to_transport`, with its
-/// sanity check) as the encoder's own footer does it.
+/// A store's manifest in its transport form, built and encoded as the encoder's own footer
+/// does it (`RrdManifestBuilder::build`, then `RawRrdManifest::to_transport`: its sanity
+/// check, the recording's schema and the manifest's data each to Arrow IPC). The three parts
+/// of the encoding are independent and run on three threads: the last store's manifest is the
+/// only work left when the last chunk is written, and by then the other core is idle.
 fn encode_manifest(store: StoreId, b: RrdManifestBuilder) -> Result<proto::RrdManifest, String> {
-    b.build(store)
-        .and_then(|m| m.to_transport(()))
-        .map_err(|e| format!("cannot build the footer's manifest: {e}"))
+    let fail = |e: &dyn std::fmt::Display| format!("cannot build the footer's manifest: {e}");
+    let m = b.build(store).map_err(|e| fail(&e))?;
+    std::thread::scope(|s| {
+        let checked = s.spawn(|| m.sanity_check_cheap());
+        let data = s.spawn(|| proto::RrdManifest {
+            data: Some(m.data.clone().into()),
+            ..Default::default()
+        });
+        let schema = re_protos::common::v1alpha1::Schema::try_from(&m.sorbet_schema);
+        let joined = |what| format!("cannot build the footer's manifest: its {what} panicked");
+        checked
+            .join()
+            .map_err(|_| joined("check"))?
+            .map_err(|e| fail(&e))?;
+        let data = data.join().map_err(|_| joined("encoding"))?;
+        Ok(proto::RrdManifest {
+            store_id: Some(m.store_id.clone().into()),
+            sorbet_schema_sha256: Some(m.sorbet_schema_sha256.to_vec().into()),
+            sorbet_schema: Some(schema.map_err(|e| fail(&e))?),
+            ..data
+        })
+    })
 }
 
 fn write_messages<W: Write>(
