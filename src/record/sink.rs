@@ -265,24 +265,29 @@ impl<W: Write> Write for Counting<W> {
 fn encode_manifest(store: StoreId, b: RrdManifestBuilder) -> Result<proto::RrdManifest, String> {
     let fail = |e: &dyn std::fmt::Display| format!("cannot build the footer's manifest: {e}");
     let m = b.build(store).map_err(|e| fail(&e))?;
+    let check = || m.sanity_check_cheap();
+    let data = || -> re_protos::common::v1alpha1::DataframePart { m.data.clone().into() };
     std::thread::scope(|s| {
-        let checked = s.spawn(|| m.sanity_check_cheap());
-        let data = s.spawn(|| proto::RrdManifest {
-            data: Some(m.data.clone().into()),
-            ..Default::default()
-        });
+        let part = |name: &str| std::thread::Builder::new().name(format!("cableloop_rrd_{name}"));
+        let checking = part("check").spawn_scoped(s, check);
+        let encoding = part("manifest_data").spawn_scoped(s, data);
         let schema = re_protos::common::v1alpha1::Schema::try_from(&m.sorbet_schema);
+        // A part whose thread did not start is done here.
         let joined = |what| format!("cannot build the footer's manifest: its {what} panicked");
-        checked
-            .join()
-            .map_err(|_| joined("check"))?
-            .map_err(|e| fail(&e))?;
-        let data = data.join().map_err(|_| joined("encoding"))?;
+        match checking {
+            Ok(h) => h.join().map_err(|_| joined("check"))?,
+            Err(_) => check(),
+        }
+        .map_err(|e| fail(&e))?;
+        let data = match encoding {
+            Ok(h) => h.join().map_err(|_| joined("encoding"))?,
+            Err(_) => data(),
+        };
         Ok(proto::RrdManifest {
             store_id: Some(m.store_id.clone().into()),
             sorbet_schema_sha256: Some(m.sorbet_schema_sha256.to_vec().into()),
             sorbet_schema: Some(schema.map_err(|e| fail(&e))?),
-            ..data
+            data: Some(data),
         })
     })
 }
@@ -343,8 +348,12 @@ fn write_messages<W: Write>(
                 if flushed.is_ok()
                     && let Some(f) = file.take()
                 {
-                    // The device's write-back of the data overlaps the footer's build.
-                    *syncing = Some(std::thread::spawn(move || f.sync_data()));
+                    // The device's write-back of the data overlaps the footer's build (without
+                    // a thread for it, the final sync does it all).
+                    *syncing = std::thread::Builder::new()
+                        .name("cableloop_rrd_sync".into())
+                        .spawn(move || f.sync_data())
+                        .ok();
                 }
                 done.send(flushed).ok();
             }
