@@ -45,13 +45,11 @@ impl Timeline {
     }
 }
 
-/// Line strips of one entity: the strips of each row, and optionally one colour and one label
-/// per row (one strip per row then).
+/// Labelled line strips of one entity: one strip per row, with its colour and label.
 #[derive(Default)]
 struct StripRows {
     times: Vec<f64>,
     strips: Vec<Vec<[f32; 2]>>,
-    lengths: Vec<usize>,
     colors: Vec<Color>,
     labels: Vec<String>,
 }
@@ -185,7 +183,6 @@ impl Columns {
     ) {
         let r = self.strips.rows(path);
         r.times.push(t);
-        r.lengths.push(1);
         r.strips.push(strip);
         r.colors.push(color);
         r.labels.push(label);
@@ -225,12 +222,13 @@ impl Columns {
             rec.send_columns(path, [timeline.column(&times)], data.chain(style))?;
         }
         for (path, r) in self.strips.sorted() {
-            let mut strips = LineStrips2D::update_fields().with_strips(r.strips);
-            if !r.colors.is_empty() {
-                strips = strips.with_colors(r.colors).with_labels(r.labels);
-            }
+            let ones = vec![1; r.times.len()];
             let style = Self::style_columns(styles, &path, r.times.len());
-            let data = strips.columns(r.lengths)?;
+            let data = LineStrips2D::update_fields()
+                .with_strips(r.strips)
+                .with_colors(r.colors)
+                .with_labels(r.labels)
+                .columns(ones)?;
             rec.send_columns(path, [timeline.column(&r.times)], data.chain(style))?;
         }
         for (path, (times, points)) in self.points.sorted() {

@@ -13,8 +13,8 @@ const MARGIN: f64 = 0.02;
 pub const EE_POINTER: f64 = 0.12;
 /// Segments of the drum circle.
 const CIRCLE_SEGMENTS: usize = 48;
-/// The drum circle's points on the unit circle, closed (computed once: a recording draws the
-/// drum at every sample, and these sines and cosines were a tenth of its calling thread).
+/// The drum circle's points on the unit circle, closed, computed once for every drawing of the
+/// drum (the recordings' outline, each pose of the figures).
 static UNIT_CIRCLE: std::sync::LazyLock<Vec<Vector2<f64>>> = std::sync::LazyLock::new(|| {
     (0..=CIRCLE_SEGMENTS)
         .map(|k| {
