@@ -28,6 +28,15 @@ pub mod study;
 
 pub use error::Error;
 
+/// The allocator of every program built on the library (feature `mimalloc`, on by default).
+/// A recording hands each chunk's buffers from the thread that builds them to the sink's
+/// encoders and its writer, which free them: on glibc's malloc 5 % of a recording's CPU was
+/// `_int_free` alone, beside arena-lock waits; on mimalloc a recording takes 1–3 ms less (README,
+/// "Performance"). It costs memory: mimalloc keeps a heap per thread.
+#[cfg(feature = "mimalloc")]
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 /// How long work reports that it is getting on: called once per unit of work done (a settled
 /// pose, a map row, a recorded instant, an evaluation of the objective), from any thread. Each
 /// study says what its unit is and how many there are.
