@@ -72,6 +72,11 @@ enum Command {
     Flush(SyncSender<Result<(), String>>),
 }
 
+/// A builder for one of the sink's threads, named `cableloop_rrd_<name>`.
+fn thread(name: &str) -> std::thread::Builder {
+    std::thread::Builder::new().name(format!("cableloop_rrd_{name}"))
+}
+
 /// A message for an encoder thread, and where its encoding goes.
 type Job = (LogMsg, SyncSender<Result<Encoded, String>>);
 
@@ -116,20 +121,16 @@ impl RrdSink {
         let (jobs, jobs_rx) = crossbeam::channel::unbounded::<Job>();
         let finished = Arc::new(Finished::default());
         let report = Arc::clone(&finished);
-        let writer = std::thread::Builder::new()
-            .name("cableloop_rrd_writer".into())
-            .spawn(move || report.set(write_stream(out, file, &rx)))?;
+        let writer = thread("writer").spawn(move || report.set(write_stream(out, file, &rx)))?;
         let n = std::thread::available_parallelism().map_or(1, |n| n.get());
         let encoders = (0..n)
             .map(|k| {
                 let jobs = jobs_rx.clone();
-                std::thread::Builder::new()
-                    .name(format!("cableloop_rrd_encoder_{k}"))
-                    .spawn(move || {
-                        for (msg, done) in jobs {
-                            done.send(encode(&msg)).ok();
-                        }
-                    })
+                thread(&format!("encoder_{k}")).spawn(move || {
+                    for (msg, done) in jobs {
+                        done.send(encode(&msg)).ok();
+                    }
+                })
             })
             .collect::<std::io::Result<_>>()?;
         let sink = Self {
@@ -268,9 +269,8 @@ fn encode_manifest(store: StoreId, b: RrdManifestBuilder) -> Result<proto::RrdMa
     let check = || m.sanity_check_cheap();
     let data = || -> re_protos::common::v1alpha1::DataframePart { m.data.clone().into() };
     std::thread::scope(|s| {
-        let part = |name: &str| std::thread::Builder::new().name(format!("cableloop_rrd_{name}"));
-        let checking = part("check").spawn_scoped(s, check);
-        let encoding = part("manifest_data").spawn_scoped(s, data);
+        let checking = thread("check").spawn_scoped(s, check);
+        let encoding = thread("manifest_data").spawn_scoped(s, data);
         let schema = re_protos::common::v1alpha1::Schema::try_from(&m.sorbet_schema);
         // A part whose thread did not start is done here.
         let joined = |what| format!("cannot build the footer's manifest: its {what} panicked");
@@ -336,8 +336,7 @@ fn write_messages<W: Write>(
                     && let Some(b) = building.remove(&store)
                 {
                     let id = store.clone();
-                    let encoding = std::thread::Builder::new()
-                        .name("cableloop_rrd_manifest".into())
+                    let encoding = thread("manifest")
                         .spawn(move || encode_manifest(id, b))
                         .map_err(|e| format!("cannot start the footer's thread: {e}"))?;
                     complete.insert(store, encoding);
@@ -350,10 +349,7 @@ fn write_messages<W: Write>(
                 {
                     // The device's write-back of the data overlaps the footer's build (without
                     // a thread for it, the final sync does it all).
-                    *syncing = std::thread::Builder::new()
-                        .name("cableloop_rrd_sync".into())
-                        .spawn(move || f.sync_data())
-                        .ok();
+                    *syncing = thread("sync").spawn(move || f.sync_data()).ok();
                 }
                 done.send(flushed).ok();
             }
