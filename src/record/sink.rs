@@ -23,8 +23,11 @@
 //!   blueprint's, when its activation command arrives) to a thread that builds and encodes it
 //!   while the writer goes on, and at the end writes the footer, framed as Rerun's encoder
 //!   frames it ([`write_footer`]). At the first flush (all data written) it starts the file's
-//!   `sync_data` on a thread of its own, so the device's write-back overlaps the footer's build
-//!   and the final sync (`report::publish`) has only the footer left.
+//!   `sync_data` on a thread of its own, so the device's write-back overlaps the footer's build;
+//!   once the footer is written it syncs the file again, while Rerun's check of the manifests
+//!   runs beside the sync ([`check_manifests`]; Rerun's encoder checks them before it writes
+//!   the footer), so that the final sync before the rename (`report::publish`) finds nothing
+//!   left to write.
 //!
 //! The bytes are those of Rerun's `Encoder` fed the same messages up to the footer, and the
 //! footer reads back (by Rerun's footer reader) as the same manifests (tested below; Rerun's
@@ -39,7 +42,7 @@ use rerun::external::crossbeam;
 use rerun::external::re_log_encoding::external::lz4_flex;
 use rerun::external::re_log_encoding::{
     Compression, CrateVersion, Encodable, EncodeError, Encoder, EncodingOptions, MessageHeader,
-    MessageKind, RrdManifestBuilder, StreamFooter, ToTransport,
+    MessageKind, RawRrdManifest, RrdManifestBuilder, StreamFooter, ToTransport,
 };
 use rerun::external::re_log_types::{ArrowMsg, LogMsg, StoreId};
 use rerun::sink::{LogSink, SinkFlushError};
@@ -223,8 +226,11 @@ fn arrow_msg_transport(
     }))
 }
 
-/// The writer thread: every message in order, then the footer with each store's manifest;
-/// `file` is synced at the first flush, on a thread of its own, joined before this returns.
+/// The writer thread: every message in order, then the footer with each store's manifest.
+/// `file` is synced twice: at the first flush (the data), on a thread of its own, and once
+/// the footer is written (the rest), while the footer's manifests are checked
+/// ([`check_manifests`]); both are joined before this returns, so that the caller's own sync
+/// before the rename finds nothing left to write.
 fn write_stream<W: Write>(
     out: W,
     file: Option<std::fs::File>,
@@ -232,12 +238,47 @@ fn write_stream<W: Write>(
 ) -> Result<(), String> {
     let mut syncing = None;
     let written = write_messages(out, file, rx, &mut syncing);
-    let synced = match syncing.map(JoinHandle::join) {
-        Some(Ok(Err(e))) => Err(format!("cannot sync the recording: {e}")),
-        Some(Err(_)) => Err("the recording's sync panicked".into()),
-        _ => Ok(()),
-    };
-    written.and(synced)
+    std::thread::scope(|s| {
+        let checking = written
+            .as_ref()
+            .map(|m| thread("check").spawn_scoped(s, || check_manifests(m)));
+        let synced = match syncing.map(JoinHandle::join) {
+            // The footer is written: sync it too (a failed stream's file is never renamed).
+            Some(Ok(Ok(f))) if written.is_ok() => f
+                .sync_all()
+                .map_err(|e| format!("cannot sync the recording: {e}")),
+            Some(Ok(Ok(_))) | None => Ok(()),
+            Some(Ok(Err(e))) => Err(format!("cannot sync the recording: {e}")),
+            Some(Err(_)) => Err("the recording's sync panicked".into()),
+        };
+        let checked = match (&written, checking) {
+            (Err(e), _) => Err(e.clone()),
+            (Ok(_), Ok(Ok(h))) => h
+                .join()
+                .unwrap_or_else(|_| Err("the footer's check panicked".into())),
+            // A check whose thread did not start is done here.
+            (Ok(m), _) => check_manifests(m),
+        };
+        checked.and(synced)
+    })
+}
+
+/// The check Rerun's encoder makes of every manifest before it writes it
+/// (`RawRrdManifest::to_transport` calls `sanity_check_cheap`: the columns the footer's
+/// readers need, their types and names against the recording's schema). Here it runs after the
+/// footer is written, while the file is synced, instead of on the critical path before the
+/// write (it was a third of the footer's time, 0.4–0.7 ms of `recording.rrd`): a manifest that
+/// fails it fails the recording, whose temporary file is then never renamed into place.
+fn check_manifests(manifests: &[RawRrdManifest]) -> Result<(), String> {
+    for m in manifests {
+        m.sanity_check_cheap().map_err(|e| {
+            format!(
+                "the footer's manifest of store {:?} is malformed: {e}",
+                m.store_id
+            )
+        })?;
+    }
+    Ok(())
 }
 
 /// A `Write` that counts the bytes written through it: the footer's frame gives its own
@@ -259,45 +300,44 @@ impl<W: Write> Write for Counting<W> {
 }
 
 /// A store's manifest in its transport form, built and encoded as the encoder's own footer
-/// does it (`RrdManifestBuilder::build`, then `RawRrdManifest::to_transport`: its sanity
-/// check, the recording's schema and the manifest's data each to Arrow IPC). The three parts
-/// of the encoding are independent and run on three threads: the last store's manifest is the
-/// only work left when the last chunk is written, and by then the other core is idle.
-fn encode_manifest(store: StoreId, b: RrdManifestBuilder) -> Result<proto::RrdManifest, String> {
+/// does it (`RrdManifestBuilder::build`, then `RawRrdManifest::to_transport`: the recording's
+/// schema and the manifest's data each to Arrow IPC), with the manifest itself for its check
+/// ([`check_manifests`]). The two parts of the encoding are independent and run on two
+/// threads: the last store's manifest is the only work left when the last chunk is written,
+/// and by then the other core is idle.
+fn encode_manifest(
+    store: StoreId,
+    b: RrdManifestBuilder,
+) -> Result<(proto::RrdManifest, RawRrdManifest), String> {
     let fail = |e: &dyn std::fmt::Display| format!("cannot build the footer's manifest: {e}");
     let m = b.build(store).map_err(|e| fail(&e))?;
-    let check = || m.sanity_check_cheap();
     let data = || -> re_protos::common::v1alpha1::DataframePart { m.data.clone().into() };
-    std::thread::scope(|s| {
-        let checking = thread("check").spawn_scoped(s, check);
+    let encoded = std::thread::scope(|s| {
         let encoding = thread("manifest_data").spawn_scoped(s, data);
         let schema = re_protos::common::v1alpha1::Schema::try_from(&m.sorbet_schema);
         // A part whose thread did not start is done here.
-        let joined = |what| format!("cannot build the footer's manifest: its {what} panicked");
-        match checking {
-            Ok(h) => h.join().map_err(|_| joined("check"))?,
-            Err(_) => check(),
-        }
-        .map_err(|e| fail(&e))?;
         let data = match encoding {
-            Ok(h) => h.join().map_err(|_| joined("encoding"))?,
+            Ok(h) => h.join().map_err(|_| {
+                "cannot build the footer's manifest: its encoding panicked".to_owned()
+            })?,
             Err(_) => data(),
         };
-        Ok(proto::RrdManifest {
+        Ok::<_, String>(proto::RrdManifest {
             store_id: Some(m.store_id.clone().into()),
             sorbet_schema_sha256: Some(m.sorbet_schema_sha256.to_vec().into()),
             sorbet_schema: Some(schema.map_err(|e| fail(&e))?),
             data: Some(data),
         })
-    })
+    })?;
+    Ok((encoded, m))
 }
 
 fn write_messages<W: Write>(
     out: W,
     mut file: Option<std::fs::File>,
     rx: &Receiver<Command>,
-    syncing: &mut Option<JoinHandle<std::io::Result<()>>>,
-) -> Result<(), String> {
+    syncing: &mut Option<JoinHandle<std::io::Result<std::fs::File>>>,
+) -> Result<Vec<RawRrdManifest>, String> {
     let err = |e: EncodeError| format!("cannot write the recording: {e}");
     // One `write` per message, as `FileSink` (unbuffered) does, costs a system call each;
     // a buffer makes them a few.
@@ -309,8 +349,8 @@ fn write_messages<W: Write>(
     let mut building: HashMap<StoreId, RrdManifestBuilder> = HashMap::new();
     // A complete store's manifest is built and encoded on a thread of its own while the
     // writer goes on (the blueprint's, long before the recording's last chunk).
-    let mut complete: HashMap<StoreId, JoinHandle<Result<proto::RrdManifest, String>>> =
-        HashMap::new();
+    type Encoding = JoinHandle<Result<(proto::RrdManifest, RawRrdManifest), String>>;
+    let mut complete: HashMap<StoreId, Encoding> = HashMap::new();
     for cmd in rx {
         match cmd {
             Command::Write(pending) => {
@@ -349,7 +389,7 @@ fn write_messages<W: Write>(
                 {
                     // The device's write-back of the data overlaps the footer's build (without
                     // a thread for it, the final sync does it all).
-                    *syncing = thread("sync").spawn(move || f.sync_data()).ok();
+                    *syncing = thread("sync").spawn(move || f.sync_data().map(|()| f)).ok();
                 }
                 done.send(flushed).ok();
             }
@@ -366,6 +406,7 @@ fn write_messages<W: Write>(
                 .map_err(|_| "the footer's thread panicked".to_owned())??,
         );
     }
+    let (manifests, raw): (Vec<_>, Vec<_>) = manifests.into_iter().unzip();
     let mut counting = encoder.into_inner().map_err(err)?;
     write_footer(&mut counting, &proto::RrdFooter { manifests })
         .map_err(|e| format!("cannot write the recording: {e}"))?;
@@ -374,7 +415,8 @@ fn write_messages<W: Write>(
         .into_inner()
         .map_err(|e| format!("cannot write the recording: {}", e.error()))?;
     out.flush()
-        .map_err(|e| format!("cannot write the recording: {e}"))
+        .map_err(|e| format!("cannot write the recording: {e}"))?;
+    Ok(raw)
 }
 
 /// The stream's end, framed as Rerun's encoder frames it (`re_log_encoding` 0.36,
@@ -697,5 +739,32 @@ mod tests {
             let e = result.expect_err("a stream that could not be written");
             assert!(e.contains("disk full"), "{limit}: {e}");
         }
+    }
+
+    /// The check that now runs after the footer is written (`check_manifests`) is Rerun's own:
+    /// it passes the recording's manifest of `messages()` as Rerun's encoder writes it (read
+    /// back from its footer), and fails that manifest without the column of the chunks' ids,
+    /// which the footer's readers look chunks up by.
+    #[test]
+    fn a_malformed_manifest_fails_the_check() {
+        use rerun::external::arrow::array::RecordBatch;
+        let theirs = footer(&rerun_encoder(&messages(), true));
+        let m = theirs
+            .manifests
+            .into_values()
+            .find(|m| m.store_id.kind() == StoreKind::Recording)
+            .expect("the recording's manifest");
+        check_manifests(std::slice::from_ref(&m)).unwrap();
+        let schema = m.data.schema();
+        let keep: Vec<usize> = (0..schema.fields().len())
+            .filter(|&i| schema.field(i).name() != RawRrdManifest::FIELD_CHUNK_ID)
+            .collect();
+        assert_eq!(keep.len() + 1, schema.fields().len(), "a chunk-id column");
+        let broken = RawRrdManifest {
+            data: RecordBatch::project(&m.data, &keep).unwrap(),
+            ..m
+        };
+        let e = check_manifests(&[broken]).expect_err("a manifest without chunk ids");
+        assert!(e.contains("malformed"), "{e}");
     }
 }
