@@ -58,12 +58,12 @@ pub fn run_map_into(
     let mut file = report::MapCsvFile::create(&dir.join("map.csv"), spec.contact)?;
     // Rows, then `None` once every row is sent: only then is the file published; a map that
     // fails on the way leaves no map.csv (the temporary file is removed).
-    let (tx, rx) = std::sync::mpsc::sync_channel::<Option<Vec<u8>>>(2);
+    let (tx, rx) = std::sync::mpsc::sync_channel::<Option<Vec<Vec<u8>>>>(2);
     let (cells, written) = std::thread::scope(|s| {
         let writer = s.spawn(move || -> Result<bool, Error> {
             for bytes in rx {
                 match bytes {
-                    Some(b) => file.write(&b)?,
+                    Some(chunks) => chunks.iter().try_for_each(|b| file.write(b))?,
                     None => {
                         file.finish()?;
                         return Ok(true);
@@ -115,5 +115,42 @@ impl MapOutcome {
     /// map.csv as bytes (what [`run_map_into`] writes).
     pub fn csv(&self) -> Result<Vec<u8>, Error> {
         Ok(report::map_csv(&self.cells, self.spec.contact)?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `map.csv` as `cableloop map` streams it — the grid mapped in batches of rows, each
+    /// batch formatted in runs of 4096 cells and written run by run while the next batch is
+    /// mapped — is byte for byte the file formatted in one piece from the grid mapped in one
+    /// piece ([`run_map`], [`MapOutcome::csv`]). The grid has 16 batches of two rows, each
+    /// batch 6000 cells (two runs of 4096 cells, the second short), so a batch or a run out
+    /// of order, lost or repeated changes the bytes.
+    #[test]
+    fn the_streamed_map_csv_is_the_one_formatted_in_one_piece() {
+        let scene =
+            Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018.toml")).unwrap();
+        let spec = MapSpec {
+            region: scene.map_region().bounds(),
+            grid: [1500, 32],
+            delta_t: vec![5.0, 20.0],
+            approach1: false,
+            contact: scene.simulation.contact,
+            mechanism: None,
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let (streamed, _) = run_map_into(dir.path(), &scene, spec.clone(), false, &|| {}).unwrap();
+        let whole = run_map(&scene, spec, &|| {}).unwrap();
+        let written = std::fs::read(dir.path().join("map.csv")).unwrap();
+        let formatted = whole.csv().unwrap();
+        assert_eq!(streamed.cells.len(), 1500 * 32 * 2);
+        assert_eq!(written.len(), formatted.len());
+        assert!(written == formatted, "the streamed map.csv differs");
+        assert_eq!(streamed.csv().unwrap(), formatted);
+        // The rows are distinct (x grows along a row): a repeated run would not go unseen.
+        let text = String::from_utf8(written).unwrap();
+        assert_eq!(text.lines().count(), 1 + 1500 * 32 * 2);
     }
 }

@@ -8,13 +8,12 @@ use crate::study::{MapCell, MapSpec};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
-/// The rows of `map.csv` for `cells` (no header), formatted in parallel chunks.
-pub fn map_rows(cells: &[MapCell]) -> Vec<u8> {
+/// The rows of `map.csv` for `cells` (no header), formatted in parallel: the bytes of each
+/// run of 4096 cells, in order, written one after the other (not joined into one buffer,
+/// which was one more copy of every byte).
+pub fn map_rows(cells: &[MapCell]) -> Vec<Vec<u8>> {
     use rayon::prelude::*;
-    let chunks: Vec<Vec<u8>> = cells.par_chunks(4096).map(rows).collect();
-    let mut out = Vec::with_capacity(chunks.iter().map(Vec::len).sum());
-    chunks.iter().for_each(|c| out.extend_from_slice(c));
-    out
+    cells.par_chunks(4096).map(rows).collect()
 }
 
 /// `map.csv` being written. Columns `x,y,delta_t,thetan1_deg,thetan2_deg,thetam1_deg,
@@ -88,7 +87,9 @@ impl MapCsvFile {
 /// The text of `map.csv` in memory (the same bytes [`MapCsvFile`] writes).
 pub fn map_csv(cells: &[MapCell], contact: ContactModel) -> Result<Vec<u8>, ReportError> {
     let mut out = header_row(contact).map_err(|e| ReportError::new("map.csv", e))?;
-    out.extend_from_slice(&map_rows(cells));
+    map_rows(cells)
+        .iter()
+        .for_each(|c| out.extend_from_slice(c));
     Ok(out)
 }
 

@@ -225,17 +225,32 @@ pub fn run_map_batches<E>(
     let rows = (ny / 16).clamp(1, most);
     let mut cells = Vec::with_capacity(nx * ny * spec.delta_t.len());
     for start in (0..ny).step_by(rows) {
-        let batch = map_rows(
-            robot,
-            spec,
-            checker,
-            progress,
-            start..(start + rows).min(ny),
-        );
-        sink(&batch)?;
-        cells.extend(batch);
+        let before = cells.len();
+        // Each grid row mapped on its own (in parallel), then moved once into `cells`: a
+        // batch collected on its own and then appended was two more copies of every cell.
+        let mapped: Vec<Vec<MapCell>> = (start..(start + rows).min(ny))
+            .into_par_iter()
+            .map(|j| map_row(robot, spec, checker, progress, j))
+            .collect();
+        mapped.into_iter().for_each(|row| cells.extend(row));
+        sink(&cells[before..])?;
     }
     Ok(cells)
+}
+
+/// The cells of grid row `j` (x growing, δt innermost).
+fn map_row(
+    robot: &Robot,
+    spec: &MapSpec,
+    checker: MapChecker,
+    progress: crate::Progress,
+    j: usize,
+) -> Vec<MapCell> {
+    let row = (0..spec.grid[0])
+        .flat_map(|i| cells_at(robot, spec, checker, spec.point(i, j)))
+        .collect();
+    progress();
+    row
 }
 
 fn map_rows(
@@ -245,14 +260,7 @@ fn map_rows(
     progress: crate::Progress,
     rows: std::ops::Range<usize>,
 ) -> Vec<MapCell> {
-    let nx = spec.grid[0];
     rows.into_par_iter()
-        .flat_map_iter(|j| {
-            let row: Vec<MapCell> = (0..nx)
-                .flat_map(|i| cells_at(robot, spec, checker, spec.point(i, j)))
-                .collect();
-            progress();
-            row
-        })
+        .flat_map_iter(|j| map_row(robot, spec, checker, progress, j))
         .collect()
 }
