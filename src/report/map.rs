@@ -145,10 +145,15 @@ fn rows(cells: &[MapCell]) -> Vec<u8> {
     };
     let deg = |v: Option<f64>| v.map(f64::to_degrees);
     let flag = |b: bool| if b { &b"true,"[..] } else { &b"false,"[..] };
+    let (mut x, mut y, mut delta_t) = (
+        Repeated::default(),
+        Repeated::default(),
+        Repeated::default(),
+    );
     for c in cells {
-        for v in [Some(c.p_b.x), Some(c.p_b.y), Some(c.delta_t)] {
-            num(&mut out, v);
-        }
+        x.push(&mut out, c.p_b.x);
+        y.push(&mut out, c.p_b.y);
+        delta_t.push(&mut out, c.delta_t);
         for v in [
             deg(c.thetan1),
             deg(c.thetan2),
@@ -181,6 +186,31 @@ fn rows(cells: &[MapCell]) -> Vec<u8> {
         out.push(b'\n');
     }
     out
+}
+
+/// One of the grid's columns (x, y, δt) as [`rows`] writes it, with the text of its last
+/// value: in map order y and δt stay the same along a grid row and x along a point's δt, so
+/// a value is formatted once per change instead of once per cell. The text is reused only
+/// for the same bits, so the bytes are those of formatting every cell.
+#[derive(Default)]
+struct Repeated {
+    bits: Option<u64>,
+    text: Vec<u8>,
+}
+
+impl Repeated {
+    /// `v` and the comma after it; nothing before the comma when `v` is not finite.
+    fn push(&mut self, out: &mut Vec<u8>, v: f64) {
+        if self.bits != Some(v.to_bits()) {
+            self.text.clear();
+            if v.is_finite() {
+                super::decimal::push_display(&mut self.text, v);
+            }
+            self.bits = Some(v.to_bits());
+        }
+        out.extend_from_slice(&self.text);
+        out.push(b',');
+    }
 }
 
 /// `n` in decimal.
@@ -534,6 +564,32 @@ mod tests {
             },
             lowest_frequency: (!k.is_multiple_of(7)).then_some(0.9 + a),
         }
+    }
+
+    /// Cells in map order (y constant along a grid row, δt innermost), where the grid's
+    /// columns repeat from one cell to the next and change at every row and point: the same
+    /// bytes as the `csv` crate's. Reusing a column's text past a change (or formatting a
+    /// repeat differently) fails the comparison.
+    #[test]
+    fn repeated_grid_columns_are_written_as_every_cell_is() {
+        let mut cells = Vec::new();
+        for j in 0..4 {
+            for i in 0..5 {
+                for (d, delta_t) in [0.0, 20.0, 2.5].into_iter().enumerate() {
+                    let mut c = cell(cells.len());
+                    c.p_b = Vector2::new(-1.5 + 0.1 * i as f64, 0.3 + 0.7 * j as f64);
+                    c.delta_t = delta_t;
+                    // A non-finite coordinate is written empty, and the next finite one again.
+                    if (i, j, d) == (2, 1, 1) {
+                        c.p_b.x = f64::NAN;
+                    }
+                    cells.push(c);
+                }
+            }
+        }
+        let ours = String::from_utf8(rows(&cells)).unwrap();
+        assert!(ours.lines().any(|l| l.starts_with(",1,20,")));
+        assert_eq!(ours, String::from_utf8(rows_by_csv(&cells)).unwrap());
     }
 
     /// Every field, present and missing, and text fields that need quotes (commas, quotes,
