@@ -133,14 +133,8 @@ fn header(contact: ContactModel) -> Vec<String> {
 /// rows with the `csv` crate's on names that need quoting.
 fn rows(cells: &[MapCell]) -> Vec<u8> {
     let mut out = Vec::with_capacity(cells.len() * 200);
-    // Numbers through ryu, written as `Display` writes them (`decimal`); empty when missing.
-    let value = |out: &mut Vec<u8>, v: Option<f64>| {
-        if let Some(v) = v.filter(|x| x.is_finite()) {
-            super::decimal::push_display(out, v);
-        }
-    };
     let num = |out: &mut Vec<u8>, v: Option<f64>| {
-        value(out, v);
+        push_value(out, v);
         out.push(b',');
     };
     let deg = |v: Option<f64>| v.map(f64::to_degrees);
@@ -182,10 +176,18 @@ fn rows(cells: &[MapCell]) -> Vec<u8> {
             push_text(&mut out, &super::results::interference_cell(list));
         }
         out.push(b',');
-        value(&mut out, c.lowest_frequency);
+        push_value(&mut out, c.lowest_frequency);
         out.push(b'\n');
     }
     out
+}
+
+/// A number of `map.csv`: through ryu, written as `Display` writes it (`decimal`); nothing
+/// when it is missing or not finite.
+fn push_value(out: &mut Vec<u8>, v: Option<f64>) {
+    if let Some(v) = v.filter(|x| x.is_finite()) {
+        super::decimal::push_display(out, v);
+    }
 }
 
 /// One of the grid's columns (x, y, δt) as [`rows`] writes it, with the text of its last
@@ -203,9 +205,7 @@ impl Repeated {
     fn push(&mut self, out: &mut Vec<u8>, v: f64) {
         if self.bits != Some(v.to_bits()) {
             self.text.clear();
-            if v.is_finite() {
-                super::decimal::push_display(&mut self.text, v);
-            }
+            push_value(&mut self.text, Some(v));
             self.bits = Some(v.to_bits());
         }
         out.extend_from_slice(&self.text);
@@ -569,13 +569,14 @@ mod tests {
     /// Cells in map order (y constant along a grid row, δt innermost), where the grid's
     /// columns repeat from one cell to the next and change at every row and point: the same
     /// bytes as the `csv` crate's. Reusing a column's text past a change (or formatting a
-    /// repeat differently) fails the comparison.
+    /// repeat differently) fails the comparison, and so does a text kept for an equal value
+    /// of other bits: δt = −0 follows δt = 0, which `Display` writes "-0" and "0".
     #[test]
     fn repeated_grid_columns_are_written_as_every_cell_is() {
         let mut cells = Vec::new();
         for j in 0..4 {
             for i in 0..5 {
-                for (d, delta_t) in [0.0, 20.0, 2.5].into_iter().enumerate() {
+                for (d, delta_t) in [20.0, 0.0, -0.0].into_iter().enumerate() {
                     let mut c = cell(cells.len());
                     c.p_b = Vector2::new(-1.5 + 0.1 * i as f64, 0.3 + 0.7 * j as f64);
                     c.delta_t = delta_t;
@@ -588,7 +589,8 @@ mod tests {
             }
         }
         let ours = String::from_utf8(rows(&cells)).unwrap();
-        assert!(ours.lines().any(|l| l.starts_with(",1,20,")));
+        assert!(ours.lines().any(|l| l.starts_with(",1,0,")));
+        assert!(ours.lines().any(|l| l.contains(",-0,")));
         assert_eq!(ours, String::from_utf8(rows_by_csv(&cells)).unwrap());
     }
 
