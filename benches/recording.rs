@@ -18,7 +18,7 @@ fn outputs(c: &mut Criterion) {
     g.bench_function("recording.rrd", |b| {
         b.iter(|| {
             cableloop::record::write_run_recording(
-                &dir.path().join("recording.rrd"),
+                &cableloop::record::Target::file(dir.path().join("recording.rrd")),
                 &scene,
                 &study,
                 &drum,

@@ -65,10 +65,10 @@ impl Error {
     /// The process exit status for this error: 2 for bad input, 1 for a failure.
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Scene(_) | Self::Arguments(_) | Self::Unsupported { .. } | Self::Modes(_) => {
-                EXIT_BAD_INPUT
-            }
+            Self::Scene(_) | Self::Arguments(_) | Self::Unsupported { .. } => EXIT_BAD_INPUT,
+            Self::Modes(e) if e.is_bad_input() => EXIT_BAD_INPUT,
             Self::Sim(e) if e.is_bad_input() => EXIT_BAD_INPUT,
+            Self::Record(e) if e.is_bad_input() => EXIT_BAD_INPUT,
             Self::Optimize(OptimizeError::NoSection) => EXIT_BAD_INPUT,
             _ => EXIT_FAILED,
         }

@@ -118,7 +118,7 @@ fn the_loop_moment_about_the_drum_is_r_delta_t() {
 /// `wrap` simulation (two independent codes: a root search on the analytic statics, and rapier
 /// settling bodies under tendon forces) agree to 0.001° and every tension to 0.1 %; where the
 /// drum model has no taut equilibrium the simulation ends with the same cable slack. Measured:
-/// ≤ 1.2e-6° and ≤ 4e-7 relative. The paper's fixed-anchor model is 0.05–0.24° away from the
+/// 9.9e-6° and 2.2e-6 relative (18 Dec; the README quotes the same). The paper's fixed-anchor model is 0.05–0.24° away from the
 /// same simulation at δt ≥ 20 N, so this test sees the difference between the two models.
 #[test]
 fn drum_model_matches_the_wrap_simulation() {

@@ -11,6 +11,9 @@ __version__: str
 Contact = Literal["fixed", "wrap"]
 Loads = Union[float, Sequence[float], None]
 Dir = Union[str, PathLike[str], None]
+# A running Rerun viewer to stream the recording to: True for rerun+http://127.0.0.1:9876/proxy
+# (the viewer's local address), or its URL.
+Connect = Union[bool, str, None]
 
 class Error(RuntimeError):
     """The work failed: the simulation diverged, a file could not be written, no feasible design."""
@@ -98,7 +101,13 @@ class Scene:
     ) -> dict[str, Any]:
         """Arrays (N, D), (N, D, m), (N,) … named like the CLI's columns; see help()."""
     def run(
-        self, out: Dir = None, sim: bool = True, contact: Optional[Contact] = None, rrd: bool = True
+        self,
+        out: Dir = None,
+        sim: bool = True,
+        contact: Optional[Contact] = None,
+        rrd: bool = True,
+        connect: Connect = None,
+        spawn: bool = False,
     ) -> dict[str, Any]: ...
     def simulate(
         self,
@@ -106,6 +115,8 @@ class Scene:
         contact: Optional[Contact] = None,
         duration: Optional[float] = None,
         rrd: bool = True,
+        connect: Connect = None,
+        spawn: bool = False,
     ) -> dict[str, Any]: ...
     def map(
         self,
@@ -116,6 +127,8 @@ class Scene:
         contact: Optional[Contact] = None,
         out: Dir = None,
         rrd: bool = True,
+        connect: Connect = None,
+        spawn: bool = False,
     ) -> dict[str, Any]: ...
     def compensate(self, out: Dir = None, contact: Optional[Contact] = None) -> dict[str, Any]: ...
     def optimize(

@@ -2,6 +2,7 @@
 
 use crate::error::input;
 use cableloop::model::ContactModel;
+use cableloop::record::{Recording, Viewer};
 use cableloop::scene::Scene;
 use nalgebra::Vector2;
 use numpy::{PyReadonlyArray2, PyUntypedArrayMethods};
@@ -80,4 +81,36 @@ pub fn contact(scene: &Scene, c: Option<&str>) -> PyResult<ContactModel> {
             "contact: must be \"fixed\" or \"wrap\", got {other:?}"
         ))),
     }
+}
+
+/// Where a study's recording goes: its file in `out` (with `rrd`) and, with `connect` (`True`
+/// for the viewer's local address, or a `rerun+http://HOST:PORT/proxy` URL) or `spawn`
+/// (start `rerun`, or use the one already listening), a viewer it is streamed to.
+pub fn recording(
+    rrd: bool,
+    connect: Option<&Bound<'_, PyAny>>,
+    spawn: bool,
+) -> PyResult<Recording> {
+    use crate::error::IntoPy;
+    let connect = match connect {
+        None => None,
+        Some(c) if c.is_none() => None,
+        Some(c) => match c.extract::<bool>() {
+            Ok(true) => Some(Viewer::default()),
+            Ok(false) => None,
+            Err(_) => {
+                let url: String = c.extract().map_err(|_| {
+                    input("connect: must be True or a viewer's URL (rerun+http://HOST:PORT/proxy)")
+                })?;
+                Some(Viewer::new(url).map_err(|e| input(format!("connect: {e}")))?)
+            }
+        },
+    };
+    let viewer = match (connect, spawn) {
+        (Some(_), true) => return Err(input("connect and spawn: give one of them")),
+        (Some(v), false) => Some(v),
+        (None, true) => Some(cableloop::record::spawn_viewer().py_err()?),
+        (None, false) => None,
+    };
+    Ok(Recording { file: rrd, viewer })
 }

@@ -8,6 +8,7 @@ use crate::error::{IntoPy, input};
 use crate::input;
 use crate::scene::PyScene;
 use cableloop::job::{self, Written};
+use cableloop::record::{Recording, Target};
 use cableloop::report;
 use cableloop::scene::values::Positive;
 use cableloop::scene::{DeltaTs, Grid, Region};
@@ -16,11 +17,15 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::{Path, PathBuf};
 
-/// Creates `out` and runs `write` into it; the files written and the notes go into `dict`.
+/// Creates `out` and runs `write` into it (the files, and the recording as `rec` says); the
+/// files written and the notes go into `dict`. Without `out` a recording asked for a viewer
+/// is streamed there alone (`stream`).
 fn write_into(
     dict: &Bound<'_, PyDict>,
     out: Option<&Path>,
+    rec: &Recording,
     write: impl FnOnce(&Path) -> Result<Written, cableloop::Error>,
+    stream: impl FnOnce(&Target) -> Result<(), cableloop::record::RecordError>,
     notes: &[String],
 ) -> PyResult<()> {
     let written = match out {
@@ -28,9 +33,28 @@ fn write_into(
             report::make_dir(dir).py_err()?;
             Some((dir, write(dir).py_err()?))
         }
-        None => None,
+        None => {
+            if let Some(viewer) = &rec.viewer {
+                let to = Target {
+                    file: None,
+                    viewer: Some(viewer.clone()),
+                };
+                stream(&to).py_err()?;
+            }
+            None
+        }
     };
     put_written(dict, written, notes)
+}
+
+/// [`write_into`] for a study that writes no recording.
+fn write_files(
+    dict: &Bound<'_, PyDict>,
+    out: Option<&Path>,
+    write: impl FnOnce(&Path) -> Result<Written, cableloop::Error>,
+    notes: &[String],
+) -> PyResult<()> {
+    write_into(dict, out, &Recording::file(false), write, |_| Ok(()), notes)
 }
 
 /// The notes, and the paths of what was written into a directory, into `dict`.
@@ -69,7 +93,10 @@ impl PyScene {
     /// θ [deg], tensions [N], lengths [m]; NaN for an empty cell), "summary": summary.json as a
     /// dict, "notes": [str], "files": [paths written]}`. With `out` (a directory) writes
     /// results.csv, summary.json, summary.md, the figures and (with `rrd`) recording.rrd.
-    #[pyo3(signature = (out = None, sim = true, contact = None, rrd = true))]
+    /// `connect` (`True`, or a viewer's URL `rerun+http://HOST:PORT/proxy`) streams the
+    /// recording to a running Rerun viewer; `spawn` starts one (`rerun` on PATH) first.
+    #[pyo3(signature = (out = None, sim = true, contact = None, rrd = true, connect = None, spawn = false))]
+    #[allow(clippy::too_many_arguments)]
     fn run<'py>(
         &self,
         py: Python<'py>,
@@ -77,7 +104,10 @@ impl PyScene {
         sim: bool,
         contact: Option<&str>,
         rrd: bool,
+        connect: Option<&Bound<'py, PyAny>>,
+        spawn: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let rec = input::recording(rrd, connect, spawn)?;
         let contact = sim
             .then(|| input::contact(&self.scene, contact))
             .transpose()?;
@@ -87,8 +117,14 @@ impl PyScene {
         let d = PyDict::new(py);
         d.set_item("results", columns(py, &outcome.results_csv)?)?;
         d.set_item("summary", json(py, &outcome.summary_json)?)?;
-        let write = |dir: &Path| py.detach(|| outcome.write(dir, &self.scene, rrd));
-        write_into(&d, out.as_deref(), write, &outcome.notes)?;
+        write_into(
+            &d,
+            out.as_deref(),
+            &rec,
+            |dir| py.detach(|| outcome.write(dir, &self.scene, &rec)),
+            |to| py.detach(|| outcome.record(&self.scene, to)),
+            &outcome.notes,
+        )?;
         Ok(d)
     }
 
@@ -97,7 +133,9 @@ impl PyScene {
     ///
     /// Returns `{"dynamic": {column: array} of dynamic.csv (one row per 1/sample_rate s),
     /// "notes", "files"}`; with `out` writes dynamic.csv and (with `rrd`) dynamic.rrd.
-    #[pyo3(signature = (out = None, contact = None, duration = None, rrd = true))]
+    /// `connect` and `spawn` stream the recording to a viewer, as in `run`.
+    #[pyo3(signature = (out = None, contact = None, duration = None, rrd = true, connect = None, spawn = false))]
+    #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
@@ -105,7 +143,10 @@ impl PyScene {
         contact: Option<&str>,
         duration: Option<f64>,
         rrd: bool,
+        connect: Option<&Bound<'py, PyAny>>,
+        spawn: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let rec = input::recording(rrd, connect, spawn)?;
         let mut scene = self.scene.clone();
         if let Some(s) = duration {
             scene.dynamic.duration =
@@ -117,8 +158,14 @@ impl PyScene {
             .py_err()?;
         let d = PyDict::new(py);
         d.set_item("dynamic", columns(py, &outcome.csv)?)?;
-        let write = |dir: &Path| py.detach(|| outcome.write(dir, &scene, rrd));
-        write_into(&d, out.as_deref(), write, &outcome.notes)?;
+        write_into(
+            &d,
+            out.as_deref(),
+            &rec,
+            |dir| py.detach(|| outcome.write(dir, &scene, &rec)),
+            |to| py.detach(|| outcome.record(&scene, to)),
+            &outcome.notes,
+        )?;
         Ok(d)
     }
 
@@ -130,8 +177,9 @@ impl PyScene {
     ///
     /// Returns `{"map": {column: array} of map.csv (rows of constant y, x growing, δt
     /// innermost), "grid": (nx, ny), "region": (x0, x1, y0, y1), "notes", "files"}`; with
-    /// `out` writes map.csv, the heatmaps and (with `rrd`) map.rrd.
-    #[pyo3(signature = (region = None, grid = None, delta_t = None, approach2_only = false, contact = None, out = None, rrd = true))]
+    /// `out` writes map.csv, the heatmaps and (with `rrd`) map.rrd. `connect` and `spawn`
+    /// stream the recording to a viewer, as in `run`.
+    #[pyo3(signature = (region = None, grid = None, delta_t = None, approach2_only = false, contact = None, out = None, rrd = true, connect = None, spawn = false))]
     #[allow(clippy::too_many_arguments)]
     fn map<'py>(
         &self,
@@ -143,7 +191,10 @@ impl PyScene {
         contact: Option<&str>,
         out: Option<PathBuf>,
         rrd: bool,
+        connect: Option<&Bound<'py, PyAny>>,
+        spawn: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let rec = input::recording(rrd, connect, spawn)?;
         let scene = &self.scene;
         let region = match region {
             Some(r) => Region::new(r).map_err(|b| input(format!("region: {}", b.0)))?,
@@ -172,7 +223,7 @@ impl PyScene {
             Some(dir) => {
                 report::make_dir(dir).py_err()?;
                 let (o, w) = py
-                    .detach(|| job::run_map_into(dir, scene, spec, rrd, &|| {}))
+                    .detach(|| job::run_map_into(dir, scene, spec, &rec, &|| {}))
                     .py_err()?;
                 let path = dir.join("map.csv");
                 let csv = std::fs::read(&path).map_err(|e| {
@@ -183,6 +234,13 @@ impl PyScene {
             None => {
                 let o = py.detach(|| job::run_map(scene, spec, &|| {})).py_err()?;
                 let csv = py.detach(|| o.csv()).py_err()?;
+                if let Some(viewer) = &rec.viewer {
+                    let to = Target {
+                        file: None,
+                        viewer: Some(viewer.clone()),
+                    };
+                    py.detach(|| o.record(scene, &to)).py_err()?;
+                }
                 (o, csv, None)
             }
         };
@@ -216,7 +274,7 @@ impl PyScene {
         d.set_item("compensation", columns(py, &outcome.csv)?)?;
         d.set_item("table", outcome.table.as_str())?;
         let write = |dir: &Path| py.detach(|| outcome.write(dir, &self.scene));
-        write_into(&d, out.as_deref(), write, &outcome.notes)?;
+        write_files(&d, out.as_deref(), write, &outcome.notes)?;
         Ok(d)
     }
 
@@ -259,7 +317,7 @@ impl PyScene {
         d.set_item("trace", columns(py, &outcome.trace_csv)?)?;
         d.set_item("table", outcome.table.as_str())?;
         let write = |dir: &Path| py.detach(|| outcome.write(dir, &self.scene));
-        write_into(&d, out.as_deref(), write, &outcome.notes)?;
+        write_files(&d, out.as_deref(), write, &outcome.notes)?;
         Ok(d)
     }
 }

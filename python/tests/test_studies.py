@@ -6,6 +6,8 @@ like the CLI's)."""
 import csv
 import filecmp
 import json
+import os
+import subprocess
 
 import numpy as np
 import pytest
@@ -127,3 +129,56 @@ def test_optimize_matches_the_cli(cli, tmp_path, scene):
         return np.nanmax(np.abs(res["thetap1_deg"][res["delta_t"] == 20.0]))
 
     assert worst(best) < worst(scene)
+
+
+def _free_port():
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_a_recording_streams_to_a_viewer(cli, tmp_path, scene):
+    """`connect=` without `out`: the recording goes to a running viewer alone (here a headless
+    `rerun --port P --save FILE`, from `$CABLELOOP_RERUN` or PATH) and holds the data of the
+    CLI's recording.rrd (`rerun rrd compare`, which tells a `--no-sim` recording apart)."""
+    import shutil
+    import socket
+    import time
+
+    rerun = os.environ.get("CABLELOOP_RERUN") or shutil.which("rerun")
+    if rerun is None:
+        pytest.skip("no `rerun` (pip install rerun-sdk==0.36.3, or set CABLELOOP_RERUN)")
+    cli("run", SCENE, "--out", tmp_path / "cli", "--no-sim")
+    cli("run", SCENE, "--out", tmp_path / "sim")
+    port, saved = _free_port(), tmp_path / "live.rrd"
+    server = subprocess.Popen([rerun, "--port", str(port), "--save", str(saved)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        for _ in range(300):
+            with socket.socket() as s:
+                if s.connect_ex(("127.0.0.1", port)) == 0:
+                    break
+            time.sleep(0.1)
+        r = scene.run(sim=False, connect=f"rerun+http://127.0.0.1:{port}/proxy")
+        assert r["files"] == []
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+
+    def same(a, b):
+        p = subprocess.run([rerun, "rrd", "compare", "--unordered", str(a), str(b)],
+                           capture_output=True)
+        return p.returncode == 0
+
+    assert same(saved, tmp_path / "cli" / "recording.rrd")
+    assert not same(saved, tmp_path / "sim" / "recording.rrd")
+
+
+def test_a_viewer_is_named_by_its_url(scene):
+    for bad in ["http://127.0.0.1:9876/proxy", 9876]:
+        with pytest.raises(cableloop.InputError, match="connect"):
+            scene.run(sim=False, connect=bad)
+    with pytest.raises(cableloop.InputError, match="connect and spawn"):
+        scene.run(sim=False, connect=True, spawn=True)

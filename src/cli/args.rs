@@ -3,6 +3,7 @@
 
 use cableloop::error::EXIT_BAD_INPUT;
 use cableloop::model::ContactModel;
+use cableloop::record::{self, Recording, Viewer};
 use cableloop::scene::values::{self, Grid, Region};
 use cableloop::scene::{Scene, SceneFile, Simulation};
 use cableloop::solvers::{approach1, approach2};
@@ -106,12 +107,43 @@ impl OutArgs {
     }
 }
 
-/// Whether a command writes its Rerun recording.
+/// Where a command's Rerun recording goes: its file and, live, a viewer (the flags of
+/// Rerun's own examples).
 #[derive(Args)]
 pub struct RecordArgs {
-    /// Do not write the Rerun recording (DIR/*.rrd).
+    /// Do not write the Rerun recording file (DIR/*.rrd).
     #[arg(long)]
     pub no_rrd: bool,
+    /// Also stream the recording to a running Rerun viewer (`rerun`) at URL [URL default:
+    /// rerun+http://127.0.0.1:9876/proxy, the viewer's local address].
+    #[arg(long, value_name = "URL", num_args = 0..=1, require_equals = false,
+          default_missing_value = record::DEFAULT_CONNECT_URL, value_parser = parse_viewer)]
+    pub connect: Option<Viewer>,
+    /// Start a Rerun viewer (`rerun` on PATH: `pip install rerun-sdk==0.36.3`), or use the one
+    /// already listening on its default port, and stream the recording to it.
+    #[arg(long, conflicts_with = "connect")]
+    pub spawn: bool,
+}
+
+impl RecordArgs {
+    /// The recording's destinations. With `--spawn` the viewer is started here, before the
+    /// command's work, so that a missing `rerun` stops it at once (exit status 2).
+    pub fn recording(&self) -> Result<Recording, Error> {
+        let viewer = match (&self.connect, self.spawn) {
+            (Some(v), _) => Some(v.clone()),
+            (None, true) => Some(record::spawn_viewer()?),
+            (None, false) => None,
+        };
+        Ok(Recording {
+            file: !self.no_rrd,
+            viewer,
+        })
+    }
+}
+
+/// `--connect URL`: a viewer's gRPC proxy address.
+fn parse_viewer(s: &str) -> Result<Viewer, ArgError> {
+    Viewer::new(s).map_err(|e| ArgError(format!("--connect: {e}")))
 }
 
 /// An argument's value that parsed but breaks a rule: the flag and the problem, shown as

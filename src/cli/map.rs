@@ -45,6 +45,7 @@ impl MapArgs {
             AnyScene::Planar(s) => self.scene.checked(*s)?,
             AnyScene::Spatial(s) => return self.run_spatial(&s),
         };
+        let rec = self.record.recording()?;
         let region = match self.region {
             None => None,
             Some(RegionArg::Planar(r)) => Some(r),
@@ -79,8 +80,7 @@ impl MapArgs {
         job::map::check(&scene, &spec)?;
         let dir = self.out.make(&self.scene.scene)?;
         let progress = Progress::new(spec.grid[1], "map");
-        let rrd = !self.record.no_rrd;
-        let (outcome, written) = job::run_map_into(&dir, &scene, spec, rrd, &|| progress.inc())?;
+        let (outcome, written) = job::run_map_into(&dir, &scene, spec, &rec, &|| progress.inc())?;
         progress.finish();
         for n in &written.notes {
             note(n);
@@ -112,6 +112,7 @@ impl MapArgs {
                     .into(),
             ));
         }
+        let rec = self.record.recording()?;
         let region = match self.region {
             Some(RegionArg::Box(b)) => b,
             Some(RegionArg::Planar(_)) => {
@@ -155,9 +156,8 @@ impl MapArgs {
         };
         let dir = self.out.make(&self.scene.scene)?;
         let progress = Progress::new(grid[1] * grid[2], "map");
-        let rrd = !self.record.no_rrd;
         let (rows, written) =
-            job::spatial::run_spatial_map(&dir, scene, &spec, rrd, &|| progress.inc())?;
+            job::spatial::run_spatial_map(&dir, scene, &spec, &rec, &|| progress.inc())?;
         progress.finish();
         for n in &written.notes {
             note(n);

@@ -29,6 +29,7 @@ impl RunArgs {
             AnyScene::Planar(s) => self.scene.checked(*s)?,
             AnyScene::Spatial(s) => return self.run_spatial(&s),
         };
+        let rec = self.record.recording()?;
         let sim = (!self.no_sim).then(|| self.contact.model(&scene.simulation));
         // Only the simulation reports progress.
         let poses = study::sim_study_poses(&scene, scene.path.sample().len());
@@ -37,7 +38,7 @@ impl RunArgs {
         let outcome = job::run_path(&scene, &source, sim, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
-        let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
+        let written = outcome.write(&dir, &scene, &rec)?;
         report_written(&dir, &outcome.notes, &written);
         Ok(ExitCode::SUCCESS)
     }
@@ -47,6 +48,7 @@ impl RunArgs {
     /// `run` on a spatial scene: the statics and the rapier3d simulation at every via point
     /// and δt.
     fn run_spatial(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
+        let rec = self.record.recording()?;
         let contact = self.contact.model(&scene.simulation);
         let sim = (!self.no_sim).then_some(contact);
         let poses = if sim.is_some() {
@@ -58,7 +60,7 @@ impl RunArgs {
         let outcome = job::spatial::run_spatial(scene, sim, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
-        let written = outcome.write(&dir, scene, !self.record.no_rrd)?;
+        let written = outcome.write(&dir, scene, &rec)?;
         report_written(&dir, &outcome.notes, &written);
         Ok(ExitCode::SUCCESS)
     }

@@ -52,8 +52,9 @@ impl SimulateArgs {
             AnyScene::Planar(s) => self.scene.checked(*s)?,
             AnyScene::Spatial(s) => return self.run_spatial(*s),
         };
+        let rec = self.record.recording()?;
         if let Some(k) = self.release_from {
-            return self.release(k, scene);
+            return self.release(k, scene, &rec);
         }
         self.set_duration(&mut scene.dynamic)?;
         let timestep = scene.simulation.timestep.get();
@@ -68,7 +69,7 @@ impl SimulateArgs {
         })?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
-        let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
+        let written = outcome.write(&dir, &scene, &rec)?;
         tell(&dir, &outcome.notes, &written, outcome.study.samples.len());
         Ok(ExitCode::SUCCESS)
     }
@@ -107,6 +108,7 @@ impl SimulateArgs {
             ));
         }
         self.set_duration(&mut scene.dynamic)?;
+        let rec = self.record.recording()?;
         let contact = self.contact.model(&scene.simulation);
         let units = cableloop::sim::dynamic::progress_units(
             &scene.dynamic,
@@ -117,13 +119,13 @@ impl SimulateArgs {
         let outcome = job::spatial::run_spatial_dynamic(&scene, contact, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
-        let written = outcome.write(&dir, &scene, !self.record.no_rrd)?;
+        let written = outcome.write(&dir, &scene, &rec)?;
         tell(&dir, &outcome.notes, &written, outcome.study.samples.len());
         Ok(ExitCode::SUCCESS)
     }
 
     /// `--release-from K`.
-    fn release(&self, k: usize, scene: Scene) -> Result<ExitCode, Error> {
+    fn release(&self, k: usize, scene: Scene, rec: &record::Recording) -> Result<ExitCode, Error> {
         if !(self.amplitude.is_finite() && self.amplitude > 0.0) {
             return Err(Error::Arguments(format!(
                 "--amplitude: must be a number > 0, got {}",
@@ -178,16 +180,16 @@ impl SimulateArgs {
         let csv = report::ringdown_csv(&scene.robot, &ring)?;
         let dir = self.out.make(&self.scene.scene)?;
         let path = report::write_file(&dir, "ringdown.csv", &csv)?;
-        if !self.record.no_rrd {
-            let rrd = dir.join("ringdown.rrd");
+        if rec.any() {
+            let to = rec.target(&dir, "ringdown.rrd");
             let mut w = job::Written::default();
             w.recording(
-                record::write_ringdown_recording(&rrd, &scene, &ring, &title),
-                "ringdown.rrd",
+                record::write_ringdown_recording(&to, &scene, &ring, &title),
+                &to,
             )?;
             w.notes.iter().for_each(note);
             if !w.files.is_empty() {
-                wrote(rrd.display());
+                wrote(dir.join("ringdown.rrd").display());
             }
         }
         let measured = ring

@@ -3,6 +3,7 @@
 
 use super::Written;
 use crate::model::ContactModel;
+use crate::record::Recording;
 use crate::scene::Scene;
 use crate::study::{self, DynamicStudy};
 use crate::{Error, record, report};
@@ -43,15 +44,20 @@ pub fn run_dynamic(
 }
 
 impl DynamicOutcome {
-    /// Writes dynamic.csv and (with `rrd`) dynamic.rrd into `dir`, which must exist.
-    pub fn write(&self, dir: &Path, scene: &Scene, rrd: bool) -> Result<Written, Error> {
+    /// Writes dynamic.csv and dynamic.rrd into `dir`, which must exist, the recording as
+    /// `rec` says.
+    pub fn write(&self, dir: &Path, scene: &Scene, rec: &Recording) -> Result<Written, Error> {
         let mut w = Written::default();
         w.file(dir, "dynamic.csv", &self.csv)?;
-        if rrd {
-            let result =
-                record::write_dynamic_recording(&dir.join("dynamic.rrd"), scene, &self.study);
-            w.recording(result, "dynamic.rrd")?;
+        if rec.any() {
+            let to = rec.target(dir, "dynamic.rrd");
+            w.recording(self.record(scene, &to), &to)?;
         }
         Ok(w)
+    }
+
+    /// The recording alone, to `to` (a file, a viewer or both).
+    pub fn record(&self, scene: &Scene, to: &record::Target) -> Result<(), record::RecordError> {
+        record::write_dynamic_recording(to, scene, &self.study)
     }
 }

@@ -2,6 +2,7 @@
 //! interference over a grid of positions of P; map.csv, the heatmaps and map.rrd.
 
 use super::Written;
+use crate::record::Recording;
 use crate::scene::Scene;
 use crate::solvers::{approach2, capacity};
 use crate::study::{self, MapCell, MapSpec};
@@ -44,13 +45,13 @@ pub fn check(scene: &Scene, spec: &MapSpec) -> Result<(), Error> {
 
 /// [`run_map`] writing `dir/map.csv` while it maps (each batch of rows formatted on the
 /// mapping's threads, written and handed to the disk by a thread of its own, so that the
-/// disk's time hides behind the mapping), then the figures and (with `rrd`) map.rrd: what
+/// disk's time hides behind the mapping), then the figures and map.rrd (as `rec` says): what
 /// `cableloop map` does. `dir` must exist.
 pub fn run_map_into(
     dir: &Path,
     scene: &Scene,
     spec: MapSpec,
-    rrd: bool,
+    rec: &Recording,
     progress: crate::Progress,
 ) -> Result<(MapOutcome, Written), Error> {
     check(scene, &spec)?;
@@ -103,15 +104,21 @@ pub fn run_map_into(
         &outcome.spec,
         &layers,
     )?);
-    if rrd {
-        let path = dir.join("map.rrd");
-        let result = record::write_map_recording(&path, scene, &outcome.spec, &layers);
-        w.recording(result, "map.rrd")?;
+    if rec.any() {
+        let to = rec.target(dir, "map.rrd");
+        let result = record::write_map_recording(&to, scene, &outcome.spec, &layers);
+        w.recording(result, &to)?;
     }
     Ok((outcome, w))
 }
 
 impl MapOutcome {
+    /// The recording alone (map.rrd's layers), to `to` (a file, a viewer or both).
+    pub fn record(&self, scene: &Scene, to: &record::Target) -> Result<(), record::RecordError> {
+        let layers = report::map_layers(&self.spec, &self.cells);
+        record::write_map_recording(to, scene, &self.spec, &layers)
+    }
+
     /// map.csv as bytes (what [`run_map_into`] writes).
     pub fn csv(&self) -> Result<Vec<u8>, Error> {
         Ok(report::map_csv(&self.cells, self.spec.contact)?)
@@ -141,7 +148,14 @@ mod tests {
             mechanism: None,
         };
         let dir = tempfile::tempdir().unwrap();
-        let (streamed, _) = run_map_into(dir.path(), &scene, spec.clone(), false, &|| {}).unwrap();
+        let (streamed, _) = run_map_into(
+            dir.path(),
+            &scene,
+            spec.clone(),
+            &Recording::file(false),
+            &|| {},
+        )
+        .unwrap();
         let whole = run_map(&scene, spec, &|| {}).unwrap();
         let written = std::fs::read(dir.path().join("map.csv")).unwrap();
         let formatted = whole.csv().unwrap();

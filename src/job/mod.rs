@@ -21,7 +21,7 @@ pub use optimize::{OptimizeOutcome, run_optimize};
 pub use run::{RunOutcome, run_path};
 
 use crate::Error;
-use crate::record::RecordError;
+use crate::record::{RecordError, Target};
 
 /// The note of a dynamic run some of whose rows (their `tensions`) have a slack cable.
 fn slack_rows_note<'a>(rows: impl Iterator<Item = &'a [f64]>) -> Option<String> {
@@ -40,11 +40,21 @@ pub struct Written {
 }
 
 impl Written {
-    /// Records a recording's result: its name on success, a note when the build has no
-    /// recordings (`--no-default-features`), the error when writing it failed.
-    pub fn recording(&mut self, result: Result<(), RecordError>, name: &str) -> Result<(), Error> {
+    /// Records a recording's result: its file's name on success (when it went to a file),
+    /// a note when the build has no recordings (`--no-default-features`), the error when
+    /// writing or streaming it failed.
+    pub fn recording(&mut self, result: Result<(), RecordError>, to: &Target) -> Result<(), Error> {
+        let name = to
+            .file
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map_or_else(|| "recording".into(), |n| n.to_string_lossy().into_owned());
         match result {
-            Ok(()) => self.files.push(name.into()),
+            Ok(()) => {
+                if to.file.is_some() {
+                    self.files.push(name);
+                }
+            }
             Err(RecordError::NotBuilt) => self.notes.push(format!(
                 "note: built without the `rerun` feature; no {name}"
             )),

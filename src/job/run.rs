@@ -3,6 +3,7 @@
 
 use super::Written;
 use crate::model::ContactModel;
+use crate::record::Recording;
 use crate::scene::Scene;
 use crate::sim::SimError;
 use crate::study::{self, Models, PathInterference, PathStudy, SimStudy};
@@ -115,9 +116,9 @@ pub fn run_path(
 }
 
 impl RunOutcome {
-    /// Writes results.csv, summary.json, summary.md, the figures and (with `rrd`)
-    /// recording.rrd into `dir`, which must exist.
-    pub fn write(&self, dir: &Path, scene: &Scene, rrd: bool) -> Result<Written, Error> {
+    /// Writes results.csv, summary.json, summary.md, the figures and recording.rrd into `dir`,
+    /// which must exist, the recording as `rec` says (its file, a viewer, both or neither).
+    pub fn write(&self, dir: &Path, scene: &Scene, rec: &Recording) -> Result<Written, Error> {
         let mut w = Written::default();
         w.file(dir, "results.csv", &self.results_csv)?;
         w.file(dir, "summary.json", &self.summary_json)?;
@@ -125,11 +126,15 @@ impl RunOutcome {
         let sim = self.sim.as_ref();
         let figures = report::write_figures(dir, scene, &self.study, &self.drum, sim)?;
         w.figures(&figures);
-        if rrd {
-            let path = dir.join("recording.rrd");
-            let result = record::write_run_recording(&path, scene, &self.study, &self.drum, sim);
-            w.recording(result, "recording.rrd")?;
+        if rec.any() {
+            let to = rec.target(dir, "recording.rrd");
+            w.recording(self.record(scene, &to), &to)?;
         }
         Ok(w)
+    }
+
+    /// The recording alone, to `to` (a file, a viewer or both).
+    pub fn record(&self, scene: &Scene, to: &record::Target) -> Result<(), record::RecordError> {
+        record::write_run_recording(to, scene, &self.study, &self.drum, self.sim.as_ref())
     }
 }

@@ -3,6 +3,7 @@
 
 use super::Written;
 use crate::model::ContactModel;
+use crate::record::Recording;
 use crate::scene::SpatialScene;
 use crate::study::spatial::{SpatialRow, run_spatial_path};
 use crate::{Error, record, report};
@@ -50,30 +51,31 @@ pub fn run_spatial(
 }
 
 impl SpatialRunOutcome {
-    /// Writes `dir/results.csv` and (with `rrd`) `dir/recording.rrd`; `dir` must exist.
-    pub fn write(&self, dir: &Path, scene: &SpatialScene, rrd: bool) -> Result<Written, Error> {
+    /// Writes `dir/results.csv` and `dir/recording.rrd` (as `rec` says); `dir` must exist.
+    pub fn write(
+        &self,
+        dir: &Path,
+        scene: &SpatialScene,
+        rec: &Recording,
+    ) -> Result<Written, Error> {
         let mut w = Written::default();
         let csv = report::spatial_results_csv(&scene.robot, &self.rows, self.sim)?;
         w.file(dir, "results.csv", &csv)?;
-        if rrd {
-            let result = record::write_spatial_recording(
-                &dir.join("recording.rrd"),
-                scene,
-                &self.rows,
-                self.sim,
-            );
-            w.recording(result, "recording.rrd")?;
+        if rec.any() {
+            let to = rec.target(dir, "recording.rrd");
+            let result = record::write_spatial_recording(&to, scene, &self.rows, self.sim);
+            w.recording(result, &to)?;
         }
         Ok(w)
     }
 }
 
-/// `map` on a spatial scene: the cells, `dir/map.csv` and (with `rrd`) `dir/map.rrd`.
+/// `map` on a spatial scene: the cells, `dir/map.csv` and `dir/map.rrd` (as `rec` says).
 pub fn run_spatial_map(
     dir: &Path,
     scene: &SpatialScene,
     spec: &crate::study::spatial::SpatialMapSpec,
-    rrd: bool,
+    rec: &Recording,
     progress: crate::Progress,
 ) -> Result<(usize, Written), Error> {
     let cells = crate::study::spatial::run_spatial_map(&scene.robot, spec, progress);
@@ -121,10 +123,10 @@ pub fn run_spatial_map(
         )?;
         w.figures(&figures);
     }
-    if rrd {
-        let result =
-            record::write_spatial_map_recording(&dir.join("map.rrd"), scene, &cells, &spec.delta_t);
-        w.recording(result, "map.rrd")?;
+    if rec.any() {
+        let to = rec.target(dir, "map.rrd");
+        let result = record::write_spatial_map_recording(&to, scene, &cells, &spec.delta_t);
+        w.recording(result, &to)?;
     }
     Ok((cells.len(), w))
 }
@@ -161,17 +163,19 @@ pub fn run_spatial_dynamic(
 }
 
 impl SpatialDynamicOutcome {
-    /// Writes `dir/dynamic.csv` and (with `rrd`) `dir/dynamic.rrd`; `dir` must exist.
-    pub fn write(&self, dir: &Path, scene: &SpatialScene, rrd: bool) -> Result<Written, Error> {
+    /// Writes `dir/dynamic.csv` and `dir/dynamic.rrd` (as `rec` says); `dir` must exist.
+    pub fn write(
+        &self,
+        dir: &Path,
+        scene: &SpatialScene,
+        rec: &Recording,
+    ) -> Result<Written, Error> {
         let mut w = Written::default();
         w.file(dir, "dynamic.csv", &self.csv)?;
-        if rrd {
-            let result = record::write_spatial_dynamic_recording(
-                &dir.join("dynamic.rrd"),
-                scene,
-                &self.study,
-            );
-            w.recording(result, "dynamic.rrd")?;
+        if rec.any() {
+            let to = rec.target(dir, "dynamic.rrd");
+            let result = record::write_spatial_dynamic_recording(&to, scene, &self.study);
+            w.recording(result, &to)?;
         }
         Ok(w)
     }

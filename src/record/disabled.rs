@@ -2,13 +2,13 @@
 //! signature of the real one and returns [`RecordError::NotBuilt`].
 
 use super::RecordError;
+use super::Target;
 use crate::scene::Scene;
 use crate::study::{DynamicStudy, MapSpec, PathStudy, SimStudy};
-use std::path::Path;
 
 /// See the `rerun` build's `write_run_recording`.
 pub fn write_run_recording(
-    _path: &Path,
+    _to: &Target,
     _scene: &Scene,
     _study: &PathStudy,
     _drum: &PathStudy,
@@ -19,7 +19,7 @@ pub fn write_run_recording(
 
 /// See the `rerun` build's `write_dynamic_recording`.
 pub fn write_dynamic_recording(
-    _path: &Path,
+    _to: &Target,
     _scene: &Scene,
     _dynamic: &DynamicStudy,
 ) -> Result<(), RecordError> {
@@ -28,7 +28,7 @@ pub fn write_dynamic_recording(
 
 /// See the `rerun` build's `write_map_recording`.
 pub fn write_map_recording(
-    _path: &Path,
+    _to: &Target,
     _scene: &Scene,
     _spec: &MapSpec,
     _layers: &[crate::report::Layer],
@@ -38,7 +38,7 @@ pub fn write_map_recording(
 
 /// See the `rerun` build's `write_ringdown_recording`.
 pub fn write_ringdown_recording(
-    _path: &Path,
+    _to: &Target,
     _scene: &Scene,
     _ring: &crate::study::modes::RingDown,
     _title: &str,
@@ -48,7 +48,7 @@ pub fn write_ringdown_recording(
 
 /// See the `rerun` build's `write_spatial_recording`.
 pub fn write_spatial_recording(
-    _path: &Path,
+    _to: &Target,
     _scene: &crate::scene::SpatialScene,
     _rows: &[crate::study::spatial::SpatialRow],
     _sim: Option<crate::model::ContactModel>,
@@ -58,7 +58,7 @@ pub fn write_spatial_recording(
 
 /// See the `rerun` build's `write_spatial_map_recording`.
 pub fn write_spatial_map_recording(
-    _path: &Path,
+    _to: &Target,
     _scene: &crate::scene::SpatialScene,
     _cells: &[crate::study::spatial::SpatialMapCell],
     _delta_t: &[f64],
@@ -68,7 +68,7 @@ pub fn write_spatial_map_recording(
 
 /// See the `rerun` build's `write_spatial_dynamic_recording`.
 pub fn write_spatial_dynamic_recording(
-    _path: &Path,
+    _to: &Target,
     _scene: &crate::scene::SpatialScene,
     _study: &crate::study::spatial_dynamic::SpatialDynamicStudy,
 ) -> Result<(), RecordError> {

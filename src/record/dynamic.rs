@@ -2,16 +2,15 @@
 
 use super::columns::{Columns, Timeline};
 use super::draw::{self, xy};
-use super::{RecordError, blueprint, save_atomic};
+use super::{RecordError, Target, blueprint, save};
 use crate::scene::Scene;
 use crate::study::DynamicStudy;
 use re_sdk_types::archetypes::Points2D;
 use re_sdk_types::components::Color;
-use std::path::Path;
 
 /// Writes the recording of a dynamic run.
 pub fn write_dynamic_recording(
-    path: &Path,
+    to: &Target,
     scene: &Scene,
     dynamic: &DynamicStudy,
 ) -> Result<(), RecordError> {
@@ -23,7 +22,7 @@ pub fn write_dynamic_recording(
         .iter()
         .flat_map(|s| s.row.tensions.iter().copied())
         .fold(1.0, f64::max);
-    save_atomic(path, |rec| {
+    save(to, |rec| {
         blueprint::dynamic_blueprint().send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
         let tension_paths: Vec<_> = (0..robot.cables.len())

@@ -1,17 +1,16 @@
 //! `DIR/map.rrd` of `cableloop map`: each map layer as an image, with the path over it.
 
-use super::{RecordError, blueprint, save_atomic};
+use super::{RecordError, Target, blueprint, save};
 use crate::report::{Layer, layer_rgb, value_range};
 use crate::scene::Scene;
 use crate::study::MapSpec;
 use re_sdk_types::archetypes::{Image, LineStrips2D, TextDocument};
 use re_sdk_types::components::Color;
-use std::path::Path;
 
 /// Writes one image per layer under `maps/<name>`, with the path in pixel coordinates at
 /// `maps/<name>/path` and the colour scale as a text note.
 pub fn write_map_recording(
-    path: &Path,
+    to: &Target,
     scene: &Scene,
     spec: &MapSpec,
     layers: &[Layer],
@@ -25,7 +24,7 @@ pub fn write_map_recording(
         ]
     };
     let path_px: Vec<[f32; 2]> = scene.path.via_b.iter().map(|v| to_px(v.x, v.y)).collect();
-    save_atomic(path, |rec| {
+    save(to, |rec| {
         let names: Vec<&str> = layers.iter().map(|l| l.name.as_str()).collect();
         blueprint::map_blueprint(&names).send(rec)?;
         for layer in layers {

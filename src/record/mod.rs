@@ -39,11 +39,10 @@ mod ringdown;
 #[cfg(feature = "rerun")]
 mod run;
 #[cfg(feature = "rerun")]
-mod sink;
-#[cfg(feature = "rerun")]
 mod spatial;
 #[cfg(feature = "rerun")]
 mod spatial_dynamic;
+mod target;
 
 #[cfg(not(feature = "rerun"))]
 pub use disabled::{
@@ -62,31 +61,69 @@ pub use run::write_run_recording;
 pub use spatial::{write_spatial_map_recording, write_spatial_recording};
 #[cfg(feature = "rerun")]
 pub use spatial_dynamic::write_spatial_dynamic_recording;
+pub use target::{DEFAULT_CONNECT_URL, Recording, Target, Viewer, spawn_viewer};
 
-#[cfg(feature = "rerun")]
-use std::path::Path;
-
-/// A recording that could not be written.
+/// A recording that could not be written or streamed.
 #[derive(Debug, thiserror::Error)]
 pub enum RecordError {
     #[error("{path}: {message}")]
     Write { path: String, message: String },
+    /// The viewer given by `--connect` could not be reached, or the stream to it broke.
+    #[error("cannot stream to the viewer at {url}: {message}")]
+    Stream { url: String, message: String },
+    /// No viewer to start (`--spawn` without `rerun` on PATH): bad input.
+    #[error("{0}")]
+    NoViewer(String),
     /// The crate was built without the `rerun` feature: no recordings at all.
     #[error("built without the `rerun` feature")]
     NotBuilt,
+}
+
+impl RecordError {
+    /// Whether the error is the user's to fix before the command can run (exit status 2).
+    pub fn is_bad_input(&self) -> bool {
+        matches!(self, Self::NoViewer(_))
+    }
 }
 
 /// Application id of every cableloop recording.
 #[cfg(feature = "rerun")]
 pub const APPLICATION_ID: &str = "cableloop";
 
+/// How long a stream to a viewer may take to deliver what was logged.
 #[cfg(feature = "rerun")]
-/// Writes a recording atomically: into a temporary file beside `path`, flushed, then renamed,
-/// so that an interrupted run never leaves a truncated recording at `path`. The file is written
-/// by [`sink::RrdSink`] (Rerun's format; the encoding off the writer's thread).
-pub(crate) fn save_atomic(
-    path: &Path,
-    log: impl FnOnce(&rerun::RecordingStream) -> rerun::RecordingStreamResult<()>,
+const STREAM_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(60);
+
+/// Logs one recording (`log` sends it to a stream) to each of `to`'s destinations: the file
+/// first, written atomically ([`save_file`]), then the viewer ([`stream`]), so that a viewer
+/// that cannot be reached still leaves the file in place. Each destination gets its own
+/// stream from Rerun's `RecordingStreamBuilder`, so an error names the one that failed.
+#[cfg(feature = "rerun")]
+pub(crate) fn save(
+    to: &Target,
+    log: impl Fn(&rerun::RecordingStream) -> rerun::RecordingStreamResult<()>,
+) -> Result<(), RecordError> {
+    if let Some(path) = &to.file {
+        save_file(path, &log)?;
+    }
+    if let Some(viewer) = &to.viewer {
+        stream(viewer, &log)?;
+    }
+    Ok(())
+}
+
+/// Writes a recording through Rerun's own file sink (`RecordingStreamBuilder::save`) into a
+/// temporary file beside `path`, then renames it over `path`: an interrupted run never leaves
+/// a truncated recording at `path`.
+///
+/// The sink writes on a thread of its own. A failed write of the data (a full disk) ends
+/// that thread, and the flush after logging reports it. The footer (the chunks' index) is
+/// written when the stream is dropped, and the SDK only logs a failure there; so the file must
+/// have grown past the flushed data by then, or the recording fails.
+#[cfg(feature = "rerun")]
+fn save_file(
+    path: &std::path::Path,
+    log: impl Fn(&rerun::RecordingStream) -> rerun::RecordingStreamResult<()>,
 ) -> Result<(), RecordError> {
     let fail = |message: String| RecordError::Write {
         path: path.display().to_string(),
@@ -94,31 +131,48 @@ pub(crate) fn save_atomic(
     };
     let tmp = crate::report::temp_beside(path, ".rrd.tmp")
         .map_err(|e| fail(format!("cannot create a temporary file: {e}")))?;
-    let file = tmp
-        .as_file()
-        .try_clone()
-        .map_err(|e| fail(format!("cannot open the temporary file: {e}")))?;
-    let early = file
-        .try_clone()
-        .map_err(|e| fail(format!("cannot open the temporary file: {e}")))?;
-    let (sink, finished) = sink::RrdSink::new(file, Some(early))
-        .map_err(|e| fail(format!("cannot start the writer: {e}")))?;
-    // The builder's store info (application id, a new recording id, the SDK as source) and
-    // batcher settings, as `RecordingStreamBuilder::save` would use them; the builder's
-    // `enabled` (the `RERUN` variable) is not asked: a recording asked for is written.
-    let (_enabled, store_info, properties, batcher, hooks, _blueprint) =
-        rerun::RecordingStreamBuilder::new(APPLICATION_ID).into_args();
-    let rec = rerun::RecordingStream::new(store_info, properties, batcher, hooks, Box::new(sink))
+    // `enabled(true)`: the `RERUN` environment variable does not turn off a file asked for.
+    let rec = rerun::RecordingStreamBuilder::new(APPLICATION_ID)
+        .enabled(true)
+        .save(tmp.path())
         .map_err(|e| fail(e.to_string()))?;
     log(&rec).map_err(|e| fail(e.to_string()))?;
     rec.flush_blocking().map_err(|e| fail(e.to_string()))?;
-    // Dropping the stream drops the sink, which joins its writer: the footer is written then.
+    let flushed = file_len(tmp.path());
+    // The last handle: dropping it joins the sink's thread, which writes the footer.
     drop(rec);
-    match finished.result() {
-        Some(Ok(())) => {}
-        Some(Err(e)) => return Err(fail(e)),
-        None => return Err(fail("the recording's writer did not finish".into())),
+    if file_len(tmp.path()) <= flushed {
+        return Err(fail("the recording's footer was not written".into()));
     }
     crate::report::publish(tmp, path)
         .map_err(|e| fail(format!("cannot rename the temporary file: {e}")))
+}
+
+#[cfg(feature = "rerun")]
+fn file_len(path: &std::path::Path) -> u64 {
+    std::fs::metadata(path).map_or(0, |m| m.len())
+}
+
+/// Streams a recording to a running viewer over gRPC (`RecordingStreamBuilder::
+/// connect_grpc_opts`) and waits until it has been delivered: a viewer that is not there
+/// fails after the SDK's connection timeout (5 s) with an error naming its address.
+#[cfg(feature = "rerun")]
+fn stream(
+    viewer: &Viewer,
+    log: impl Fn(&rerun::RecordingStream) -> rerun::RecordingStreamResult<()>,
+) -> Result<(), RecordError> {
+    let fail = |message: String| RecordError::Stream {
+        url: viewer.url().to_owned(),
+        message,
+    };
+    let rec = rerun::RecordingStreamBuilder::new(APPLICATION_ID)
+        .enabled(true)
+        .connect_grpc_opts(viewer.url())
+        .map_err(|e| fail(e.to_string()))?;
+    log(&rec).map_err(|e| fail(e.to_string()))?;
+    rec.flush_with_timeout(STREAM_TIMEOUT).map_err(|e| {
+        fail(format!(
+            "{e} (is a viewer running there? start one with `rerun`, or pass --spawn)"
+        ))
+    })
 }

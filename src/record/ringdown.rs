@@ -3,15 +3,14 @@
 
 use super::columns::{Columns, Timeline};
 use super::draw::{self, xy};
-use super::{RecordError, blueprint, save_atomic};
+use super::{RecordError, Target, blueprint, save};
 use crate::scene::Scene;
 use crate::study::modes::RingDown;
 use re_sdk_types::archetypes::Points2D;
-use std::path::Path;
 
 /// Writes the recording of a release; `title` heads the robot view.
 pub fn write_ringdown_recording(
-    path: &Path,
+    to: &Target,
     scene: &Scene,
     ring: &RingDown,
     title: &str,
@@ -23,7 +22,7 @@ pub fn write_ringdown_recording(
         .iter()
         .flat_map(|s| s.tensions.iter().copied())
         .fold(1.0, f64::max);
-    save_atomic(path, |rec| {
+    save(to, |rec| {
         blueprint::ringdown_blueprint(title).send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
         let tension_paths: Vec<_> = (0..robot.cables.len())

@@ -3,13 +3,12 @@
 
 use super::columns::{Columns, Timeline};
 use super::draw::{self, GHOST_WRAP, GHOST1, GHOST2, ICR, xy};
-use super::{RecordError, blueprint, save_atomic};
+use super::{RecordError, Target, blueprint, save};
 use crate::model::angle_diff;
 use crate::report::sketch::support_outline_p;
 use crate::scene::Scene;
 use crate::study::{PathStudy, SimStudy, parasitic};
 use re_sdk_types::archetypes::Points2D;
-use std::path::Path;
 
 /// The rows of a series along the path: `(k, f(k))` for each of the `n` samples.
 fn along(n: usize, f: impl Fn(usize) -> Option<f64>) -> impl Iterator<Item = (f64, Option<f64>)> {
@@ -24,7 +23,7 @@ fn dt_name(d: f64) -> String {
 /// Writes the recording of a path study, with the drum model (`drum`) beside the paper's two
 /// approaches (and the simulation, when it ran).
 pub fn write_run_recording(
-    path: &Path,
+    to: &Target,
     scene: &Scene,
     study: &PathStudy,
     drum: &PathStudy,
@@ -43,7 +42,7 @@ pub fn write_run_recording(
         .filter_map(|a| a.equilibrium())
         .flat_map(|e| e.tensions.iter().copied())
         .fold(1.0, f64::max);
-    save_atomic(path, |rec| {
+    save(to, |rec| {
         blueprint::run_blueprint(shown).send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
         let thetap_paths: Vec<_> = study

@@ -18,7 +18,7 @@ use super::draw::{
     COM, DRUM, END_EFFECTOR, EXIT, GHOST_WRAP, GHOST1, PATH, SLACK, SUPPORT, VIA, exit_label,
     tension_color,
 };
-use super::{RecordError, save_atomic};
+use super::{RecordError, Target, save};
 use crate::model::ContactModel;
 use crate::model::spatial::SpatialMechanism;
 use crate::scene::SpatialScene;
@@ -27,7 +27,6 @@ use crate::study::spatial::SpatialRow;
 use nalgebra::{Rotation3, Unit, Vector3};
 use re_sdk_types::archetypes::{LineStrips3D, Points3D, Scalars, SeriesLines, ViewCoordinates};
 use re_sdk_types::components::Color;
-use std::path::Path;
 
 pub(super) fn p3(v: &Vector3<f64>) -> [f32; 3] {
     [v.x as f32, v.y as f32, v.z as f32]
@@ -215,7 +214,7 @@ pub(super) fn log_cables(
 
 /// Writes the recording of a spatial path study.
 pub fn write_spatial_recording(
-    path: &Path,
+    to: &Target,
     scene: &SpatialScene,
     rows: &[SpatialRow],
     sim: Option<ContactModel>,
@@ -227,7 +226,7 @@ pub fn write_spatial_recording(
         .filter_map(|r| r.fixed.physical())
         .flat_map(|e| e.tensions.iter().copied())
         .fold(1.0, f64::max);
-    save_atomic(path, |rec| {
+    save(to, |rec| {
         blueprint(eye(scene, &scene.via_b)).send(rec)?;
         log_static_scene(rec, scene)?;
         let models: Vec<&str> = if robot.loops.is_empty() {
@@ -422,7 +421,7 @@ pub(super) fn log_mp(
 /// the largest defined value over every δt; grey where there is no physical equilibrium),
 /// each labelled entity `world/map/dt<δt>` (toggle them in the viewer).
 pub fn write_spatial_map_recording(
-    path: &Path,
+    to: &Target,
     scene: &SpatialScene,
     cells: &[crate::study::spatial::SpatialMapCell],
     delta_t: &[f64],
@@ -433,7 +432,7 @@ pub fn write_spatial_map_recording(
     let span = if hi > lo { hi - lo } else { 1.0 };
     let grid: Vec<Vector3<f64>> = cells.iter().map(|c| c.p_b).collect();
     let view = eye(scene, &grid);
-    save_atomic(path, |rec| {
+    save(to, |rec| {
         Blueprint::new(Layout::Horizontal(
             vec![View::spatial_3d(format!(
                 "θp angle over the map: {:.3}° (dark) to {:.3}° (yellow); grey: no physical equilibrium",

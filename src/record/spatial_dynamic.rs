@@ -16,13 +16,12 @@ use super::blueprint::{Blueprint, View};
 use super::columns::{Columns, Timeline};
 use super::draw::{GHOST1, series_style};
 use super::spatial::{log_cables, log_mp, log_static_scene, p3, robot_beside, support_polygon};
-use super::{RecordError, save_atomic};
+use super::{RecordError, Target, save};
 use crate::scene::SpatialScene;
 use crate::solvers::spatial;
 use crate::study::spatial_dynamic::SpatialDynamicStudy;
 use re_sdk_types::archetypes::{LineStrips3D, Points3D};
 use re_sdk_types::components::Color;
-use std::path::Path;
 
 /// The blueprint: the 3-D view beside the orientation, the tensions and (with loops) the
 /// end-effectors' rotations.
@@ -47,7 +46,7 @@ fn blueprint(loops: bool, eye: ([f32; 3], [f32; 3])) -> Blueprint {
 
 /// Writes the recording of a spatial dynamic run.
 pub fn write_spatial_dynamic_recording(
-    path: &Path,
+    to: &Target,
     scene: &SpatialScene,
     study: &SpatialDynamicStudy,
 ) -> Result<(), RecordError> {
@@ -62,7 +61,7 @@ pub fn write_spatial_dynamic_recording(
         .flat_map(|s| s.row.tensions.iter().copied())
         .fold(1.0, f64::max);
     let loops = !robot.loops.is_empty();
-    save_atomic(path, |rec| {
+    save(to, |rec| {
         blueprint(loops, super::spatial::eye(scene, &scene.via_b)).send(rec)?;
         log_static_scene(rec, scene)?;
         let mut cols = Columns::default();

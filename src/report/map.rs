@@ -8,9 +8,8 @@ use crate::study::{MapCell, MapSpec};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
-/// The rows of `map.csv` for `cells` (no header), formatted in parallel: the bytes of each
-/// run of 4096 cells, in order, written one after the other (not joined into one buffer,
-/// which was one more copy of every byte).
+/// The rows of `map.csv` for `cells` (no header), formatted in parallel: the bytes of each run
+/// of 4096 cells, in order.
 pub fn map_rows(cells: &[MapCell]) -> Vec<Vec<u8>> {
     use rayon::prelude::*;
     cells.par_chunks(4096).map(rows).collect()
@@ -28,65 +27,44 @@ pub fn map_rows(cells: &[MapCell]) -> Vec<Vec<u8>> {
 /// (`thetan1_wrap_deg`, `taut_wrap`, `capacity_wrap`, …), as in `results.csv`, so the file
 /// says which statics model gave it.
 ///
-/// The file is a temporary one beside the target, its header written at creation, rows
-/// appended as they come ([`map_rows`]) and written past the page cache in whole 4 MiB
-/// buffers ([`super::direct`]; through the page cache, handed to the disk every 32 MB, where
-/// the file system refuses that), then synced and renamed over the target — an interrupted map
-/// never leaves a partial `map.csv`. [`map_csv`] makes the same bytes in memory.
+/// The file is a temporary one beside the target, its header written at creation and rows
+/// appended as they come ([`map_rows`]), then synced and renamed over the target: an
+/// interrupted map never leaves a partial `map.csv`. [`map_csv`] makes the same bytes in
+/// memory.
 pub struct MapCsvFile {
-    path: std::path::PathBuf,
+    path: PathBuf,
     tmp: tempfile::NamedTempFile,
-    out: super::direct::BlockWriter,
-    unsynced: usize,
 }
 
 impl MapCsvFile {
-    /// Bytes written through the page cache between two hand-overs to the disk (where the
-    /// file system refuses `O_DIRECT`, [`super::direct`]).
-    const SYNC_EVERY: usize = 32 << 20;
-
     pub fn create(path: &Path, contact: ContactModel) -> Result<Self, ReportError> {
-        let fail = |e: String| ReportError::new(path.display(), e);
-        let tmp = super::temp_beside(path, ".csv").map_err(|e| fail(e.to_string()))?;
-        let header = header_row(contact).map_err(|e| fail(e.to_string()))?;
+        let tmp =
+            super::temp_beside(path, ".csv").map_err(|e| ReportError::new(path.display(), e))?;
         let mut file = Self {
             path: path.to_path_buf(),
-            out: super::direct::BlockWriter::new(tmp.as_file()),
             tmp,
-            unsynced: 0,
         };
-        file.write(&header)?;
+        file.write(&header_row(contact)?)?;
         Ok(file)
     }
 
     /// Appends rows.
     pub fn write(&mut self, bytes: &[u8]) -> Result<(), ReportError> {
-        let fail = |e: std::io::Error| ReportError::new(self.path.display(), e.to_string());
-        self.out
-            .write(self.tmp.as_file_mut(), bytes)
-            .map_err(fail)?;
-        if !self.out.is_direct() {
-            self.unsynced += bytes.len();
-            if self.unsynced >= Self::SYNC_EVERY {
-                self.tmp.as_file().sync_data().map_err(fail)?;
-                self.unsynced = 0;
-            }
-        }
-        Ok(())
+        use std::io::Write as _;
+        self.tmp
+            .write_all(bytes)
+            .map_err(|e| ReportError::new(self.path.display(), e))
     }
 
-    /// Writes the last bytes, syncs and renames the file over its target.
-    pub fn finish(mut self) -> Result<(), ReportError> {
-        let path = self.path;
-        let fail = |e: std::io::Error| ReportError::new(path.display(), e.to_string());
-        self.out.finish(self.tmp.as_file_mut()).map_err(fail)?;
-        super::publish(self.tmp, &path).map_err(|e| ReportError::new(path.display(), e))
+    /// Syncs the file and renames it over its target.
+    pub fn finish(self) -> Result<(), ReportError> {
+        super::publish(self.tmp, &self.path).map_err(|e| ReportError::new(self.path.display(), e))
     }
 }
 
 /// The text of `map.csv` in memory (the same bytes [`MapCsvFile`] writes).
 pub fn map_csv(cells: &[MapCell], contact: ContactModel) -> Result<Vec<u8>, ReportError> {
-    let mut out = header_row(contact).map_err(|e| ReportError::new("map.csv", e))?;
+    let mut out = header_row(contact)?;
     map_rows(cells)
         .iter()
         .for_each(|c| out.extend_from_slice(c));
@@ -94,10 +72,12 @@ pub fn map_csv(cells: &[MapCell], contact: ContactModel) -> Result<Vec<u8>, Repo
 }
 
 /// The header row of `map.csv` as CSV bytes.
-fn header_row(contact: ContactModel) -> Result<Vec<u8>, String> {
+fn header_row(contact: ContactModel) -> Result<Vec<u8>, ReportError> {
+    let fail = |e: String| ReportError::new("map.csv", e);
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(header(contact)).map_err(|e| e.to_string())?;
-    w.into_inner().map_err(|e| e.to_string())
+    w.write_record(header(contact))
+        .map_err(|e| fail(e.to_string()))?;
+    w.into_inner().map_err(|e| fail(e.to_string()))
 }
 
 /// The header of `map.csv` for Approach 1 under `contact`.
@@ -124,100 +104,68 @@ fn header(contact: ContactModel) -> Vec<String> {
     ]
 }
 
-/// The rows of `cells`, written as the `csv` crate writes them (fields joined by `,`, a field
-/// quoted only where it holds `,`, `"`, CR or LF, with its quotes doubled; `\n` after each
-/// row) but straight into the buffer: every field but two is a number, a flag or a count,
-/// which never needs quotes, and the `csv` writer's per-field state machine and scan for
-/// special bytes were 10 % of an Approach 2 map's instructions. The two text fields (a
-/// cable's name, the interfering pairs) go through [`push_text`]; a unit test compares the
-/// rows with the `csv` crate's on names that need quoting.
+/// The rows of `cells` (no header), the bytes the `csv` crate's serializer writes for them
+/// (fields joined by `,`; numbers in the shortest form that reads back as the same double,
+/// through `ryu` as the crate formats them: `20.0`, `-0.0`, `1e-7`; a missing or non-finite
+/// value empty; a text field quoted only where it holds `,`, `"`, CR or LF, its quotes
+/// doubled; `\n` after each row), but written straight into the buffer. Kept because it
+/// passes the project's rule for hand-written code: the `csv` writer's per-field state
+/// machine made the 1000 × 1000 Approach 2 map 13 % slower in wall time (20 interleaved
+/// pairs, benches/README.md). A unit test compares these rows with the crate's on every
+/// kind of field, text that needs quotes included.
 fn rows(cells: &[MapCell]) -> Vec<u8> {
     let mut out = Vec::with_capacity(cells.len() * 200);
-    let num = |out: &mut Vec<u8>, v: Option<f64>| {
-        push_value(out, v);
+    let mut number = ryu::Buffer::new();
+    let mut num = |out: &mut Vec<u8>, v: Option<f64>| {
+        if let Some(v) = v.filter(|x| x.is_finite()) {
+            out.extend_from_slice(number.format_finite(v).as_bytes());
+        }
         out.push(b',');
     };
     let deg = |v: Option<f64>| v.map(f64::to_degrees);
     let flag = |b: bool| if b { &b"true,"[..] } else { &b"false,"[..] };
-    let (mut x, mut y, mut delta_t) = (
-        Repeated::default(),
-        Repeated::default(),
-        Repeated::default(),
-    );
     for c in cells {
-        x.push(&mut out, c.p_b.x);
-        y.push(&mut out, c.p_b.y);
-        delta_t.push(&mut out, c.delta_t);
-        for v in [
-            deg(c.thetan1),
-            deg(c.thetan2),
-            deg(c.thetam1),
-            deg(c.thetam2),
-            deg(c.thetap1()),
-            deg(c.thetap2()),
-        ] {
+        for v in [Some(c.p_b.x), Some(c.p_b.y), Some(c.delta_t)] {
             num(&mut out, v);
+        }
+        for v in [
+            c.thetan1,
+            c.thetan2,
+            c.thetam1,
+            c.thetam2,
+            c.thetap1(),
+            c.thetap2(),
+        ] {
+            num(&mut out, deg(v));
         }
         out.extend_from_slice(flag(c.taut));
         out.extend_from_slice(flag(c.stable));
-        push_count(&mut out, c.equilibria);
+        out.extend_from_slice(itoa::Buffer::new().format(c.equilibria).as_bytes());
         out.push(b',');
         num(&mut out, deg(c.theta2_minus_theta1()));
         num(&mut out, c.capacity);
-        let limit = match &c.capacity_limit {
-            Some(CapacityLimit::Slack(name)) => name.as_str(),
-            Some(CapacityLimit::Fold) => "fold",
-            Some(CapacityLimit::Unbounded) => "unbounded",
-            None => "",
-        };
-        push_text(&mut out, limit);
+        push_text(&mut out, capacity_limit(c));
         out.push(b',');
         if let Some(list) = c.interference.as_deref() {
             push_text(&mut out, &super::results::interference_cell(list));
         }
         out.push(b',');
-        push_value(&mut out, c.lowest_frequency);
+        num(&mut out, c.lowest_frequency);
+        // `num` ends every number with a comma; the row's last one ends the row.
+        out.pop();
         out.push(b'\n');
     }
     out
 }
 
-/// A number of `map.csv`: through ryu, written as `Display` writes it (`decimal`); nothing
-/// when it is missing or not finite.
-fn push_value(out: &mut Vec<u8>, v: Option<f64>) {
-    if let Some(v) = v.filter(|x| x.is_finite()) {
-        super::decimal::push_display(out, v);
+/// The `capacity_limit` cell: the slack cable's name, `fold`, `unbounded`, or nothing.
+fn capacity_limit(c: &MapCell) -> &str {
+    match &c.capacity_limit {
+        Some(CapacityLimit::Slack(name)) => name.as_str(),
+        Some(CapacityLimit::Fold) => "fold",
+        Some(CapacityLimit::Unbounded) => "unbounded",
+        None => "",
     }
-}
-
-/// One of the grid's columns (x, y, δt) as [`rows`] writes it, with the text of its last
-/// value: in map order y and δt stay the same along a grid row and x along a point's δt, so
-/// a value is formatted once per change instead of once per cell. The text is reused only
-/// for the same bits, so the bytes are those of formatting every cell.
-#[derive(Default)]
-struct Repeated {
-    bits: Option<u64>,
-    text: Vec<u8>,
-}
-
-impl Repeated {
-    /// `v` and the comma after it; nothing before the comma when `v` is not finite.
-    fn push(&mut self, out: &mut Vec<u8>, v: f64) {
-        if self.bits != Some(v.to_bits()) {
-            self.text.clear();
-            push_value(&mut self.text, Some(v));
-            self.bits = Some(v.to_bits());
-        }
-        out.extend_from_slice(&self.text);
-        out.push(b',');
-    }
-}
-
-/// `n` in decimal.
-fn push_count(out: &mut Vec<u8>, n: usize) {
-    use std::io::Write as _;
-    // Writing to a `Vec` cannot fail.
-    let _ = write!(out, "{n}");
 }
 
 /// A text field as the `csv` crate writes it by default (`QuoteStyle::Necessary`, doubled
@@ -487,48 +435,59 @@ mod tests {
     use super::*;
     use nalgebra::Vector2;
 
-    /// The rows as the `csv` crate writes them, field by field: the reference [`rows`] is
-    /// checked against.
+    /// One row as the `csv` crate's serializer writes it: the reference [`rows`] is checked
+    /// against.
+    #[derive(serde::Serialize)]
+    struct Row<'a> {
+        x: Option<f64>,
+        y: Option<f64>,
+        delta_t: Option<f64>,
+        thetan1_deg: Option<f64>,
+        thetan2_deg: Option<f64>,
+        thetam1_deg: Option<f64>,
+        thetam2_deg: Option<f64>,
+        thetap1_deg: Option<f64>,
+        thetap2_deg: Option<f64>,
+        taut: bool,
+        stable: bool,
+        equilibria: usize,
+        theta2_minus_theta1_deg: Option<f64>,
+        capacity: Option<f64>,
+        capacity_limit: &'a str,
+        interference: Option<String>,
+        lowest_frequency_hz: Option<f64>,
+    }
+
     fn rows_by_csv(cells: &[MapCell]) -> Vec<u8> {
+        let finite = |v: Option<f64>| v.filter(|x| x.is_finite());
+        let deg = |v: Option<f64>| finite(v.map(f64::to_degrees));
         let mut w = csv::WriterBuilder::new()
             .has_headers(false)
             .from_writer(Vec::new());
-        let text = |v: Option<f64>| {
-            v.filter(|x| x.is_finite())
-                .map(|v| format!("{v}"))
-                .unwrap_or_default()
-        };
-        let deg = |v: Option<f64>| v.map(f64::to_degrees);
         for c in cells {
-            let limit = match &c.capacity_limit {
-                Some(CapacityLimit::Slack(name)) => name.clone(),
-                Some(CapacityLimit::Fold) => "fold".into(),
-                Some(CapacityLimit::Unbounded) => "unbounded".into(),
-                None => String::new(),
-            };
-            let record = [
-                text(Some(c.p_b.x)),
-                text(Some(c.p_b.y)),
-                text(Some(c.delta_t)),
-                text(deg(c.thetan1)),
-                text(deg(c.thetan2)),
-                text(deg(c.thetam1)),
-                text(deg(c.thetam2)),
-                text(deg(c.thetap1())),
-                text(deg(c.thetap2())),
-                c.taut.to_string(),
-                c.stable.to_string(),
-                c.equilibria.to_string(),
-                text(deg(c.theta2_minus_theta1())),
-                text(c.capacity),
-                limit,
-                c.interference
+            w.serialize(Row {
+                x: finite(Some(c.p_b.x)),
+                y: finite(Some(c.p_b.y)),
+                delta_t: finite(Some(c.delta_t)),
+                thetan1_deg: deg(c.thetan1),
+                thetan2_deg: deg(c.thetan2),
+                thetam1_deg: deg(c.thetam1),
+                thetam2_deg: deg(c.thetam2),
+                thetap1_deg: deg(c.thetap1()),
+                thetap2_deg: deg(c.thetap2()),
+                taut: c.taut,
+                stable: c.stable,
+                equilibria: c.equilibria,
+                theta2_minus_theta1_deg: deg(c.theta2_minus_theta1()),
+                capacity: finite(c.capacity),
+                capacity_limit: capacity_limit(c),
+                interference: c
+                    .interference
                     .as_deref()
-                    .map(super::super::results::interference_cell)
-                    .unwrap_or_default(),
-                text(c.lowest_frequency),
-            ];
-            w.write_record(&record).unwrap();
+                    .map(super::super::results::interference_cell),
+                lowest_frequency_hz: finite(c.lowest_frequency),
+            })
+            .unwrap();
         }
         w.into_inner().unwrap()
     }
@@ -537,11 +496,15 @@ mod tests {
         let a = 0.1 + k as f64 * 0.37;
         MapCell {
             p_b: Vector2::new(-1.5 + 0.003 * k as f64, 0.25 - a),
-            delta_t: [0.0, 20.0, 2.5][k % 3],
+            delta_t: [0.0, 20.0, -0.0, 2.5][k % 4],
             thetan1: (!k.is_multiple_of(4)).then_some(0.01 * a),
             thetan2: (!k.is_multiple_of(5)).then_some(-0.02 * a),
-            thetam1: (!k.is_multiple_of(3)).then_some(0.011 * a),
-            thetam2: Some(-0.019 * a),
+            thetam1: match k % 3 {
+                0 => None,
+                1 => Some(f64::NAN),
+                _ => Some(0.011 * a),
+            },
+            thetam2: Some(-0.019 * a * 10f64.powi(k as i32 % 40 - 20)),
             taut: k.is_multiple_of(2),
             stable: k.is_multiple_of(3),
             equilibria: k % 11,
@@ -566,49 +529,47 @@ mod tests {
         }
     }
 
-    /// Cells in map order (y constant along a grid row, δt innermost), where the grid's
-    /// columns repeat from one cell to the next and change at every row and point: the same
-    /// bytes as the `csv` crate's. Reusing a column's text past a change (or formatting a
-    /// repeat differently) fails the comparison, and so does a text kept for an equal value
-    /// of other bits: δt = −0 follows δt = 0, which `Display` writes "-0" and "0".
+    /// Every field, present, missing and not finite, numbers over forty decades (plain and
+    /// exponent forms), −0, and text fields that need quotes (commas, quotes, CR, LF): the
+    /// same bytes as the `csv` crate's serializer. Without the quoting, with `Display`'s
+    /// numbers instead of ryu's, or with a field dropped or out of order, the comparison
+    /// fails.
     #[test]
-    fn repeated_grid_columns_are_written_as_every_cell_is() {
-        let mut cells = Vec::new();
-        for j in 0..4 {
-            for i in 0..5 {
-                for (d, delta_t) in [20.0, 0.0, -0.0].into_iter().enumerate() {
-                    let mut c = cell(cells.len());
-                    c.p_b = Vector2::new(-1.5 + 0.1 * i as f64, 0.3 + 0.7 * j as f64);
-                    c.delta_t = delta_t;
-                    // A non-finite coordinate is written empty, and the next finite one again.
-                    if (i, j, d) == (2, 1, 1) {
-                        c.p_b.x = f64::NAN;
-                    }
-                    cells.push(c);
-                }
-            }
-        }
+    fn rows_are_written_as_the_csv_crate_serialises_them() {
+        let cells: Vec<MapCell> = (0..400).map(cell).collect();
         let ours = String::from_utf8(rows(&cells)).unwrap();
-        assert!(ours.lines().any(|l| l.starts_with(",1,0,")));
-        assert!(ours.lines().any(|l| l.contains(",-0,")));
-        assert_eq!(ours, String::from_utf8(rows_by_csv(&cells)).unwrap());
+        let theirs = String::from_utf8(rows_by_csv(&cells)).unwrap();
+        assert!(ours.contains("\"\""), "no doubled quote was written");
+        assert!(
+            ours.contains("e-") && ours.contains("e1"),
+            "no exponent form was written"
+        );
+        assert!(ours.contains(",-0.0,"), "no negative zero was written");
+        assert_eq!(ours, theirs);
     }
 
-    /// Every field, present and missing, and text fields that need quotes (commas, quotes,
-    /// CR, LF): the same bytes as the `csv` crate's. Without the quoting, or with a field
-    /// dropped or out of order, the comparison fails.
+    /// One cell written out by hand, as the README's map.csv section says it is written.
     #[test]
-    fn rows_are_written_as_the_csv_crate_writes_them() {
-        let cells: Vec<MapCell> = (0..400).map(cell).collect();
-        let ours = rows(&cells);
-        let theirs = rows_by_csv(&cells);
-        assert!(
-            ours.windows(2).any(|w| w == b"\"\""),
-            "no doubled quote was written"
-        );
+    fn a_row_is_written_as_the_readme_says() {
+        let c = MapCell {
+            p_b: Vector2::new(-1.5, f64::INFINITY),
+            delta_t: 20.0,
+            thetan1: Some(std::f64::consts::FRAC_PI_2),
+            thetan2: None,
+            thetam1: Some(f64::NAN),
+            thetam2: Some(0.0),
+            taut: true,
+            stable: false,
+            equilibria: 2,
+            capacity: Some(83.5),
+            capacity_limit: Some(CapacityLimit::Slack("C,1".into())),
+            interference: Some(vec![]),
+            lowest_frequency: Some(1e-7),
+        };
+        // θn1 = 90°; θp1 = θm1 − θn1 is NaN and θp2 has no θn2: both empty.
         assert_eq!(
-            String::from_utf8(ours).unwrap(),
-            String::from_utf8(theirs).unwrap()
+            String::from_utf8(rows(&[c])).unwrap(),
+            "-1.5,,20.0,90.0,,,0.0,,,true,false,2,,83.5,\"C,1\",none,1e-7\n"
         );
     }
 }

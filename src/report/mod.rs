@@ -14,8 +14,6 @@
 
 mod atomic;
 mod compensation;
-mod decimal;
-mod direct;
 mod dynamic;
 mod error;
 mod figures;

@@ -38,6 +38,20 @@ pub enum ModesError {
     NoEquilibrium { x: f64, y: f64, delta_t: f64 },
     #[error("--release-from: the MP has {DOF} modes, numbered 1 to {DOF}; got {0}")]
     NoSuchMode(usize),
+    /// The simulation of a ring-down could not run or settle.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+}
+
+impl ModesError {
+    /// Whether the error is the user's to fix (exit status 2): all but a simulation that
+    /// failed on the way.
+    pub fn is_bad_input(&self) -> bool {
+        match self {
+            Self::Sim(e) => e.is_bad_input(),
+            _ => true,
+        }
+    }
 }
 
 /// The modes at one pose and δt.
@@ -185,10 +199,10 @@ pub fn ring_down(
     delta_t: f64,
     release: &Release,
     progress: crate::Progress,
-) -> Result<RingDown, crate::Error> {
+) -> Result<RingDown, ModesError> {
     let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
     if release.mode >= DOF {
-        return Err(ModesError::NoSuchMode(release.mode + 1).into());
+        return Err(ModesError::NoSuchMode(release.mode + 1));
     }
     let answer = modes_at(&scene.robot, mech, contact, p_b, delta_t)?;
     let (Some(modes), Some(m)) = (answer.modes.clone(), answer.mass) else {
@@ -196,8 +210,7 @@ pub fn ring_down(
             x: p_b.x,
             y: p_b.y,
             delta_t,
-        }
-        .into());
+        });
     };
     let omega = modes.omega[release.mode];
     let scene_dt = scene.simulation.timestep.get();

@@ -97,7 +97,7 @@ pub fn run_spatial_path(
     scene: &crate::scene::SpatialScene,
     sim: Option<ContactModel>,
     progress: crate::Progress,
-) -> Result<Vec<SpatialRow>, crate::Error> {
+) -> Result<Vec<SpatialRow>, crate::sim::SimError> {
     let robot = &scene.robot;
     let deltas: Vec<f64> = scene.study.delta_t.to_vec();
     let mut settler = match (sim, &scene.mechanism) {
@@ -108,7 +108,7 @@ pub fn run_spatial_path(
             &scene.simulation,
             &scene.via_b[0],
         )?),
-        (Some(_), None) => return Err(crate::sim::SimError::NoMechanism.into()),
+        (Some(_), None) => return Err(crate::sim::SimError::NoMechanism),
         (None, _) => None,
     };
     let mut rows = Vec::new();
@@ -123,7 +123,7 @@ pub fn run_spatial_path(
                     progress();
                     match r {
                         Err(e @ crate::sim::SimError::Unsettled { .. }) => Some(Err(e)),
-                        Err(e) => return Err(e.into()),
+                        Err(e) => return Err(e),
                         Ok(x) => Some(Ok(x)),
                     }
                 }
