@@ -28,7 +28,7 @@ fn map(c: &mut Criterion) {
             mechanism: None,
         };
         g.bench_function(name, |b| {
-            b.iter(|| run_map(&scene.robot, &spec, None, &|| {}).len())
+            b.iter(|| run_map(&scene.robot, &spec, None, &|| {}).unwrap().len())
         });
     }
     g.finish();

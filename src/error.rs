@@ -53,6 +53,22 @@ pub enum Error {
     /// A recording that could not be written.
     #[error(transparent)]
     Record(#[from] crate::record::RecordError),
+    /// The caller asked the work to stop (the Python package's Ctrl-C).
+    #[error(transparent)]
+    Cancelled(#[from] crate::Cancelled),
+}
+
+impl Error {
+    /// Whether the work ended because its caller asked it to stop.
+    pub fn is_cancelled(&self) -> bool {
+        matches!(
+            self,
+            Self::Cancelled(_)
+                | Self::Sim(SimError::Cancelled(_))
+                | Self::Optimize(OptimizeError::Cancelled(_))
+                | Self::Modes(ModesError::Sim(SimError::Cancelled(_)))
+        )
+    }
 }
 
 impl From<ArchitectureError> for Error {

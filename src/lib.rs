@@ -30,7 +30,38 @@ pub mod study;
 
 pub use error::Error;
 
-/// How long work reports that it is getting on: called once per unit of work done (a settled
-/// pose, a map row, a recorded instant, an evaluation of the objective), from any thread. Each
-/// study says what its unit is and how many there are.
-pub type Progress<'a> = &'a (dyn Fn() + Sync);
+/// Work in progress, as its caller watches it: [`Watch::tick`] once per unit of work done (a
+/// settled pose, a map row, a recorded instant, an evaluation of the objective), from any
+/// thread; each study says what its unit is and how many there are. The long loops also ask
+/// [`Watch::cancelled`] where they tick, and end with [`Cancelled`] when it says so (the
+/// Python package's Ctrl-C). Any `Fn() + Sync` closure is a watch that never cancels.
+pub trait Watch: Sync {
+    /// One unit of work done.
+    fn tick(&self);
+    /// Whether the caller asked the work to stop.
+    fn cancelled(&self) -> bool {
+        false
+    }
+    /// [`Cancelled`] once the caller asked the work to stop.
+    fn go_on(&self) -> Result<(), Cancelled> {
+        if self.cancelled() {
+            Err(Cancelled)
+        } else {
+            Ok(())
+        }
+    }
+}
+
+impl<F: Fn() + Sync> Watch for F {
+    fn tick(&self) {
+        self()
+    }
+}
+
+/// How work reports that it is getting on, and learns that it should stop (see [`Watch`]).
+pub type Progress<'a> = &'a dyn Watch;
+
+/// Work stopped because its caller asked it to ([`Watch::cancelled`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("interrupted")]
+pub struct Cancelled;

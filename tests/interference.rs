@@ -171,7 +171,8 @@ fn interference_rules_name_their_field() {
         err(
             "[[interference.shapes]]\nname = \"l\"\ncentre = [0.0, 0.0]\nradius = 0.1\nattached = [\"C9\"]\n"
         ),
-        "x: interference.shapes[3].attached[0]: no cable is named `C9`"
+        "x: interference.shapes[3].attached[0]: no cable is named `C9` (`cables` names `C1`, `C2`, \
+         `C3`)"
     );
     assert_eq!(
         err(

@@ -19,7 +19,7 @@ fn map_cells_equal_the_pose_solved_alone() {
         contact: cableloop::model::ContactModel::Fixed,
         mechanism: None,
     };
-    let cells = run_map(&scene.robot, &spec, None, &|| {});
+    let cells = run_map(&scene.robot, &spec, None, &|| {}).unwrap();
     assert_eq!(cells.len(), 3 * 3 * 3);
     for (k, c) in cells.iter().enumerate() {
         let (ij, d) = (k / 3, k % 3);
@@ -70,7 +70,7 @@ fn map_branches_equal_the_pose_reports_under_both_contact_models() {
             contact,
             mechanism: None,
         };
-        let cells = run_map(&scene.robot, &spec, None, &|| {});
+        let cells = run_map(&scene.robot, &spec, None, &|| {}).unwrap();
         assert_eq!(cells.len(), 13 * 9 * deltas.len());
         let models = cableloop::study::Models::with_approach2(contact);
         let (mut taut, mut slack) = (0, 0);
@@ -110,7 +110,7 @@ fn approach2_only_map() {
         contact: cableloop::model::ContactModel::Fixed,
         mechanism: None,
     };
-    let cells = run_map(&scene.robot, &spec, None, &|| {});
+    let cells = run_map(&scene.robot, &spec, None, &|| {}).unwrap();
     for c in &cells {
         let q = solve_query(&scene.robot, cableloop::study::Models::PAPER, &c.p_b, 20.0).unwrap();
         let (a, b) = (
@@ -142,7 +142,7 @@ fn map_cells_carry_the_interference() {
         contact: cableloop::model::ContactModel::Fixed,
         mechanism: None,
     };
-    let cells = run_map(&scene.robot, &spec, Some(&checker), &|| {});
+    let cells = run_map(&scene.robot, &spec, Some(&checker), &|| {}).unwrap();
     let mut seen = (false, false);
     for c in &cells {
         let Some(th) = c.thetam1 else { continue };
@@ -176,7 +176,7 @@ fn map_cells_carry_the_lowest_frequency() {
         contact: cableloop::model::ContactModel::Wrap,
         mechanism: Some(mech),
     };
-    let cells = run_map(&scene.robot, &spec, None, &|| {});
+    let cells = run_map(&scene.robot, &spec, None, &|| {}).unwrap();
     for c in &cells {
         let a = cableloop::study::modes::modes_at(&scene.robot, &mech, spec.contact, &c.p_b, 20.0)
             .unwrap();

@@ -85,7 +85,7 @@ fn each_rule_names_file_field_and_problem() {
         (
             "strands = [\"C1\", \"C2\"]",
             "strands = [\"C2\", \"C1\"]",
-            "loops[0].strands: strand `C2` turns the drum counter-clockwise but the first strand must turn it clockwise",
+            "loops[0].strands: strand `C2` (from cables[1].exit to cables[1].anchor, at path.via[0] with the MP level) turns the drum counter-clockwise but the first strand must turn it clockwise",
         ),
         (
             "drum_radius = 0.03 ",

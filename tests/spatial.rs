@@ -299,3 +299,30 @@ fn spatial_scene_errors_name_the_field() {
     let e = Scene::from_toml(&text, "x.toml").unwrap_err();
     assert_eq!(e.field, "dimension");
 }
+
+/// The README's minimal spatial scene loads and does what the README says of it: at
+/// P = (−0.5, 0, 1) and δt = 20 N a taut, stable equilibrium under both contact models,
+/// θp = 0.255° with fixed anchors and 0.351° on the drum (to the README's three digits).
+#[test]
+fn the_readmes_minimal_spatial_scene_hangs_as_it_says() {
+    let readme = include_str!("../README.md");
+    let start = readme
+        .find("A minimal spatial scene with one loop")
+        .expect("the README's minimal spatial scene");
+    let block = &readme[start..];
+    let text = &block[block.find("```toml\n").unwrap() + 8..];
+    let text = &text[..text.find("```").unwrap()];
+    let scene = SpatialScene::from_toml(text, "README.md").unwrap();
+    assert_eq!((scene.robot.cables.len(), scene.robot.loops.len()), (4, 1));
+    let p = Vector3::new(-0.5, 0.0, 1.0);
+    for (contact, want) in [(ContactModel::Fixed, 0.255), (ContactModel::Wrap, 0.351)] {
+        let a = &cableloop::study::spatial::solve_point(&scene.robot, contact, &p, &[20.0])[0];
+        let e = a.physical().expect("a taut, stable equilibrium");
+        assert!(e.taut && e.stable, "{contact:?}: {e:?}");
+        let theta_p = spatial::rotation_angle(&a.parasitic().unwrap()).to_degrees();
+        assert!(
+            (theta_p - want).abs() < 5e-4,
+            "{contact:?}: θp = {theta_p}°"
+        );
+    }
+}

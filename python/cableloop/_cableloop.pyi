@@ -98,6 +98,7 @@ class Scene:
         points: npt.ArrayLike,
         delta_t: Loads = None,
         contact: Optional[Literal["fixed", "wrap", "both"]] = None,
+        progress: bool = True,
     ) -> dict[str, Any]:
         """Arrays (N, D), (N, D, m), (N,) … named like the CLI's columns; see help()."""
     def run(
@@ -108,6 +109,7 @@ class Scene:
         rrd: bool = True,
         connect: Connect = None,
         spawn: bool = False,
+        progress: bool = True,
     ) -> dict[str, Any]: ...
     def simulate(
         self,
@@ -117,6 +119,7 @@ class Scene:
         rrd: bool = True,
         connect: Connect = None,
         spawn: bool = False,
+        progress: bool = True,
     ) -> dict[str, Any]: ...
     def map(
         self,
@@ -129,10 +132,18 @@ class Scene:
         rrd: bool = True,
         connect: Connect = None,
         spawn: bool = False,
+        progress: bool = True,
+    ) -> dict[str, Any]:
+        """`map`: columns shaped (ny, nx, D) as the grid; `axes`: its x, y, delta_t."""
+    def compensate(
+        self, out: Dir = None, contact: Optional[Contact] = None, progress: bool = True
     ) -> dict[str, Any]: ...
-    def compensate(self, out: Dir = None, contact: Optional[Contact] = None) -> dict[str, Any]: ...
     def optimize(
-        self, out: Dir = None, sim: bool = True, contact: Optional[Contact] = None
+        self,
+        out: Dir = None,
+        sim: bool = True,
+        contact: Optional[Contact] = None,
+        progress: bool = True,
     ) -> dict[str, Any]: ...
 
 def equilibria(

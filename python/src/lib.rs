@@ -19,12 +19,17 @@ mod input;
 mod scene;
 mod solve;
 mod studies;
+mod watch;
 
 use pyo3::prelude::*;
 
 #[pymodule]
 fn _cableloop(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
+    // NumPy's C API is looked up once, here: looked up for the first time after a long call
+    // with a Ctrl-C pending, the lookup's import raised the KeyboardInterrupt and the numpy
+    // crate panicked ("Failed to access NumPy array API capsule").
+    let _ = numpy::PyArray1::<f64>::zeros(py, 0, false);
     m.add_class::<scene::PyScene>()?;
     m.add_class::<equilibria::PyEquilibrium>()?;
     m.add_function(wrap_pyfunction!(equilibria::equilibria, m)?)?;

@@ -44,16 +44,23 @@ fn rows<'py>(py: Python<'py>, points: impl Iterator<Item = [f64; 2]>) -> Bound<'
 
 #[pymethods]
 impl PyScene {
-    /// Reads and validates a scene file; raises `SceneError` naming the field.
+    /// Reads and validates a scene file; raises `SceneError` naming the field, or `OSError`
+    /// (`FileNotFoundError`, …) for a file that cannot be read.
     #[staticmethod]
     fn load(path: std::path::PathBuf) -> PyResult<Self> {
         let file = path.display().to_string();
+        // A file that cannot be read is an OSError (FileNotFoundError, PermissionError, …) as
+        // Python's own `open` raises it; one that does not validate a SceneError.
+        // `OSError(errno, strerror, filename)` is the subclass of its errno, as `open` raises.
         let text = std::fs::read_to_string(&path).map_err(|e| {
-            scene_error(SceneError {
-                file: file.clone(),
-                field: "(file)".into(),
-                problem: format!("cannot read: {e}"),
-            })
+            // Python's wording: without Rust's " (os error 2)".
+            let text = e.to_string();
+            let strerror = text.split(" (os error").next().unwrap_or(&text).to_string();
+            pyo3::exceptions::PyOSError::new_err((
+                e.raw_os_error().unwrap_or(0),
+                strerror,
+                file.clone(),
+            ))
         })?;
         Self::new(text, file).map_err(scene_error)
     }

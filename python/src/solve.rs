@@ -48,11 +48,14 @@ struct Answer {
     drum: Option<Vec<PoseQuery>>,
 }
 
+/// Every point solved (in parallel); `watch` ticks once per point and stops the rest when
+/// asked to.
 fn solve_all(
     robot: &Robot,
     points: &[Vector2<f64>],
     deltas: &[f64],
     which: Which,
+    watch: cableloop::Progress,
 ) -> Result<Vec<Answer>, cableloop::Error> {
     let drum = Models::approach1(ContactModel::Wrap);
     let paper = Models::PAPER;
@@ -61,6 +64,8 @@ fn solve_all(
     points
         .par_iter()
         .map(|p| {
+            watch.go_on()?;
+            watch.tick();
             Ok(Answer {
                 paper: which
                     .fixed
@@ -75,8 +80,7 @@ fn solve_all(
                     .transpose()?,
             })
         })
-        .collect::<Result<_, cableloop::solvers::ArchitectureError>>()
-        .map_err(Into::into)
+        .collect()
 }
 
 /// Flat buffers of one model's columns, filled point by point.
@@ -260,22 +264,23 @@ impl PyScene {
     ///
     /// NaN exactly where the CLI writes an empty cell (no physical equilibrium, no root).
     /// The GIL is released while the points are solved in parallel.
-    #[pyo3(signature = (points, delta_t = None, contact = None))]
+    #[pyo3(signature = (points, delta_t = None, contact = None, progress = true))]
     fn solve<'py>(
         &self,
         py: Python<'py>,
         points: &Bound<'py, PyAny>,
         delta_t: Option<&Bound<'py, PyAny>>,
         contact: Option<&str>,
+        progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let pts = input::points(py, points)?;
         let deltas = input::delta_t(&self.scene, delta_t)?;
         let which = Which::parse(contact)?;
         let robot = &self.scene.robot;
         let (n, d, m) = (pts.len(), deltas.len(), robot.cables.len());
-        let (fixed, wrap, a2) = py
-            .detach(|| -> Result<_, cableloop::Error> {
-                let answers = solve_all(robot, &pts, &deltas, which)?;
+        let (fixed, wrap, a2) = crate::watch::watched(py, progress, Some(n), "points", |w| {
+            || -> Result<_, cableloop::Error> {
+                let answers = solve_all(robot, &pts, &deltas, which, w)?;
                 let mut fixed = which.fixed.then(|| Columns::new(n, d, m, ""));
                 let mut wrap = which.wrap.then(|| Columns::new(n, d, m, "_wrap"));
                 let mut a2 = Approach2::new(n, d);
@@ -291,8 +296,9 @@ impl PyScene {
                     }
                 }
                 Ok((fixed, wrap, a2))
-            })
-            .py_err()?;
+            }()
+        })?
+        .py_err()?;
         let out = PyDict::new(py);
         let flat: Vec<f64> = pts.iter().flat_map(|p| [p.x, p.y]).collect();
         put(py, &out, "p", flat, &[n, 2])?;

@@ -7,12 +7,14 @@ use crate::columns::columns;
 use crate::error::{IntoPy, input};
 use crate::input;
 use crate::scene::PyScene;
+use crate::watch::watched;
 use cableloop::job::{self, Written};
 use cableloop::record::{Recording, Target};
 use cableloop::report;
 use cableloop::scene::values::Positive;
 use cableloop::scene::{DeltaTs, Grid, Region};
-use cableloop::study::MapSpec;
+use cableloop::study::{self, MapSpec};
+use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::{Path, PathBuf};
@@ -78,6 +80,26 @@ fn put_written(
     Ok(())
 }
 
+/// The map's columns (flat, in map.csv's order: y outer, x, δt innermost) shaped as its grid,
+/// (ny, nx, D); text columns as NumPy arrays of str objects.
+fn grid_shaped<'py>(
+    py: Python<'py>,
+    flat: &Bound<'py, PyDict>,
+    shape: (usize, usize, usize),
+) -> PyResult<Bound<'py, PyDict>> {
+    let np = py.import("numpy")?;
+    let out = PyDict::new(py);
+    for (name, column) in flat.iter() {
+        let kwargs = PyDict::new(py);
+        if column.is_instance_of::<pyo3::types::PyList>() {
+            kwargs.set_item("dtype", "object")?;
+        }
+        let array = np.call_method("asarray", (column,), Some(&kwargs))?;
+        out.set_item(name, array.call_method1("reshape", (shape,))?)?;
+    }
+    Ok(out)
+}
+
 fn json<'py>(py: Python<'py>, bytes: &[u8]) -> PyResult<Bound<'py, PyAny>> {
     let text = std::str::from_utf8(bytes).map_err(|e| input(e.to_string()))?;
     py.import("json")?.call_method1("loads", (text,))
@@ -95,7 +117,7 @@ impl PyScene {
     /// results.csv, summary.json, summary.md, the figures and (with `rrd`) recording.rrd.
     /// `connect` (`True`, or a viewer's URL `rerun+http://HOST:PORT/proxy`) streams the
     /// recording to a running Rerun viewer; `spawn` starts one (`rerun` on PATH) first.
-    #[pyo3(signature = (out = None, sim = true, contact = None, rrd = true, connect = None, spawn = false))]
+    #[pyo3(signature = (out = None, sim = true, contact = None, rrd = true, connect = None, spawn = false, progress = true))]
     #[allow(clippy::too_many_arguments)]
     fn run<'py>(
         &self,
@@ -106,14 +128,18 @@ impl PyScene {
         rrd: bool,
         connect: Option<&Bound<'py, PyAny>>,
         spawn: bool,
+        progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
         let contact = sim
             .then(|| input::contact(&self.scene, contact))
             .transpose()?;
-        let outcome = py
-            .detach(|| job::run_path(&self.scene, &self.file, contact, &|| {}))
-            .py_err()?;
+        let poses =
+            contact.map(|_| study::sim_study_poses(&self.scene, self.scene.path.sample().len()));
+        let outcome = watched(py, progress, poses, "simulation", |w| {
+            job::run_path(&self.scene, &self.file, contact, w)
+        })?
+        .py_err()?;
         let d = PyDict::new(py);
         d.set_item("results", columns(py, &outcome.results_csv)?)?;
         d.set_item("summary", json(py, &outcome.summary_json)?)?;
@@ -134,7 +160,7 @@ impl PyScene {
     /// Returns `{"dynamic": {column: array} of dynamic.csv (one row per 1/sample_rate s),
     /// "notes", "files"}`; with `out` writes dynamic.csv and (with `rrd`) dynamic.rrd.
     /// `connect` and `spawn` stream the recording to a viewer, as in `run`.
-    #[pyo3(signature = (out = None, contact = None, duration = None, rrd = true, connect = None, spawn = false))]
+    #[pyo3(signature = (out = None, contact = None, duration = None, rrd = true, connect = None, spawn = false, progress = true))]
     #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
@@ -145,6 +171,7 @@ impl PyScene {
         rrd: bool,
         connect: Option<&Bound<'py, PyAny>>,
         spawn: bool,
+        progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
         let mut scene = self.scene.clone();
@@ -153,9 +180,15 @@ impl PyScene {
                 Positive::new(s).map_err(|b| input(format!("duration: {}", b.0)))?;
         }
         let contact = input::contact(&scene, contact)?;
-        let outcome = py
-            .detach(|| job::run_dynamic(&scene, contact, &|| {}))
-            .py_err()?;
+        let units = cableloop::sim::dynamic::progress_units(
+            &scene.dynamic,
+            scene.path.via_b.len(),
+            scene.simulation.timestep.get(),
+        );
+        let outcome = watched(py, progress, Some(units), "dynamic run", |w| {
+            job::run_dynamic(&scene, contact, w)
+        })?
+        .py_err()?;
         let d = PyDict::new(py);
         d.set_item("dynamic", columns(py, &outcome.csv)?)?;
         write_into(
@@ -175,11 +208,15 @@ impl PyScene {
     /// default to the scene's `[map]`; `approach2_only` skips Approach 1; `contact` is
     /// Approach 1's statics model (`"wrap"` adds `_wrap` to its columns).
     ///
-    /// Returns `{"map": {column: array} of map.csv (rows of constant y, x growing, δt
-    /// innermost), "grid": (nx, ny), "region": (x0, x1, y0, y1), "notes", "files"}`; with
-    /// `out` writes map.csv, the heatmaps and (with `rrd`) map.rrd. `connect` and `spawn`
-    /// stream the recording to a viewer, as in `run`.
-    #[pyo3(signature = (region = None, grid = None, delta_t = None, approach2_only = false, contact = None, out = None, rrd = true, connect = None, spawn = false))]
+    /// Returns `{"map": {column: array} of map.csv's columns shaped as the grid, (ny, nx, D):
+    /// `map[c][j, i, k]` is the cell at (axes["x"][i], axes["y"][j]) and axes["delta_t"][k]
+    /// (text columns as arrays of str objects), "axes": {"x": (nx,), "y": (ny,), "delta_t":
+    /// (D,)}, "grid": (nx, ny), "region": (x0, x1, y0, y1), "notes", "files"}`; with `out`
+    /// writes map.csv, the heatmaps and (with `rrd`) map.rrd. `connect` and `spawn` stream
+    /// the recording to a viewer, as in `run`. Every long call shows a tqdm bar (when tqdm is
+    /// installed and it takes over a second; `progress=False` turns it off) and stops at
+    /// Ctrl-C with `KeyboardInterrupt`.
+    #[pyo3(signature = (region = None, grid = None, delta_t = None, approach2_only = false, contact = None, out = None, rrd = true, connect = None, spawn = false, progress = true))]
     #[allow(clippy::too_many_arguments)]
     fn map<'py>(
         &self,
@@ -193,6 +230,7 @@ impl PyScene {
         rrd: bool,
         connect: Option<&Bound<'py, PyAny>>,
         spawn: bool,
+        progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
         let scene = &self.scene;
@@ -217,14 +255,16 @@ impl PyScene {
             contact: input::contact(scene, contact)?,
             mechanism: scene.mechanism,
         };
+        let rows = spec.grid[1];
         // With `out`, the CLI's path: map.csv written while the grid is mapped, and its
         // columns read back from the file; without, the same bytes made in memory.
         let (outcome, csv, written) = match out.as_deref() {
             Some(dir) => {
                 report::make_dir(dir).py_err()?;
-                let (o, w) = py
-                    .detach(|| job::run_map_into(dir, scene, spec, &rec, &|| {}))
-                    .py_err()?;
+                let (o, w) = watched(py, progress, Some(rows), "map", |w| {
+                    job::run_map_into(dir, scene, spec, &rec, w)
+                })?
+                .py_err()?;
                 let path = dir.join("map.csv");
                 let csv = std::fs::read(&path).map_err(|e| {
                     crate::error::Error::new_err(format!("{}: {e}", path.display()))
@@ -232,7 +272,10 @@ impl PyScene {
                 (o, csv, Some((dir, w)))
             }
             None => {
-                let o = py.detach(|| job::run_map(scene, spec, &|| {})).py_err()?;
+                let o = watched(py, progress, Some(rows), "map", |w| {
+                    job::run_map(scene, spec, w)
+                })?
+                .py_err()?;
                 let csv = py.detach(|| o.csv()).py_err()?;
                 if let Some(viewer) = &rec.viewer {
                     let to = Target {
@@ -245,9 +288,22 @@ impl PyScene {
             }
         };
         let d = PyDict::new(py);
-        d.set_item("map", columns(py, &csv)?)?;
-        d.set_item("grid", (outcome.spec.grid[0], outcome.spec.grid[1]))?;
-        d.set_item("region", outcome.spec.region.to_vec())?;
+        let spec = &outcome.spec;
+        let [nx, ny] = spec.grid;
+        d.set_item(
+            "map",
+            grid_shaped(py, &columns(py, &csv)?, (ny, nx, spec.delta_t.len()))?,
+        )?;
+        // The grid's axes, the very coordinates of the cells (map.csv's x, y, δt).
+        let axes = PyDict::new(py);
+        let x: Vec<f64> = (0..nx).map(|i| spec.point(i, 0).x).collect();
+        let y: Vec<f64> = (0..ny).map(|j| spec.point(0, j).y).collect();
+        axes.set_item("x", x.into_pyarray(py))?;
+        axes.set_item("y", y.into_pyarray(py))?;
+        axes.set_item("delta_t", spec.delta_t.clone().into_pyarray(py))?;
+        d.set_item("axes", axes)?;
+        d.set_item("grid", (nx, ny))?;
+        d.set_item("region", spec.region.to_vec())?;
         put_written(&d, written, &[])?;
         Ok(d)
     }
@@ -259,17 +315,20 @@ impl PyScene {
     /// Returns `{"compensation": {column: array} of compensation.csv, "table": str (the
     /// table the CLI prints), "notes", "files"}`; with `out` writes compensation.csv and
     /// compensation.png.
-    #[pyo3(signature = (out = None, contact = None))]
+    #[pyo3(signature = (out = None, contact = None, progress = true))]
     fn compensate<'py>(
         &self,
         py: Python<'py>,
         out: Option<PathBuf>,
         contact: Option<&str>,
+        progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let contact = input::contact(&self.scene, contact)?;
-        let outcome = py
-            .detach(|| job::run_compensate(&self.scene, contact, &|| {}))
-            .py_err()?;
+        let rows = study::compensation_rows(&self.scene);
+        let outcome = watched(py, progress, Some(rows), "compensation", |w| {
+            job::run_compensate(&self.scene, contact, w)
+        })?
+        .py_err()?;
         let d = PyDict::new(py);
         d.set_item("compensation", columns(py, &outcome.csv)?)?;
         d.set_item("table", outcome.table.as_str())?;
@@ -286,28 +345,33 @@ impl PyScene {
     /// {column: array} of optimize.csv, "trace": the same of optimize_trace.csv, "table": str,
     /// "notes", "files"}`; with `out` writes optimized.toml, optimize.csv, optimize_trace.csv
     /// and the figures.
-    #[pyo3(signature = (out = None, sim = true, contact = None))]
+    #[pyo3(signature = (out = None, sim = true, contact = None, progress = true))]
     fn optimize<'py>(
         &self,
         py: Python<'py>,
         out: Option<PathBuf>,
         sim: bool,
         contact: Option<&str>,
+        progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let contact = input::contact(&self.scene, contact)?;
-        let outcome = py
-            .detach(|| {
-                job::run_optimize(
-                    &self.text,
-                    &self.raw,
-                    &self.scene,
-                    &self.file,
-                    contact,
-                    sim,
-                    &|| {},
-                )
-            })
-            .py_err()?;
+        let evaluations = self
+            .scene
+            .optimize
+            .as_ref()
+            .map(cableloop::study::optimize::evaluations);
+        let outcome = watched(py, progress, evaluations, "optimising", |w| {
+            job::run_optimize(
+                &self.text,
+                &self.raw,
+                &self.scene,
+                &self.file,
+                contact,
+                sim,
+                w,
+            )
+        })?
+        .py_err()?;
         let d = PyDict::new(py);
         let optimised = PyScene::new(outcome.toml.clone(), self.file.clone())
             .map_err(crate::error::scene_error)?;

@@ -36,10 +36,14 @@ def test_a_bad_scene_raises_scene_error_naming_the_field(old, new, field, cli, t
     assert str(e.value).split(": ", 1)[1] in p.stderr
 
 
-def test_a_missing_file_names_the_file():
-    with pytest.raises(cableloop.SceneError, match="cannot read") as e:
+def test_a_missing_file_is_a_file_not_found_error():
+    """As Python's own `open`: an OSError subclass with the errno and the file name (a bad
+    scene stays a SceneError, above)."""
+    with pytest.raises(FileNotFoundError) as e:
         cableloop.Scene.load("no/such/scene.toml")
-    assert e.value.field == "(file)"
+    assert e.value.errno == 2 and e.value.filename == "no/such/scene.toml"
+    assert str(e.value) == "[Errno 2] No such file or directory: 'no/such/scene.toml'"
+    assert not isinstance(e.value, cableloop.SceneError)
 
 
 @pytest.mark.parametrize(

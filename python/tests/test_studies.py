@@ -92,7 +92,10 @@ def test_map_matches_the_cli(cli, tmp_path, scene, approach2_only, keep_rrd):
         contact="wrap",
         out=tmp_path / "py",
     )
-    assert assert_columns(r["map"], tmp_path / "cli" / "map.csv") == 31 * 21 * 2
+    # The grid-shaped columns (ny, nx, D), flattened in map.csv's order, are the CLI's.
+    flat = {k: (v.ravel().tolist() if v.dtype == object else v.ravel()) for k, v in r["map"].items()}
+    assert all(v.shape == (21, 31, 2) for v in r["map"].values())
+    assert assert_columns(flat, tmp_path / "cli" / "map.csv") == 31 * 21 * 2
     assert "thetap1_wrap_deg" in r["map"] and r["grid"] == (31, 21)
     same_files(tmp_path / "cli", tmp_path / "py", ["map.csv"])
     if not approach2_only:

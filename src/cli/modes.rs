@@ -1,7 +1,7 @@
 //! `cableloop modes`: the MP's natural frequencies, damping ratios and mode shapes at given
 //! positions of P, one JSON object per point and δt on stdout.
 
-use super::args::{ContactArgs, SceneArgs, parse_delta_t, parse_point};
+use super::args::{ContactArgs, SceneArgs, parse_coords, parse_delta_t};
 use cableloop::Error;
 use cableloop::error::EXIT_SLACK;
 use cableloop::report::{self, ReportError};
@@ -16,9 +16,10 @@ use std::process::ExitCode;
 pub struct ModesArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// A position X,Y of P in frame b [m]; repeat for more (write --at=-1,0 for a negative X).
-    #[arg(long = "at", value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true, required = true)]
-    at: Vec<[f64; 2]>,
+    /// A position X,Y of P in frame b [m] (the scene's dimension); repeat for more (write
+    /// --at=-1,0 for a negative X).
+    #[arg(long = "at", value_name = "X,Y", value_parser = parse_coords, allow_hyphen_values = true, required = true)]
+    at: Vec<Vec<f64>>,
     /// Loop tension difference δt = t2 − t1 [N]; repeat for more [default: the scene's study].
     #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t)]
     delta_t: Vec<f64>,
@@ -29,6 +30,12 @@ pub struct ModesArgs {
 impl ModesArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = self.scene.load()?;
+        if let Some(p) = self.at.iter().find(|p| p.len() != 2) {
+            return Err(Error::Arguments(format!(
+                "--at: {} coordinates given, but the scene is planar (dimension 2): --at X,Y",
+                p.len()
+            )));
+        }
         let mech = scene.mechanism.ok_or(ModesError::NoMechanism)?;
         let deltas = if self.delta_t.is_empty() {
             scene.study.delta_t.to_vec()

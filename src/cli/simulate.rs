@@ -1,7 +1,7 @@
 //! `cableloop simulate`: the dynamic mode, P along the path while the end-effector turns.
 
 use super::args::{
-    ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_delta_t, parse_duration, parse_point,
+    ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_coords, parse_delta_t, parse_duration,
 };
 use super::progress::Progress;
 use super::{note, wrote};
@@ -31,8 +31,8 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "K")]
     release_from: Option<usize>,
     /// The pose to release, X,Y in frame b [m] [default: the path's first via point].
-    #[arg(long = "at", value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true, requires = "release_from")]
-    at: Option<[f64; 2]>,
+    #[arg(long = "at", value_name = "X,Y", value_parser = parse_coords, allow_hyphen_values = true, requires = "release_from")]
+    at: Option<Vec<f64>>,
     /// The load while released [N] [default: the scene's dynamic.delta_t].
     #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t, requires = "release_from")]
     delta_t: Option<f64>,
@@ -132,9 +132,16 @@ impl SimulateArgs {
                 self.amplitude
             )));
         }
-        let p_b = self
-            .at
-            .map_or(scene.path.via_b[0], |p| nalgebra::Vector2::new(p[0], p[1]));
+        let p_b = match self.at.as_deref() {
+            None => scene.path.via_b[0],
+            Some(&[x, y]) => nalgebra::Vector2::new(x, y),
+            Some(p) => {
+                return Err(Error::Arguments(format!(
+                    "--at: {} coordinates given, but the scene is planar (dimension 2): --at X,Y",
+                    p.len()
+                )));
+            }
+        };
         let delta_t = self.delta_t.unwrap_or(scene.dynamic.delta_t.get());
         let contact = self.contact.model(&scene.simulation);
         let mode = k.checked_sub(1).ok_or(ModesError::NoSuchMode(k))?;

@@ -162,7 +162,7 @@ impl SolveArgs {
                     let mut out = Vec::with_capacity(deltas.len());
                     for &d in &deltas {
                         match s.settle(p, d) {
-                            Err(e) if !matches!(e, cableloop::sim::SimError::Unsettled { .. }) => {
+                            Err(e) if !e.is_unsettled() => {
                                 return Err(e.into());
                             }
                             r => out.push(r),

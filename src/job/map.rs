@@ -28,7 +28,7 @@ pub fn run_map(
     }
     approach2::check_architecture(&scene.robot)?;
     let check = scene.interference_checker();
-    let cells = study::run_map(&scene.robot, &spec, check.as_ref(), progress);
+    let cells = study::run_map(&scene.robot, &spec, check.as_ref(), progress)?;
     Ok(MapOutcome { spec, cells })
 }
 

@@ -37,14 +37,19 @@ pub fn run_spatial(
             no_physical.join(", ")
         ));
     }
-    let unsettled = rows
+    let unsettled: Vec<String> = rows
         .iter()
-        .filter(|r| matches!(r.sim, Some(Err(_))))
-        .count();
-    if unsettled > 0 {
+        .filter_map(|r| match &r.sim {
+            Some(Err(e)) => Some(format!("{}: {e}", r.via)),
+            _ => None,
+        })
+        .collect();
+    if !unsettled.is_empty() {
         notes.push(format!(
-            "{unsettled} pose(s) did not settle in the simulation (a cable went slack; \
-             results.csv `sim_slack`)"
+            "{} pose(s) did not settle in the simulation (results.csv `sim_slack` names the \
+             slack cables): {}",
+            unsettled.len(),
+            unsettled.join("; ")
         ));
     }
     Ok(SpatialRunOutcome { rows, sim, notes })
@@ -78,7 +83,7 @@ pub fn run_spatial_map(
     rec: &Recording,
     progress: crate::Progress,
 ) -> Result<(usize, Written), Error> {
-    let cells = crate::study::spatial::run_spatial_map(&scene.robot, spec, progress);
+    let cells = crate::study::spatial::run_spatial_map(&scene.robot, spec, progress)?;
     let mut w = Written::default();
     w.file(
         dir,
@@ -125,7 +130,8 @@ pub fn run_spatial_map(
     }
     if rec.any() {
         let to = rec.target(dir, "map.rrd");
-        let result = record::write_spatial_map_recording(&to, scene, &cells, &spec.delta_t);
+        let result =
+            record::write_spatial_map_recording(&to, scene, &cells, &spec.delta_t, spec.contact);
         w.recording(result, &to)?;
     }
     Ok((cells.len(), w))

@@ -18,14 +18,16 @@
 
 use re_sdk_types::AsComponents;
 use re_sdk_types::blueprint::archetypes::{
-    ContainerBlueprint, EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint,
-    ViewContents, ViewportBlueprint,
+    ContainerBlueprint, EntityBehavior, EyeControls3D, PanelBlueprint, PlotLegend, ScalarAxis,
+    TimePanelBlueprint, ViewBlueprint, ViewContents, ViewportBlueprint, VisualBounds2D,
 };
+pub(crate) use re_sdk_types::blueprint::components::Corner2D;
 use re_sdk_types::blueprint::components::{
     ColumnShare, ContainerKind, IncludedContent, PanelState, QueryExpression, RootContainer,
     RowShare, TimelineName, ViewClass,
 };
 use re_sdk_types::components::Name;
+use re_sdk_types::datatypes::Range2D;
 use re_sdk_types::datatypes::{Float32, Uuid};
 use rerun::external::re_log_types::{
     BlueprintActivationCommand, SetStoreInfo, StoreId, StoreInfo, StoreKind, StoreSource,
@@ -41,6 +43,13 @@ pub(crate) struct View {
     contents: Vec<String>,
     /// A 3-D view's eye: its position and the point it looks at (frame b).
     eye: Option<([f32; 3], [f32; 3])>,
+    /// A time-series view's legend corner and vertical range.
+    legend: Option<Corner2D>,
+    y_range: Option<[f64; 2]>,
+    /// A 2-D view's visible region `[x0, x1, y0, y1]`, in the view's coordinates.
+    bounds: Option<[f64; 4]>,
+    /// Entities drawn hidden (shown again from the viewer's blueprint panel).
+    hidden: Vec<String>,
 }
 
 impl View {
@@ -51,7 +60,40 @@ impl View {
             origin: "/".into(),
             contents: vec!["$origin/**".into()],
             eye: None,
+            legend: None,
+            y_range: None,
+            bounds: None,
+            hidden: Vec::new(),
         }
+    }
+
+    /// A time-series view's legend in `corner`.
+    #[must_use]
+    pub fn legend(mut self, corner: Corner2D) -> Self {
+        self.legend = Some(corner);
+        self
+    }
+
+    /// A time-series view's vertical range `[lo, hi]`.
+    #[must_use]
+    pub fn y_range(mut self, range: [f64; 2]) -> Self {
+        self.y_range = Some(range);
+        self
+    }
+
+    /// A 2-D view framed on `[x0, x1, y0, y1]` (the view's coordinates: below `world`'s
+    /// y-flip, y points down).
+    #[must_use]
+    pub fn bounds(mut self, bounds: [f64; 4]) -> Self {
+        self.bounds = Some(bounds);
+        self
+    }
+
+    /// `entity` drawn hidden until the user shows it (the blueprint panel's eye).
+    #[must_use]
+    pub fn hide(mut self, entity: impl Into<String>) -> Self {
+        self.hidden.push(entity.into());
+        self
     }
 
     /// A 3-D view's eye at `position`, looking at `target` (an orbit about it), frame b [m].
@@ -76,11 +118,6 @@ impl View {
         Self::new("TimeSeries", name)
     }
 
-    /// A text-document view.
-    pub fn text_document(name: impl Into<String>) -> Self {
-        Self::new("TextDocument", name)
-    }
-
     /// The entity the view is centred on (its space origin).
     #[must_use]
     pub fn origin(mut self, origin: impl Into<String>) -> Self {
@@ -92,6 +129,13 @@ impl View {
     #[must_use]
     pub fn contents<const N: usize>(mut self, contents: [&str; N]) -> Self {
         self.contents = contents.iter().map(|&c| c.to_owned()).collect();
+        self
+    }
+
+    /// [`Self::contents`] from a list.
+    #[must_use]
+    pub fn contents_of(mut self, contents: &[String]) -> Self {
+        self.contents = contents.to_vec();
         self
     }
 }
@@ -210,6 +254,36 @@ impl Blueprint {
                             .with_look_target(target),
                     )?;
                 }
+                if let Some(corner) = v.legend {
+                    bp.log(
+                        format!("{path}/PlotLegend"),
+                        &PlotLegend::new().with_corner(corner),
+                    )?;
+                }
+                if let Some(range) = v.y_range {
+                    bp.log(
+                        format!("{path}/ScalarAxis"),
+                        &ScalarAxis::new().with_range(range),
+                    )?;
+                }
+                if let Some([x0, x1, y0, y1]) = v.bounds {
+                    bp.log(
+                        format!("{path}/VisualBounds2D"),
+                        &VisualBounds2D::new(Range2D {
+                            x_range: [x0, x1].into(),
+                            y_range: [y0, y1].into(),
+                        }),
+                    )?;
+                }
+                for entity in &v.hidden {
+                    // Where the viewer reads an entity's behaviour in this view (the Python
+                    // SDK's `overrides=`, rerun-sdk 0.36).
+                    let entity = entity.trim_start_matches('/');
+                    bp.log(
+                        format!("{path}/ViewContents/overrides/{entity}/visualizers"),
+                        &EntityBehavior::new().with_visible(false),
+                    )?;
+                }
                 bp.log(
                     path.as_str(),
                     &ViewBlueprint::new(ViewClass(v.class.into()))
@@ -278,93 +352,88 @@ impl Blueprint {
     }
 }
 
-/// `cableloop run`: the robot (left), θ, θp and the tensions (right), on the `path` timeline.
-pub(crate) fn run_blueprint(shown_delta_t: f64) -> Blueprint {
+/// `cableloop run`: the robot (left, framed on `bounds`), θ, θp of each model (a row of the
+/// paper's two approaches' Approach 1 beside the drum model, a row of Approach 2 beside the
+/// simulation) and the tensions (right), on the `path` timeline.
+pub(crate) fn run_blueprint(
+    shown_delta_t: f64,
+    plots: &super::run::RunPlots,
+    bounds: [f64; 4],
+) -> Blueprint {
+    let [a1, wrap, a2, sim] = &plots.thetap;
+    let pair = |a: &super::plot::Plot, b: &super::plot::Plot| {
+        Layout::Horizontal(vec![a.half_view().into(), b.half_view().into()], vec![])
+    };
     Blueprint::new(Layout::Horizontal(
         vec![
             View::spatial_2d(format!("robot (δt = {shown_delta_t} N)"))
                 .contents(["/world/**"])
+                .bounds(bounds)
                 .into(),
             Layout::Vertical(
                 vec![
-                    View::time_series(format!("θ [°], δt = {shown_delta_t} N"))
-                        .origin("/plots/theta")
-                        .into(),
-                    View::time_series("θp [°], every δt")
-                        .origin("/plots/thetap")
-                        .into(),
-                    View::time_series("tensions [N]")
-                        .origin("/plots/tension")
-                        .into(),
+                    plots.theta.view().into(),
+                    pair(a1, wrap),
+                    pair(a2, sim),
+                    plots.tensions.view().into(),
                 ],
                 vec![],
             ),
         ],
-        vec![0.6, 0.4],
+        vec![0.5, 0.5],
     ))
     .timeline("path")
 }
 
-/// `cableloop simulate`: the robot, θ beside the quasi-static θ, the tensions, the EE angle.
-pub(crate) fn dynamic_blueprint() -> Blueprint {
+/// The robot's 2-D view (framed on `bounds`) beside `plots`, one above the other, on
+/// `timeline`.
+fn robot_and_plots(
+    title: &str,
+    bounds: [f64; 4],
+    plots: &[super::plot::Plot],
+    timeline: &'static str,
+) -> Blueprint {
     Blueprint::new(Layout::Horizontal(
         vec![
-            View::spatial_2d("robot").contents(["/world/**"]).into(),
-            Layout::Vertical(
-                vec![
-                    View::time_series("θ [°]").origin("/plots/theta").into(),
-                    View::time_series("tensions [N]")
-                        .origin("/plots/tension")
-                        .into(),
-                    View::time_series("end-effector ψ [°]")
-                        .origin("/plots/ee")
-                        .into(),
-                ],
-                vec![],
-            ),
+            View::spatial_2d(title)
+                .contents(["/world/**"])
+                .bounds(bounds)
+                .into(),
+            Layout::Vertical(plots.iter().map(|p| p.view().into()).collect(), vec![]),
         ],
-        vec![0.6, 0.4],
+        vec![0.5, 0.5],
     ))
-    .timeline("sim_time")
+    .timeline(timeline)
+}
+
+/// `cableloop simulate`: the robot, θ beside the quasi-static θ, the tensions, the EE angle.
+pub(crate) fn dynamic_blueprint(plots: &[super::plot::Plot], bounds: [f64; 4]) -> Blueprint {
+    robot_and_plots("robot", bounds, plots, "sim_time")
 }
 
 /// `cableloop simulate --release-from`: the robot (titled with the mode), η, θ, tensions and
 /// the energy.
-pub(crate) fn ringdown_blueprint(title: &str) -> Blueprint {
-    Blueprint::new(Layout::Horizontal(
-        vec![
-            View::spatial_2d(title).contents(["/world/**"]).into(),
-            Layout::Vertical(
-                vec![
-                    View::time_series("modal coordinate η")
-                        .origin("/plots/mode")
-                        .into(),
-                    View::time_series("θ [°]").origin("/plots/theta").into(),
-                    View::time_series("tensions [N]")
-                        .origin("/plots/tension")
-                        .into(),
-                    View::time_series("energy [J]")
-                        .origin("/plots/energy")
-                        .into(),
-                ],
-                vec![],
-            ),
-        ],
-        vec![0.6, 0.4],
-    ))
-    .timeline("sim_time")
+pub(crate) fn ringdown_blueprint(
+    title: &str,
+    plots: &[super::plot::Plot],
+    bounds: [f64; 4],
+) -> Blueprint {
+    robot_and_plots(title, bounds, plots, "sim_time")
 }
 
-/// `cableloop map`: one image view per layer, each above its colour-scale note.
-pub(crate) fn map_blueprint(layers: &[&str]) -> Blueprint {
-    let cells = layers.iter().map(|name| {
+/// `cableloop map`: one image view per layer (`(name, title, unit)`), each above its colour
+/// bar.
+pub(crate) fn map_blueprint(layers: &[(&str, &str, &str)]) -> Blueprint {
+    let cells = layers.iter().map(|(name, title, unit)| {
         Layout::Vertical(
             vec![
-                View::spatial_2d(*name)
+                View::spatial_2d(*title)
                     .origin(format!("/maps/{name}"))
+                    .contents(["$origin", "$origin/path"])
                     .into(),
-                View::text_document(format!("{name}: scale"))
+                View::spatial_2d(format!("colour scale: {unit}"))
                     .origin(format!("/maps/{name}/scale"))
+                    .bounds(super::map::BAR_BOUNDS)
                     .into(),
             ],
             vec![0.8, 0.2],
@@ -377,6 +446,13 @@ pub(crate) fn map_blueprint(layers: &[&str]) -> Blueprint {
 mod tests {
     use super::*;
     use rerun::RecordingStreamBuilder;
+
+    /// The dynamic run's layout with three plots without lines.
+    fn test_blueprint() -> Blueprint {
+        let plots =
+            ["a", "b", "c"].map(|n| super::super::plot::Plot::new(n, format!("/plots/{n}")));
+        dynamic_blueprint(&plots, [0.0, 1.0, -1.0, 0.0])
+    }
 
     #[test]
     fn node_ids_are_distinct_uuids_in_the_viewers_text_form() {
@@ -404,7 +480,7 @@ mod tests {
         let (rec, storage) = RecordingStreamBuilder::new(super::super::APPLICATION_ID)
             .memory()
             .unwrap();
-        run_blueprint(20.0).send(&rec).unwrap();
+        test_blueprint().send(&rec).unwrap();
         rec.flush_blocking().unwrap();
         let source = rec.store_info().unwrap().store_source;
         let msgs: Vec<LogMsg> = storage
@@ -430,8 +506,9 @@ mod tests {
                 other => panic!("not a chunk of the blueprint store: {other:?}"),
             })
             .collect();
-        // 4 views and their contents, 2 containers, the viewport, 3 panels.
-        assert_eq!(chunks.len(), 14);
+        // The robot's view (its contents, itself, its bounds), three plots (contents, legend,
+        // view), 2 containers, the viewport, 3 panels.
+        assert_eq!(chunks.len(), 3 + 3 * 3 + 2 + 1 + 3);
         for c in &chunks {
             assert_eq!(c.num_rows(), 1, "{}", c.entity_path());
             let names: Vec<String> = c.timelines().keys().map(|n| n.to_string()).collect();
@@ -465,7 +542,7 @@ mod tests {
             .unwrap();
         let before = threads();
         for _ in 0..50 {
-            run_blueprint(20.0).send(&rec).unwrap();
+            test_blueprint().send(&rec).unwrap();
         }
         let after = threads();
         drop(rec);

@@ -148,18 +148,8 @@ impl Columns {
             .collect()
     }
 
-    /// A scalar at time `t`; nothing when `value` is missing or not finite.
-    pub fn scalar(&mut self, path: &str, t: f64, value: Option<f64>) {
-        if let Some(v) = value.filter(|v| v.is_finite()) {
-            let (times, values) = self.scalars.rows(path);
-            times.push(t);
-            values.push(v);
-        }
-    }
-
     /// A whole series at once: `(t, value)` rows, the missing and non-finite values left out;
-    /// the path is looked up once, not once per sample as with [`Self::scalar`].
-    /// A series without a single value is not created (as with [`Self::scalar`]).
+    /// the path is looked up once. A series without a single value is not created.
     pub fn series(&mut self, path: &str, rows: impl IntoIterator<Item = (f64, Option<f64>)>) {
         let (times, values): (Vec<f64>, Vec<f64>) = rows
             .into_iter()

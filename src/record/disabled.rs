@@ -62,6 +62,7 @@ pub fn write_spatial_map_recording(
     _scene: &crate::scene::SpatialScene,
     _cells: &[crate::study::spatial::SpatialMapCell],
     _delta_t: &[f64],
+    _contact: crate::model::ContactModel,
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)
 }

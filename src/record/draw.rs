@@ -3,7 +3,7 @@
 use super::columns::Columns;
 use crate::report::sketch::{EE_POINTER, drum_outline, support_outline_p};
 use nalgebra::Vector2;
-use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D, SeriesLines};
+use re_sdk_types::archetypes::{Arrows2D, LineStrips2D, Points2D};
 use re_sdk_types::components::Color;
 use rerun::{RecordingStream, RecordingStreamResult};
 
@@ -15,25 +15,63 @@ pub(crate) fn strip(points: &[Vector2<f64>]) -> Vec<[f32; 2]> {
     points.iter().map(xy).collect()
 }
 
-pub(crate) const SUPPORT: [u8; 4] = [90, 110, 160, 255];
-pub(crate) const DRUM: [u8; 4] = [240, 190, 60, 255];
-pub(crate) const END_EFFECTOR: [u8; 4] = [80, 200, 120, 255];
-pub(crate) const COM: [u8; 4] = [220, 70, 70, 255];
-pub(crate) const ICR: [u8; 4] = [255, 120, 200, 255];
-pub(crate) const GHOST1: [u8; 4] = [90, 170, 255, 160];
-pub(crate) const GHOST2: [u8; 4] = [255, 150, 60, 160];
-pub(crate) const GHOST_WRAP: [u8; 4] = [80, 220, 140, 160];
+/// The MP's bodies: the support dark (it must stand out from the light path it moves along),
+/// the drum amber, the end-effector purple, H red, I (Approach 2's ICR) orange as that
+/// approach's lines.
+pub(crate) const SUPPORT: [u8; 4] = [50, 50, 60, 255];
+pub(crate) const DRUM: [u8; 4] = [200, 140, 20, 255];
+pub(crate) const END_EFFECTOR: [u8; 4] = [150, 60, 170, 255];
+pub(crate) const COM: [u8; 4] = [210, 40, 40, 255];
+pub(crate) const ICR: [u8; 4] = [230, 140, 0, 255];
+/// The analytic poses' ghosts, in their models' colours in the plots ([`super::plot`]).
+pub(crate) const GHOST1: [u8; 4] = [0, 114, 178, 150];
+pub(crate) const GHOST2: [u8; 4] = [230, 159, 0, 150];
+pub(crate) const GHOST_WRAP: [u8; 4] = [0, 158, 115, 150];
 pub(crate) const SLACK: [u8; 4] = [120, 120, 120, 255];
 /// The exit points A_i, the path and its via points (the planar and the spatial recordings
-/// alike).
-pub(crate) const EXIT: [u8; 4] = [110, 110, 110, 255];
-pub(crate) const PATH: [u8; 4] = [110, 110, 160, 255];
-pub(crate) const VIA: [u8; 4] = [160, 160, 220, 255];
+/// alike): light, behind the robot.
+pub(crate) const EXIT: [u8; 4] = [90, 90, 90, 255];
+pub(crate) const PATH: [u8; 4] = [185, 185, 200, 255];
+pub(crate) const VIA: [u8; 4] = [150, 150, 175, 255];
 
-/// The label of the exit point of cable `i` named `name`: `A1 (C1)`.
-pub(crate) fn exit_label(i: usize, name: &str) -> String {
-    format!("A{} ({name})", i + 1)
+/// The exits' labels, those of exits closer than `near` to one another merged into one label
+/// at their mean (`A1, A2 (C1, C2)`): labels drawn at points a few centimetres apart (a loop's
+/// two strands) print over each other. Each label with where it goes.
+pub(crate) fn exit_labels<const D: usize>(
+    exits: &[[f64; D]],
+    names: &[String],
+    near: f64,
+) -> Vec<([f64; D], String)> {
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for i in 0..exits.len() {
+        let close = |j: &usize| {
+            let d2: f64 = (0..D).map(|k| (exits[i][k] - exits[*j][k]).powi(2)).sum();
+            d2.sqrt() < near
+        };
+        match groups.iter_mut().find(|g| g.iter().any(close)) {
+            Some(g) => g.push(i),
+            None => groups.push(vec![i]),
+        }
+    }
+    groups
+        .into_iter()
+        .map(|g| {
+            let mut at = [0.0; D];
+            for &i in &g {
+                for k in 0..D {
+                    at[k] += exits[i][k] / g.len() as f64;
+                }
+            }
+            let a: Vec<String> = g.iter().map(|i| format!("A{}", i + 1)).collect();
+            let c: Vec<&str> = g.iter().map(|&i| names[i].as_str()).collect();
+            (at, format!("{} ({})", a.join(", "), c.join(", ")))
+        })
+        .collect()
 }
+
+/// How far a point's label is moved from it, so that the labels of points that lie close
+/// together (H and I, each by a via point) do not print over each other [m, frame b].
+pub(crate) const LABEL_OFFSET: f64 = 0.09;
 
 /// Tension colour: blue at 0, through green, to red at `t_max`.
 pub(crate) fn tension_color(t: f64, t_max: f64) -> Color {
@@ -112,9 +150,16 @@ impl MpDrawing {
         cols.style(
             &com,
             &Points2D::update_fields()
-                .with_labels(["H"])
                 .with_colors([COM])
                 .with_radii([0.015]),
+        );
+        // H's label beside it (to the left; I's goes to the right), not on it.
+        cols.style(
+            &format!("{com}/label"),
+            &Points2D::update_fields()
+                .with_labels(["H"])
+                .with_colors([COM])
+                .with_radii([0.002]),
         );
         Self {
             support,
@@ -143,6 +188,28 @@ impl MpDrawing {
         }
     }
 
+    /// The simulated MP at time `t` (its `config`) with every cable drawn from its exit to
+    /// where it pulls (`pull_points_b`, frame b) and coloured by its tension.
+    pub(crate) fn push_simulated(
+        &self,
+        cols: &mut Columns,
+        robot: &crate::model::Robot,
+        t: f64,
+        config: &crate::sim::Config,
+        (pull_points_b, tensions): (&[Vector2<f64>], &[f64]),
+        t_max: f64,
+    ) {
+        self.push(cols, t, &config.p_b, (config.theta, config.phi, config.psi));
+        let lines: Vec<_> = robot
+            .cables
+            .iter()
+            .zip(pull_points_b)
+            .map(|(c, to)| (c.a_b, *to))
+            .collect();
+        let tensions: Vec<_> = tensions.iter().map(|&x| Some(x)).collect();
+        push_cables(cols, robot, t, &lines, &tensions, t_max);
+    }
+
     /// The MP at time `t` with the support at (`p_b`, θ), the drum turned by φ and the
     /// end-effector by ψ relative to the support [m, rad].
     pub(crate) fn push(
@@ -162,6 +229,8 @@ impl MpDrawing {
             cols.pose(path, t, xy(&at), angle);
         }
         cols.point(&self.com, t, xy(&poses.com_b));
+        let label = poses.com_b - Vector2::new(LABEL_OFFSET, 0.0);
+        cols.point(&format!("{}/label", self.com), t, xy(&label));
     }
 }
 
@@ -210,26 +279,76 @@ pub(crate) fn cable_path(cable: &crate::model::Cable) -> String {
     format!("world/cables/{}", cable.name)
 }
 
-/// The name of the time series at `path`, as its plot's legend shows it.
-pub(crate) fn series_style(cols: &mut Columns, path: &str, name: &str) {
-    cols.style(path, &SeriesLines::new().with_names([name]));
+/// A cable's tension as its label says it: `C3 93.9 N`, or `C3 slack`.
+fn tension_text(name: &str, tension: Option<f64>) -> String {
+    match tension {
+        Some(x) if x > 0.0 => format!("{name} {x:.1} N"),
+        _ => format!("{name} slack"),
+    }
 }
 
-/// One cable at time `t` from its exit point to where it pulls, coloured and labelled by
-/// tension: `path` is its entity path ([`cable_path`]), `name` its name in the label.
-pub(crate) fn push_cable(
+/// Every cable at time `t` from its exit point to where it pulls (`lines`, frame b),
+/// coloured by its tension. Each is labelled with its tension, but a loop's two strands,
+/// which run side by side, carry one label on the first for both (`C1 29.3 N, C2 49.3 N`):
+/// two labels at their midpoints printed over each other.
+pub(crate) fn push_cables(
     cols: &mut Columns,
-    (path, name): (&str, &str),
+    robot: &crate::model::Robot,
     t: f64,
-    (a_b, to_b): (&Vector2<f64>, &Vector2<f64>),
-    tension: Option<f64>,
+    lines: &[(Vector2<f64>, Vector2<f64>)],
+    tensions: &[Option<f64>],
     t_max: f64,
 ) {
-    let (color, label) = match tension {
-        Some(x) if x > 0.0 => (tension_color(x, t_max), format!("{name} {x:.1} N")),
-        _ => (Color::from(SLACK), format!("{name} slack")),
-    };
-    cols.labelled_strip(path, t, vec![xy(a_b), xy(to_b)], color, label);
+    for (i, c) in robot.cables.iter().enumerate() {
+        let strands = robot.loops.iter().find_map(|l| {
+            let [a, b] = l.strands;
+            (i == a || i == b).then_some((a, b))
+        });
+        let label = match strands {
+            Some((first, second)) if i == first => format!(
+                "{}, {}",
+                tension_text(&robot.cables[first].name, tensions[first]),
+                tension_text(&robot.cables[second].name, tensions[second])
+            ),
+            Some(_) => String::new(),
+            None => tension_text(&c.name, tensions[i]),
+        };
+        let color = match tensions[i] {
+            Some(x) if x > 0.0 => tension_color(x, t_max),
+            _ => Color::from(SLACK),
+        };
+        let (a_b, to_b) = &lines[i];
+        cols.labelled_strip(&cable_path(c), t, vec![xy(a_b), xy(to_b)], color, label);
+    }
+}
+
+/// The region a planar robot's view shows, in the view's coordinates (below `world`'s y-flip,
+/// y points down): the exits and the path, with a margin of the MP's reach below the path and
+/// beside everything, so that the robot fills the view instead of a fitted frame.
+pub(crate) fn view_bounds(robot: &crate::model::Robot, path: &crate::model::Path) -> [f64; 4] {
+    let reach = robot
+        .cables
+        .iter()
+        .map(|c| c.b_p.norm())
+        .chain([robot.h_p.norm()])
+        .fold(0.0, f64::max)
+        + 0.1;
+    let points = robot
+        .cables
+        .iter()
+        .map(|c| c.a_b)
+        .chain(path.via_b.iter().copied());
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for p in points {
+        (x0, x1, y0, y1) = (x0.min(p.x), x1.max(p.x), y0.min(p.y), y1.max(p.y));
+    }
+    let margin = 0.45;
+    [x0 - margin, x1 + margin, -(y1 + 0.35), -(y0 - reach)]
 }
 
 /// Logs the static scene: the flip of `world`, the frame with its exit points, the path.
@@ -243,6 +362,9 @@ pub(crate) fn log_static_scene(
         &re_sdk_types::archetypes::Transform3D::from_scale([1.0, -1.0, 1.0]),
     )?;
     let exits: Vec<[f32; 2]> = robot.cables.iter().map(|c| xy(&c.a_b)).collect();
+    let names: Vec<String> = robot.cables.iter().map(|c| c.name.clone()).collect();
+    let at: Vec<[f64; 2]> = robot.cables.iter().map(|c| [c.a_b.x, c.a_b.y]).collect();
+    let labels = exit_labels(&at, &names, 0.25);
     let (lo, hi) = robot
         .cables
         .iter()
@@ -265,16 +387,19 @@ pub(crate) fn log_static_scene(
     )?;
     rec.log_static(
         "world/frame/exits",
-        &Points2D::new(exits)
-            .with_labels(
-                robot
-                    .cables
-                    .iter()
-                    .enumerate()
-                    .map(|(i, c)| exit_label(i, &c.name)),
-            )
-            .with_colors([EXIT])
-            .with_radii([0.025]),
+        &Points2D::new(exits).with_colors([EXIT]).with_radii([0.025]),
+    )?;
+    // The labels just above the exits (the frame's line runs through them).
+    rec.log_static(
+        "world/frame/exits/labels",
+        &Points2D::new(
+            labels
+                .iter()
+                .map(|(p, _)| [p[0] as f32, (p[1] + 2.0 * LABEL_OFFSET) as f32]),
+        )
+        .with_labels(labels.iter().map(|(_, l)| l.as_str()))
+        .with_colors([EXIT])
+        .with_radii([0.002]),
     )?;
     rec.log_static(
         "world/path",

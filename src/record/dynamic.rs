@@ -2,6 +2,7 @@
 
 use super::columns::{Columns, Timeline};
 use super::draw::{self, xy};
+use super::plot::{GREY, Model, Plot, Series, model_color};
 use super::{RecordError, Target, blueprint, save};
 use crate::scene::Scene;
 use crate::study::DynamicStudy;
@@ -22,29 +23,69 @@ pub fn write_dynamic_recording(
         .iter()
         .flat_map(|s| s.row.tensions.iter().copied())
         .fold(1.0, f64::max);
-    save(to, |rec| {
-        blueprint::dynamic_blueprint().send(rec)?;
-        draw::log_static_scene(rec, robot, &scene.path)?;
-        let tension_paths: Vec<_> = (0..robot.cables.len())
-            .map(|i| format!("plots/tension/t{}", i + 1))
-            .collect();
-        let mut cols = Columns::default();
-        let mut series = |path: &str, name: &str| draw::series_style(&mut cols, path, name);
-        series("plots/theta/sim", "θ simulated [°]");
-        series(
+    let statics = match dynamic.contact {
+        crate::model::ContactModel::Fixed => Model::Fixed,
+        crate::model::ContactModel::Wrap => Model::Drum,
+    };
+    let times =
+        |f: &dyn Fn(&crate::study::DynamicSample) -> Option<f64>| -> Vec<(f64, Option<f64>)> {
+            samples.iter().map(|d| (d.row.time, f(d))).collect()
+        };
+    let deg = |v: Option<f64>| v.map(f64::to_degrees);
+    let theta = Plot::new("θ [°]", "/plots/theta")
+        .with(Series::new(
+            "plots/theta/sim",
+            "θ simulated [°]",
+            model_color(Model::Sim),
+            times(&|d| Some(d.row.config.theta.to_degrees())),
+        ))
+        .with(Series::new(
             "plots/theta/approach1_quasi_static",
-            &format!("θm1 at the measured P ({model}) [°]"),
-        );
-        series(
+            format!("θm1 at the measured P ({model}) [°]"),
+            model_color(statics),
+            times(&|d| deg(d.thetam1)),
+        ))
+        .with(Series::new(
             "plots/theta/approach1_natural",
-            &format!("θn1 at the measured P ({model}) [°]"),
-        );
-        for (path, c) in tension_paths.iter().zip(&robot.cables) {
-            series(path, &format!("{} [N]", c.name));
+            format!("θn1 at the measured P ({model}) [°]"),
+            GREY,
+            times(&|d| deg(d.thetan1)),
+        ));
+    let tensions = super::plot::tensions(robot.cables.iter().enumerate().map(|(i, c)| {
+        (
+            format!("plots/tension/t{}", i + 1),
+            c.name.clone(),
+            times(&|d| Some(d.row.tensions[i])),
+        )
+    }))
+    .with(Series::new(
+        "plots/tension/delta_t",
+        "δt measured [N]",
+        model_color(Model::Sim),
+        times(&|d| Some(d.row.delta_t_measured)),
+    ));
+    let ee = Plot::new("end-effector ψ [°]", "/plots/ee")
+        .with(Series::new(
+            "plots/ee/psi",
+            "ψ measured [°]",
+            model_color(Model::Sim),
+            times(&|d| Some(d.row.config.psi.to_degrees())),
+        ))
+        .with(Series::new(
+            "plots/ee/psi_cmd",
+            "ψ commanded [°]",
+            model_color(Model::Approach2),
+            times(&|d| Some(d.row.psi_cmd.to_degrees())),
+        ));
+    let plots = [theta, tensions, ee];
+    let bounds = draw::view_bounds(robot, &scene.path);
+    save(to, |rec| {
+        blueprint::dynamic_blueprint(&plots, bounds).send(rec)?;
+        draw::log_static_scene(rec, robot, &scene.path)?;
+        let mut cols = Columns::default();
+        for p in &plots {
+            p.log(&mut cols);
         }
-        series("plots/tension/delta_t", "δt measured [N]");
-        series("plots/ee/psi", "ψ measured [°]");
-        series("plots/ee/psi_cmd", "ψ commanded [°]");
         let mp = draw::MpDrawing::new(&mut cols, "world/mp", robot, ee_p);
         draw::cable_style(&mut cols, robot);
         cols.style(
@@ -54,28 +95,11 @@ pub fn write_dynamic_recording(
                 .with_colors([Color::from_rgb(255, 80, 80)])
                 .with_radii([0.01]),
         );
-        let cable_paths: Vec<_> = robot.cables.iter().map(draw::cable_path).collect();
         for d in samples.iter() {
             let r = &d.row;
-            let c = &r.config;
-            let t = r.time;
-            mp.push(&mut cols, t, &c.p_b, (c.theta, c.phi, c.psi));
-            for (i, cable) in robot.cables.iter().enumerate() {
-                let line = (&cable.a_b, &r.pull_points_b[i]);
-                let who = (cable_paths[i].as_str(), cable.name.as_str());
-                draw::push_cable(&mut cols, who, t, line, Some(r.tensions[i]), t_max);
-            }
-            cols.point("world/p_cmd", t, xy(&r.p_cmd_b));
-            let deg = |v: Option<f64>| v.map(f64::to_degrees);
-            cols.scalar("plots/theta/sim", t, Some(c.theta.to_degrees()));
-            cols.scalar("plots/theta/approach1_quasi_static", t, deg(d.thetam1));
-            cols.scalar("plots/theta/approach1_natural", t, deg(d.thetan1));
-            for (path, x) in tension_paths.iter().zip(&r.tensions) {
-                cols.scalar(path, t, Some(*x));
-            }
-            cols.scalar("plots/tension/delta_t", t, Some(r.delta_t_measured));
-            cols.scalar("plots/ee/psi", t, Some(c.psi.to_degrees()));
-            cols.scalar("plots/ee/psi_cmd", t, Some(r.psi_cmd.to_degrees()));
+            let pulls = (r.pull_points_b.as_slice(), r.tensions.as_slice());
+            mp.push_simulated(&mut cols, robot, r.time, &r.config, pulls, t_max);
+            cols.point("world/p_cmd", r.time, xy(&r.p_cmd_b));
         }
         cols.send(rec, Timeline::Seconds("sim_time"))?;
         Ok(())

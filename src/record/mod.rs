@@ -35,9 +35,11 @@ mod dynamic;
 #[cfg(feature = "rerun")]
 mod map;
 #[cfg(feature = "rerun")]
+mod plot;
+#[cfg(feature = "rerun")]
 mod ringdown;
 #[cfg(feature = "rerun")]
-mod run;
+pub(crate) mod run;
 #[cfg(feature = "rerun")]
 mod spatial;
 #[cfg(feature = "rerun")]

@@ -3,6 +3,7 @@
 
 use super::columns::{Columns, Timeline};
 use super::draw::{self, xy};
+use super::plot::{Model, Plot, Series, model_color};
 use super::{RecordError, Target, blueprint, save};
 use crate::scene::Scene;
 use crate::study::modes::RingDown;
@@ -22,21 +23,46 @@ pub fn write_ringdown_recording(
         .iter()
         .flat_map(|s| s.tensions.iter().copied())
         .fold(1.0, f64::max);
+    let e0 = ring.samples.first().map_or(0.0, |s| s.energy.total());
+    let times =
+        |f: &dyn Fn(&crate::study::modes::RingSample) -> Option<f64>| -> Vec<(f64, Option<f64>)> {
+            ring.samples.iter().map(|s| (s.time, f(s))).collect()
+        };
+    let sim = model_color(Model::Sim);
+    let eta = Plot::new("modal coordinate η", "/plots/mode").with(Series::new(
+        "plots/mode/eta",
+        "modal coordinate η [√kg·m]",
+        sim,
+        times(&|s| Some(s.eta)),
+    ));
+    let theta = Plot::new("θ [°]", "/plots/theta").with(Series::new(
+        "plots/theta/sim",
+        "θ simulated [°]",
+        sim,
+        times(&|s| Some(s.config.theta.to_degrees())),
+    ));
+    let tensions = super::plot::tensions(robot.cables.iter().enumerate().map(|(i, c)| {
+        (
+            format!("plots/tension/t{}", i + 1),
+            c.name.clone(),
+            times(&|s| Some(s.tensions[i])),
+        )
+    }));
+    let energy = Plot::new("energy [J]", "/plots/energy").with(Series::new(
+        "plots/energy/total",
+        "energy − energy at release [J]",
+        sim,
+        times(&|s| Some(s.energy.total() - e0)),
+    ));
+    let plots = [eta, theta, tensions, energy];
+    let bounds = draw::view_bounds(robot, &scene.path);
     save(to, |rec| {
-        blueprint::ringdown_blueprint(title).send(rec)?;
+        blueprint::ringdown_blueprint(title, &plots, bounds).send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
-        let tension_paths: Vec<_> = (0..robot.cables.len())
-            .map(|i| format!("plots/tension/t{}", i + 1))
-            .collect();
         let mut cols = Columns::default();
-        let mut series = |path: &str, name: &str| draw::series_style(&mut cols, path, name);
-        series("plots/mode/eta", "modal coordinate η [√kg·m]");
-        series("plots/theta/sim", "θ simulated [°]");
-        for (path, c) in tension_paths.iter().zip(&robot.cables) {
-            series(path, &format!("{} [N]", c.name));
+        for p in &plots {
+            p.log(&mut cols);
         }
-        series("plots/energy/total", "energy − energy at release [J]");
-        let e0 = ring.samples.first().map_or(0.0, |s| s.energy.total());
         rec.log_static(
             "world/rest",
             &Points2D::new([xy(&ring.rest.p_b)])
@@ -45,22 +71,9 @@ pub fn write_ringdown_recording(
         )?;
         let mp = draw::MpDrawing::new(&mut cols, "world/mp", robot, ee_p);
         draw::cable_style(&mut cols, robot);
-        let cable_paths: Vec<_> = robot.cables.iter().map(draw::cable_path).collect();
         for s in &ring.samples {
-            let c = &s.config;
-            let t = s.time;
-            mp.push(&mut cols, t, &c.p_b, (c.theta, c.phi, c.psi));
-            for (i, cable) in robot.cables.iter().enumerate() {
-                let line = (&cable.a_b, &s.pull_points_b[i]);
-                let who = (cable_paths[i].as_str(), cable.name.as_str());
-                draw::push_cable(&mut cols, who, t, line, Some(s.tensions[i]), t_max);
-            }
-            cols.scalar("plots/mode/eta", t, Some(s.eta));
-            cols.scalar("plots/theta/sim", t, Some(c.theta.to_degrees()));
-            for (path, x) in tension_paths.iter().zip(&s.tensions) {
-                cols.scalar(path, t, Some(*x));
-            }
-            cols.scalar("plots/energy/total", t, Some(s.energy.total() - e0));
+            let pulls = (s.pull_points_b.as_slice(), s.tensions.as_slice());
+            mp.push_simulated(&mut cols, robot, s.time, &s.config, pulls, t_max);
         }
         cols.send(rec, Timeline::Seconds("sim_time"))?;
         Ok(())

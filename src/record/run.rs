@@ -3,6 +3,7 @@
 
 use super::columns::{Columns, Timeline};
 use super::draw::{self, GHOST_WRAP, GHOST1, GHOST2, ICR, xy};
+use super::plot::{Model, Plot, Series, cable_color, delta_t_color, model_color};
 use super::{RecordError, Target, blueprint, save};
 use crate::model::angle_diff;
 use crate::report::sketch::support_outline_p;
@@ -18,6 +19,154 @@ fn along(n: usize, f: impl Fn(usize) -> Option<f64>) -> impl Iterator<Item = (f6
 /// Entity-path-safe name of a δt: `dt20`, `dt2_5`, `dt-5`.
 fn dt_name(d: f64) -> String {
     format!("dt{d}").replace('.', "_")
+}
+
+/// The run recording's plots (`plots/…`), in the order of its blueprint: θ of every model
+/// at the shown δt (track `j`), θp per model over every δt of the study, the tensions.
+/// Entity paths and series names are those `tests/rrd_roundtrip.py` reads back.
+fn run_plots(
+    robot: &crate::model::Robot,
+    study: &PathStudy,
+    drum: &PathStudy,
+    sim: Option<&SimStudy>,
+    j: usize,
+) -> RunPlots {
+    let n = study.samples.len();
+    let deg = |v: Option<f64>| v.map(f64::to_degrees);
+    let track = &study.loaded[j];
+    let track_w = &drum.loaded[j];
+    let sim_track = sim.map(|s| &s.loaded[j]);
+    let mut theta = Plot::new(
+        format!("θ [°], δt = {} N", study.display_delta_t()),
+        "/plots/theta",
+    );
+    if let Some(s) = sim_track {
+        theta = theta.with(Series::new(
+            "plots/theta/sim",
+            "θ simulated [°]",
+            model_color(Model::Sim),
+            along(n, |k| {
+                let r = &s.samples[k];
+                r.ok().then(|| r.config.theta.to_degrees())
+            }),
+        ));
+    }
+    let theta = theta
+        .with(Series::new(
+            "plots/theta/approach1",
+            "θ Approach 1 [°]",
+            model_color(Model::Fixed),
+            along(n, |k| deg(track.answers[k].theta1())),
+        ))
+        .with(Series::new(
+            "plots/theta/approach2",
+            "θ Approach 2 [°]",
+            model_color(Model::Approach2),
+            along(n, |k| deg(track.answers[k].theta2())),
+        ))
+        .with(Series::new(
+            "plots/theta/approach1_wrap",
+            "θ drum model (wrap) [°]",
+            model_color(Model::Drum),
+            along(n, |k| deg(track_w.answers[k].theta1())),
+        ));
+    // θp: one plot per model, one colour per δt (the same δt the same colour in each).
+    let loaded: Vec<(usize, &crate::study::Track)> = study
+        .loaded
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| t.delta_t != 0.0)
+        .collect();
+    let mut a1 = Plot::new(
+        "θp [°], Approach 1 (fixed anchors)",
+        "/plots/thetap/approach1",
+    );
+    let mut a2 = Plot::new("θp [°], Approach 2 (ICR)", "/plots/thetap/approach2");
+    let mut wrap = Plot::new("θp [°], drum model", "/plots/thetap/approach1_wrap");
+    let mut simulated = Plot::new("θp [°], simulation", "/plots/thetap/sim");
+    for (colour, &(jj, t)) in loaded.iter().enumerate() {
+        let (d, dt) = (dt_name(t.delta_t), t.delta_t);
+        let color = delta_t_color(colour);
+        let pair = |k: usize| parasitic(&study.natural.answers[k], &t.answers[k]);
+        a1 = a1.with(Series::new(
+            format!("plots/thetap/approach1/{d}"),
+            format!("θp1, δt = {dt} N [°]"),
+            color,
+            along(n, |k| deg(pair(k).0)),
+        ));
+        a2 = a2.with(Series::new(
+            format!("plots/thetap/approach2/{d}"),
+            format!("θp2, δt = {dt} N [°]"),
+            color,
+            along(n, |k| deg(pair(k).1)),
+        ));
+        if let Some(x) = drum.loaded.iter().find(|x| x.delta_t == dt) {
+            wrap = wrap.with(Series::new(
+                format!("plots/thetap/approach1_wrap/{d}"),
+                format!("θp1 wrap, δt = {dt} N [°]"),
+                color,
+                along(n, |k| {
+                    deg(parasitic(&drum.natural.answers[k], &x.answers[k]).0)
+                }),
+            ));
+        }
+        if let Some(s) = sim {
+            let (loaded, natural) = (&s.loaded[jj].samples, &s.natural.samples);
+            simulated = simulated.with(Series::new(
+                format!("plots/thetap/sim/{d}"),
+                format!("θp sim, δt = {dt} N [°]"),
+                color,
+                along(n, |k| {
+                    let (r, n) = (&loaded[k], &natural[k]);
+                    (r.ok() && n.ok())
+                        .then(|| angle_diff(r.config.theta, n.config.theta).to_degrees())
+                }),
+            ));
+        }
+    }
+    let mut tensions =
+        Plot::new("tensions [N]", "/plots").contents(["$origin/tension/**", "$origin/delta_t/**"]);
+    for (i, name) in robot.cables.iter().map(|c| &c.name).enumerate() {
+        tensions = tensions.with(Series::new(
+            format!("plots/tension/t{}", i + 1),
+            format!("{name} [N]"),
+            cable_color(i),
+            along(n, |k| match sim_track {
+                Some(s) => Some(s.samples[k].tensions[i]),
+                None => track.answers[k].equilibrium().map(|e| e.tensions[i]),
+            }),
+        ));
+    }
+    if let Some(s) = sim_track {
+        tensions = tensions.with(Series::new(
+            "plots/delta_t/measured",
+            "δt measured [N]",
+            model_color(Model::Sim),
+            along(n, |k| Some(s.samples[k].delta_t_measured)),
+        ));
+    }
+    RunPlots {
+        theta,
+        thetap: [a1, wrap, a2, simulated],
+        tensions,
+    }
+}
+
+/// The plots of the run recording.
+pub(crate) struct RunPlots {
+    pub theta: Plot,
+    /// Approach 1, the drum model, Approach 2, the simulation.
+    pub thetap: [Plot; 4],
+    pub tensions: Plot,
+}
+
+impl RunPlots {
+    fn iter(&self) -> impl Iterator<Item = &Plot> {
+        [&self.theta]
+            .into_iter()
+            .chain(self.thetap.iter())
+            .chain([&self.tensions])
+    }
 }
 
 /// Writes the recording of a path study, with the drum model (`drum`) beside the paper's two
@@ -42,118 +191,17 @@ pub fn write_run_recording(
         .filter_map(|a| a.equilibrium())
         .flat_map(|e| e.tensions.iter().copied())
         .fold(1.0, f64::max);
+    let plots = run_plots(robot, study, drum, sim, j);
+    let bounds = draw::view_bounds(robot, &scene.path);
     save(to, |rec| {
-        blueprint::run_blueprint(shown).send(rec)?;
+        blueprint::run_blueprint(shown, &plots, bounds).send(rec)?;
         draw::log_static_scene(rec, robot, &scene.path)?;
-        let thetap_paths: Vec<_> = study
-            .loaded
-            .iter()
-            .map(|t| {
-                let d = dt_name(t.delta_t);
-                [
-                    format!("plots/thetap/approach1/{d}"),
-                    format!("plots/thetap/approach2/{d}"),
-                    format!("plots/thetap/approach1_wrap/{d}"),
-                    format!("plots/thetap/sim/{d}"),
-                ]
-            })
-            .collect();
-        let tension_paths: Vec<_> = (0..robot.cables.len())
-            .map(|i| format!("plots/tension/t{}", i + 1))
-            .collect();
-        let cable_paths: Vec<_> = robot.cables.iter().map(draw::cable_path).collect();
-        // The plots first, then the drawn robot: each set is sent as soon as it is complete, so
-        // that the sink's encoders (`record/sink.rs`) take the plots' chunks while the robot is
-        // drawn. (Drawing the two sets on two threads with `rayon::join` was measured: no gain
-        // on the 2 cores, which the encoders already fill.)
-        let mut plots = Columns::default();
-        let c = &mut plots;
-        draw::series_style(c, "plots/theta/sim", "θ simulated [°]");
-        draw::series_style(c, "plots/theta/approach1", "θ Approach 1 [°]");
-        draw::series_style(c, "plots/theta/approach2", "θ Approach 2 [°]");
-        draw::series_style(c, "plots/theta/approach1_wrap", "θ drum model (wrap) [°]");
-        for (path, cable) in tension_paths.iter().zip(&robot.cables) {
-            draw::series_style(c, path, &format!("{} [N]", cable.name));
+        // The plots first, then the drawn robot: each set is sent as soon as it is complete.
+        let mut cols = Columns::default();
+        for p in plots.iter() {
+            p.log(&mut cols);
         }
-        draw::series_style(c, "plots/delta_t/measured", "δt measured [N]");
-        for (t, [p1, p2, pw, ps]) in study.loaded.iter().zip(&thetap_paths) {
-            let dt = t.delta_t;
-            if dt == 0.0 {
-                continue;
-            }
-            draw::series_style(c, p1, &format!("θp1, δt = {dt} N [°]"));
-            draw::series_style(c, p2, &format!("θp2, δt = {dt} N [°]"));
-            draw::series_style(c, pw, &format!("θp1 wrap, δt = {dt} N [°]"));
-            if sim.is_some() {
-                draw::series_style(c, ps, &format!("θp sim, δt = {dt} N [°]"));
-            }
-        }
-        let deg = |v: Option<f64>| v.map(f64::to_degrees);
-        // Series by series, each path looked up once (`Columns::series`).
-        let n = study.samples.len();
-        plots.series(
-            "plots/theta/approach1",
-            along(n, |k| deg(track.answers[k].theta1())),
-        );
-        plots.series(
-            "plots/theta/approach2",
-            along(n, |k| deg(track.answers[k].theta2())),
-        );
-        plots.series(
-            "plots/theta/approach1_wrap",
-            along(n, |k| deg(track_w.answers[k].theta1())),
-        );
-        for (i, path) in tension_paths.iter().enumerate() {
-            plots.series(
-                path,
-                along(n, |k| match sim_track {
-                    Some(s) => Some(s.samples[k].tensions[i]),
-                    None => track.answers[k].equilibrium().map(|e| e.tensions[i]),
-                }),
-            );
-        }
-        if let Some(s) = sim_track {
-            plots.series(
-                "plots/theta/sim",
-                along(n, |k| {
-                    let r = &s.samples[k];
-                    r.ok().then(|| r.config.theta.to_degrees())
-                }),
-            );
-            plots.series(
-                "plots/delta_t/measured",
-                along(n, |k| Some(s.samples[k].delta_t_measured)),
-            );
-        }
-        for (jj, t) in study.loaded.iter().enumerate() {
-            if t.delta_t == 0.0 {
-                continue;
-            }
-            let [p1_path, p2_path, pw_path, sim_path] = &thetap_paths[jj];
-            let pair = |k: usize| parasitic(&study.natural.answers[k], &t.answers[k]);
-            plots.series(p1_path, along(n, |k| deg(pair(k).0)));
-            plots.series(p2_path, along(n, |k| deg(pair(k).1)));
-            if let Some(x) = drum.loaded.iter().find(|x| x.delta_t == t.delta_t) {
-                plots.series(
-                    pw_path,
-                    along(n, |k| {
-                        deg(parasitic(&drum.natural.answers[k], &x.answers[k]).0)
-                    }),
-                );
-            }
-            if let Some(s) = sim {
-                let (loaded, natural) = (&s.loaded[jj].samples, &s.natural.samples);
-                plots.series(
-                    sim_path,
-                    along(n, |k| {
-                        let (r, n) = (&loaded[k], &natural[k]);
-                        (r.ok() && n.ok())
-                            .then(|| angle_diff(r.config.theta, n.config.theta).to_degrees())
-                    }),
-                );
-            }
-        }
-        plots.send(rec, Timeline::Sequence("path"))?;
+        cols.send(rec, Timeline::Sequence("path"))?;
 
         let mut cols = Columns::default();
         let c = &mut cols;
@@ -166,9 +214,16 @@ pub fn write_run_recording(
         c.style(
             "world/mp/icr",
             &Points2D::update_fields()
-                .with_labels(["I"])
                 .with_colors([ICR])
                 .with_radii([0.015]),
+        );
+        // I's label to the right of it (H's goes to the left).
+        c.style(
+            "world/mp/icr/label",
+            &Points2D::update_fields()
+                .with_labels(["I"])
+                .with_colors([ICR])
+                .with_radii([0.002]),
         );
         for k in 0..study.samples.len() {
             let tk = k as f64;
@@ -185,24 +240,23 @@ pub fn write_run_recording(
                 mp.push(&mut cols, tk, &p, (theta, phi, psi));
                 let contact = sim.map_or(crate::model::ContactModel::Fixed, |x| x.contact);
                 let rot = crate::model::rot_bp(theta);
-                for (i, c) in robot.cables.iter().enumerate() {
-                    let tension = match settled {
-                        Some(r) => Some(r.tensions[i]),
-                        None => a.equilibrium().map(|e| e.tensions[i]),
-                    };
-                    let to = robot
-                        .anchor(contact, i)
-                        .line(&c.a_b, &p, &rot)
-                        .map_or_else(|| p + rot * c.b_p, |l| l.at_b);
-                    draw::push_cable(
-                        &mut cols,
-                        (cable_paths[i].as_str(), c.name.as_str()),
-                        tk,
-                        (&c.a_b, &to),
-                        tension,
-                        t_max,
-                    );
-                }
+                let (lines, tensions): (Vec<_>, Vec<_>) = robot
+                    .cables
+                    .iter()
+                    .enumerate()
+                    .map(|(i, c)| {
+                        let tension = match settled {
+                            Some(r) => Some(r.tensions[i]),
+                            None => a.equilibrium().map(|e| e.tensions[i]),
+                        };
+                        let to = robot
+                            .anchor(contact, i)
+                            .line(&c.a_b, &p, &rot)
+                            .map_or_else(|| p + rot * c.b_p, |l| l.at_b);
+                        ((c.a_b, to), tension)
+                    })
+                    .unzip();
+                draw::push_cables(&mut cols, robot, tk, &lines, &tensions, t_max);
             }
             if let Some(e) = w.branch_equilibrium() {
                 draw::push_ghost(
@@ -220,6 +274,8 @@ pub fn write_run_recording(
                 draw::push_ghost(&mut cols, "world/ghosts/approach2", tk, &a.p_b, root.theta);
                 if let Some(i) = root.icr_b {
                     cols.point("world/mp/icr", tk, xy(&i));
+                    let label = i + nalgebra::Vector2::new(draw::LABEL_OFFSET, 0.0);
+                    cols.point("world/mp/icr/label", tk, xy(&label));
                 }
             }
         }

@@ -15,9 +15,10 @@
 
 use super::blueprint::{Blueprint, Layout, View};
 use super::draw::{
-    COM, DRUM, END_EFFECTOR, EXIT, GHOST_WRAP, GHOST1, PATH, SLACK, SUPPORT, VIA, exit_label,
+    COM, DRUM, END_EFFECTOR, EXIT, GHOST_WRAP, GHOST1, PATH, SLACK, SUPPORT, VIA, exit_labels,
     tension_color,
 };
+use super::plot::{Model, Plot, Series, delta_t_color, model_color};
 use super::{RecordError, Target, save};
 use crate::model::ContactModel;
 use crate::model::spatial::SpatialMechanism;
@@ -25,7 +26,7 @@ use crate::scene::SpatialScene;
 use crate::solvers::spatial;
 use crate::study::spatial::SpatialRow;
 use nalgebra::{Rotation3, Unit, Vector3};
-use re_sdk_types::archetypes::{LineStrips3D, Points3D, Scalars, SeriesLines, ViewCoordinates};
+use re_sdk_types::archetypes::{LineStrips3D, Points3D, ViewCoordinates};
 use re_sdk_types::components::Color;
 
 pub(super) fn p3(v: &Vector3<f64>) -> [f32; 3] {
@@ -69,29 +70,9 @@ pub(super) fn robot_beside(
                 .into(),
             Layout::Vertical(plots, vec![]),
         ],
-        vec![0.6, 0.4],
+        vec![0.5, 0.5],
     ))
     .timeline(timeline)
-}
-
-/// The blueprint: the 3-D view beside the parasitic inclination, the tensions and the
-/// simulation's error.
-fn blueprint(eye: ([f32; 3], [f32; 3])) -> Blueprint {
-    robot_beside(
-        eye,
-        vec![
-            View::time_series("parasitic inclination [°] (rotation angle)")
-                .origin("/plots/parasitic")
-                .into(),
-            View::time_series("tensions [N]")
-                .origin("/plots/tension")
-                .into(),
-            View::time_series("simulation − statics [°]")
-                .origin("/plots/sim_error")
-                .into(),
-        ],
-        "pose",
-    )
 }
 
 /// The support polygon (anchors in order, closed) at (`p_b`, `rot`).
@@ -112,10 +93,23 @@ pub(super) fn support_polygon(
     poly
 }
 
-/// An eye for the 3-D view that frames the MP over `points` (the path, a map's grid): it looks
-/// at their centre from the side and above (away from gravity), as far as 1.5 times the larger
-/// of their extent and the MP's (a view fitted to the whole frame showed GRAB's MP as a speck).
-pub(super) fn eye(scene: &SpatialScene, points: &[Vector3<f64>]) -> ([f32; 3], [f32; 3]) {
+/// An eye for the robot's 3-D view: [`eye`] over the path and the exits, so that every cable
+/// is seen whole.
+pub(super) fn robot_eye(scene: &SpatialScene) -> ([f32; 3], [f32; 3]) {
+    let points: Vec<Vector3<f64>> = scene
+        .via_b
+        .iter()
+        .copied()
+        .chain(scene.robot.cables.iter().map(|c| c.a_b))
+        .collect();
+    eye_at(scene, &points, 1.3)
+}
+
+/// An eye for the 3-D view that frames the MP over `points` (the path and the exits, a map's
+/// grid): it looks at their centre from the side and above (away from gravity), as far as
+/// `distance` times the larger of their extent and the MP's (a view fitted to the whole frame
+/// showed GRAB's MP as a speck).
+fn eye_at(scene: &SpatialScene, points: &[Vector3<f64>], distance: f64) -> ([f32; 3], [f32; 3]) {
     let (lo, hi) = points.iter().fold(
         (
             Vector3::repeat(f64::INFINITY),
@@ -130,7 +124,7 @@ pub(super) fn eye(scene: &SpatialScene, points: &[Vector3<f64>]) -> ([f32; 3], [
         .iter()
         .map(|c| (c.b_p - scene.robot.h_p).norm())
         .fold(0.0, f64::max);
-    let reach = 1.5 * (hi - lo).norm().max(4.0 * mp);
+    let reach = distance * (hi - lo).norm().max(4.0 * mp);
     let up = -scene.robot.g_b.normalize();
     let side = if up.x.abs() < 0.9 {
         Vector3::x()
@@ -161,15 +155,28 @@ pub(super) fn log_static_scene(
     rec.log_static(
         "world/frame/exits",
         &Points3D::new(robot.cables.iter().map(|c| p3(&c.a_b)))
-            .with_labels(
-                robot
-                    .cables
-                    .iter()
-                    .enumerate()
-                    .map(|(i, c)| exit_label(i, &c.name)),
-            )
             .with_colors([EXIT])
             .with_radii([0.02]),
+    )?;
+    // One label for exits a few centimetres apart (a loop's strands), just above them.
+    let up = -robot.g_b.normalize() * 0.08;
+    let at: Vec<[f64; 3]> = robot
+        .cables
+        .iter()
+        .map(|c| [c.a_b.x, c.a_b.y, c.a_b.z])
+        .collect();
+    let names: Vec<String> = robot.cables.iter().map(|c| c.name.clone()).collect();
+    let labels = exit_labels(&at, &names, 0.25);
+    rec.log_static(
+        "world/frame/exits/labels",
+        &Points3D::new(
+            labels
+                .iter()
+                .map(|(p, _)| p3(&(Vector3::new(p[0], p[1], p[2]) + up))),
+        )
+        .with_labels(labels.iter().map(|(_, l)| l.as_str()))
+        .with_colors([EXIT])
+        .with_radii([0.001]),
     )?;
     rec.log_static(
         "world/path",
@@ -195,21 +202,126 @@ pub(super) fn log_cables(
     tensions: &[f64],
     t_max: f64,
 ) -> rerun::RecordingStreamResult<()> {
-    for ((c, to), &t) in scene.robot.cables.iter().zip(to_b).zip(tensions) {
+    let robot = &scene.robot;
+    let text = |i: usize| {
+        let t = tensions[i];
+        if t > 0.0 {
+            format!("{} {t:.1} N", robot.cables[i].name)
+        } else {
+            format!("{} slack", robot.cables[i].name)
+        }
+    };
+    for (i, (c, to)) in robot.cables.iter().zip(to_b).enumerate() {
+        let t = tensions[i];
         let color = if t > 0.0 {
             tension_color(t, t_max)
         } else {
             Color::from_unmultiplied_rgba(SLACK[0], SLACK[1], SLACK[2], SLACK[3])
+        };
+        // A loop's strands run side by side: one label, on the first, for both.
+        let label = match robot.loops.iter().find(|l| l.strands.contains(&i)) {
+            Some(l) if l.strands[0] == i => format!("{}, {}", text(i), text(l.strands[1])),
+            Some(_) => String::new(),
+            None => text(i),
         };
         rec.log(
             format!("world/cables/{}", c.name),
             &LineStrips3D::new([vec![p3(&c.a_b), p3(to)]])
                 .with_colors([color])
                 .with_radii([0.004])
-                .with_labels([format!("{} {t:.1} N", c.name)]),
+                .with_labels([label]),
         )?;
     }
     Ok(())
+}
+
+/// The spatial run's plots on the `pose` timeline: the parasitic inclination's angle of each
+/// model (the statics with fixed anchors, the drum model, the simulation) over every δt, one
+/// colour per δt; the tensions (of the simulation, else the statics); the simulation's angle
+/// from the statics. The last two are the tensions and the error.
+fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool) -> Vec<Plot> {
+    let robot = &scene.robot;
+    let deltas: Vec<f64> = scene
+        .study
+        .delta_t
+        .iter()
+        .copied()
+        .filter(|d| *d != 0.0)
+        .collect();
+    let mut models: Vec<(&str, &str)> = vec![("statics", "θp [°], fixed anchors")];
+    if !robot.loops.is_empty() {
+        models.push(("statics_wrap", "θp [°], drum model"));
+    }
+    if sim {
+        models.push(("sim", "θp [°], simulation"));
+    }
+    let mut plots = Vec::new();
+    for (m, title) in models {
+        let mut plot = Plot::new(title, format!("/plots/parasitic/{m}"));
+        for (colour, &d) in deltas.iter().enumerate() {
+            let values = rows.iter().enumerate().map(|(k, r)| {
+                let v = (r.delta_t == d).then(|| match m {
+                    "statics" => r.fixed.parasitic().map(|p| spatial::rotation_angle(&p)),
+                    "statics_wrap" => r
+                        .wrap
+                        .as_ref()
+                        .and_then(|a| a.parasitic())
+                        .map(|p| spatial::rotation_angle(&p)),
+                    // The simulation's own natural pose: δt = 0 at the same via point.
+                    _ => {
+                        let natural = rows
+                            .iter()
+                            .find(|x| x.via == r.via && x.delta_t == 0.0)
+                            .and_then(|x| x.sim.as_ref())
+                            .and_then(|s| s.as_ref().ok());
+                        let settled = r.sim.as_ref().and_then(|s| s.as_ref().ok());
+                        settled.zip(natural).map(|(s, n)| {
+                            spatial::angle_between(&s.config.rot_bp, &n.config.rot_bp)
+                        })
+                    }
+                });
+                (k as f64, v.flatten().map(f64::to_degrees))
+            });
+            plot = plot.with(Series::new(
+                format!("plots/parasitic/{m}/{}", dt_name(d)),
+                format!("{m}, δt = {d} N"),
+                delta_t_color(colour),
+                values,
+            ));
+        }
+        plots.push(plot);
+    }
+    let contact = scene.simulation.contact;
+    let tensions = super::plot::tensions(robot.cables.iter().enumerate().map(|(i, c)| {
+        let values = rows.iter().enumerate().map(|(k, r)| {
+            let settled = r.sim.as_ref().and_then(|s| s.as_ref().ok());
+            let t = match settled {
+                Some(s) => Some(s.tensions[i]),
+                None => r.answer(contact).physical().map(|e| e.tensions[i]),
+            };
+            (k as f64, t)
+        });
+        (
+            format!("plots/tension/{}", c.name),
+            c.name.clone(),
+            values.collect(),
+        )
+    }));
+    let error = Plot::new("simulation − statics [°]", "/plots/sim_error").with(Series::new(
+        "plots/sim_error",
+        "sim_error",
+        model_color(Model::Sim),
+        rows.iter().enumerate().map(|(k, r)| {
+            let settled = r.sim.as_ref().and_then(|s| s.as_ref().ok());
+            let e = settled
+                .zip(r.answer(contact).physical())
+                .map(|(s, e)| spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees());
+            (k as f64, e)
+        }),
+    ));
+    plots.push(tensions);
+    plots.push(error);
+    plots
 }
 
 /// Writes the recording of a spatial path study.
@@ -226,28 +338,22 @@ pub fn write_spatial_recording(
         .filter_map(|r| r.fixed.physical())
         .flat_map(|e| e.tensions.iter().copied())
         .fold(1.0, f64::max);
+    let plots = run_plots(scene, rows, sim.is_some());
     save(to, |rec| {
-        blueprint(eye(scene, &scene.via_b)).send(rec)?;
+        let mut views: Vec<Layout> = Vec::new();
+        let parasitic: Vec<Layout> = plots[..plots.len() - 2]
+            .iter()
+            .map(|p| p.half_view().into())
+            .collect();
+        views.push(Layout::Horizontal(parasitic, vec![]));
+        views.extend(plots[plots.len() - 2..].iter().map(|p| p.view().into()));
+        robot_beside(robot_eye(scene), views, "pose").send(rec)?;
         log_static_scene(rec, scene)?;
-        let models: Vec<&str> = if robot.loops.is_empty() {
-            vec!["statics"]
-        } else {
-            vec!["statics", "statics_wrap"]
-        };
-        for d in scene.study.delta_t.iter().filter(|d| **d != 0.0) {
-            for m in models.iter().copied().chain(sim.map(|_| "sim")) {
-                rec.log_static(
-                    format!("plots/parasitic/{m}/{}", dt_name(*d)),
-                    &SeriesLines::new().with_names([format!("{m}, δt = {d} N")]),
-                )?;
-            }
+        let mut cols = super::columns::Columns::default();
+        for p in &plots {
+            p.log(&mut cols);
         }
-        for c in &robot.cables {
-            rec.log_static(
-                format!("plots/tension/{}", c.name),
-                &SeriesLines::new().with_names([format!("{} [N]", c.name)]),
-            )?;
-        }
+        cols.send(rec, super::columns::Timeline::Sequence("pose"))?;
         for (k, r) in rows.iter().enumerate() {
             rec.set_time_sequence("pose", k as i64);
             let analytic = r.answer(contact).physical();
@@ -284,9 +390,6 @@ pub fn write_spatial_recording(
                     })
                     .collect();
                 log_cables(rec, scene, &to, &tensions, t_max)?;
-                for (c, t) in robot.cables.iter().zip(&tensions) {
-                    rec.log(format!("plots/tension/{}", c.name), &Scalars::single(*t))?;
-                }
             }
             for (name, answer, color) in [
                 ("statics", Some(&r.fixed), GHOST1),
@@ -302,38 +405,6 @@ pub fn write_spatial_recording(
                             .with_radii([0.003]),
                     )?;
                 }
-            }
-            if r.delta_t != 0.0 {
-                let d = dt_name(r.delta_t);
-                for (name, answer) in [
-                    ("statics", Some(&r.fixed)),
-                    ("statics_wrap", r.wrap.as_ref()),
-                ] {
-                    if let Some(pr) = answer.and_then(|a| a.parasitic()) {
-                        rec.log(
-                            format!("plots/parasitic/{name}/{d}"),
-                            &Scalars::single(spatial::rotation_angle(&pr).to_degrees()),
-                        )?;
-                    }
-                }
-                // The simulation's parasitic inclination: from its own natural pose (δt = 0
-                // at the same via point).
-                let natural = rows
-                    .iter()
-                    .find(|x| x.via == r.via && x.delta_t == 0.0)
-                    .and_then(|x| x.sim.as_ref())
-                    .and_then(|s| s.as_ref().ok());
-                if let (Some(s), Some(n)) = (settled, natural) {
-                    let a = spatial::angle_between(&s.config.rot_bp, &n.config.rot_bp);
-                    rec.log(
-                        format!("plots/parasitic/sim/{d}"),
-                        &Scalars::single(a.to_degrees()),
-                    )?;
-                }
-            }
-            if let (Some(s), Some(e)) = (settled, analytic) {
-                let err = spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees();
-                rec.log("plots/sim_error", &Scalars::single(err))?;
             }
         }
         Ok(())
@@ -418,31 +489,60 @@ pub(super) fn log_mp(
 
 /// Writes `map.rrd` of a spatial map: the frame's exits and the path, and for each δt the
 /// grid's points coloured by the parasitic inclination's angle (viridis from the smallest to
-/// the largest defined value over every δt; grey where there is no physical equilibrium),
-/// each labelled entity `world/map/dt<δt>` (toggle them in the viewer).
+/// the largest defined value over every δt; grey where there is no physical equilibrium), one
+/// entity per δt, `world/map/dt<δt>`: the last δt shown, the others hidden in the blueprint
+/// (shown again with the eye in the viewer's blueprint panel, one layer over the other being
+/// unreadable), and the colour bar below the view.
 pub fn write_spatial_map_recording(
     to: &Target,
     scene: &SpatialScene,
     cells: &[crate::study::spatial::SpatialMapCell],
     delta_t: &[f64],
+    contact: ContactModel,
 ) -> Result<(), RecordError> {
     let values: Vec<f64> = cells.iter().filter_map(|c| c.parasitic).collect();
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let span = if hi > lo { hi - lo } else { 1.0 };
     let grid: Vec<Vector3<f64>> = cells.iter().map(|c| c.p_b).collect();
-    let view = eye(scene, &grid);
+    // Framed on the grid, close: a view fitted to the frame showed the grid as a speck.
+    let view = eye_at(scene, &grid, 0.9);
+    // Dots as large as a third of the grid's smallest spacing.
+    let spacing = grid
+        .iter()
+        .skip(1)
+        .map(|p| (p - grid[0]).norm())
+        .filter(|d| *d > 1e-9)
+        .fold(f64::INFINITY, f64::min);
+    let radius = if spacing.is_finite() {
+        spacing / 3.0
+    } else {
+        0.01
+    };
+    let shown = delta_t.last().copied().unwrap_or(0.0);
+    let contact = match contact {
+        ContactModel::Wrap => "drum model",
+        ContactModel::Fixed => "fixed anchors",
+    };
     save(to, |rec| {
-        Blueprint::new(Layout::Horizontal(
-            vec![View::spatial_3d(format!(
-                "θp angle over the map: {:.3}° (dark) to {:.3}° (yellow); grey: no physical equilibrium",
-                lo.to_degrees(),
-                hi.to_degrees()
-            ))
-            .contents(["/world/**"])
-            .eye(view.0, view.1)
-            .into()],
-            vec![1.0],
+        let mut map_view = View::spatial_3d(format!(
+            "parasitic inclination's angle, δt = {shown} N ({contact}; the other δt hidden: \
+             the blueprint panel shows them)"
+        ))
+        .contents(["/world/**"])
+        .eye(view.0, view.1);
+        for &d in delta_t.iter().filter(|&&d| d != shown) {
+            map_view = map_view.hide(format!("/world/map/{}", dt_name(d)));
+        }
+        Blueprint::new(Layout::Vertical(
+            vec![
+                map_view.into(),
+                View::spatial_2d("colour scale: θp angle [°] (every δt)")
+                    .origin("/legend/scale")
+                    .bounds(super::map::BAR_BOUNDS)
+                    .into(),
+            ],
+            vec![0.85, 0.15],
         ))
         .send(rec)?;
         log_static_scene(rec, scene)?;
@@ -462,9 +562,20 @@ pub fn write_spatial_map_recording(
                 format!("world/map/{}", dt_name(d)),
                 &Points3D::new(at.iter().map(|c| p3(&c.p_b)))
                     .with_colors(colors)
-                    .with_radii([0.008]),
+                    .with_radii([radius as f32]),
             )?;
         }
-        Ok(())
+        let range = if values.is_empty() {
+            (0.0, 1.0)
+        } else {
+            (lo.to_degrees(), (lo + span).to_degrees())
+        };
+        let undefined = cells.iter().any(|c| c.parasitic.is_none());
+        super::map::log_colour_bar(
+            rec,
+            "legend/scale",
+            range,
+            undefined.then_some("no physical equilibrium"),
+        )
     })
 }

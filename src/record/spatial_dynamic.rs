@@ -12,9 +12,9 @@
 //! - `plots/orientation/{from_statics,parasitic_sim}`, `plots/tension/<name>`,
 //!   `plots/ee/<loop>/{psi,psi_cmd}` — scalars, sent column-wise.
 
-use super::blueprint::{Blueprint, View};
 use super::columns::{Columns, Timeline};
-use super::draw::{GHOST1, series_style};
+use super::draw::GHOST1;
+use super::plot::{Model, Plot, Series, model_color};
 use super::spatial::{log_cables, log_mp, log_static_scene, p3, robot_beside, support_polygon};
 use super::{RecordError, Target, save};
 use crate::scene::SpatialScene;
@@ -22,27 +22,6 @@ use crate::solvers::spatial;
 use crate::study::spatial_dynamic::SpatialDynamicStudy;
 use re_sdk_types::archetypes::{LineStrips3D, Points3D};
 use re_sdk_types::components::Color;
-
-/// The blueprint: the 3-D view beside the orientation, the tensions and (with loops) the
-/// end-effectors' rotations.
-fn blueprint(loops: bool, eye: ([f32; 3], [f32; 3])) -> Blueprint {
-    let mut plots = vec![
-        View::time_series("orientation: rotation angle [°]")
-            .origin("/plots/orientation")
-            .into(),
-        View::time_series("tensions [N]")
-            .origin("/plots/tension")
-            .into(),
-    ];
-    if loops {
-        plots.push(
-            View::time_series("end-effector ψ [°]")
-                .origin("/plots/ee")
-                .into(),
-        );
-    }
-    robot_beside(eye, plots, "sim_time")
-}
 
 /// Writes the recording of a spatial dynamic run.
 pub fn write_spatial_dynamic_recording(
@@ -61,41 +40,70 @@ pub fn write_spatial_dynamic_recording(
         .flat_map(|s| s.row.tensions.iter().copied())
         .fold(1.0, f64::max);
     let loops = !robot.loops.is_empty();
+    let times = |f: &dyn Fn(
+        &crate::study::spatial_dynamic::SpatialDynamicSample,
+    ) -> Option<f64>|
+     -> Vec<(f64, Option<f64>)> {
+        samples.iter().map(|d| (d.row.time, f(d))).collect()
+    };
+    let angle = |d: &crate::study::spatial_dynamic::SpatialDynamicSample,
+                 o: Option<nalgebra::Rotation3<f64>>| {
+        o.map(|o| spatial::angle_between(&d.row.config.rot_bp, &o).to_degrees())
+    };
+    let statics = match study.contact {
+        crate::model::ContactModel::Fixed => Model::Fixed,
+        crate::model::ContactModel::Wrap => Model::Drum,
+    };
+    let mut orientation =
+        Plot::new("orientation: rotation angle [°]", "/plots/orientation").with(Series::new(
+            "plots/orientation/from_statics",
+            format!("from the quasi-static pose at the measured P ({model})"),
+            model_color(statics),
+            times(&|d| angle(d, d.loaded)),
+        ));
+    if loops {
+        orientation = orientation.with(Series::new(
+            "plots/orientation/parasitic_sim",
+            format!("from the natural pose at the measured P ({model})"),
+            model_color(Model::Sim),
+            times(&|d| angle(d, d.natural)),
+        ));
+    }
+    let tensions = super::plot::tensions(robot.cables.iter().enumerate().map(|(i, c)| {
+        (
+            format!("plots/tension/{}", c.name),
+            c.name.clone(),
+            times(&|d| Some(d.row.tensions[i])),
+        )
+    }));
+    let mut plots = vec![orientation, tensions];
+    if loops {
+        let mut ee = Plot::new("end-effector ψ [°]", "/plots/ee");
+        for (j, lp) in robot.loops.iter().enumerate() {
+            let n = &lp.name;
+            ee = ee
+                .with(Series::new(
+                    format!("plots/ee/{n}/psi"),
+                    format!("{n} ψ measured"),
+                    model_color(Model::Sim),
+                    times(&|d| Some(d.row.config.psi[j].to_degrees())),
+                ))
+                .with(Series::new(
+                    format!("plots/ee/{n}/psi_cmd"),
+                    format!("{n} ψ commanded"),
+                    model_color(Model::Approach2),
+                    times(&|d| Some(d.row.psi_cmd[j].to_degrees())),
+                ));
+        }
+        plots.push(ee);
+    }
     save(to, |rec| {
-        blueprint(loops, super::spatial::eye(scene, &scene.via_b)).send(rec)?;
+        let views = plots.iter().map(|p| p.view().into()).collect();
+        robot_beside(super::spatial::robot_eye(scene), views, "sim_time").send(rec)?;
         log_static_scene(rec, scene)?;
         let mut cols = Columns::default();
-        series_style(
-            &mut cols,
-            "plots/orientation/from_statics",
-            &format!("from the quasi-static pose at the measured P ({model})"),
-        );
-        if loops {
-            series_style(
-                &mut cols,
-                "plots/orientation/parasitic_sim",
-                &format!("from the natural pose at the measured P ({model})"),
-            );
-        }
-        for c in &robot.cables {
-            series_style(
-                &mut cols,
-                &format!("plots/tension/{}", c.name),
-                &format!("{} [N]", c.name),
-            );
-        }
-        for lp in &robot.loops {
-            let n = &lp.name;
-            series_style(
-                &mut cols,
-                &format!("plots/ee/{n}/psi"),
-                &format!("{n} ψ measured"),
-            );
-            series_style(
-                &mut cols,
-                &format!("plots/ee/{n}/psi_cmd"),
-                &format!("{n} ψ commanded"),
-            );
+        for p in &plots {
+            p.log(&mut cols);
         }
         for d in samples {
             let r = &d.row;
@@ -128,25 +136,6 @@ pub fn write_spatial_dynamic_recording(
                         )])
                         .with_radii([0.003]),
                 )?;
-            }
-            let angle = |o: Option<nalgebra::Rotation3<f64>>| {
-                o.map(|o| spatial::angle_between(&c.rot_bp, &o).to_degrees())
-            };
-            cols.scalar("plots/orientation/from_statics", t, angle(d.loaded));
-            if loops {
-                cols.scalar("plots/orientation/parasitic_sim", t, angle(d.natural));
-            }
-            for (cable, x) in robot.cables.iter().zip(&r.tensions) {
-                cols.scalar(&format!("plots/tension/{}", cable.name), t, Some(*x));
-            }
-            for (j, lp) in robot.loops.iter().enumerate() {
-                let n = &lp.name;
-                cols.scalar(&format!("plots/ee/{n}/psi"), t, Some(c.psi[j].to_degrees()));
-                cols.scalar(
-                    &format!("plots/ee/{n}/psi_cmd"),
-                    t,
-                    Some(r.psi_cmd[j].to_degrees()),
-                );
             }
         }
         cols.send(rec, Timeline::Seconds("sim_time"))?;

@@ -37,7 +37,7 @@ pub use dynamic::dynamic_csv;
 pub use error::ReportError;
 pub use figures::write_figures;
 pub use map::{
-    Layer, MapCsvFile, layer_rgb, map_csv, map_layers, map_rows, ramp, value_range,
+    Layer, MapCsvFile, UNDEFINED, layer_rgb, map_csv, map_layers, map_rows, ramp, value_range,
     write_layer_figures, write_map_figures,
 };
 pub use modes::mode_json;

@@ -157,10 +157,7 @@ fn sim_json(
     let s = match s {
         Ok(s) => s,
         Err(e) => {
-            let slack = match e {
-                crate::sim::SimError::Unsettled { slack, .. } => slack.clone(),
-                _ => Vec::new(),
-            };
+            let slack = e.slack().to_vec();
             return SimJson {
                 settled: false,
                 error: Some(e.to_string()),

@@ -118,7 +118,7 @@ pub fn spatial_results_csv(
             c.push(settled.map_or(String::new(), |s| s.steps.to_string()));
             let slack = match r.sim.as_ref() {
                 Some(Ok(s)) => s.slack.join(";"),
-                Some(Err(crate::sim::SimError::Unsettled { slack, .. })) => slack.join(";"),
+                Some(Err(e)) => e.slack().join(";"),
                 _ => String::new(),
             };
             c.push(slack);

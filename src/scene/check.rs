@@ -40,3 +40,16 @@ pub(super) fn point(field: &str, v: [f64; 2]) -> Result<Vector2<f64>, SceneError
     }
     Ok(Vector2::new(v[0], v[1]))
 }
+
+/// The problem of a cable name that no `cables` entry has: the name, and the names there are.
+pub(super) fn no_such_cable<'a>(name: &str, names: impl Iterator<Item = &'a String>) -> String {
+    let names: Vec<String> = names.map(|n| format!("`{n}`")).collect();
+    if names.is_empty() {
+        format!("no cable is named `{name}` (`cables` has none)")
+    } else {
+        format!(
+            "no cable is named `{name}` (`cables` names {})",
+            names.join(", ")
+        )
+    }
+}

@@ -8,6 +8,7 @@
 //! Units are SI throughout (m, kg, N, N/m, m/s²); the README's schema table lists every field
 //! with its unit and frame.
 
+use super::exact;
 use super::settings::{Compensate, Dynamic, Map, Simulation, Study};
 use crate::model::interference::Body;
 use serde::Deserialize;
@@ -116,10 +117,10 @@ pub struct ShapeFile {
     #[serde(default)]
     pub body: Body,
     /// A convex polygon, counter-clockwise or not, frame p at θ = 0 [m] …
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::optional_points")]
     pub polygon: Option<Vec<[f64; 2]>>,
     /// … or a disc: centre (frame p) and radius [m].
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::optional_point")]
     pub centre: Option<[f64; 2]>,
     #[serde(default)]
     pub radius: Option<f64>,
@@ -135,9 +136,10 @@ pub struct PlatformFile {
     /// Total mass m of the MP [kg].
     pub mass: f64,
     /// Centre of mass H in frame p, `h_p` [m].
+    #[serde(deserialize_with = "exact::point")]
     pub com: [f64; 2],
     /// Gravity acceleration in frame b [m/s²]; default `[0, -9.81]`.
-    #[serde(default = "default_gravity")]
+    #[serde(default = "default_gravity", deserialize_with = "exact::point")]
     pub gravity: [f64; 2],
 }
 
@@ -148,8 +150,10 @@ pub struct CableFile {
     /// Unique name (`C1`, `C2`, …).
     pub name: String,
     /// Exit point A_i in frame b [m].
+    #[serde(deserialize_with = "exact::point")]
     pub exit: [f64; 2],
     /// Anchor point B_i in frame p [m].
+    #[serde(deserialize_with = "exact::point")]
     pub anchor: [f64; 2],
     /// Axial stiffness of the whole cable [N/m]; default 1e5.
     #[serde(default = "default_stiffness")]
@@ -166,8 +170,10 @@ pub struct LoopFile {
     #[serde(default)]
     pub name: Option<String>,
     /// The two strands, by cable name: `[first, second]`; δt = t_second − t_first.
+    #[serde(deserialize_with = "exact::strands")]
     pub strands: [String; 2],
     /// Drum centre in frame p [m].
+    #[serde(deserialize_with = "exact::point")]
     pub drum_centre: [f64; 2],
     /// Drum radius r_p [m].
     pub drum_radius: f64,
@@ -178,6 +184,7 @@ pub struct LoopFile {
 #[serde(deny_unknown_fields)]
 pub struct PathFile {
     /// Via points V_1..V_n of P in frame b [m].
+    #[serde(deserialize_with = "exact::points")]
     pub via: Vec<[f64; 2]>,
     /// Labels of the via points; default `V1..Vn`.
     #[serde(default)]
@@ -203,6 +210,7 @@ pub struct PartFile {
 pub struct SupportFile {
     pub mass: f64,
     /// Centre of mass of the support alone, frame p [m].
+    #[serde(deserialize_with = "exact::point")]
     pub com: [f64; 2],
     pub inertia: f64,
 }
@@ -214,6 +222,7 @@ pub struct EndEffectorFile {
     pub mass: f64,
     pub inertia: f64,
     /// Axis (and centre of mass) of the end-effector, frame p [m].
+    #[serde(deserialize_with = "exact::point")]
     pub centre: [f64; 2],
 }
 

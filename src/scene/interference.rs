@@ -81,7 +81,7 @@ pub(super) fn interference(
                 None => {
                     return fail(
                         format!("{}[{c}]", at("attached")),
-                        format!("no cable is named `{name}`"),
+                        super::check::no_such_cable(name, robot.cables.iter().map(|c| &c.name)),
                     );
                 }
             }

@@ -16,6 +16,7 @@
 
 mod check;
 pub mod design;
+mod exact;
 mod file;
 mod interference;
 mod mechanism;

@@ -159,8 +159,9 @@ pub(super) fn optimize(
                 );
             }
             if !(lo <= v && v <= hi) {
+                // The bound the design lies beyond.
                 return fail(
-                    at("lower"),
+                    at(if v < lo { "lower" } else { "upper" }),
                     format!(
                         "the scene's {}[{c}] = {v} lies outside [{lo}, {hi}]; the bounds must \
                          contain the design to start from",

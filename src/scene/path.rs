@@ -24,7 +24,10 @@ pub(super) fn path(raw: &PathFile) -> Result<Path, SceneError> {
         {
             return fail(
                 format!("path.via[{k}]"),
-                "repeats the previous via point (a zero-length segment)",
+                format!(
+                    "repeats the previous via point path.via[{}] (a zero-length segment)",
+                    k - 1
+                ),
             );
         }
         via_b.push(p);

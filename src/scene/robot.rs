@@ -58,7 +58,10 @@ pub(super) fn robot(raw: &SceneFile) -> Result<Robot, SceneError> {
         for (side, s) in l.strands.iter().enumerate() {
             let field = f(&format!("strands[{side}]"));
             let Some(i) = cables.iter().position(|c| &c.name == s) else {
-                return fail(field, format!("no cable is named `{s}`"));
+                return fail(
+                    field,
+                    super::check::no_such_cable(s, cables.iter().map(|c| &c.name)),
+                );
             };
             if let Some(k) = loops.iter().position(|o| o.strands.contains(&i)) {
                 return fail(
@@ -146,8 +149,9 @@ pub(super) fn robot(raw: &SceneFile) -> Result<Robot, SceneError> {
                     return fail(
                         f("strands"),
                         format!(
-                            "strand `{}` turns the drum {} but the {} strand must turn it {} \
-                             (δt = t_second − t_first); swap the strands",
+                            "strand `{}` (from cables[{i}].exit to cables[{i}].anchor, at \
+                             path.via[0] with the MP level) turns the drum {} but the {} \
+                             strand must turn it {} (δt = t_second − t_first); swap the strands",
                             c.name,
                             if turn < 0.0 {
                                 "clockwise"

@@ -9,6 +9,7 @@
 //! drum's rim, the count of unknowns) are checked by [`SpatialScene::from_file`], each naming
 //! its field.
 
+use super::exact;
 use super::values::{Finite, NonNegative, Positive};
 use super::{Dynamic, SceneError, Simulation, Study};
 use crate::model::spatial::{
@@ -73,8 +74,10 @@ pub struct SpatialPlatformFile {
     /// m [kg].
     pub mass: Positive,
     /// ^p h [m], frame p.
+    #[serde(deserialize_with = "exact::point")]
     pub com: Point3,
     /// g [m/s²], frame b.
+    #[serde(deserialize_with = "exact::point")]
     pub gravity: Point3,
 }
 
@@ -83,8 +86,10 @@ pub struct SpatialPlatformFile {
 pub struct SpatialCableFile {
     pub name: String,
     /// ^b a_i [m].
+    #[serde(deserialize_with = "exact::point")]
     pub exit: Point3,
     /// ^p b_i [m].
+    #[serde(deserialize_with = "exact::point")]
     pub anchor: Point3,
     /// [N/m]; default 1e5.
     #[serde(default = "default_stiffness")]
@@ -120,8 +125,10 @@ pub struct SpatialMechanismFile {
 pub struct SpatialPartFile {
     pub mass: Positive,
     /// Centre of mass, frame p [m].
+    #[serde(deserialize_with = "exact::point")]
     pub com: Point3,
     /// About the centre of mass, frame p [kg·m²].
+    #[serde(deserialize_with = "exact::matrix")]
     pub inertia: Inertia,
 }
 
@@ -130,13 +137,17 @@ pub struct SpatialPartFile {
 pub struct SpatialLoopPartsFile {
     pub drum_mass: Positive,
     /// About the drum centre, frame p [kg·m²].
+    #[serde(deserialize_with = "exact::matrix")]
     pub drum_inertia: Inertia,
     pub ee_mass: Positive,
     /// The end-effector's axis point and centre of mass, frame p [m].
+    #[serde(deserialize_with = "exact::point")]
     pub ee_centre: Point3,
     /// The end-effector's axis, frame p.
+    #[serde(deserialize_with = "exact::point")]
     pub ee_axis: Point3,
     /// About its centre, frame p [kg·m²].
+    #[serde(deserialize_with = "exact::matrix")]
     pub ee_inertia: Inertia,
     /// n = ω_ee / ω_drum relative to the support (≠ 0).
     pub gear_ratio: Finite,
@@ -180,12 +191,15 @@ pub struct SpatialLoopFile {
     #[serde(default)]
     pub name: Option<String>,
     /// `[first, second]` by cable name; δt = t_second − t_first.
+    #[serde(deserialize_with = "exact::strands")]
     pub strands: [String; 2],
     /// Drum centre ^p c [m].
+    #[serde(deserialize_with = "exact::point")]
     pub drum_centre: Point3,
     /// r [m].
     pub drum_radius: Positive,
     /// The drum's axis, frame p (any length > 0); r δt turns the drum about it.
+    #[serde(deserialize_with = "exact::point")]
     pub drum_axis: Point3,
 }
 
@@ -193,6 +207,7 @@ pub struct SpatialLoopFile {
 #[serde(deny_unknown_fields)]
 pub struct SpatialPathFile {
     /// Via points of P, frame b [m].
+    #[serde(deserialize_with = "exact::points")]
     pub via: Vec<Point3>,
     #[serde(default)]
     pub via_names: Option<Vec<String>>,
@@ -243,9 +258,19 @@ impl SpatialScene {
                     format!("`{}` is already the name of cables[{j}]", c.name),
                 );
             }
+            let a_b = vector(&c.exit);
+            if let Some(j) = cables.iter().position(|o| o.a_b == a_b) {
+                return fail(
+                    format!("cables[{i}].exit"),
+                    format!(
+                        "exit point {:?} coincides with cables[{j}].exit",
+                        [a_b.x, a_b.y, a_b.z]
+                    ),
+                );
+            }
             cables.push(SpatialCable {
                 name: c.name.clone(),
-                a_b: vector(&c.exit),
+                a_b,
                 b_p: vector(&c.anchor),
                 stiffness: c.stiffness.get(),
                 damping: c.damping.get(),
@@ -257,7 +282,10 @@ impl SpatialScene {
             for (side, s) in l.strands.iter().enumerate() {
                 let field = format!("loops[{j}].strands[{side}]");
                 let Some(i) = cables.iter().position(|c| &c.name == s) else {
-                    return fail(field, format!("no cable is named `{s}`"));
+                    return fail(
+                        field,
+                        super::check::no_such_cable(s, cables.iter().map(|c| &c.name)),
+                    );
                 };
                 if loops.iter().any(|o| o.strands.contains(&i)) || (side == 1 && strands[0] == i) {
                     return fail(field, format!("cable `{s}` is already a strand"));
@@ -277,9 +305,10 @@ impl SpatialScene {
                     return fail(
                         format!("cables[{i}].anchor"),
                         format!(
-                            "a strand's anchor must lie on its drum's rim (distance {radius} \
-                             from loops[{j}].drum_centre, in the plane normal to drum_axis); it \
-                             is {:.6} m from the centre and {off_plane:.6} m off that plane",
+                            "a strand's anchor must lie on its drum's rim (loops[{j}].drum_radius \
+                             = {radius} m from loops[{j}].drum_centre, in the plane normal to \
+                             loops[{j}].drum_axis); it is {:.6} m from the centre and \
+                             {off_plane:.6} m off that plane",
                             e.norm()
                         ),
                     );

@@ -342,7 +342,8 @@ pub fn run_dynamic(
             rest_lengths: settled.rest_lengths.clone(),
             drum_angles: vec![settled.config.phi],
         });
-        progress();
+        progress.tick();
+        progress.go_on()?;
         start = Some(settled);
     }
     entries.reverse();
@@ -397,7 +398,8 @@ pub fn run_dynamic(
                 pull_points_b: report.pulls.iter().map(|p| p.geometry.point_b).collect(),
                 rest_lengths: rest,
             });
-            progress();
+            progress.tick();
+            progress.go_on()?;
         }
         if k < clock.steps {
             world.step()?;

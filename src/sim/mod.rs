@@ -57,8 +57,19 @@ pub enum SimError {
     },
     #[error("{what} did not settle{}", if slack.is_empty() { String::new() } else { format!(" (slack: {})", slack.join(", ")) })]
     Unsettled { what: String, slack: Vec<String> },
+    /// A loop strand's exit came within its drum's radius of the drum's axis while the MP
+    /// moved (no tangent line from the exit to the drum): the pose (`what`) cannot be settled,
+    /// a per-pose condition like [`Self::Unsettled`].
+    #[error(
+        "{what} did not settle: strand {strand}'s exit came within its drum's radius (no \
+         tangent line from the exit to the drum)"
+    )]
+    NoTangent { what: String, strand: String },
     #[error("the simulation diverged at t = {time} s (step {step}): a state became non-finite")]
     Diverged { time: f64, step: usize },
+    /// The caller asked the work to stop ([`crate::Watch::cancelled`]).
+    #[error(transparent)]
+    Cancelled(#[from] crate::Cancelled),
 }
 
 impl SimError {
@@ -69,5 +80,19 @@ impl SimError {
             self,
             Self::NoMechanism | Self::Architecture(_) | Self::TimestepTooLong { .. }
         )
+    }
+
+    /// A pose that could not be settled (a cable slack, a strand off its drum): reported with
+    /// the pose, the study going on with the next one.
+    pub fn is_unsettled(&self) -> bool {
+        matches!(self, Self::Unsettled { .. } | Self::NoTangent { .. })
+    }
+
+    /// The slack cables of an unsettled pose (none for a strand off its drum).
+    pub fn slack(&self) -> &[String] {
+        match self {
+            Self::Unsettled { slack, .. } => slack,
+            _ => &[],
+        }
     }
 }

@@ -89,13 +89,24 @@ pub fn run_dynamic3(
                     slack,
                 });
             }
+            Err(SimError::NoTangent { strand, .. }) => {
+                return Err(SimError::NoTangent {
+                    what: format!(
+                        "the dynamic run's start table at s = {s:.3} (P = [{:.4}, {:.4}, {:.4}], \
+                         δt = {delta_t} N)",
+                        p.x, p.y, p.z
+                    ),
+                    strand,
+                });
+            }
             r => r?,
         };
         entries.push(Entry {
             rest_lengths: settled.rest_lengths.clone(),
             drum_angles: settled.config.phi.clone(),
         });
-        progress();
+        progress.tick();
+        progress.go_on()?;
         start = Some(settled);
     }
     entries.reverse();
@@ -146,7 +157,8 @@ pub fn run_dynamic3(
                 rest_lengths: rest,
                 config,
             });
-            progress();
+            progress.tick();
+            progress.go_on()?;
         }
     }
     Ok((rows, start))

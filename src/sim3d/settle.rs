@@ -187,12 +187,24 @@ impl Settler3 {
         Ok((self.world.evaluate()?, false))
     }
 
-    /// Settles the MP at P = `p_b` under loop load `delta_t`.
+    /// Settles the MP at P = `p_b` under loop load `delta_t`. A pose that cannot be settled
+    /// ([`SimError::is_unsettled`]) names itself, P and δt.
     pub fn settle(&mut self, p_b: &Vector3<f64>, delta_t: f64) -> Result<Settled3, SimError> {
+        self.settle_pose(p_b, delta_t).map_err(|e| match e {
+            SimError::NoTangent { strand, .. } => SimError::NoTangent {
+                what: format!(
+                    "P = ({:.4}, {:.4}, {:.4}) m, δt = {delta_t} N",
+                    p_b.x, p_b.y, p_b.z
+                ),
+                strand,
+            },
+            e => e,
+        })
+    }
+
+    fn settle_pose(&mut self, p_b: &Vector3<f64>, delta_t: f64) -> Result<Settled3, SimError> {
         let steps0 = self.world.steps();
         let n = self.world.robot().loops.len();
-        let no_tangent =
-            || SimError::Architecture("a strand's exit is within its drum's radius".into());
         let (start, rest) = match self.warm.take() {
             Some((prev, prev_rest)) => {
                 let start = Config3 {
@@ -200,8 +212,8 @@ impl Settler3 {
                     ..prev.clone()
                 };
                 // Keep the previous pose's stretch: L ← L_prev + ℓ(p, R_prev) − ℓ(P_prev, R_prev).
-                let here = self.world.lengths(&start).ok_or_else(no_tangent)?;
-                let there = self.world.lengths(&prev).ok_or_else(no_tangent)?;
+                let here = self.world.lengths(&start)?;
+                let there = self.world.lengths(&prev)?;
                 let rest = prev_rest
                     .iter()
                     .zip(here.iter().zip(&there))
@@ -216,7 +228,7 @@ impl Settler3 {
                     phi: vec![0.0; n],
                     psi: vec![0.0; n],
                 };
-                let rest = self.world.lengths(&start).ok_or_else(no_tangent)?;
+                let rest = self.world.lengths(&start)?;
                 (start, rest)
             }
         };
@@ -267,8 +279,8 @@ impl Settler3 {
                 p_b: *p_b,
                 ..m.clone()
             };
-            let here = self.world.lengths(&m).ok_or_else(no_tangent)?;
-            let there = self.world.lengths(&at_target).ok_or_else(no_tangent)?;
+            let here = self.world.lengths(&m)?;
+            let there = self.world.lengths(&at_target)?;
             let rest: Vec<f64> = self
                 .world
                 .rest_lengths()

@@ -346,12 +346,25 @@ impl SpatialWorld {
         }
     }
 
-    /// ℓ_i of every cable at `config`; `None` where a drum strand has no tangent line.
-    pub fn lengths(&self, config: &Config3) -> Option<Vec<f64>> {
-        let lines = self
-            .robot
-            .lines(self.contact, &config.p_b, &config.rot_bp)?;
-        Some(self.lengths_along(&lines, config))
+    /// ℓ_i of every cable at `config`; [`SimError::NoTangent`] (its pose left for the caller
+    /// to name) where a drum strand has no tangent line.
+    pub fn lengths(&self, config: &Config3) -> Result<Vec<f64>, SimError> {
+        let lines = self.lines(config)?;
+        Ok(self.lengths_along(&lines, config))
+    }
+
+    /// Each cable's line of action at `config`, or the strand that has none.
+    fn lines(&self, config: &Config3) -> Result<Vec<SpatialLine>, SimError> {
+        (0..self.robot.cables.len())
+            .map(|i| {
+                self.robot
+                    .line(self.contact, i, &config.p_b, &config.rot_bp)
+                    .ok_or_else(|| SimError::NoTangent {
+                        what: "a pose".into(),
+                        strand: self.robot.cables[i].name.clone(),
+                    })
+            })
+            .collect()
     }
 
     fn lengths_along(&self, lines: &[SpatialLine], config: &Config3) -> Vec<f64> {
@@ -370,12 +383,7 @@ impl SpatialWorld {
     /// The force elements at `config`, the current configuration.
     fn evaluate_at(&self, config: &Config3) -> Result<Report3, SimError> {
         let dt = self.rapier.params.dt;
-        let lines = self
-            .robot
-            .lines(self.contact, &config.p_b, &config.rot_bp)
-            .ok_or_else(|| {
-                SimError::Architecture("a strand's exit came within the drum's radius".into())
-            })?;
+        let lines = self.lines(config)?;
         let lengths = self.lengths_along(&lines, config);
         let tensions: Vec<f64> = self
             .robot

@@ -279,7 +279,8 @@ pub fn run_compensation_with(
                     }
                     Err(why) => (None, Err(why)),
                 };
-                progress();
+                progress.tick();
+                progress.go_on()?;
                 rows.push(CompensationRow {
                     s: *s,
                     p_b: *p_b,

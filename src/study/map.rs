@@ -200,19 +200,22 @@ fn cells_at(robot: &Robot, spec: &MapSpec, checker: MapChecker, p_b: Vector2<f64
 }
 
 /// Maps the grid (in parallel); cells in row-major order (y outer, x inner), δt innermost.
-/// `progress` is called once per grid row.
+/// `progress` ticks once per grid row; a stop asked for ends the map before its next rows.
 pub fn run_map(
     robot: &Robot,
     spec: &MapSpec,
     checker: MapChecker,
     progress: crate::Progress,
-) -> Vec<MapCell> {
-    map_rows(robot, spec, checker, progress, 0..spec.grid[1])
+) -> Result<Vec<MapCell>, crate::Cancelled> {
+    Ok(map_rows(robot, spec, checker, progress, 0..spec.grid[1])?
+        .into_iter()
+        .flatten()
+        .collect())
 }
 
 /// [`run_map`] in batches of grid rows, each batch (in order) handed to `sink` once mapped —
 /// so that a caller can write it while the next is mapped. Every cell is also returned.
-pub fn run_map_batches<E>(
+pub fn run_map_batches<E: From<crate::Cancelled>>(
     robot: &Robot,
     spec: &MapSpec,
     checker: MapChecker,
@@ -228,10 +231,13 @@ pub fn run_map_batches<E>(
         let before = cells.len();
         // Each grid row mapped on its own (in parallel), then moved once into `cells`: a
         // batch collected on its own and then appended was two more copies of every cell.
-        let mapped: Vec<Vec<MapCell>> = (start..(start + rows).min(ny))
-            .into_par_iter()
-            .map(|j| map_row(robot, spec, checker, progress, j))
-            .collect();
+        let mapped = map_rows(
+            robot,
+            spec,
+            checker,
+            progress,
+            start..(start + rows).min(ny),
+        )?;
         mapped.into_iter().for_each(|row| cells.extend(row));
         sink(&cells[before..])?;
     }
@@ -249,18 +255,23 @@ fn map_row(
     let row = (0..spec.grid[0])
         .flat_map(|i| cells_at(robot, spec, checker, spec.point(i, j)))
         .collect();
-    progress();
+    progress.tick();
     row
 }
 
+/// The grid rows `rows`, each mapped on its own (in parallel), in order; none is started once
+/// the caller asked the work to stop.
 fn map_rows(
     robot: &Robot,
     spec: &MapSpec,
     checker: MapChecker,
     progress: crate::Progress,
     rows: std::ops::Range<usize>,
-) -> Vec<MapCell> {
+) -> Result<Vec<Vec<MapCell>>, crate::Cancelled> {
     rows.into_par_iter()
-        .flat_map_iter(|j| map_row(robot, spec, checker, progress, j))
+        .map(|j| {
+            progress.go_on()?;
+            Ok(map_row(robot, spec, checker, progress, j))
+        })
         .collect()
 }

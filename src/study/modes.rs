@@ -253,7 +253,8 @@ pub fn ring_down(
                 tensions: report.tensions(),
                 pull_points_b: report.pulls.iter().map(|p| p.geometry.point_b).collect(),
             });
-            progress();
+            progress.tick();
+            progress.go_on().map_err(SimError::from)?;
         }
         if k < steps {
             world.step()?;

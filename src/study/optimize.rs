@@ -241,6 +241,9 @@ pub enum OptimizeError {
     Solver(String),
     #[error("{0}")]
     ReadBack(String),
+    /// The caller asked the optimisation to stop ([`crate::Watch::cancelled`]).
+    #[error(transparent)]
+    Cancelled(#[from] crate::Cancelled),
     #[error(
         "no design within the bounds satisfies the constraints (best: {infeasible} \
          (δt, sample) pair(s) without a taut, stable equilibrium, violation {violation:.3} (N of \
@@ -282,7 +285,7 @@ impl Objective<'_> {
         let mut trace = self.trace.lock().unwrap_or_else(|e| e.into_inner());
         let best = trace.last().map_or(cost, |r| r.best.min(cost));
         let evaluation = trace.len() + 1;
-        (self.progress)();
+        self.progress.tick();
         trace.push(TraceRow {
             evaluation,
             stage,
@@ -306,6 +309,8 @@ impl CostFunction for Shared<'_, '_> {
 
 impl Objective<'_> {
     fn cost(&self, x: &[f64]) -> Result<f64, argmin::core::Error> {
+        // A stop asked for ends the solver's run with an error ([`run_optimize`] says why).
+        self.progress.go_on()?;
         // Nelder–Mead does not know the bounds: clamp, and charge for the distance outside
         // (relative to each coordinate's span).
         let mut outside = 0.0;
@@ -346,7 +351,10 @@ pub fn run_optimize(
         trace: Mutex::new(Vec::new()),
         progress,
     };
-    let solver_err = |e: argmin::core::Error| OptimizeError::Solver(e.to_string());
+    let solver_err = |e: argmin::core::Error| match e.downcast::<crate::Cancelled>() {
+        Ok(c) => OptimizeError::Cancelled(c),
+        Err(e) => OptimizeError::Solver(e.to_string()),
+    };
     // The starting design is evaluated first: it is part of the trace and of the best so far.
     let start_cost = objective.cost(&x_before).map_err(solver_err)?;
     let swarm = ParticleSwarm::new((lower.clone(), upper.clone()), opt.particles)

@@ -94,7 +94,8 @@ pub fn settle_points(
                         r = settler.settle(p_b, d)?;
                     }
                     out.push(r);
-                    progress();
+                    progress.tick();
+                    progress.go_on()?;
                 }
             }
             Ok(out)

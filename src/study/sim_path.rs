@@ -104,7 +104,8 @@ pub fn run_sim_study(
                     settler.cold_start(theta);
                 }
                 out.push((stop, settled));
-                progress();
+                progress.tick();
+                progress.go_on()?;
             }
             Ok((d, out))
         })

@@ -120,9 +120,10 @@ pub fn run_spatial_path(
             let sim = match settler.as_mut() {
                 Some(s) => {
                     let r = s.settle(v, deltas[k]);
-                    progress();
+                    progress.tick();
+                    progress.go_on()?;
                     match r {
-                        Err(e @ crate::sim::SimError::Unsettled { .. }) => Some(Err(e)),
+                        Err(e) if e.is_unsettled() => Some(Err(e)),
                         Err(e) => return Err(e),
                         Ok(x) => Some(Ok(x)),
                     }
@@ -183,17 +184,19 @@ pub struct SpatialMapCell {
     pub equilibria: usize,
 }
 
-/// Maps `spec` in parallel; cells with z outer, then y, x inner, δt innermost.
+/// Maps `spec` in parallel; cells with z outer, then y, x inner, δt innermost. `progress`
+/// ticks once per grid row; a stop asked for ends the map before its next rows.
 pub fn run_spatial_map(
     robot: &SpatialRobot,
     spec: &SpatialMapSpec,
     progress: crate::Progress,
-) -> Vec<SpatialMapCell> {
+) -> Result<Vec<SpatialMapCell>, crate::Cancelled> {
     use rayon::prelude::*;
     let [nx, ny, nz] = spec.grid;
-    (0..ny * nz)
+    let rows: Vec<Vec<SpatialMapCell>> = (0..ny * nz)
         .into_par_iter()
-        .flat_map_iter(|row| {
+        .map(|row| {
+            progress.go_on()?;
             let (j, k) = (row % ny, row / ny);
             let cells: Vec<SpatialMapCell> = (0..nx)
                 .flat_map(|i| {
@@ -212,8 +215,9 @@ pub fn run_spatial_map(
                         })
                 })
                 .collect();
-            progress();
-            cells
+            progress.tick();
+            Ok(cells)
         })
-        .collect()
+        .collect::<Result<_, crate::Cancelled>>()?;
+    Ok(rows.into_iter().flatten().collect())
 }
