@@ -332,8 +332,8 @@ pub fn run_dynamic(
         if !settled.ok() {
             return Err(SimError::Unsettled {
                 what: format!(
-                    "the dynamic run's start table at s = {s:.3} (P = [{:.4}, {:.4}])",
-                    settled.target_b.x, settled.target_b.y
+                    "the dynamic run's start table at s = {s:.3} (P = [{:.4}, {:.4}], δt = {} N)",
+                    settled.target_b.x, settled.target_b.y, settled.delta_t
                 ),
                 slack: settled.slack.clone(),
             });
