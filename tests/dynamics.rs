@@ -273,7 +273,10 @@ fn energy_stays_within_the_integrators_bound_without_drift() {
 /// ë = −μ (k e + c ė) with the mobility μ = 1/I_e + n²/I_d + (1 − n)²/I_c, I_c being the
 /// support's inertia with the drum's and end-effector's masses carried on it, about the MP's
 /// centre of mass (the parallel-axis sum of the three parts): a damped oscillator whose
-/// amplitude decays at μ c / 2 and rings at √(μ k − (μ c / 2)²).
+/// amplitude decays at μ c / 2 and rings at √(μ k − (μ c / 2)²). The support's term is 0.84 %
+/// of μ here; the tolerances (0.6 % on the decay, 0.3 % on the ringing) are tighter than what
+/// leaving it out would move the predictions by, which the test checks too: without that term
+/// the prediction misses the measurement by more than the tolerance.
 #[test]
 fn the_gear_error_decays_as_its_stiffness_damping_and_inertias_predict() {
     let scene = common::cirp2018();
@@ -306,10 +309,14 @@ fn the_gear_error_decays_as_its_stiffness_damping_and_inertias_predict() {
         .map(|p| p.mass * (p.com_p - h).norm_squared())
         .sum::<f64>()
         + mech.support.inertia;
-    let mu = 1.0 / mech.end_effector.inertia + n * n / mech.drum.inertia + (1.0 - n).powi(2) / i_c;
+    let without_support = 1.0 / mech.end_effector.inertia + n * n / mech.drum.inertia;
+    let mu = without_support + (1.0 - n).powi(2) / i_c;
     let (k, c) = (mech.gear_stiffness, mech.gear_damping);
-    let decay = mu * c / 2.0;
-    let omega_d = (mu * k - decay * decay).sqrt();
+    let predict = |mu: f64| {
+        let decay = mu * c / 2.0;
+        (decay, (mu * k - decay * decay).sqrt())
+    };
+    let (decay, omega_d) = predict(mu);
     let l0 = world.angular_momentum();
     let mut errors = Vec::new();
     let mut worst_l: f64 = 0.0;
@@ -341,13 +348,23 @@ fn the_gear_error_decays_as_its_stiffness_damping_and_inertias_predict() {
         "gear: decay {measured_decay:.2} /s (predicted {decay:.2}), ω_d {measured_omega:.1} rad/s \
          (predicted {omega_d:.1}), |ΔL| ≤ {worst_l:.1e}"
     );
+    let (decay_tol, omega_tol) = (0.006, 0.003);
     assert!(
-        (measured_decay / decay - 1.0).abs() < 0.02,
+        (measured_decay / decay - 1.0).abs() < decay_tol,
         "decay {measured_decay} vs {decay}"
     );
     assert!(
-        (measured_omega / omega_d - 1.0).abs() < 0.01,
+        (measured_omega / omega_d - 1.0).abs() < omega_tol,
         "ω_d {measured_omega} vs {omega_d}"
+    );
+    // The support's term decides: without it both predictions miss by more than the
+    // tolerances.
+    let (decay_0, omega_0) = predict(without_support);
+    assert!(
+        (measured_decay / decay_0 - 1.0).abs() > decay_tol
+            && (measured_omega / omega_0 - 1.0).abs() > omega_tol,
+        "without the support's term: decay {decay_0}, ω_d {omega_0} (measured {measured_decay}, \
+         {measured_omega}): the test cannot see the term"
     );
 }
 

@@ -195,8 +195,14 @@ fn the_hessian_is_the_potentials() {
                 .potential(contact, q, &e.rot_bp, &lengths, &m_fr)
                 .unwrap()
         };
+        // Each entry against central second differences of V, within their own error: the
+        // truncation estimated from the same difference at twice the step (Richardson: the
+        // error of the step-h one is about a third of their gap) and the rounding of V's
+        // values over h² — not a fraction of the largest entry, which (the cables' 1e5 N/m)
+        // hid GRAB's gravity term of ~13.6 N·m in the rotation block.
         let step = 1e-4;
-        let scale = h.amax();
+        let v0 = v(&q0).abs().max(1.0);
+        let mut worst_tol: f64 = 0.0;
         for a in 0..n {
             for b in 0..n {
                 let at = |da: f64, db: f64| {
@@ -205,15 +211,23 @@ fn the_hessian_is_the_potentials() {
                     q[b] += db;
                     v(&q)
                 };
-                let fd = (at(step, step) - at(step, -step) - at(-step, step) + at(-step, -step))
-                    / (4.0 * step * step);
+                let fd = |s: f64| (at(s, s) - at(s, -s) - at(-s, s) + at(-s, -s)) / (4.0 * s * s);
+                let (f1, f2) = (fd(step), fd(2.0 * step));
+                let truncation = (f2 - f1).abs() / 3.0;
+                let rounding = 8.0 * f64::EPSILON * v0 / (step * step);
+                let tol = 4.0 * (truncation + rounding) + 1e-6 * h[(a, b)].abs();
+                worst_tol = worst_tol.max(tol);
                 assert!(
-                    (fd - h[(a, b)]).abs() < 1e-4 * scale,
-                    "{contact:?} H[{a},{b}] = {} vs ∂²V {fd}",
+                    (f1 - h[(a, b)]).abs() < tol,
+                    "{contact:?} H[{a},{b}] = {} vs ∂²V {f1} (tolerance {tol:e})",
                     h[(a, b)]
                 );
             }
         }
+        // The tolerance is far below the terms it must see (GRAB's gravity term in the
+        // rotation block, ~13.6 N·m: freezing gravity's rotation in the gradient fails here).
+        assert!(worst_tol < 1.0, "{contact:?}: tolerance {worst_tol}");
+        eprintln!("{contact:?} at {p:?}: Hessian entries within {worst_tol:.1e} of ∂²V");
     }
 }
 
@@ -325,4 +339,93 @@ fn the_readmes_minimal_spatial_scene_hangs_as_it_says() {
             "{contact:?}: θp = {theta_p}°"
         );
     }
+}
+
+/// The fleet angle, by hand and at an equilibrium. A strand from the exit A = (d, 0, h) to a
+/// drum of radius r at the origin, axis z, wound as the first strand (σ = +1): seen in the
+/// drum's plane the exit is at distance d along n = x, so the tangent point is
+/// T = (r/d)(r n + s k × n) = (r²/d, r s/d, 0), s = √(d² − r²), and A − T has s in the plane
+/// and h along the axis: sin β = h/√(s² + h²). The strand's moment about the axis is
+/// −σ r cos β, cos β = s/√(s² + h²); with d = h = 0.5 m and r = 0.03 m, s = 0.499099, cos β =
+/// 0.706470 (β = 45.05°) and the arm −0.0211941 m. Then at GRAB with its loop, where the strands
+/// leave their drum out of its plane, the equilibrium's tensions satisfy the loop's equation
+/// t2 cos β2 − t1 cos β1 = δt, with β_i from each strand's direction (sin β = u·k), while
+/// t2 − t1 misses δt by far more than the solver's residual: the fleet angle matters.
+#[test]
+fn the_fleet_angle_takes_the_cosine_off_the_strands_moment() {
+    use cableloop::model::spatial::{SpatialCable, SpatialLoop, SpatialRobot};
+    let (d, h, r) = (0.5, 0.5, 0.03);
+    let robot = SpatialRobot {
+        name: "fleet".into(),
+        mass: 1.0,
+        h_p: Vector3::zeros(),
+        g_b: Vector3::new(0.0, 0.0, -9.81),
+        cables: vec![
+            SpatialCable {
+                name: "C1".into(),
+                a_b: Vector3::new(d, 0.0, h),
+                b_p: Vector3::new(0.0, r, 0.0),
+                stiffness: 1e5,
+                damping: 0.0,
+            },
+            SpatialCable {
+                name: "C2".into(),
+                a_b: Vector3::new(-d, 0.0, h),
+                b_p: Vector3::new(0.0, -r, 0.0),
+                stiffness: 1e5,
+                damping: 0.0,
+            },
+        ],
+        loops: vec![SpatialLoop {
+            name: "loop".into(),
+            strands: [0, 1],
+            c_p: Vector3::zeros(),
+            radius: r,
+            axis_p: nalgebra::Unit::new_normalize(Vector3::z()),
+        }],
+    };
+    let p = Vector3::zeros();
+    let rot = Rotation3::identity();
+    let line = robot.line(ContactModel::Wrap, 0, &p, &rot).unwrap();
+    let arm = robot.drum_arm(ContactModel::Wrap, 0, 0, &line, &p, &rot);
+    assert!((arm - (-0.0211941)).abs() < 1e-7, "arm {arm}");
+    // Where the fixed-anchor model (or a planar strand) would say −r.
+    assert!((arm + r).abs() > 0.008);
+
+    let g = SpatialScene::from_toml(
+        include_str!("../scenes/grab33_loop.toml"),
+        "grab33_loop.toml",
+    )
+    .unwrap();
+    let robot = &g.robot;
+    let (at, dt) = (Vector3::new(0.0, 1.5, -0.2), 20.0);
+    let eqs = spatial::solve(robot, ContactModel::Wrap, &at, dt);
+    let e = spatial::physical(&eqs, &Rotation3::identity()).expect("a physical equilibrium");
+    let lp = &robot.loops[0];
+    let k = e.rot_bp * lp.axis_p.into_inner();
+    let lines = robot.lines(ContactModel::Wrap, &at, &e.rot_bp).unwrap();
+    let cos_beta = |i: usize| {
+        let u = (robot.cables[i].a_b - lines[i].at_b).normalize();
+        (1.0 - u.dot(&k).powi(2)).sqrt()
+    };
+    let [first, second] = lp.strands;
+    let (t1, t2) = (e.tensions[first], e.tensions[second]);
+    let with_fleet = t2 * cos_beta(second) - t1 * cos_beta(first);
+    assert!(
+        (with_fleet - dt).abs() < 1e-6,
+        "t2 cos β2 − t1 cos β1 = {with_fleet}"
+    );
+    let without = t2 - t1;
+    assert!(
+        (without - dt).abs() > 1e-3,
+        "t2 − t1 = {without}: the fleet angles ({}, {}) do not matter here",
+        cos_beta(first).acos().to_degrees(),
+        cos_beta(second).acos().to_degrees()
+    );
+    eprintln!(
+        "fleet angles {:.2}° and {:.2}°: t2 − t1 = {without:.6} N, t2 cos β2 − t1 cos β1 = \
+         {with_fleet:.9} N",
+        cos_beta(first).acos().to_degrees(),
+        cos_beta(second).acos().to_degrees()
+    );
 }

@@ -22,6 +22,15 @@ def scene():
     return cableloop.Scene.load(SCENE)
 
 
+@pytest.fixture()
+def python_sigint():
+    """Python's own SIGINT handler, as a notebook's kernel or a terminal has it: a process
+    started in the background (a CI job) inherits SIGINT ignored, and Python leaves it so."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 def interrupt_after(seconds):
     """Sends this process SIGINT (what Ctrl-C sends) after `seconds`; returns when it was sent."""
     sent = {}
@@ -47,7 +56,7 @@ def interrupt_after(seconds):
     ],
     ids=["map", "map_a2", "solve", "run", "optimize", "compensate"],
 )
-def test_ctrl_c_raises_keyboard_interrupt_within_a_second(scene, call):
+def test_ctrl_c_raises_keyboard_interrupt_within_a_second(scene, call, python_sigint):
     sent = interrupt_after(0.5)
     start = time.monotonic()
     with pytest.raises(KeyboardInterrupt):

@@ -10,6 +10,7 @@
 //!
 //! Not built yet: the planar simulation's ring-down (`simulate --release-from`).
 
+mod cable;
 pub mod dynamic;
 pub mod settle;
 pub mod world;

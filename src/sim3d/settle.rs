@@ -66,7 +66,7 @@ pub struct Settler3 {
 pub fn check_timestep(
     robot: &SpatialRobot,
     mech: &SpatialMechanism,
-    contact: ContactModel,
+    world: &SpatialWorld,
     p_b: &Vector3<f64>,
     dt: f64,
 ) -> Result<(), SimError> {
@@ -86,11 +86,10 @@ pub fn check_timestep(
         oscillator(k_all, c_all, robot.mass),
     )];
     // The rotation modes: L⁻¹ K L⁻ᵀ with I_H = L Lᵀ.
-    let rot = Rotation3::identity();
     let (mut k_rot, mut c_rot) = (Matrix3::zeros(), Matrix3::zeros());
-    for (i, c) in robot.cables.iter().enumerate() {
-        if let Some(line) = robot.line(contact, i, p_b, &rot) {
-            let m = (line.at_b - (p_b + h)).cross(&line.u_b);
+    for (c, line) in robot.cables.iter().zip(world.lines_at(p_b)) {
+        if let Some((at_b, u_b)) = line {
+            let m = (at_b - (p_b + h)).cross(&u_b);
             k_rot += m * m.transpose() * c.stiffness;
             c_rot += m * m.transpose() * c.damping;
         }
@@ -145,8 +144,8 @@ impl Settler3 {
         settings: &Simulation,
         start_b: &Vector3<f64>,
     ) -> Result<Self, SimError> {
-        check_timestep(robot, mechanism, contact, start_b, settings.timestep.get())?;
         let mut world = SpatialWorld::new(robot, mechanism, contact, settings.timestep.get());
+        check_timestep(robot, mechanism, &world, start_b, settings.timestep.get())?;
         world.set_damping(settings.settle_damping.get());
         Ok(Self {
             world,

@@ -7,9 +7,10 @@
 //! world clears rapier's user forces, applies the cables' pulls, each gear's mesh torques and
 //! each loop's load moment, and steps rapier, whose gravity acts on each part's mass.
 //!
-//! **Cables** are the planar model's tendon elements ([`crate::sim::cable`]) in 3-D: the
-//! effective length ℓ_i of [`crate::model::spatial`] (plain: |A − B|; a `fixed` strand:
-//! |A − B| + σ r φ; a strand on the drum: |A − T| − σ r Δγ + σ r φ), the winch's unstretched
+//! **Cables** are the planar model's tendon elements ([`crate::sim::cable`]) in 3-D, their
+//! geometry computed by this module's own code from the support's pose and the drums'
+//! rotations ([`super::cable`]; plain: |A − B|; a `fixed` strand: |A − B| + σ r φ; a strand on
+//! the drum: |A − T| − σ r Δγ + σ r φ), never by the statics': the winch's unstretched
 //! length L_i, and t_i = max(0, k (ℓ − L) + c ℓ̇) while ℓ > L, else 0; ℓ̇ is the backward
 //! difference of ℓ over the last step. A `fixed` strand pulls the support at B_i and puts the
 //! couple −σ r t on the drum about its axis (its reaction on the support); a strand on the drum
@@ -32,9 +33,10 @@
 //! Angles φ (drum) and ψ (end-effector) relative to the support are read from the relative
 //! rotation about each axis and tracked unwrapped.
 
+use super::cable::{Cable3, End, Geometry3};
 use crate::convert::dim3::{from_glam, mat_to_glam, pose, rot_from_glam, to_glam};
 use crate::model::ContactModel;
-use crate::model::spatial::{SpatialLine, SpatialMechanism, SpatialPart, SpatialRobot};
+use crate::model::spatial::{SpatialMechanism, SpatialPart, SpatialRobot};
 use crate::model::wrap_angle;
 use crate::sim::SimError;
 use nalgebra::{Rotation3, Unit, Vector3};
@@ -69,7 +71,7 @@ pub struct Pull3 {
     pub point_b: Vector3<f64>,
     /// Unit vector towards A_i, frame b.
     pub u_b: Vector3<f64>,
-    /// A strand's moment about its drum's axis, [`SpatialRobot::drum_arm`] × t (0 for a plain
+    /// A strand's moment about its drum's axis, its arm × t (0 for a plain
     /// cable) [N·m]: on the drum, its opposite on the support.
     pub drum_couple: f64,
 }
@@ -115,7 +117,8 @@ struct Rapier {
 pub struct SpatialWorld {
     robot: SpatialRobot,
     mechanism: SpatialMechanism,
-    contact: ContactModel,
+    /// The cables as this world computes them ([`super::cable`]).
+    cables: Vec<Cable3>,
     rapier: Rapier,
     support: RigidBodyHandle,
     drums: Vec<RigidBodyHandle>,
@@ -206,10 +209,41 @@ impl SpatialWorld {
             ..Default::default()
         };
         let n = robot.loops.len();
+        let cables = robot
+            .cables
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let strand = robot.loops.iter().enumerate().find_map(|(j, lp)| {
+                    let side = lp.strands.iter().position(|&s| s == i)?;
+                    Some((j, lp, if side == 0 { 1.0 } else { -1.0 }))
+                });
+                let end = match (strand, contact) {
+                    (None, _) => End::Support,
+                    (Some((drum, lp, sigma)), ContactModel::Fixed) => End::FixedStrand {
+                        drum,
+                        sigma_r: sigma * lp.radius,
+                    },
+                    (Some((drum, lp, sigma)), ContactModel::Wrap) => End::OnDrum {
+                        drum,
+                        sigma,
+                        c_p: lp.c_p,
+                        axis_p: lp.axis_p,
+                        radius: lp.radius,
+                    },
+                };
+                Cable3 {
+                    name: c.name.clone(),
+                    a_b: c.a_b,
+                    b_p: c.b_p,
+                    end,
+                }
+            })
+            .collect();
         Self {
             robot: robot.clone(),
             mechanism: mechanism.clone(),
-            contact,
+            cables,
             rapier: Rapier {
                 bodies,
                 colliders: ColliderSet::new(),
@@ -349,29 +383,33 @@ impl SpatialWorld {
     /// ℓ_i of every cable at `config`; [`SimError::NoTangent`] (its pose left for the caller
     /// to name) where a drum strand has no tangent line.
     pub fn lengths(&self, config: &Config3) -> Result<Vec<f64>, SimError> {
-        let lines = self.lines(config)?;
-        Ok(self.lengths_along(&lines, config))
+        Ok(self.lines(config)?.iter().map(|g| g.length).collect())
     }
 
-    /// Each cable's line of action at `config`, or the strand that has none.
-    fn lines(&self, config: &Config3) -> Result<Vec<SpatialLine>, SimError> {
-        (0..self.robot.cables.len())
-            .map(|i| {
-                self.robot
-                    .line(self.contact, i, &config.p_b, &config.rot_bp)
-                    .ok_or_else(|| SimError::NoTangent {
-                        what: "a pose".into(),
-                        strand: self.robot.cables[i].name.clone(),
-                    })
+    /// Where each cable pulls and which way with the support level at `p_b` and the drums at
+    /// their reference (`None` for a strand without a tangent line there).
+    pub fn lines_at(&self, p_b: &Vector3<f64>) -> Vec<Option<(Vector3<f64>, Vector3<f64>)>> {
+        let phi = vec![0.0; self.robot.loops.len()];
+        self.cables
+            .iter()
+            .map(|c| {
+                c.geometry(p_b, &Rotation3::identity(), &phi)
+                    .map(|g| (g.point_b, g.u_b))
             })
             .collect()
     }
 
-    fn lengths_along(&self, lines: &[SpatialLine], config: &Config3) -> Vec<f64> {
-        lines
+    /// Each cable's geometry at `config`, or the strand that has no tangent line.
+    fn lines(&self, config: &Config3) -> Result<Vec<Geometry3>, SimError> {
+        self.cables
             .iter()
-            .enumerate()
-            .map(|(i, l)| self.robot.effective_length(i, l, &config.phi))
+            .map(|c| {
+                c.geometry(&config.p_b, &config.rot_bp, &config.phi)
+                    .ok_or_else(|| SimError::NoTangent {
+                        what: "a pose".into(),
+                        strand: c.name.clone(),
+                    })
+            })
             .collect()
     }
 
@@ -384,7 +422,7 @@ impl SpatialWorld {
     fn evaluate_at(&self, config: &Config3) -> Result<Report3, SimError> {
         let dt = self.rapier.params.dt;
         let lines = self.lines(config)?;
-        let lengths = self.lengths_along(&lines, config);
+        let lengths: Vec<f64> = lines.iter().map(|g| g.length).collect();
         let tensions: Vec<f64> = self
             .robot
             .cables
@@ -404,30 +442,15 @@ impl SpatialWorld {
                 }
             })
             .collect();
-        let mut couples = vec![0.0; lines.len()];
-        for (j, lp) in self.robot.loops.iter().enumerate() {
-            for (side, &i) in lp.strands.iter().enumerate() {
-                let arm = self.robot.drum_arm(
-                    self.contact,
-                    j,
-                    side,
-                    &lines[i],
-                    &config.p_b,
-                    &config.rot_bp,
-                );
-                couples[i] = arm * tensions[i];
-            }
-        }
         let pulls: Vec<Pull3> = lines
             .iter()
-            .zip(&lengths)
-            .zip(tensions.iter().zip(&couples))
-            .map(|((line, &length), (&tension, &drum_couple))| Pull3 {
-                length,
+            .zip(&tensions)
+            .map(|(g, &tension)| Pull3 {
+                length: g.length,
                 tension,
-                point_b: line.at_b,
-                u_b: line.u_b,
-                drum_couple,
+                point_b: g.point_b,
+                u_b: g.u_b,
+                drum_couple: g.drum_arm * tension,
             })
             .collect();
         let bodies = &self.rapier.bodies;
@@ -516,7 +539,7 @@ impl SpatialWorld {
             for (i, p) in report.pulls.iter().enumerate() {
                 let f = p.u_b * p.tension;
                 bodies[s].add_force_at_point(to_glam(&f), to_glam(&p.point_b), true);
-                if let Some((j, _)) = self.robot.loop_of(i) {
+                if let Some(j) = self.cables[i].drum() {
                     let k_b = config.rot_bp * self.robot.loops[j].axis_p.into_inner();
                     let couple = k_b * p.drum_couple;
                     bodies[self.drums[j]].add_torque(to_glam(&couple), true);
