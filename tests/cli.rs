@@ -960,7 +960,130 @@ fn solve_on_a_spatial_scene() {
             .contains("did not settle")
     );
     assert_bad_input(&["solve", grab, "--at=-0.25,1.18"], "X,Y,Z");
-    assert_bad_input(&["simulate", grab, "--release-from", "1"], "--release-from");
+    assert_bad_input(
+        &["simulate", grab, "--release-from", "7"],
+        "--release-from: the MP has 6 modes, numbered 1 to 6; got 7",
+    );
+    // With a loop, a tilt far below acos's resolution (δt = 1e-7 N): the rotation vector is finite, its
+    // norm the rotation's angle, and both scale with δt (1e-5 N gives 100 times as much).
+    let looped = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
+    let tilt = |d: &str| {
+        let r = cableloop(&["solve", looped, "--at=-0.25,1.18,-0.6", "--delta-t", d]);
+        let p = lines(&r)[0]["statics"]["parasitic"].clone();
+        let v: Vec<f64> = serde_json::from_value(p["rotation_vector_deg"].clone()).unwrap();
+        let angle = p["angle_deg"].as_f64().unwrap();
+        let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        assert!((norm / angle - 1.0).abs() < 1e-9, "δt = {d}: {v:?} {angle}");
+        angle
+    };
+    let (small, large) = (tilt("1e-7"), tilt("1e-5"));
+    assert!(
+        (large / small / 100.0 - 1.0).abs() < 1e-3,
+        "{small} {large}"
+    );
+}
+
+/// `modes` and `simulate --release-from` on a spatial scene: 6 + 2 coordinates for GRAB with
+/// its loop, the orientation as `solve` gives it, ascending frequencies; the ring-down's
+/// columns name the loop's angles; `--at` with a planar point names the dimension.
+#[test]
+fn modes_and_ring_down_on_a_spatial_scene() {
+    let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
+    let r = cableloop(&["modes", grab, "--at=-0.25,1.18,-0.6", "--delta-t", "10"]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let l = &lines(&r)[0];
+    let coords: Vec<String> = serde_json::from_value(l["coordinates"].clone()).unwrap();
+    let want = ["px", "py", "pz", "wx", "wy", "wz", "loop_phi", "loop_psi"];
+    assert_eq!(coords, want.map(String::from));
+    let f: Vec<f64> = serde_json::from_value(l["frequencies_hz"].clone()).unwrap();
+    assert_eq!(f.len(), 8);
+    assert!(f.windows(2).all(|w| w[0] <= w[1]), "{f:?}");
+    assert_eq!(l["modes"].as_array().unwrap().len(), 8);
+    assert_eq!(l["quaternion"].as_array().unwrap().len(), 4);
+    assert_eq!(l["taut"], true);
+    assert_bad_input(
+        &["modes", grab, "--at=-0.25,1.18"],
+        "the scene is spatial (dimension 3)",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let r = cableloop(&[
+        "simulate",
+        grab,
+        "--release-from",
+        "1",
+        "--at=-0.25,1.18,-0.6",
+        "--duration",
+        "1",
+        "--out",
+        out,
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        stderr.contains(&format!("mode 1: {:.3} Hz", f[0])),
+        "{stderr}"
+    );
+    let (header, rows) =
+        csv_rows(&std::fs::read_to_string(dir.path().join("ringdown.csv")).unwrap());
+    assert_eq!(
+        header[..8],
+        [
+            "time_s",
+            "eta",
+            "px",
+            "py",
+            "pz",
+            "roll_deg",
+            "pitch_deg",
+            "yaw_deg"
+        ]
+        .map(String::from)
+    );
+    assert_eq!(
+        header[8..10],
+        ["loop_phi_deg", "loop_psi_deg"].map(String::from)
+    );
+    assert!(rows.len() > 30);
+    if cfg!(feature = "rerun") {
+        keep_recording(&dir.path().join("ringdown.rrd"), "spatial_ringdown");
+    }
+    assert_bad_input(
+        &[
+            "simulate",
+            grab,
+            "--release-from",
+            "1",
+            "--at=-0.25,1.18",
+            "--out",
+            out,
+        ],
+        "the scene is spatial (dimension 3): --at X,Y,Z",
+    );
+    // A planar scene's --at with three numbers: an error, not clap's panic.
+    assert_bad_input(
+        &[
+            "simulate",
+            SCENE,
+            "--release-from",
+            "1",
+            "--at",
+            "0,1,2",
+            "--out",
+            out,
+        ],
+        "the scene is planar (dimension 2): --at X,Y",
+    );
 }
 
 /// `simulate` on a spatial scene: dynamic.csv with a row per 10 ms (rests included), the orientation as

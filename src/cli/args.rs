@@ -304,6 +304,18 @@ pub fn parse_duration(s: &str) -> Result<f64, ParseError> {
     }
 }
 
+/// `--at` with the wrong number of coordinates for the scene.
+pub fn wrong_at(given: usize, dim: usize) -> Error {
+    let (kind, form) = if dim == 2 {
+        ("planar", "X,Y")
+    } else {
+        ("spatial", "X,Y,Z")
+    };
+    Error::Arguments(format!(
+        "--at: {given} coordinates given, but the scene is {kind} (dimension {dim}): --at {form}"
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

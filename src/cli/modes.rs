@@ -1,13 +1,14 @@
 //! `cableloop modes`: the MP's natural frequencies, damping ratios and mode shapes at given
-//! positions of P, one JSON object per point and δt on stdout.
+//! positions of P, one JSON object per point and δt on stdout; planar or spatial.
 
-use super::args::{ContactArgs, SceneArgs, parse_coords, parse_delta_t};
+use super::args::{ContactArgs, SceneArgs, parse_coords, parse_delta_t, wrong_at};
 use cableloop::Error;
 use cableloop::error::EXIT_SLACK;
 use cableloop::report::{self, ReportError};
-use cableloop::study::modes::{ModesError, modes_at};
+use cableloop::scene::AnyScene;
+use cableloop::study::modes::{ModesError, modes_at, modes_at_spatial};
 use clap::Args;
-use nalgebra::Vector2;
+use nalgebra::{Vector2, Vector3};
 use rayon::prelude::*;
 use std::io::Write;
 use std::process::ExitCode;
@@ -16,9 +17,9 @@ use std::process::ExitCode;
 pub struct ModesArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// A position X,Y of P in frame b [m] (the scene's dimension); repeat for more (write
-    /// --at=-1,0 for a negative X).
-    #[arg(long = "at", value_name = "X,Y", value_parser = parse_coords, allow_hyphen_values = true, required = true)]
+    /// A position of P in frame b [m], X,Y or X,Y,Z (the scene's dimension); repeat for more
+    /// (write --at=-1,0 for a negative X).
+    #[arg(long = "at", value_name = "X,Y[,Z]", value_parser = parse_coords, allow_hyphen_values = true, required = true)]
     at: Vec<Vec<f64>>,
     /// Loop tension difference δt = t2 − t1 [N]; repeat for more [default: the scene's study].
     #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t)]
@@ -29,38 +30,70 @@ pub struct ModesArgs {
 
 impl ModesArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
-        let scene = self.scene.load()?;
-        if let Some(p) = self.at.iter().find(|p| p.len() != 2) {
-            return Err(Error::Arguments(format!(
-                "--at: {} coordinates given, but the scene is planar (dimension 2): --at X,Y",
-                p.len()
-            )));
-        }
-        let mech = scene.mechanism.ok_or(ModesError::NoMechanism)?;
-        let deltas = if self.delta_t.is_empty() {
-            scene.study.delta_t.to_vec()
-        } else {
-            self.delta_t.clone()
+        // Each answer's JSON line and whether it has modes.
+        let lines: Vec<(String, bool)> = match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) => {
+                let scene = self.scene.checked(*s)?;
+                let mech = scene.mechanism.ok_or(ModesError::NoMechanism)?;
+                let points = self.queries(2, scene.study.delta_t.to_vec())?;
+                let contact = self.contact.model(&scene.simulation);
+                let answers = points
+                    .par_iter()
+                    .map(|(p, d)| {
+                        modes_at(&scene.robot, &mech, contact, &Vector2::new(p[0], p[1]), *d)
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                answers
+                    .iter()
+                    .map(|a| (report::mode_json(a), a.modes.is_some()))
+                    .collect()
+            }
+            AnyScene::Spatial(s) => {
+                let mech = s.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
+                let points = self.queries(3, s.study.delta_t.to_vec())?;
+                let contact = self.contact.model(&s.simulation);
+                points
+                    .par_iter()
+                    .map(|(p, d)| {
+                        let a = modes_at_spatial(
+                            &s.robot,
+                            mech,
+                            contact,
+                            &Vector3::new(p[0], p[1], p[2]),
+                            *d,
+                        );
+                        (report::spatial_mode_json(&s.robot, &a), a.modes.is_some())
+                    })
+                    .collect()
+            }
         };
-        let contact = self.contact.model(&scene.simulation);
-        let queries: Vec<(Vector2<f64>, f64)> = self
-            .at
-            .iter()
-            .flat_map(|p| deltas.iter().map(move |&d| (Vector2::new(p[0], p[1]), d)))
-            .collect();
-        let answers = queries
-            .par_iter()
-            .map(|(p, d)| modes_at(&scene.robot, &mech, contact, p, *d))
-            .collect::<Result<Vec<_>, _>>()?;
         let mut out = std::io::stdout().lock();
-        for a in &answers {
-            writeln!(out, "{}", report::mode_json(a)).map_err(|e| ReportError::new("stdout", e))?;
+        for (text, _) in &lines {
+            writeln!(out, "{text}").map_err(|e| ReportError::new("stdout", e))?;
         }
         out.flush().map_err(|e| ReportError::new("stdout", e))?;
-        Ok(if answers.iter().all(|a| a.modes.is_some()) {
+        Ok(if lines.iter().all(|(_, ok)| *ok) {
             ExitCode::SUCCESS
         } else {
             ExitCode::from(EXIT_SLACK)
         })
+    }
+
+    /// Every (P, δt) asked, P checked to have the scene's `dim` coordinates; the δt default
+    /// the scene's study.
+    fn queries(&self, dim: usize, study: Vec<f64>) -> Result<Vec<(Vec<f64>, f64)>, Error> {
+        if let Some(p) = self.at.iter().find(|p| p.len() != dim) {
+            return Err(wrong_at(p.len(), dim));
+        }
+        let deltas = if self.delta_t.is_empty() {
+            study
+        } else {
+            self.delta_t.clone()
+        };
+        Ok(self
+            .at
+            .iter()
+            .flat_map(|p| deltas.iter().map(move |&d| (p.clone(), d)))
+            .collect())
     }
 }

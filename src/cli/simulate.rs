@@ -7,7 +7,10 @@ use super::progress::Progress;
 use super::{note, wrote};
 use cableloop::scene::values::Positive;
 use cableloop::scene::{AnyScene, Dynamic, Scene, SpatialScene};
-use cableloop::study::modes::{ModesError, Release, modes_at, ring_down};
+use cableloop::solvers::modes::Modes;
+use cableloop::study::modes::{
+    ModesError, Release, modes_at, modes_at_spatial, ring_down, ring_down_spatial,
+};
 use cableloop::{Error, job, record, report};
 use clap::Args;
 use std::process::ExitCode;
@@ -30,9 +33,10 @@ pub struct SimulateArgs {
     /// DIR/ringdown.csv and DIR/ringdown.rrd.
     #[arg(long, value_name = "K")]
     release_from: Option<usize>,
-    /// The pose to release, X,Y in frame b [m] [default: the path's first via point].
-    #[arg(long = "at", value_name = "X,Y", value_parser = parse_coords, allow_hyphen_values = true, requires = "release_from")]
-    at: Option<Vec<f64>>,
+    /// The pose to release, X,Y (X,Y,Z on a spatial scene) in frame b [m] [default: the path's
+    /// first via point].
+    #[arg(long = "at", value_name = "X,Y[,Z]", value_parser = parse_coords, allow_hyphen_values = true, requires = "release_from")]
+    at: Option<::std::vec::Vec<f64>>,
     /// The load while released [N] [default: the scene's dynamic.delta_t].
     #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t, requires = "release_from")]
     delta_t: Option<f64>,
@@ -98,17 +102,14 @@ impl SimulateArgs {
         Ok(())
     }
 
-    /// The dynamic run of a spatial scene: dynamic.csv and dynamic.rrd.
+    /// The dynamic run of a spatial scene (dynamic.csv and dynamic.rrd), or its release from
+    /// a mode.
     fn run_spatial(&self, mut scene: SpatialScene) -> Result<ExitCode, Error> {
-        if self.release_from.is_some() {
-            return Err(Error::Arguments(
-                "--release-from: the ring-down is not built for spatial scenes yet (the \
-                 dynamic run is)"
-                    .into(),
-            ));
+        let rec = self.record.recording()?;
+        if let Some(k) = self.release_from {
+            return self.release_spatial(k, scene, &rec);
         }
         self.set_duration(&mut scene.dynamic)?;
-        let rec = self.record.recording()?;
         let contact = self.contact.model(&scene.simulation);
         let units = cableloop::sim::dynamic::progress_units(
             &scene.dynamic,
@@ -124,41 +125,27 @@ impl SimulateArgs {
         Ok(ExitCode::SUCCESS)
     }
 
-    /// `--release-from K`.
-    fn release(&self, k: usize, scene: Scene, rec: &record::Recording) -> Result<ExitCode, Error> {
+    /// The release of mode `k` (1-based) of frequency ω: 40 kept instants per period, the
+    /// time step resolving the mode; with the number of instants to be kept.
+    fn release_settings(
+        &self,
+        k: usize,
+        modes: Option<&Modes>,
+        scene_dt: f64,
+        (at, delta_t): (String, f64),
+    ) -> Result<(Release, usize), Error> {
         if !(self.amplitude.is_finite() && self.amplitude > 0.0) {
             return Err(Error::Arguments(format!(
                 "--amplitude: must be a number > 0, got {}",
                 self.amplitude
             )));
         }
-        let p_b = match self.at.as_deref() {
-            None => scene.path.via_b[0],
-            Some(&[x, y]) => nalgebra::Vector2::new(x, y),
-            Some(p) => {
-                return Err(Error::Arguments(format!(
-                    "--at: {} coordinates given, but the scene is planar (dimension 2): --at X,Y",
-                    p.len()
-                )));
-            }
-        };
-        let delta_t = self.delta_t.unwrap_or(scene.dynamic.delta_t.get());
-        let contact = self.contact.model(&scene.simulation);
-        let mode = k.checked_sub(1).ok_or(ModesError::NoSuchMode(k))?;
-        // 40 kept instants per period of the mode.
-        let probe = modes_at(
-            &scene.robot,
-            &scene.mechanism.ok_or(ModesError::NoMechanism)?,
-            contact,
-            &p_b,
-            delta_t,
-        )?;
-        let omega = probe
-            .modes
-            .as_ref()
-            .and_then(|m| m.omega.get(mode).copied())
-            .ok_or(ModesError::NoSuchMode(k))?;
-        let dt = scene.simulation.timestep.get().min(0.15 / omega);
+        let modes = modes.ok_or(ModesError::NoEquilibrium { at, delta_t })?;
+        let count = modes.omega.len();
+        let no_such = ModesError::NoSuchMode { asked: k, count };
+        let mode = k.checked_sub(1).ok_or(no_such.clone())?;
+        let omega = *modes.omega.get(mode).ok_or(no_such)?;
+        let dt = scene_dt.min(0.15 / omega);
         let period = std::f64::consts::TAU / omega;
         let release = Release {
             mode,
@@ -169,43 +156,126 @@ impl SimulateArgs {
             every: ((period / 40.0 / dt).round() as usize).max(1),
         };
         let kept = (self.duration.unwrap_or(20.0 * period) / (dt * release.every as f64)) as usize;
+        Ok((release, kept))
+    }
+
+    /// `--release-from K` on a planar scene.
+    fn release(&self, k: usize, scene: Scene, rec: &record::Recording) -> Result<ExitCode, Error> {
+        let p_b = match self.at.as_deref() {
+            None => scene.path.via_b[0],
+            Some(&[x, y]) => nalgebra::Vector2::new(x, y),
+            Some(p) => return Err(super::args::wrong_at(p.len(), 2)),
+        };
+        let delta_t = self.delta_t.unwrap_or(scene.dynamic.delta_t.get());
+        let contact = self.contact.model(&scene.simulation);
+        let mech = scene.mechanism.ok_or(ModesError::NoMechanism)?;
+        let probe = modes_at(&scene.robot, &mech, contact, &p_b, delta_t)?;
+        let at = format!("({}, {})", p_b.x, p_b.y);
+        let (release, kept) = self.release_settings(
+            k,
+            probe.modes.as_ref(),
+            scene.simulation.timestep.get(),
+            (at.clone(), delta_t),
+        )?;
         let progress = Progress::new(kept + 1, "ring-down");
         let ring = ring_down(&scene, contact, &p_b, delta_t, &release, &|| progress.inc())?;
         progress.finish();
-        let modes = ring
-            .answer
-            .modes
-            .as_ref()
-            .ok_or(ModesError::NoSuchMode(k))?;
-        let title = format!(
-            "mode {k}: {:.3} Hz linearised (ζ = {:.3}), P = ({}, {}), δt = {delta_t} N, {contact}",
-            modes.frequencies_hz()[mode],
-            modes.damping_ratio[mode],
-            p_b.x,
-            p_b.y
-        );
+        let title = ring_title(k, &ring, &at, delta_t, contact)?;
         let csv = report::ringdown_csv(&scene.robot, &ring)?;
+        self.publish(
+            &csv,
+            rec,
+            &title,
+            ring.measured_hz(),
+            ring.samples.len(),
+            |to| record::write_ringdown_recording(to, &scene, &ring, &title),
+        )
+    }
+
+    /// `--release-from K` on a spatial scene.
+    fn release_spatial(
+        &self,
+        k: usize,
+        scene: SpatialScene,
+        rec: &record::Recording,
+    ) -> Result<ExitCode, Error> {
+        let p_b = match self.at.as_deref() {
+            None => scene.via_b[0],
+            Some(&[x, y, z]) => nalgebra::Vector3::new(x, y, z),
+            Some(p) => return Err(super::args::wrong_at(p.len(), 3)),
+        };
+        let delta_t = self.delta_t.unwrap_or(scene.dynamic.delta_t.get());
+        let contact = self.contact.model(&scene.simulation);
+        let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
+        let probe = modes_at_spatial(&scene.robot, mech, contact, &p_b, delta_t);
+        let at = format!("({}, {}, {})", p_b.x, p_b.y, p_b.z);
+        let (release, kept) = self.release_settings(
+            k,
+            probe.modes.as_ref(),
+            scene.simulation.timestep.get(),
+            (at.clone(), delta_t),
+        )?;
+        let progress = Progress::new(kept + 1, "ring-down");
+        let ring = ring_down_spatial(&scene, contact, &p_b, delta_t, &release, &|| progress.inc())?;
+        progress.finish();
+        let title = ring_title(k, &ring, &at, delta_t, contact)?;
+        let csv = report::spatial_ringdown_csv(&scene.robot, &ring)?;
+        self.publish(
+            &csv,
+            rec,
+            &title,
+            ring.measured_hz(),
+            ring.samples.len(),
+            |to| record::write_spatial_ringdown_recording(to, &scene, &ring, &title),
+        )
+    }
+
+    /// Writes ringdown.csv and (when asked) ringdown.rrd and tells the user.
+    fn publish(
+        &self,
+        csv: &[u8],
+        rec: &record::Recording,
+        title: &str,
+        measured: Option<f64>,
+        rows: usize,
+        recording: impl FnOnce(&record::Target) -> Result<(), record::RecordError>,
+    ) -> Result<ExitCode, Error> {
         let dir = self.out.make(&self.scene.scene)?;
-        let path = report::write_file(&dir, "ringdown.csv", &csv)?;
+        let path = report::write_file(&dir, "ringdown.csv", csv)?;
         if rec.any() {
             let to = rec.target(&dir, "ringdown.rrd");
             let mut w = job::Written::default();
-            w.recording(
-                record::write_ringdown_recording(&to, &scene, &ring, &title),
-                &to,
-            )?;
+            w.recording(recording(&to), &to)?;
             w.notes.iter().for_each(note);
             if !w.files.is_empty() {
                 wrote(dir.join("ringdown.rrd").display());
             }
         }
-        let measured = ring
-            .measured_hz()
-            .map_or("–".into(), |f| format!("{f:.3} Hz"));
+        let measured = measured.map_or("–".into(), |f| format!("{f:.3} Hz"));
         note(format!(
             "{title}; the simulation rings at {measured} (with damping)"
         ));
-        wrote(format!("{} ({} rows)", path.display(), ring.samples.len()));
+        wrote(format!("{} ({rows} rows)", path.display()));
         Ok(ExitCode::SUCCESS)
     }
+}
+
+/// The ring-down's heading: the mode, its linearised frequency and damping, the pose.
+fn ring_title<P, C, V>(
+    k: usize,
+    ring: &cableloop::study::modes::RingDown<P, C, V>,
+    at: &str,
+    delta_t: f64,
+    contact: cableloop::model::ContactModel,
+) -> Result<String, Error> {
+    let modes = ring
+        .answer
+        .modes
+        .as_ref()
+        .ok_or(ModesError::NoSuchMode { asked: k, count: 0 })?;
+    Ok(format!(
+        "mode {k}: {:.3} Hz linearised (ζ = {:.3}), P = {at}, δt = {delta_t} N, {contact}",
+        modes.frequencies_hz()[ring.mode],
+        modes.damping_ratio[ring.mode],
+    ))
 }

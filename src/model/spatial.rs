@@ -434,6 +434,34 @@ impl SpatialRobot {
         Some((&hess + hess.transpose()) * 0.5)
     }
 
+    /// ∇ℓ_i of every cable's effective length over q = (p, ω, φ_1 … φ_L) at (`p_b`, `rot_bp`),
+    /// the drums at their reference (central differences, step 1e-6) [1, m]; `None` where a
+    /// line of action is undefined. What the cables' damping acts on (ℓ̇_i = ∇ℓ_i · q̇).
+    pub fn length_gradients(
+        &self,
+        contact: ContactModel,
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+    ) -> Option<Vec<DVector<f64>>> {
+        let n = 6 + self.loops.len();
+        let mut q0 = DVector::zeros(n);
+        q0.fixed_rows_mut::<3>(0).copy_from(p_b);
+        let h = 1e-6;
+        let mut grads = vec![DVector::zeros(n); self.cables.len()];
+        for k in 0..n {
+            let mut plus = q0.clone();
+            plus[k] += h;
+            let mut minus = q0.clone();
+            minus[k] -= h;
+            let (_, lp) = self.effective_lengths(contact, &plus, rot_bp)?;
+            let (_, lm) = self.effective_lengths(contact, &minus, rot_bp)?;
+            for (g, (a, b)) in grads.iter_mut().zip(lp.iter().zip(&lm)) {
+                g[k] = (a - b) / (2.0 * h);
+            }
+        }
+        Some(grads)
+    }
+
     /// The smallest eigenvalue of [`Self::hessian`] and whether the equilibrium is stable (the
     /// smallest above 1e-9 times the largest in magnitude, the planar rule).
     pub fn classify(

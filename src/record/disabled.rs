@@ -46,6 +46,20 @@ pub fn write_ringdown_recording(
     Err(RecordError::NotBuilt)
 }
 
+/// See the `rerun` build's `write_spatial_ringdown_recording`.
+pub fn write_spatial_ringdown_recording(
+    _to: &Target,
+    _scene: &crate::scene::SpatialScene,
+    _ring: &crate::study::modes::RingDown<
+        crate::study::spatial::SpatialAnswer,
+        crate::sim3d::Config3,
+        nalgebra::Vector3<f64>,
+    >,
+    _title: &str,
+) -> Result<(), RecordError> {
+    Err(RecordError::NotBuilt)
+}
+
 /// See the `rerun` build's `write_spatial_recording`.
 pub fn write_spatial_recording(
     _to: &Target,

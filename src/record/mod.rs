@@ -50,13 +50,14 @@ mod target;
 pub use disabled::{
     write_dynamic_recording, write_map_recording, write_ringdown_recording, write_run_recording,
     write_spatial_dynamic_recording, write_spatial_map_recording, write_spatial_recording,
+    write_spatial_ringdown_recording,
 };
 #[cfg(feature = "rerun")]
 pub use dynamic::write_dynamic_recording;
 #[cfg(feature = "rerun")]
 pub use map::write_map_recording;
 #[cfg(feature = "rerun")]
-pub use ringdown::write_ringdown_recording;
+pub use ringdown::{write_ringdown_recording, write_spatial_ringdown_recording};
 #[cfg(feature = "rerun")]
 pub use run::write_run_recording;
 #[cfg(feature = "rerun")]

@@ -62,9 +62,19 @@ pub(super) fn robot_beside(
     plots: Vec<Layout>,
     timeline: &'static str,
 ) -> Blueprint {
+    robot_titled_beside("robot", eye, plots, timeline)
+}
+
+/// [`robot_beside`] with the robot view headed `title`.
+pub(super) fn robot_titled_beside(
+    title: &str,
+    eye: ([f32; 3], [f32; 3]),
+    plots: Vec<Layout>,
+    timeline: &'static str,
+) -> Blueprint {
     Blueprint::new(Layout::Horizontal(
         vec![
-            View::spatial_3d("robot")
+            View::spatial_3d(title)
                 .contents(["/world/**"])
                 .eye(eye.0, eye.1)
                 .into(),

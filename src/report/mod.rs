@@ -40,12 +40,12 @@ pub use map::{
     Layer, MapCsvFile, UNDEFINED, layer_rgb, map_csv, map_layers, map_rows, ramp, value_range,
     write_layer_figures, write_map_figures,
 };
-pub use modes::mode_json;
+pub use modes::{mode_json, spatial_mode_json};
 pub use optimize::{
     optimize_csv, optimize_table, optimize_trace_csv, optimized_toml, write_optimize_figures,
 };
 pub use results::results_csv;
-pub use ringdown::ringdown_csv;
+pub use ringdown::{ringdown_csv, spatial_ringdown_csv};
 pub use solve_json::{point_lines, query_json};
 pub use spatial_dynamic::spatial_dynamic_csv;
 pub use spatial_json::spatial_point_lines;

@@ -20,7 +20,7 @@ use crate::study::spatial::SpatialAnswer;
 use serde::Serialize;
 
 /// `rot` as a unit quaternion [w, x, y, z], the sign with w ≥ 0.
-fn wxyz(rot: &nalgebra::Rotation3<f64>) -> [f64; 4] {
+pub(super) fn wxyz(rot: &nalgebra::Rotation3<f64>) -> [f64; 4] {
     let q = nalgebra::UnitQuaternion::from_rotation_matrix(rot);
     let s = if q.w < 0.0 { -1.0 } else { 1.0 };
     [s * q.w, s * q.i, s * q.j, s * q.k]
@@ -80,24 +80,14 @@ struct StaticsJson<'a> {
 
 fn statics_json<'a>(robot: &'a SpatialRobot, a: &SpatialAnswer) -> StaticsJson<'a> {
     let parasitic = a.parasitic().map(|r| {
-        let v = r.scaled_axis();
+        let v = spatial::rotation_vector(&r);
         let angle = spatial::rotation_angle(&r);
         ParasiticJson {
             angle_deg: angle.to_degrees(),
             rotation_vector_deg: [v.x, v.y, v.z].map(f64::to_degrees),
         }
     });
-    let no_physical_slack = a.physical().is_none().then(|| {
-        let reference = a.natural.unwrap_or_else(nalgebra::Rotation3::identity);
-        a.equilibria
-            .iter()
-            .min_by(|x, y| {
-                spatial::angle_between(&x.rot_bp, &reference)
-                    .total_cmp(&spatial::angle_between(&y.rot_bp, &reference))
-            })
-            .map(|e| e.slack(robot))
-            .unwrap_or_default()
-    });
+    let no_physical_slack = a.no_physical_slack(robot);
     StaticsJson {
         contact: match a.contact {
             ContactModel::Fixed => "fixed",

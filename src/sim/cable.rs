@@ -91,6 +91,18 @@ pub struct CableElement {
     pub winch: Winch,
 }
 
+/// The tendon law, in both dimensions: t = max(0, k s + c ṡ) for a stretch s = ℓ − L > 0
+/// stretching at ṡ = ℓ̇ − L̇, and 0 for a cable that is not stretched (slack even if it is being
+/// pulled in fast) [N].
+#[inline]
+pub fn tendon_tension(stiffness: f64, damping: f64, stretch: f64, rate: f64) -> f64 {
+    if stretch > 0.0 {
+        (stiffness * stretch + damping * rate).max(0.0)
+    } else {
+        0.0
+    }
+}
+
 /// Unit vector of `v`, or zero.
 fn unit(v: Vector2<f64>) -> (f64, Vector2<f64>) {
     let n = v.norm();
@@ -193,9 +205,7 @@ impl CableElement {
         };
         let stretch = geometry.length - self.winch.rest_length;
         let rate = length_rate - self.winch.rate;
-        let tension = (self.stiffness * stretch + self.damping * rate).max(0.0);
-        // A cable that is not stretched is slack even if it is being pulled in fast.
-        let tension = if stretch > 0.0 { tension } else { 0.0 };
+        let tension = tendon_tension(self.stiffness, self.damping, stretch, rate);
         Pull {
             geometry,
             length_rate,

@@ -8,7 +8,8 @@
 //!   corrections from the measured position).
 //! - [`dynamic`]: the timed run along the path (the planar run's laws).
 //!
-//! Not built yet: the planar simulation's ring-down (`simulate --release-from`).
+//! The ring-down (`simulate --release-from`) releases this world from a mode through the one
+//! release loop of [`crate::study::modes`], as it does the planar world.
 
 mod cable;
 pub mod dynamic;

@@ -11,7 +11,8 @@
 //! geometry computed by this module's own code from the support's pose and the drums'
 //! rotations ([`super::cable`]; plain: |A − B|; a `fixed` strand: |A − B| + σ r φ; a strand on
 //! the drum: |A − T| − σ r Δγ + σ r φ), never by the statics': the winch's unstretched
-//! length L_i, and t_i = max(0, k (ℓ − L) + c ℓ̇) while ℓ > L, else 0; ℓ̇ is the backward
+//! length L_i, and the one tendon law of both worlds ([`crate::sim::cable::tendon_tension`]):
+//! t_i = max(0, k (ℓ − L) + c ℓ̇) while ℓ > L, else 0; ℓ̇ is the backward
 //! difference of ℓ over the last step. A `fixed` strand pulls the support at B_i and puts the
 //! couple −σ r t on the drum about its axis (its reaction on the support); a strand on the drum
 //! pulls at T_i: its force and its moment (T − C) × t u across the axis act on the support at
@@ -38,7 +39,10 @@ use crate::convert::dim3::{from_glam, mat_to_glam, pose, rot_from_glam, to_glam}
 use crate::model::ContactModel;
 use crate::model::spatial::{SpatialMechanism, SpatialPart, SpatialRobot};
 use crate::model::wrap_angle;
-use crate::sim::SimError;
+use crate::sim::cable::tendon_tension;
+use crate::sim::gear::GearCoupling;
+use crate::sim::load::LoadMoment;
+use crate::sim::{Energy, SimError};
 use nalgebra::{Rotation3, Unit, Vector3};
 use rapier3d_f64::prelude::{
     CCDSolver, ColliderSet, DefaultBroadPhase, ImpulseJointSet, IntegrationParameters,
@@ -134,6 +138,8 @@ pub struct SpatialWorld {
     /// Unwrapped φ_j, ψ_j.
     phi: Vec<f64>,
     psi: Vec<f64>,
+    /// The cables' and the gears' damping on (off for free vibration).
+    element_damping: bool,
     time: f64,
     steps: usize,
 }
@@ -267,6 +273,7 @@ impl SpatialWorld {
             load: vec![0.0; n],
             phi: vec![0.0; n],
             psi: vec![0.0; n],
+            element_damping: true,
             time: 0.0,
             steps: 0,
         }
@@ -347,6 +354,64 @@ impl SpatialWorld {
         self.rapier.params.dt
     }
 
+    /// Sets the time step [s].
+    pub fn set_timestep(&mut self, dt: f64) {
+        self.rapier.params.dt = dt;
+    }
+
+    /// Turns the cables' and the gears' damping on (as the scene gives it) or off.
+    pub fn set_element_damping(&mut self, on: bool) {
+        self.element_damping = on;
+    }
+
+    /// The mechanical energy of the current state ([`Energy`], as in the plane).
+    pub fn energy(&self) -> Result<Energy, SimError> {
+        let config = self.config();
+        let b = &self.rapier.bodies;
+        let kinetic = self.handles().iter().map(|h| b[*h].kinetic_energy()).sum();
+        let s = &b[self.support];
+        let mut gravity = -s.mass() * self.robot.g_b.dot(&from_glam(s.center_of_mass()));
+        for parts in &self.mechanism.loops {
+            for part in [&parts.drum, &parts.end_effector] {
+                let at_b = config.p_b + config.rot_bp * part.com_p;
+                gravity -= part.mass * self.robot.g_b.dot(&at_b);
+            }
+        }
+        let cables = self
+            .lengths(&config)?
+            .iter()
+            .zip(&self.rest)
+            .zip(&self.robot.cables)
+            .map(|((l, rest), c)| {
+                let stretch = l - rest;
+                if stretch > 0.0 {
+                    0.5 * c.stiffness * stretch * stretch
+                } else {
+                    0.0
+                }
+            })
+            .sum();
+        let errors = self.gear_errors(&config);
+        let gear = errors
+            .iter()
+            .zip(&self.mechanism.loops)
+            .map(|(e, parts)| 0.5 * parts.gear_stiffness * e * e)
+            .sum();
+        let load = -self
+            .load
+            .iter()
+            .zip(&config.psi)
+            .map(|(tau, psi)| tau * psi)
+            .sum::<f64>();
+        Ok(Energy {
+            kinetic,
+            gravity,
+            cables,
+            gear,
+            load,
+        })
+    }
+
     /// Each loop's gear error ψ_j − n_j φ_j at `config` [rad].
     pub fn gear_errors(&self, config: &Config3) -> Vec<f64> {
         self.mechanism
@@ -364,8 +429,8 @@ impl SpatialWorld {
     /// The loop loads: δt for every loop (through the load moment on its end-effector).
     pub fn set_delta_t(&mut self, delta_t: f64) {
         for (j, lp) in self.robot.loops.iter().enumerate() {
-            let m_fr = -lp.radius * delta_t;
-            self.load[j] = m_fr / self.mechanism.loops[j].gear_ratio;
+            let n = self.mechanism.loops[j].gear_ratio;
+            self.load[j] = LoadMoment::for_delta_t(delta_t, lp.radius, n).on_end_effector;
         }
     }
 
@@ -435,11 +500,8 @@ impl SpatialWorld {
                     .map_or(0.0, |prev| (lengths[i] - prev[i]) / dt)
                     - self.winch_rate[i];
                 let stretch = lengths[i] - self.rest[i];
-                if stretch > 0.0 {
-                    (c.stiffness * stretch + c.damping * rate).max(0.0)
-                } else {
-                    0.0
-                }
+                let damping = if self.element_damping { c.damping } else { 0.0 };
+                tendon_tension(c.stiffness, damping, stretch, rate)
             })
             .collect();
         let pulls: Vec<Pull3> = lines
@@ -558,12 +620,18 @@ impl SpatialWorld {
                 let (d, e) = (self.drums[j], self.end_effectors[j]);
                 let wd = from_glam(bodies[d].angvel()) - from_glam(bodies[s].angvel());
                 let we = from_glam(bodies[e].angvel()) - from_glam(bodies[s].angvel());
-                let n = parts.gear_ratio;
-                let err = config.psi[j] - n * config.phi[j];
-                let err_rate = we.dot(&ke) - n * wd.dot(&kd);
-                let tau = -(parts.gear_stiffness * err + parts.gear_damping * err_rate);
-                let on_ee = ke * (tau + self.load[j]);
-                let on_drum = kd * (-n * tau);
+                let gear = GearCoupling {
+                    ratio: parts.gear_ratio,
+                    stiffness: parts.gear_stiffness,
+                    damping: if self.element_damping {
+                        parts.gear_damping
+                    } else {
+                        0.0
+                    },
+                };
+                let torques = gear.torques(config.psi[j], config.phi[j], we.dot(&ke), wd.dot(&kd));
+                let on_ee = ke * (torques.end_effector + self.load[j]);
+                let on_drum = kd * torques.drum;
                 bodies[e].add_torque(to_glam(&on_ee), true);
                 bodies[d].add_torque(to_glam(&on_drum), true);
                 bodies[s].add_torque(to_glam(&(-on_ee - on_drum)), true);

@@ -296,6 +296,14 @@ pub fn angle_between(a: &Rotation3<f64>, b: &Rotation3<f64>) -> f64 {
     rotation_angle(&(a * b.inverse()))
 }
 
+/// The rotation vector of `r` (its axis times its angle in [0, π], frame of `r`) [rad], through
+/// the unit quaternion, whose angle is atan2(|v|, |w|): nalgebra's `Rotation3::scaled_axis`
+/// takes the angle from acos of the trace, which returns NaN when rounding puts the trace above
+/// 3 and zero for angles below about 1e-8 (a tilt of 1e-7 N of δt was reported as NaN).
+pub fn rotation_vector(r: &Rotation3<f64>) -> Vector3<f64> {
+    nalgebra::UnitQuaternion::from_rotation_matrix(r).scaled_axis()
+}
+
 /// The angle of `r` in [0, π] [rad], as atan2(sin, cos): sin from the skew part (|vee(R − Rᵀ)|/2)
 /// and cos from the trace, accurate at every angle (acos of the trace alone loses half the
 /// digits near 0 and returns NaN when rounding puts the trace above 3).

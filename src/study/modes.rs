@@ -13,13 +13,17 @@
 //! bodies, joints and force elements, an independent code from the eigenproblem.
 
 use super::pose::{Models, PoseAnswer, solve_query};
-use crate::model::dynamics::{self, DOF, Matrix5};
+use super::spatial::{SpatialAnswer, solve_point};
+use crate::model::dynamics::{self, COORDINATES, DOF};
+use crate::model::spatial::{SpatialMechanism, SpatialRobot};
 use crate::model::{ContactModel, Mechanism, Robot};
-use crate::scene::Scene;
+use crate::scene::{Scene, SpatialScene};
 use crate::sim::{Config, Energy, Settler, SimError, SimWorld};
+use crate::sim3d::{Config3, Settler3, SpatialWorld};
 use crate::solvers::ArchitectureError;
 use crate::solvers::modes::{Modes, modes};
-use nalgebra::{SVector, Vector2};
+use crate::solvers::spatial::rotation_vector;
+use nalgebra::{DMatrix, DVector, Rotation3, Vector2, Vector3};
 
 /// Why there are no modes to compute or release.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -31,13 +35,11 @@ pub enum ModesError {
     NoMechanism,
     #[error("{0}")]
     Architecture(#[from] ArchitectureError),
-    #[error(
-        "no taut, stable equilibrium at P = ({x}, {y}), δt = {delta_t} N: the MP has no modes \
-         there"
-    )]
-    NoEquilibrium { x: f64, y: f64, delta_t: f64 },
-    #[error("--release-from: the MP has {DOF} modes, numbered 1 to {DOF}; got {0}")]
-    NoSuchMode(usize),
+    /// `at` is P written as the scene's dimension has it, "(x, y)" or "(x, y, z)".
+    #[error("no taut, stable equilibrium at P = {at}, δt = {delta_t} N: the MP has no modes there")]
+    NoEquilibrium { at: String, delta_t: f64 },
+    #[error("--release-from: the MP has {count} modes, numbered 1 to {count}; got {asked}")]
+    NoSuchMode { asked: usize, count: usize },
     /// The simulation of a ring-down could not run or settle.
     #[error(transparent)]
     Sim(#[from] SimError),
@@ -54,23 +56,32 @@ impl ModesError {
     }
 }
 
-/// The modes at one pose and δt.
+/// The modes at one pose and δt, planar (`P` = [`PoseAnswer`], `C` = [`Config`]) or spatial
+/// (`P` = [`SpatialAnswer`], `C` = [`Config3`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct ModeAnswer {
+pub struct ModeAnswer<P = PoseAnswer, C = Config> {
     /// The statics model of the equilibrium.
     pub contact: ContactModel,
     /// The loaded pose (its equilibria, the physical one, the slack cables).
-    pub pose: PoseAnswer,
-    /// The equilibrium the modes are at: P, θ, the drum at its reference (φ = 0) and the
-    /// end-effector at the gear's static deflection under the load.
-    pub config: Option<Config>,
+    pub pose: P,
+    /// The equilibrium the modes are at: P and the support's orientation, the drums at their
+    /// reference (φ = 0) and each end-effector at its gear's static deflection under the load.
+    pub config: Option<C>,
+    /// The coordinates of the mass matrix and of the mode shapes, in order.
+    pub coordinates: Vec<String>,
     /// The mass matrix there.
-    pub mass: Option<Matrix5>,
+    pub mass: Option<DMatrix<f64>>,
     pub modes: Option<Modes>,
 }
 
-/// The modes of the MP with P at `p_b` and loop tension difference `delta_t` [N], at the
-/// physical equilibrium of the statics model `contact`. `modes` is `None` where that
+/// The gear's static deflection ψ = τ / k_g under the load torque on the end-effector
+/// τ = m_fr / n, m_fr = −r δt (Eq. 9).
+fn gear_deflection(radius: f64, delta_t: f64, ratio: f64, stiffness: f64) -> f64 {
+    -radius * delta_t / ratio / stiffness
+}
+
+/// The modes of the planar MP with P at `p_b` and loop tension difference `delta_t` [N], at
+/// the physical equilibrium of the statics model `contact`. `modes` is `None` where that
 /// equilibrium does not exist (the pose is slack).
 pub fn modes_at(
     robot: &Robot,
@@ -84,6 +95,7 @@ pub fn modes_at(
     let mut answer = ModeAnswer {
         contact,
         config: None,
+        coordinates: COORDINATES.map(String::from).to_vec(),
         mass: None,
         modes: None,
         pose,
@@ -95,18 +107,67 @@ pub fn modes_at(
     let m = dynamics::mass_matrix(mech, theta);
     let k = dynamics::stiffness_matrix(robot, mech, contact, p_b, theta, &tensions);
     let c = dynamics::damping_matrix(robot, mech, contact, p_b, theta);
-    // The load torque on the end-effector τ = m_fr / n, m_fr = −r δt (Eq. 9), deflects the
-    // gear by τ / k_g.
-    let tau = -robot.loops[0].radius * delta_t / mech.gear_ratio;
+    let psi = gear_deflection(
+        robot.loops[0].radius,
+        delta_t,
+        mech.gear_ratio,
+        mech.gear_stiffness,
+    );
     answer.config = Some(Config {
         p_b: *p_b,
         theta,
         phi: 0.0,
-        psi: tau / mech.gear_stiffness,
+        psi,
     });
-    answer.mass = Some(m);
+    answer.mass = Some(DMatrix::from_column_slice(DOF, DOF, m.as_slice()));
     answer.modes = k.zip(c).and_then(|(k, c)| modes(&m, &k, &c));
     Ok(answer)
+}
+
+/// The modes of the spatial MP with P at `p_b` and every loop's tension difference `delta_t`
+/// [N], at the physical equilibrium of `contact` (the one `solve` reports), over the
+/// coordinates of [`dynamics::Linearised`]: 6 + 2 per loop.
+pub fn modes_at_spatial(
+    robot: &SpatialRobot,
+    mech: &SpatialMechanism,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    delta_t: f64,
+) -> ModeAnswer<SpatialAnswer, Config3> {
+    // One δt asked, one answer back.
+    let pose = solve_point(robot, contact, p_b, &[delta_t]).remove(0);
+    let mut answer = ModeAnswer {
+        contact,
+        pose,
+        config: None,
+        coordinates: Vec::new(),
+        mass: None,
+        modes: None,
+    };
+    let Some(e) = answer.pose.physical() else {
+        return answer;
+    };
+    let psi = robot
+        .loops
+        .iter()
+        .zip(&mech.loops)
+        .map(|(lp, parts)| {
+            gear_deflection(lp.radius, delta_t, parts.gear_ratio, parts.gear_stiffness)
+        })
+        .collect();
+    let config = Config3 {
+        p_b: *p_b,
+        rot_bp: e.rot_bp,
+        phi: vec![0.0; robot.loops.len()],
+        psi,
+    };
+    if let Some(l) = dynamics::linearise(robot, mech, contact, p_b, &e.rot_bp, &e.tensions) {
+        answer.modes = modes(&l.mass, &l.stiffness, &l.damping);
+        answer.coordinates = l.coordinates;
+        answer.mass = Some(l.mass);
+    }
+    answer.config = Some(config);
+    answer
 }
 
 /// How to release the MP from a mode.
@@ -128,38 +189,38 @@ pub struct Release {
     pub every: usize,
 }
 
-/// One kept instant of a release.
+/// One kept instant of a release (`V` the dimension's vector).
 #[derive(Debug, Clone, PartialEq)]
-pub struct RingSample {
+pub struct RingSample<C = Config, V = Vector2<f64>> {
     /// Time since the release [s].
     pub time: f64,
-    pub config: Config,
+    pub config: C,
     /// The modal coordinate of the released mode [√kg·m].
     pub eta: f64,
     pub energy: Energy,
     /// Tensions [N].
     pub tensions: Vec<f64>,
     /// Where each cable pulls (B_i or the tangent point), frame b [m].
-    pub pull_points_b: Vec<Vector2<f64>>,
+    pub pull_points_b: Vec<V>,
 }
 
 /// The MP released from a mode in the simulation.
 #[derive(Debug, Clone, PartialEq)]
-pub struct RingDown {
+pub struct RingDown<P = PoseAnswer, C = Config, V = Vector2<f64>> {
     /// The linearised modes at the pose (analytic).
-    pub answer: ModeAnswer,
+    pub answer: ModeAnswer<P, C>,
     pub mode: usize,
     /// The time step of the release [s].
     pub timestep: f64,
     /// The simulation's own settled state before the release.
-    pub rest: Config,
+    pub rest: C,
     /// η at every step, from the release.
     pub eta: Vec<f64>,
     /// Every `every`-th instant.
-    pub samples: Vec<RingSample>,
+    pub samples: Vec<RingSample<C, V>>,
 }
 
-impl RingDown {
+impl<P, C, V> RingDown<P, C, V> {
     /// The linearised frequency of the released mode [Hz].
     pub fn linearised_hz(&self) -> f64 {
         self.answer
@@ -177,61 +238,179 @@ impl RingDown {
     }
 }
 
-fn to_vector(c: &Config) -> SVector<f64, DOF> {
-    SVector::<f64, DOF>::from([c.p_b.x, c.p_b.y, c.theta, c.phi, c.psi])
+/// What a release records at a kept instant besides the configuration.
+struct Measured<V> {
+    energy: Energy,
+    tensions: Vec<f64>,
+    pull_points_b: Vec<V>,
 }
 
-fn to_config(q: &SVector<f64, DOF>) -> Config {
-    Config {
-        p_b: Vector2::new(q[0], q[1]),
-        theta: q[2],
-        phi: q[3],
-        psi: q[4],
-    }
+/// A simulated MP that can be released from a mode: what the ring-down needs of the planar
+/// and the spatial world, in the modes' coordinates.
+trait Ringing {
+    type Config: Clone;
+    type Point;
+    /// q(`at`) − q(`rest`) in the modes' coordinates.
+    fn displacement(rest: &Self::Config, at: &Self::Config) -> DVector<f64>;
+    /// The configuration `rest` moved by `dq`.
+    fn displaced(rest: &Self::Config, dq: &DVector<f64>) -> Self::Config;
+    /// The bodies' damping off, the elements' on or off, the time step.
+    fn release(&mut self, element_damping: bool, dt: f64) -> Result<(), SimError>;
+    fn put(&mut self, at: &Self::Config);
+    fn now(&self) -> Self::Config;
+    /// The energy, tensions and pull points of the current state.
+    fn measure(&self) -> Result<Measured<Self::Point>, SimError>;
+    fn advance(&mut self) -> Result<(), SimError>;
 }
 
-/// Settles the pose (`p_b`, `delta_t`) in the simulation under `contact` and releases it from a
-/// mode (see [`Release`]). `progress` is called once per kept instant.
-pub fn ring_down(
-    scene: &Scene,
-    contact: ContactModel,
-    p_b: &Vector2<f64>,
-    delta_t: f64,
-    release: &Release,
-    progress: crate::Progress,
-) -> Result<RingDown, ModesError> {
-    let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
-    if release.mode >= DOF {
-        return Err(ModesError::NoSuchMode(release.mode + 1));
+impl Ringing for SimWorld {
+    type Config = Config;
+    type Point = Vector2<f64>;
+    fn displacement(rest: &Config, at: &Config) -> DVector<f64> {
+        DVector::from_column_slice(&[
+            at.p_b.x - rest.p_b.x,
+            at.p_b.y - rest.p_b.y,
+            at.theta - rest.theta,
+            at.phi - rest.phi,
+            at.psi - rest.psi,
+        ])
     }
-    let answer = modes_at(&scene.robot, mech, contact, p_b, delta_t)?;
-    let (Some(modes), Some(m)) = (answer.modes.clone(), answer.mass) else {
-        return Err(ModesError::NoEquilibrium {
-            x: p_b.x,
-            y: p_b.y,
-            delta_t,
-        });
-    };
-    let omega = modes.omega[release.mode];
-    let scene_dt = scene.simulation.timestep.get();
-    let dt = release.timestep.unwrap_or(scene_dt.min(0.15 / omega));
-    let mut settler = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
-    let settled = settler.settle(p_b, delta_t)?;
-    if !settled.ok() {
-        return Err(SimError::Unsettled {
-            what: format!("the pose P = ({}, {}) at δt = {delta_t} N", p_b.x, p_b.y),
-            slack: settled.slack,
+    fn displaced(rest: &Config, dq: &DVector<f64>) -> Config {
+        Config {
+            p_b: Vector2::new(rest.p_b.x + dq[0], rest.p_b.y + dq[1]),
+            theta: rest.theta + dq[2],
+            phi: rest.phi + dq[3],
+            psi: rest.psi + dq[4],
         }
-        .into());
     }
-    let mut world: SimWorld = settler.into_world();
-    world.set_body_damping(0.0);
-    world.set_element_damping(release.damping);
-    world.set_timestep(dt)?;
-    let rest = settled.config;
-    let q_rest = to_vector(&rest);
-    let shape = SVector::<f64, DOF>::from(modes.shape_unit(release.mode));
-    world.place(&to_config(&(q_rest + shape * release.amplitude)));
+    fn release(&mut self, element_damping: bool, dt: f64) -> Result<(), SimError> {
+        self.set_body_damping(0.0);
+        self.set_element_damping(element_damping);
+        self.set_timestep(dt)
+    }
+    fn put(&mut self, at: &Config) {
+        self.place(at);
+    }
+    fn now(&self) -> Config {
+        self.state().config
+    }
+    fn measure(&self) -> Result<Measured<Vector2<f64>>, SimError> {
+        let report = self.evaluate(&self.state());
+        Ok(Measured {
+            energy: self.energy(),
+            tensions: report.tensions(),
+            pull_points_b: report.pulls.iter().map(|p| p.geometry.point_b).collect(),
+        })
+    }
+    fn advance(&mut self) -> Result<(), SimError> {
+        self.step().map(|_| ())
+    }
+}
+
+impl Ringing for SpatialWorld {
+    type Config = Config3;
+    type Point = Vector3<f64>;
+    /// (p, ω, φ, ψ) with ω the rotation vector of R_at R_restᵀ (frame b), as the linearised
+    /// MP's ω.
+    fn displacement(rest: &Config3, at: &Config3) -> DVector<f64> {
+        let dp = at.p_b - rest.p_b;
+        let w = rotation_vector(&(at.rot_bp * rest.rot_bp.inverse()));
+        let mut q: Vec<f64> = vec![dp.x, dp.y, dp.z, w.x, w.y, w.z];
+        q.extend(at.phi.iter().zip(&rest.phi).map(|(a, b)| a - b));
+        q.extend(at.psi.iter().zip(&rest.psi).map(|(a, b)| a - b));
+        DVector::from_vec(q)
+    }
+    fn displaced(rest: &Config3, dq: &DVector<f64>) -> Config3 {
+        let loops = rest.phi.len();
+        let w = Vector3::new(dq[3], dq[4], dq[5]);
+        Config3 {
+            p_b: rest.p_b + Vector3::new(dq[0], dq[1], dq[2]),
+            rot_bp: Rotation3::new(w) * rest.rot_bp,
+            phi: (0..loops).map(|j| rest.phi[j] + dq[6 + j]).collect(),
+            psi: (0..loops)
+                .map(|j| rest.psi[j] + dq[6 + loops + j])
+                .collect(),
+        }
+    }
+    fn release(&mut self, element_damping: bool, dt: f64) -> Result<(), SimError> {
+        self.set_damping(0.0);
+        self.set_element_damping(element_damping);
+        self.set_timestep(dt);
+        Ok(())
+    }
+    fn put(&mut self, at: &Config3) {
+        self.place(at);
+    }
+    fn now(&self) -> Config3 {
+        self.config()
+    }
+    fn measure(&self) -> Result<Measured<Vector3<f64>>, SimError> {
+        let report = self.evaluate()?;
+        Ok(Measured {
+            energy: self.energy()?,
+            tensions: report.tensions(),
+            pull_points_b: report.pulls.iter().map(|p| p.point_b).collect(),
+        })
+    }
+    fn advance(&mut self) -> Result<(), SimError> {
+        self.step().map(|_| ())
+    }
+}
+
+/// The mode to release: the modes and M at the pose, its ω and the time step.
+struct Plan {
+    modes: Modes,
+    mass: DMatrix<f64>,
+    omega: f64,
+    dt: f64,
+}
+
+/// The [`Plan`] of `release` at the pose P = `at` (as the scene's dimension writes it).
+fn released_mode<P, C>(
+    answer: &ModeAnswer<P, C>,
+    release: &Release,
+    scene_dt: f64,
+    at: String,
+    delta_t: f64,
+) -> Result<Plan, ModesError> {
+    let (Some(modes), Some(mass)) = (answer.modes.clone(), answer.mass.clone()) else {
+        return Err(ModesError::NoEquilibrium { at, delta_t });
+    };
+    let omega = *modes
+        .omega
+        .get(release.mode)
+        .ok_or(ModesError::NoSuchMode {
+            asked: release.mode + 1,
+            count: modes.omega.len(),
+        })?;
+    let dt = release.timestep.unwrap_or(scene_dt.min(0.15 / omega));
+    Ok(Plan {
+        modes,
+        mass,
+        omega,
+        dt,
+    })
+}
+
+/// The release itself, for either world: from the settled `rest`, displaced along the mode,
+/// η recorded at every step and every `every`-th instant kept.
+fn ring<W: Ringing, P>(
+    mut world: W,
+    answer: ModeAnswer<P, W::Config>,
+    rest: W::Config,
+    release: &Release,
+    plan: Plan,
+    progress: crate::Progress,
+) -> Result<RingDown<P, W::Config, W::Point>, ModesError> {
+    let Plan {
+        modes,
+        mass: m,
+        omega,
+        dt,
+    } = plan;
+    world.release(release.damping, dt)?;
+    let shape = modes.shape_unit(release.mode);
+    world.put(&W::displaced(&rest, &(shape * release.amplitude)));
     let duration = release
         .duration
         .unwrap_or(20.0 * std::f64::consts::TAU / omega);
@@ -240,24 +419,28 @@ pub fn ring_down(
     let mut eta = Vec::with_capacity(steps + 1);
     let mut samples = Vec::with_capacity(steps / every + 1);
     for k in 0..=steps {
-        let state = world.state();
-        let dq = to_vector(&state.config) - q_rest;
+        let config = world.now();
+        let dq = W::displacement(&rest, &config);
         eta.push(modes.coordinate(&m, release.mode, &dq));
         if k % every == 0 {
-            let report = world.evaluate(&state);
+            let Measured {
+                energy,
+                tensions,
+                pull_points_b,
+            } = world.measure()?;
             samples.push(RingSample {
                 time: k as f64 * dt,
-                config: state.config,
+                config,
                 eta: *eta.last().unwrap_or(&0.0),
-                energy: world.energy(),
-                tensions: report.tensions(),
-                pull_points_b: report.pulls.iter().map(|p| p.geometry.point_b).collect(),
+                energy,
+                tensions,
+                pull_points_b,
             });
             progress.tick();
             progress.go_on().map_err(SimError::from)?;
         }
         if k < steps {
-            world.step()?;
+            world.advance()?;
         }
     }
     Ok(RingDown {
@@ -268,6 +451,84 @@ pub fn ring_down(
         eta,
         samples,
     })
+}
+
+/// Settles the planar pose (`p_b`, `delta_t`) in the simulation under `contact` and releases
+/// it from a mode (see [`Release`]). `progress` is called once per kept instant.
+pub fn ring_down(
+    scene: &Scene,
+    contact: ContactModel,
+    p_b: &Vector2<f64>,
+    delta_t: f64,
+    release: &Release,
+    progress: crate::Progress,
+) -> Result<RingDown, ModesError> {
+    let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
+    if release.mode >= DOF {
+        return Err(ModesError::NoSuchMode {
+            asked: release.mode + 1,
+            count: DOF,
+        });
+    }
+    let at = format!("({}, {})", p_b.x, p_b.y);
+    let answer = modes_at(&scene.robot, mech, contact, p_b, delta_t)?;
+    let plan = released_mode(
+        &answer,
+        release,
+        scene.simulation.timestep.get(),
+        at,
+        delta_t,
+    )?;
+    let mut settler = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
+    let settled = settler.settle(p_b, delta_t)?;
+    if !settled.ok() {
+        return Err(SimError::Unsettled {
+            what: format!("the pose P = ({}, {}) at δt = {delta_t} N", p_b.x, p_b.y),
+            slack: settled.slack,
+        }
+        .into());
+    }
+    let rest = settled.config;
+    ring(settler.into_world(), answer, rest, release, plan, progress)
+}
+
+/// The spatial ring-down: settles (`p_b`, `delta_t`) in rapier3d under `contact` and releases
+/// it from a mode of [`modes_at_spatial`], as [`ring_down`] does in the plane.
+pub fn ring_down_spatial(
+    scene: &SpatialScene,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    delta_t: f64,
+    release: &Release,
+    progress: crate::Progress,
+) -> Result<RingDown<SpatialAnswer, Config3, Vector3<f64>>, ModesError> {
+    let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
+    let at = format!("({}, {}, {})", p_b.x, p_b.y, p_b.z);
+    let answer = modes_at_spatial(&scene.robot, mech, contact, p_b, delta_t);
+    let plan = released_mode(
+        &answer,
+        release,
+        scene.simulation.timestep.get(),
+        at.clone(),
+        delta_t,
+    )?;
+    let mut settler = Settler3::new(&scene.robot, mech, contact, &scene.simulation, p_b)?;
+    let settled = settler.settle(p_b, delta_t)?;
+    if !settled.slack.is_empty() {
+        return Err(SimError::Unsettled {
+            what: format!("the pose P = {at} at δt = {delta_t} N"),
+            slack: settled.slack,
+        }
+        .into());
+    }
+    ring(
+        settler.into_world(),
+        answer,
+        settled.config,
+        release,
+        plan,
+        progress,
+    )
 }
 
 /// The frequency of a signal oscillating about its mean, from its zero crossings (linearly

@@ -11,6 +11,8 @@ use nalgebra::{Rotation3, Vector3};
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpatialAnswer {
     pub contact: ContactModel,
+    /// P, frame b [m].
+    pub p_b: Vector3<f64>,
     pub delta_t: f64,
     /// Every equilibrium, sorted by rotation angle from the identity.
     pub equilibria: Vec<SpatialEquilibrium>,
@@ -29,6 +31,23 @@ impl SpatialAnswer {
     /// The parasitic inclination R_loaded R_naturalᵀ (frame b), when both are physical.
     pub fn parasitic(&self) -> Option<Rotation3<f64>> {
         Some(self.physical()?.rot_bp * self.natural?.inverse())
+    }
+
+    /// The cables slack where there is no physical equilibrium: those of the equilibrium
+    /// nearest the natural orientation (the identity without one), none when there is no
+    /// equilibrium at all; `None` when there is a physical one.
+    pub fn no_physical_slack(&self, robot: &SpatialRobot) -> Option<Vec<String>> {
+        self.physical().is_none().then(|| {
+            let reference = self.natural.unwrap_or_else(Rotation3::identity);
+            self.equilibria
+                .iter()
+                .min_by(|x, y| {
+                    spatial::angle_between(&x.rot_bp, &reference)
+                        .total_cmp(&spatial::angle_between(&y.rot_bp, &reference))
+                })
+                .map(|e| e.slack(robot))
+                .unwrap_or_default()
+        })
     }
 }
 
@@ -55,6 +74,7 @@ pub fn solve_point(
                 .and_then(|e| equilibria.iter().position(|o| std::ptr::eq(o, e)));
             SpatialAnswer {
                 contact,
+                p_b: *p_b,
                 delta_t: d,
                 equilibria,
                 physical,
