@@ -58,6 +58,9 @@ class Scene:
     def file(self) -> str: ...
     def to_dict(self) -> dict[str, Any]: ...
     @property
+    def dimension(self) -> Literal[2, 3]:
+        """2 for a planar scene, 3 for a spatial one (points then have three coordinates)."""
+    @property
     def name(self) -> str: ...
     @property
     def cables(self) -> list[str]: ...
@@ -65,22 +68,22 @@ class Scene:
     def mass(self) -> float:
         """[kg]"""
     @property
-    def gravity(self) -> tuple[float, float]:
+    def gravity(self) -> tuple[float, ...]:
         """Frame b [m/s²]."""
     @property
-    def com(self) -> tuple[float, float]:
+    def com(self) -> tuple[float, ...]:
         """Centre of mass H, frame p [m]."""
     @property
     def exits(self) -> npt.NDArray[np.float64]:
-        """(m, 2) cable exits A_i, frame b [m]."""
+        """(m, 2) cable exits A_i, frame b [m]; (m, 3) on a spatial scene."""
     @property
     def anchors(self) -> npt.NDArray[np.float64]:
-        """(m, 2) cable anchors B_i, frame p [m]."""
+        """(m, 2) cable anchors B_i, frame p [m]; (m, 3) on a spatial scene."""
     @property
     def loops(self) -> list[dict[str, Any]]: ...
     @property
     def via_points(self) -> npt.NDArray[np.float64]:
-        """(k, 2) via points, frame b [m]."""
+        """(k, 2) via points, frame b [m]; (k, 3) on a spatial scene."""
     @property
     def via_names(self) -> list[str]: ...
     @property
@@ -100,7 +103,16 @@ class Scene:
         contact: Optional[Literal["fixed", "wrap", "both"]] = None,
         progress: bool = True,
     ) -> dict[str, Any]:
-        """Arrays (N, D), (N, D, m), (N,) … named like the CLI's columns; see help()."""
+        """Arrays (N, D), (N, D, m), (N,) … named like the CLI's columns; points (N, 3) and
+        the JSON's orientation arrays (rpy_deg, quaternion, …) on a spatial scene; see help()."""
+    def modes(
+        self,
+        points: npt.ArrayLike,
+        delta_t: Loads = None,
+        contact: Optional[Contact] = None,
+        progress: bool = True,
+    ) -> dict[str, Any]:
+        """frequencies_hz, damping_ratios (N, D, n), modes (N, D, n, n), coordinates; see help()."""
     def run(
         self,
         out: Dir = None,

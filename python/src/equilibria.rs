@@ -63,14 +63,15 @@ pub fn equilibria(
     delta_t: f64,
     contact: Option<&str>,
 ) -> PyResult<Vec<PyEquilibrium>> {
+    let (_, planar) = scene.planar("cableloop.equilibria")?;
     let p_b = input::point(p)?;
     if !delta_t.is_finite() {
         return Err(crate::error::input(format!(
             "delta_t: must be finite, got {delta_t}"
         )));
     }
-    let model = input::contact(&scene.scene, contact)?;
-    let robot = &scene.scene.robot;
+    let model = input::contact(&planar.simulation, contact)?;
+    let robot = &planar.robot;
     let mut queries = py
         .detach(|| study::solve_point(robot, Models::approach1(model), &p_b, &[delta_t]))
         .py_err()?;

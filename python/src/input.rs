@@ -3,36 +3,58 @@
 use crate::error::input;
 use cableloop::model::ContactModel;
 use cableloop::record::{Recording, Viewer};
-use cableloop::scene::Scene;
-use nalgebra::Vector2;
+use cableloop::scene::{Simulation, Study};
+use nalgebra::{Vector2, Vector3};
 use numpy::{PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
 /// `points` as positions of P (frame b [m]): anything NumPy reads as an (N, 2) array of
 /// numbers; a non-finite entry is refused naming its row.
 pub fn points(py: Python<'_>, points: &Bound<'_, PyAny>) -> PyResult<Vec<Vector2<f64>>> {
+    Ok(rows(py, points, 2)?
+        .chunks(2)
+        .map(|r| Vector2::new(r[0], r[1]))
+        .collect())
+}
+
+/// `points` as spatial positions of P (frame b [m]): an (N, 3) array, as [`points`].
+pub fn points3(py: Python<'_>, points: &Bound<'_, PyAny>) -> PyResult<Vec<Vector3<f64>>> {
+    Ok(rows(py, points, 3)?
+        .chunks(3)
+        .map(|r| Vector3::new(r[0], r[1], r[2]))
+        .collect())
+}
+
+/// The rows of an (N, `dim`) array of finite numbers, flat.
+fn rows(py: Python<'_>, points: &Bound<'_, PyAny>, dim: usize) -> PyResult<Vec<f64>> {
     let np = py.import("numpy")?;
     let array = np
         .call_method1("ascontiguousarray", (points,))
         .and_then(|a| a.call_method1("astype", ("float64",)))
         .map_err(|e| input(format!("points: not an array of numbers ({e})")))?;
     let shape: Vec<usize> = array.getattr("shape")?.extract()?;
-    if shape.len() != 2 || shape[1] != 2 {
+    if shape.len() != 2 || shape[1] != dim {
+        let (names, kind) = if dim == 2 {
+            ("x, y", "")
+        } else {
+            ("x, y, z", " (the scene is spatial)")
+        };
         return Err(input(format!(
-            "points: must be an (N, 2) array of positions x, y of P in frame b [m], got shape {shape:?}"
+            "points: must be an (N, {dim}) array of positions {names} of P in frame b [m]{kind}, got shape {shape:?}"
         )));
     }
     let array: PyReadonlyArray2<f64> = array.extract()?;
     let view = array.as_array();
-    let mut out = Vec::with_capacity(array.len() / 2);
+    let mut out = Vec::with_capacity(array.len());
     for (k, row) in view.rows().into_iter().enumerate() {
-        let (x, y) = (row[0], row[1]);
-        if !(x.is_finite() && y.is_finite()) {
+        if !row.iter().all(|v| v.is_finite()) {
+            let text: Vec<String> = row.iter().map(f64::to_string).collect();
             return Err(input(format!(
-                "points[{k}] = ({x}, {y}): every coordinate must be a finite number"
+                "points[{k}] = ({}): every coordinate must be a finite number",
+                text.join(", ")
             )));
         }
-        out.push(Vector2::new(x, y));
+        out.extend(row.iter().copied());
     }
     Ok(out)
 }
@@ -51,10 +73,10 @@ pub fn point(p: &Bound<'_, PyAny>) -> PyResult<Vector2<f64>> {
 }
 
 /// Loop tension differences δt [N]: `None` for the scene's study, a number, or a sequence.
-pub fn delta_t(scene: &Scene, d: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
+pub fn delta_t(study: &Study, d: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
     let values: Vec<f64> = match d {
-        None => return Ok(scene.study.delta_t.to_vec()),
-        Some(d) if d.is_none() => return Ok(scene.study.delta_t.to_vec()),
+        None => return Ok(study.delta_t.to_vec()),
+        Some(d) if d.is_none() => return Ok(study.delta_t.to_vec()),
         Some(d) => match d.extract::<f64>() {
             Ok(v) => vec![v],
             Err(_) => d
@@ -72,9 +94,9 @@ pub fn delta_t(scene: &Scene, d: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>
 }
 
 /// `"fixed"` or `"wrap"`; `None` for the scene's `simulation.contact`.
-pub fn contact(scene: &Scene, c: Option<&str>) -> PyResult<ContactModel> {
+pub fn contact(settings: &Simulation, c: Option<&str>) -> PyResult<ContactModel> {
     match c {
-        None => Ok(scene.simulation.contact),
+        None => Ok(settings.contact),
         Some("fixed") => Ok(ContactModel::Fixed),
         Some("wrap") => Ok(ContactModel::Wrap),
         Some(other) => Err(input(format!(

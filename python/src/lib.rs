@@ -8,6 +8,8 @@
 //! - [`equilibria`]: every equilibrium at one pose, as `Equilibrium` objects;
 //! - [`studies`]: `run`, `simulate`, `map`, `compensate`, `optimize` through
 //!   [`cableloop::job`], the same calls the CLI makes;
+//! - [`spatial`]: `solve`, `run` and `simulate` on a spatial scene; [`modes`]: `Scene.modes`
+//!   in both dimensions;
 //! - [`columns`]: a CSV the library wrote, read back as a dict of NumPy columns.
 //!
 //! Every long computation releases the GIL (`Python::detach`) and runs on rayon's threads.
@@ -16,8 +18,10 @@ mod columns;
 mod equilibria;
 mod error;
 mod input;
+mod modes;
 mod scene;
 mod solve;
+mod spatial;
 mod studies;
 mod watch;
 

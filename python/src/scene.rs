@@ -1,44 +1,88 @@
 //! `cableloop.Scene`: a validated scene, its fields, and design changes that return a new one.
 
 use crate::error::{input, scene_error};
-use cableloop::scene::{self, DesignField, Scene, SceneError, SceneFile, design};
+use cableloop::scene::{
+    self, DesignField, Scene, SceneError, SceneFile, Simulation, SpatialScene, Study, design,
+};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple};
 
-/// A validated scene (robot, path, study, mechanism, …), read from a TOML scene file.
+/// A validated scene (robot, path, study, mechanism, …), read from a TOML scene file, planar
+/// (`dimension = 2`, the default) or spatial (`dimension = 3`).
 ///
 /// Immutable: `with_design` returns a new, validated scene. Units are SI (m, kg, N, N/m);
-/// points of the fixed frame b and of the platform frame p are (x, y) rows.
+/// points of the fixed frame b and of the platform frame p are (x, y) rows, (x, y, z) on a
+/// spatial scene.
 #[pyclass(name = "Scene", module = "cableloop", frozen)]
 pub struct PyScene {
     /// The scene text as read (comments kept).
     pub text: String,
     /// The name of the scene in errors and reports (its path, or `<string>`).
     pub file: String,
-    pub raw: SceneFile,
-    pub scene: Scene,
+    pub body: Body,
+}
+
+/// The scene of either dimension.
+pub enum Body {
+    /// The file as parsed (for design changes) and the validated scene.
+    Planar {
+        raw: Box<SceneFile>,
+        scene: Box<Scene>,
+    },
+    Spatial(Box<SpatialScene>),
 }
 
 impl PyScene {
     pub fn new(text: String, file: String) -> Result<Self, SceneError> {
-        let raw = scene::parse(&text, &file)?;
-        let scene = Scene::from_file(&raw, &file)?;
-        Ok(Self {
-            text,
-            file,
-            raw,
-            scene,
-        })
+        let body = match scene::dimension(&text, &file)? {
+            3 => Body::Spatial(Box::new(SpatialScene::from_toml(&text, &file)?)),
+            _ => {
+                let raw = scene::parse(&text, &file)?;
+                let scene = Scene::from_file(&raw, &file)?;
+                Body::Planar {
+                    raw: Box::new(raw),
+                    scene: Box::new(scene),
+                }
+            }
+        };
+        Ok(Self { text, file, body })
+    }
+
+    /// The planar scene and its file, or `InputError` naming `what` on a spatial one.
+    pub fn planar(&self, what: &str) -> PyResult<(&SceneFile, &Scene)> {
+        match &self.body {
+            Body::Planar { raw, scene } => Ok((raw, scene)),
+            Body::Spatial(_) => Err(input(format!(
+                "{what}: not built for spatial scenes yet (so far solve, modes, run and \
+                 simulate take them)"
+            ))),
+        }
+    }
+
+    /// The scene's `[study]` and `[simulation]`, of either dimension.
+    pub fn settings(&self) -> (&Study, &Simulation) {
+        match &self.body {
+            Body::Planar { scene, .. } => (&scene.study, &scene.simulation),
+            Body::Spatial(s) => (&s.study, &s.simulation),
+        }
+    }
+
+    /// The scene's dimension, 2 or 3.
+    pub fn dim(&self) -> usize {
+        match self.body {
+            Body::Planar { .. } => 2,
+            Body::Spatial(_) => 3,
+        }
     }
 }
 
-fn rows<'py>(py: Python<'py>, points: impl Iterator<Item = [f64; 2]>) -> Bound<'py, PyArray2<f64>> {
-    let flat: Vec<f64> = points.flat_map(|p| p.into_iter()).collect();
-    let n = flat.len() / 2;
-    Array2::from_shape_vec((n, 2), flat)
-        .expect("two numbers per row")
+/// Rows of `dim` numbers as an (n, dim) array.
+fn rows<'py>(py: Python<'py>, dim: usize, flat: Vec<f64>) -> Bound<'py, PyArray2<f64>> {
+    let n = flat.len() / dim;
+    Array2::from_shape_vec((n, dim), flat)
+        .expect("dim numbers per row")
         .into_pyarray(py)
 }
 
@@ -93,102 +137,178 @@ impl PyScene {
         py.import("json")?.call_method1("loads", (json,))
     }
 
+    /// The scene's dimension: 2 (planar) or 3 (spatial).
+    #[getter]
+    fn dimension(&self) -> usize {
+        self.dim()
+    }
+
     /// The robot's name.
     #[getter]
     fn name(&self) -> &str {
-        &self.scene.robot.name
+        match &self.body {
+            Body::Planar { scene, .. } => &scene.robot.name,
+            Body::Spatial(s) => &s.robot.name,
+        }
     }
 
     /// Cable names, in scene order (C1 is `cables[0]`).
     #[getter]
     fn cables(&self) -> Vec<String> {
-        self.scene
-            .robot
-            .cables
-            .iter()
-            .map(|c| c.name.clone())
-            .collect()
+        match &self.body {
+            Body::Planar { scene, .. } => {
+                scene.robot.cables.iter().map(|c| c.name.clone()).collect()
+            }
+            Body::Spatial(s) => s.robot.cables.iter().map(|c| c.name.clone()).collect(),
+        }
     }
 
     /// Mass of the moving platform [kg].
     #[getter]
     fn mass(&self) -> f64 {
-        self.scene.robot.mass
+        match &self.body {
+            Body::Planar { scene, .. } => scene.robot.mass,
+            Body::Spatial(s) => s.robot.mass,
+        }
     }
 
-    /// Gravity acceleration, frame b [m/s²].
+    /// Gravity acceleration, frame b [m/s²]: (x, y), or (x, y, z) on a spatial scene.
     #[getter]
-    fn gravity(&self) -> (f64, f64) {
-        let g = self.scene.robot.g_b;
-        (g.x, g.y)
+    fn gravity<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        match &self.body {
+            Body::Planar { scene, .. } => PyTuple::new(py, scene.robot.g_b.iter()),
+            Body::Spatial(s) => PyTuple::new(py, s.robot.g_b.iter()),
+        }
     }
 
-    /// Centre of mass H of the platform, frame p [m].
+    /// Centre of mass H of the platform, frame p [m]: (x, y), or (x, y, z).
     #[getter]
-    fn com(&self) -> (f64, f64) {
-        let h = self.scene.robot.h_p;
-        (h.x, h.y)
+    fn com<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        match &self.body {
+            Body::Planar { scene, .. } => PyTuple::new(py, scene.robot.h_p.iter()),
+            Body::Spatial(s) => PyTuple::new(py, s.robot.h_p.iter()),
+        }
     }
 
-    /// Cable exits A_i, frame b [m]: an (m, 2) array.
+    /// Cable exits A_i, frame b [m]: an (m, 2) array, (m, 3) on a spatial scene.
     #[getter]
     fn exits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        rows(py, self.raw.cables.iter().map(|c| c.exit))
+        match &self.body {
+            Body::Planar { raw, .. } => {
+                rows(py, 2, raw.cables.iter().flat_map(|c| c.exit).collect())
+            }
+            Body::Spatial(s) => rows(
+                py,
+                3,
+                s.robot
+                    .cables
+                    .iter()
+                    .flat_map(|c| c.a_b.iter().copied().collect::<Vec<_>>())
+                    .collect(),
+            ),
+        }
     }
 
-    /// Cable anchors B_i on the platform, frame p [m]: an (m, 2) array (a loop strand's anchor
-    /// is where it meets the drum's rim in the paper's model).
+    /// Cable anchors B_i on the platform, frame p [m]: an (m, 2) array, (m, 3) on a spatial
+    /// scene (a loop strand's anchor is where it meets the drum's rim in the paper's model).
     #[getter]
     fn anchors<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        rows(py, self.raw.cables.iter().map(|c| c.anchor))
+        match &self.body {
+            Body::Planar { raw, .. } => {
+                rows(py, 2, raw.cables.iter().flat_map(|c| c.anchor).collect())
+            }
+            Body::Spatial(s) => rows(
+                py,
+                3,
+                s.robot
+                    .cables
+                    .iter()
+                    .flat_map(|c| c.b_p.iter().copied().collect::<Vec<_>>())
+                    .collect(),
+            ),
+        }
     }
 
     /// The cable loops: one dict each with `strands` (cable names), `drum_centre` (frame p [m])
-    /// and `drum_radius` [m].
+    /// and `drum_radius` [m]; on a spatial scene also `name` and `drum_axis` (frame p).
     #[getter]
     fn loops<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
-        self.raw
-            .loops
-            .iter()
-            .map(|l| {
-                let d = PyDict::new(py);
-                d.set_item("strands", l.strands.clone())?;
-                d.set_item("drum_centre", (l.drum_centre[0], l.drum_centre[1]))?;
-                d.set_item("drum_radius", l.drum_radius)?;
-                Ok(d)
-            })
-            .collect()
+        match &self.body {
+            Body::Planar { raw, .. } => raw
+                .loops
+                .iter()
+                .map(|l| {
+                    let d = PyDict::new(py);
+                    d.set_item("strands", l.strands.clone())?;
+                    d.set_item("drum_centre", (l.drum_centre[0], l.drum_centre[1]))?;
+                    d.set_item("drum_radius", l.drum_radius)?;
+                    Ok(d)
+                })
+                .collect(),
+            Body::Spatial(s) => s
+                .robot
+                .loops
+                .iter()
+                .map(|l| {
+                    let d = PyDict::new(py);
+                    let names = l.strands.map(|i| s.robot.cables[i].name.clone());
+                    d.set_item("name", l.name.clone())?;
+                    d.set_item("strands", names.to_vec())?;
+                    d.set_item("drum_centre", PyTuple::new(py, l.c_p.iter())?)?;
+                    d.set_item("drum_axis", PyTuple::new(py, l.axis_p.iter())?)?;
+                    d.set_item("drum_radius", l.radius)?;
+                    Ok(d)
+                })
+                .collect(),
+        }
     }
 
-    /// The path's via points, frame b [m]: a (k, 2) array.
+    /// The path's via points, frame b [m]: a (k, 2) array, (k, 3) on a spatial scene.
     #[getter]
     fn via_points<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        rows(py, self.scene.path.via_b.iter().map(|v| [v.x, v.y]))
+        match &self.body {
+            Body::Planar { scene, .. } => rows(
+                py,
+                2,
+                scene.path.via_b.iter().flat_map(|v| [v.x, v.y]).collect(),
+            ),
+            Body::Spatial(s) => rows(
+                py,
+                3,
+                s.via_b.iter().flat_map(|v| [v.x, v.y, v.z]).collect(),
+            ),
+        }
     }
 
     /// The via points' labels (`V1`, …).
     #[getter]
     fn via_names(&self) -> Vec<String> {
-        self.scene.path.via_names.clone()
+        match &self.body {
+            Body::Planar { scene, .. } => scene.path.via_names.clone(),
+            Body::Spatial(s) => s.via_names.clone(),
+        }
     }
 
     /// The study's loop tension differences δt [N].
     #[getter]
     fn delta_t(&self) -> Vec<f64> {
-        self.scene.study.delta_t.to_vec()
+        self.settings().0.delta_t.to_vec()
     }
 
     /// The scene's contact model of the loop: `"fixed"` (the paper's anchors) or `"wrap"`
     /// (the strands leave the drum at their tangent points).
     #[getter]
     fn contact(&self) -> &'static str {
-        self.scene.simulation.contact.name()
+        self.settings().1.contact.name()
     }
 
     /// Whether the scene has a `[mechanism]` (needed by the simulation).
     #[getter]
     fn has_mechanism(&self) -> bool {
-        self.scene.mechanism.is_some()
+        match &self.body {
+            Body::Planar { scene, .. } => scene.mechanism.is_some(),
+            Body::Spatial(s) => s.mechanism.is_some(),
+        }
     }
 
     /// Every design field with its value: `cables[i].exit` (frame b), `cables[i].anchor` of a
@@ -196,10 +316,11 @@ impl PyScene {
     /// `loops[j].drum_radius` [m]. The names `with_design` and `[optimize] free` take.
     #[getter]
     fn design<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let (raw, _) = self.planar("Scene.design")?;
         let d = PyDict::new(py);
-        for name in design_names(&self.raw) {
-            let field = scene::design_field(&name, &self.raw).map_err(input)?;
-            let v = scene::design_value(&self.raw, field);
+        for name in design_names(raw) {
+            let field = scene::design_field(&name, raw).map_err(input)?;
+            let v = scene::design_value(raw, field);
             match v.as_slice() {
                 [r] => d.set_item(name, *r)?,
                 v => d.set_item(name, v.to_vec())?,
@@ -216,12 +337,13 @@ impl PyScene {
     /// support's CoM with any mass), as in `cableloop optimize`. The new scene is validated:
     /// `SceneError` names the field that broke; an unknown name raises `InputError`.
     fn with_design(&self, changes: &Bound<'_, PyDict>) -> PyResult<Self> {
+        let (raw, _) = self.planar("Scene.with_design")?;
         let mut parsed: Vec<(DesignField, Vec<f64>)> = Vec::new();
         for (k, v) in changes.iter() {
             let name: String = k
                 .extract()
                 .map_err(|_| input("with_design: names must be strings"))?;
-            let field = scene::design_field(name.trim(), &self.raw)
+            let field = scene::design_field(name.trim(), raw)
                 .map_err(|e| input(format!("with_design: {e}")))?;
             let value: Vec<f64> = match v.extract::<f64>() {
                 Ok(x) => vec![x],
@@ -237,19 +359,25 @@ impl PyScene {
             }
             parsed.push((field, value));
         }
-        let after = design::set_fields(&self.raw, &parsed);
-        let text = design::rewrite(&self.text, &self.raw, &after)
+        let after = design::set_fields(raw, &parsed);
+        let text = design::rewrite(&self.text, raw, &after)
             .map_err(|e| input(format!("with_design: {e}")))?;
         Self::new(text, self.file.clone()).map_err(scene_error)
     }
 
     fn __repr__(&self) -> String {
+        let (cables, loops, via) = match &self.body {
+            Body::Planar { scene, .. } => (
+                scene.robot.cables.len(),
+                scene.robot.loops.len(),
+                scene.path.via_b.len(),
+            ),
+            Body::Spatial(s) => (s.robot.cables.len(), s.robot.loops.len(), s.via_b.len()),
+        };
+        let kind = if self.dim() == 3 { "spatial, " } else { "" };
         format!(
-            "Scene({:?}: {} cables, {} loop(s), {} via points)",
-            self.file,
-            self.scene.robot.cables.len(),
-            self.scene.robot.loops.len(),
-            self.scene.path.via_b.len()
+            "Scene({:?}: {kind}{cables} cables, {loops} loop(s), {via} via points)",
+            self.file
         )
     }
 }

@@ -15,13 +15,13 @@ use rayon::prelude::*;
 
 /// Which statics models a solve computes.
 #[derive(Clone, Copy)]
-struct Which {
-    fixed: bool,
-    wrap: bool,
+pub struct Which {
+    pub fixed: bool,
+    pub wrap: bool,
 }
 
 impl Which {
-    fn parse(c: Option<&str>) -> PyResult<Self> {
+    pub fn parse(c: Option<&str>) -> PyResult<Self> {
         match c {
             None | Some("both") => Ok(Self {
                 fixed: true,
@@ -227,7 +227,7 @@ impl Approach2 {
 }
 
 /// A flat buffer as an array of `shape` in the dict (no copy: NumPy takes the buffer).
-fn put<T: numpy::Element>(
+pub fn put<T: numpy::Element>(
     py: Python<'_>,
     out: &Bound<'_, PyDict>,
     name: &str,
@@ -264,6 +264,13 @@ impl PyScene {
     ///
     /// NaN exactly where the CLI writes an empty cell (no physical equilibrium, no root).
     /// The GIL is released while the points are solved in parallel.
+    ///
+    /// **On a spatial scene** `points` is (N, 3) and the arrays are those of `cableloop
+    /// solve`'s JSON: `rpy_deg` (N, D, 3), `quaternion` (N, D, 4) [w, x, y, z], `angle_deg`,
+    /// `parasitic_deg` (N, D) (the parasitic rotation's angle), `parasitic_vector_deg`
+    /// (N, D, 3) (its rotation vector), `tensions`, `lengths` (N, D, m), `residual`,
+    /// `hessian_min_eig`, `taut`, `stable`, `equilibria` (N, D), `slack` (N, D, m)
+    /// (`no_physical_slack`), and the drum model's with `_wrap` (robots with loops).
     #[pyo3(signature = (points, delta_t = None, contact = None, progress = true))]
     fn solve<'py>(
         &self,
@@ -273,10 +280,16 @@ impl PyScene {
         contact: Option<&str>,
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let pts = input::points(py, points)?;
-        let deltas = input::delta_t(&self.scene, delta_t)?;
         let which = Which::parse(contact)?;
-        let robot = &self.scene.robot;
+        let scene = match &self.body {
+            crate::scene::Body::Planar { scene, .. } => scene,
+            crate::scene::Body::Spatial(s) => {
+                return crate::spatial::solve(py, s, points, delta_t, which, progress);
+            }
+        };
+        let pts = input::points(py, points)?;
+        let deltas = input::delta_t(&scene.study, delta_t)?;
+        let robot = &scene.robot;
         let (n, d, m) = (pts.len(), deltas.len(), robot.cables.len());
         let (fixed, wrap, a2) = crate::watch::watched(py, progress, Some(n), "points", |w| {
             || -> Result<_, cableloop::Error> {
@@ -337,12 +350,13 @@ pub fn rust_solve_seconds(
     points: &Bound<'_, PyAny>,
     delta_t: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<f64> {
+    let (_, planar) = scene.planar("rust_solve_seconds")?;
     let pts = input::points(py, points)?;
-    let deltas = input::delta_t(&scene.scene, delta_t)?;
+    let deltas = input::delta_t(&planar.study, delta_t)?;
     py.detach(|| {
         let start = std::time::Instant::now();
         study::solve_points(
-            &scene.scene.robot,
+            &planar.robot,
             &pts,
             &deltas,
             |_, a| std::hint::black_box(a.paper.len()),

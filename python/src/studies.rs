@@ -6,7 +6,7 @@
 use crate::columns::columns;
 use crate::error::{IntoPy, input};
 use crate::input;
-use crate::scene::PyScene;
+use crate::scene::{Body, PyScene};
 use crate::watch::watched;
 use cableloop::job::{self, Written};
 use cableloop::record::{Recording, Target};
@@ -22,7 +22,7 @@ use std::path::{Path, PathBuf};
 /// Creates `out` and runs `write` into it (the files, and the recording as `rec` says); the
 /// files written and the notes go into `dict`. Without `out` a recording asked for a viewer
 /// is streamed there alone (`stream`).
-fn write_into(
+pub(crate) fn write_into(
     dict: &Bound<'_, PyDict>,
     out: Option<&Path>,
     rec: &Recording,
@@ -131,13 +131,18 @@ impl PyScene {
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
+        let scene = match &self.body {
+            Body::Planar { scene, .. } => scene,
+            Body::Spatial(s) => {
+                return self.run_spatial(py, s, out, sim, contact, &rec, progress);
+            }
+        };
         let contact = sim
-            .then(|| input::contact(&self.scene, contact))
+            .then(|| input::contact(&scene.simulation, contact))
             .transpose()?;
-        let poses =
-            contact.map(|_| study::sim_study_poses(&self.scene, self.scene.path.sample().len()));
+        let poses = contact.map(|_| study::sim_study_poses(scene, scene.path.sample().len()));
         let outcome = watched(py, progress, poses, "simulation", |w| {
-            job::run_path(&self.scene, &self.file, contact, w)
+            job::run_path(scene, &self.file, contact, w)
         })?
         .py_err()?;
         let d = PyDict::new(py);
@@ -147,8 +152,8 @@ impl PyScene {
             &d,
             out.as_deref(),
             &rec,
-            |dir| py.detach(|| outcome.write(dir, &self.scene, &rec)),
-            |to| py.detach(|| outcome.record(&self.scene, to)),
+            |dir| py.detach(|| outcome.write(dir, scene, &rec)),
+            |to| py.detach(|| outcome.record(scene, to)),
             &outcome.notes,
         )?;
         Ok(d)
@@ -174,12 +179,19 @@ impl PyScene {
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
-        let mut scene = self.scene.clone();
-        if let Some(s) = duration {
-            scene.dynamic.duration =
-                Positive::new(s).map_err(|b| input(format!("duration: {}", b.0)))?;
+        let duration = duration
+            .map(|s| Positive::new(s).map_err(|b| input(format!("duration: {}", b.0))))
+            .transpose()?;
+        let mut scene = match &self.body {
+            Body::Planar { scene, .. } => scene.as_ref().clone(),
+            Body::Spatial(s) => {
+                return self.simulate_spatial(py, s, out, contact, duration, &rec, progress);
+            }
+        };
+        if let Some(d) = duration {
+            scene.dynamic.duration = d;
         }
-        let contact = input::contact(&scene, contact)?;
+        let contact = input::contact(&scene.simulation, contact)?;
         let units = cableloop::sim::dynamic::progress_units(
             &scene.dynamic,
             scene.path.via_b.len(),
@@ -233,7 +245,7 @@ impl PyScene {
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
-        let scene = &self.scene;
+        let (_, scene) = self.planar("Scene.map")?;
         let region = match region {
             Some(r) => Region::new(r).map_err(|b| input(format!("region: {}", b.0)))?,
             None => scene.map_region(),
@@ -243,7 +255,7 @@ impl PyScene {
             None => scene.map.grid,
         };
         let delta_t = match delta_t {
-            Some(d) if !d.is_none() => DeltaTs::new(input::delta_t(scene, Some(d))?)
+            Some(d) if !d.is_none() => DeltaTs::new(input::delta_t(&scene.study, Some(d))?)
                 .map_err(|b| input(format!("delta_t: {}", b.0)))?,
             _ => scene.map_delta_t().clone(),
         };
@@ -252,7 +264,7 @@ impl PyScene {
             grid: grid.size(),
             delta_t: delta_t.to_vec(),
             approach1: !approach2_only,
-            contact: input::contact(scene, contact)?,
+            contact: input::contact(&scene.simulation, contact)?,
             mechanism: scene.mechanism,
         };
         let rows = spec.grid[1];
@@ -323,16 +335,17 @@ impl PyScene {
         contact: Option<&str>,
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let contact = input::contact(&self.scene, contact)?;
-        let rows = study::compensation_rows(&self.scene);
+        let (_, scene) = self.planar("Scene.compensate")?;
+        let contact = input::contact(&scene.simulation, contact)?;
+        let rows = study::compensation_rows(scene);
         let outcome = watched(py, progress, Some(rows), "compensation", |w| {
-            job::run_compensate(&self.scene, contact, w)
+            job::run_compensate(scene, contact, w)
         })?
         .py_err()?;
         let d = PyDict::new(py);
         d.set_item("compensation", columns(py, &outcome.csv)?)?;
         d.set_item("table", outcome.table.as_str())?;
-        let write = |dir: &Path| py.detach(|| outcome.write(dir, &self.scene));
+        let write = |dir: &Path| py.detach(|| outcome.write(dir, scene));
         write_files(&d, out.as_deref(), write, &outcome.notes)?;
         Ok(d)
     }
@@ -354,22 +367,14 @@ impl PyScene {
         contact: Option<&str>,
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let contact = input::contact(&self.scene, contact)?;
-        let evaluations = self
-            .scene
+        let (raw, scene) = self.planar("Scene.optimize")?;
+        let contact = input::contact(&scene.simulation, contact)?;
+        let evaluations = scene
             .optimize
             .as_ref()
             .map(cableloop::study::optimize::evaluations);
         let outcome = watched(py, progress, evaluations, "optimising", |w| {
-            job::run_optimize(
-                &self.text,
-                &self.raw,
-                &self.scene,
-                &self.file,
-                contact,
-                sim,
-                w,
-            )
+            job::run_optimize(&self.text, raw, scene, &self.file, contact, sim, w)
         })?
         .py_err()?;
         let d = PyDict::new(py);
@@ -380,7 +385,7 @@ impl PyScene {
         d.set_item("optimize", columns(py, &outcome.csv)?)?;
         d.set_item("trace", columns(py, &outcome.trace_csv)?)?;
         d.set_item("table", outcome.table.as_str())?;
-        let write = |dir: &Path| py.detach(|| outcome.write(dir, &self.scene));
+        let write = |dir: &Path| py.detach(|| outcome.write(dir, scene));
         write_files(&d, out.as_deref(), write, &outcome.notes)?;
         Ok(d)
     }

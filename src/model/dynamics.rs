@@ -152,6 +152,17 @@ pub struct Linearised {
     pub damping: nalgebra::DMatrix<f64>,
 }
 
+/// The names of [`Linearised`]'s coordinates for `robot`: `px` … `wz`, `<loop>_phi` …,
+/// `<loop>_psi` ….
+pub fn spatial_coordinates(robot: &super::spatial::SpatialRobot) -> Vec<String> {
+    let mut names: Vec<String> = ["px", "py", "pz", "wx", "wy", "wz"]
+        .map(String::from)
+        .to_vec();
+    names.extend(robot.loops.iter().map(|l| format!("{}_phi", l.name)));
+    names.extend(robot.loops.iter().map(|l| format!("{}_psi", l.name)));
+    names
+}
+
 /// The spatial MP of `robot` with `mech`, under `contact`, linearised at the equilibrium
 /// (`p_b`, `rot_bp`) that carries `tensions` [N] (see [`Linearised`]); `None` where a line of
 /// action is undefined.
@@ -167,11 +178,7 @@ pub fn linearise(
     let loops = robot.loops.len();
     let n = 6 + 2 * loops;
     let (phi, psi) = (|j: usize| 6 + j, |j: usize| 6 + loops + j);
-    let mut coordinates: Vec<String> = ["px", "py", "pz", "wx", "wy", "wz"]
-        .map(String::from)
-        .to_vec();
-    coordinates.extend(robot.loops.iter().map(|l| format!("{}_phi", l.name)));
-    coordinates.extend(robot.loops.iter().map(|l| format!("{}_psi", l.name)));
+    let coordinates = spatial_coordinates(robot);
     // M: each part's twist Jacobian J (rows v, Ω) and its mass and inertia in frame b.
     let mut mass = DMatrix::zeros(n, n);
     let mut add_part = |part: &super::spatial::SpatialPart, spin: Option<(usize, Vector3<f64>)>| {

@@ -19,12 +19,7 @@ use crate::solvers::spatial::{self, SpatialEquilibrium};
 use crate::study::spatial::SpatialAnswer;
 use serde::Serialize;
 
-/// `rot` as a unit quaternion [w, x, y, z], the sign with w ≥ 0.
-pub(super) fn wxyz(rot: &nalgebra::Rotation3<f64>) -> [f64; 4] {
-    let q = nalgebra::UnitQuaternion::from_rotation_matrix(rot);
-    let s = if q.w < 0.0 { -1.0 } else { 1.0 };
-    [s * q.w, s * q.i, s * q.j, s * q.k]
-}
+pub(super) use spatial::quaternion_wxyz as wxyz;
 
 #[derive(Serialize)]
 struct EquilibriumJson {

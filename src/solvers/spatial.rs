@@ -296,6 +296,13 @@ pub fn angle_between(a: &Rotation3<f64>, b: &Rotation3<f64>) -> f64 {
     rotation_angle(&(a * b.inverse()))
 }
 
+/// `rot` as a unit quaternion [w, x, y, z], the sign with w ≥ 0 (`solve`'s `quaternion`).
+pub fn quaternion_wxyz(rot: &Rotation3<f64>) -> [f64; 4] {
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(rot);
+    let s = if q.w < 0.0 { -1.0 } else { 1.0 };
+    [s * q.w, s * q.i, s * q.j, s * q.k]
+}
+
 /// The rotation vector of `r` (its axis times its angle in [0, π], frame of `r`) [rad], through
 /// the unit quaternion, whose angle is atan2(|v|, |w|): nalgebra's `Rotation3::scaled_axis`
 /// takes the angle from acos of the trace, which returns NaN when rounding puts the trace above

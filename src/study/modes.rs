@@ -140,7 +140,7 @@ pub fn modes_at_spatial(
         contact,
         pose,
         config: None,
-        coordinates: Vec::new(),
+        coordinates: dynamics::spatial_coordinates(robot),
         mass: None,
         modes: None,
     };
@@ -163,7 +163,6 @@ pub fn modes_at_spatial(
     };
     if let Some(l) = dynamics::linearise(robot, mech, contact, p_b, &e.rot_bp, &e.tensions) {
         answer.modes = modes(&l.mass, &l.stiffness, &l.damping);
-        answer.coordinates = l.coordinates;
         answer.mass = Some(l.mass);
     }
     answer.config = Some(config);

@@ -1,0 +1,282 @@
+//! Spatial scenes from Python: `Scene.solve` over SO(3) into NumPy arrays named as the CLI's
+//! JSON, and `run` and `simulate` through [`cableloop::job::spatial`] (the CLI's calls).
+
+use crate::columns::columns;
+use crate::error::IntoPy;
+use crate::scene::PyScene;
+use crate::studies::write_into;
+use crate::watch::watched;
+use cableloop::Watch;
+use cableloop::job;
+use cableloop::model::ContactModel;
+use cableloop::model::spatial::SpatialRobot;
+use cableloop::record::{self, Recording};
+use cableloop::report;
+use cableloop::scene::SpatialScene;
+use cableloop::scene::values::Positive;
+use cableloop::solvers::spatial::{quaternion_wxyz, rotation_angle, rotation_vector, rpy};
+use cableloop::study::spatial::{SpatialAnswer, solve_point};
+use nalgebra::Vector3;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rayon::prelude::*;
+use std::path::PathBuf;
+
+const NAN: f64 = f64::NAN;
+
+/// One statics model's arrays, filled point by point (N points, D loads, m cables).
+struct Statics {
+    suffix: &'static str,
+    rpy: Vec<f64>,
+    quaternion: Vec<f64>,
+    angle: Vec<f64>,
+    parasitic: Vec<f64>,
+    parasitic_vector: Vec<f64>,
+    tensions: Vec<f64>,
+    lengths: Vec<f64>,
+    residual: Vec<f64>,
+    hessian_min_eig: Vec<f64>,
+    taut: Vec<bool>,
+    stable: Vec<bool>,
+    slack: Vec<bool>,
+    equilibria: Vec<i64>,
+}
+
+impl Statics {
+    fn new(suffix: &'static str) -> Self {
+        Self {
+            suffix,
+            rpy: Vec::new(),
+            quaternion: Vec::new(),
+            angle: Vec::new(),
+            parasitic: Vec::new(),
+            parasitic_vector: Vec::new(),
+            tensions: Vec::new(),
+            lengths: Vec::new(),
+            residual: Vec::new(),
+            hessian_min_eig: Vec::new(),
+            taut: Vec::new(),
+            stable: Vec::new(),
+            slack: Vec::new(),
+            equilibria: Vec::new(),
+        }
+    }
+
+    /// One point's answers, one per δt: the physical equilibrium's fields (NaN without one)
+    /// and, without one, the slack cables `solve`'s JSON names (`no_physical_slack`).
+    fn push(&mut self, robot: &SpatialRobot, answers: &[SpatialAnswer]) {
+        let m = robot.cables.len();
+        for a in answers {
+            self.equilibria.push(a.equilibria.len() as i64);
+            let slack = a.no_physical_slack(robot).unwrap_or_default();
+            self.slack
+                .extend(robot.cables.iter().map(|c| slack.contains(&c.name)));
+            let Some(e) = a.physical() else {
+                self.rpy.extend([NAN; 3]);
+                self.quaternion.extend([NAN; 4]);
+                self.angle.push(NAN);
+                self.parasitic.push(NAN);
+                self.parasitic_vector.extend([NAN; 3]);
+                self.tensions.extend(std::iter::repeat_n(NAN, m));
+                self.lengths.extend(std::iter::repeat_n(NAN, m));
+                self.residual.push(NAN);
+                self.hessian_min_eig.push(NAN);
+                self.taut.push(false);
+                self.stable.push(false);
+                continue;
+            };
+            self.rpy.extend(rpy(&e.rot_bp).map(f64::to_degrees));
+            self.quaternion.extend(quaternion_wxyz(&e.rot_bp));
+            self.angle.push(rotation_angle(&e.rot_bp).to_degrees());
+            let parasitic = a.parasitic();
+            self.parasitic
+                .push(parasitic.map_or(NAN, |r| rotation_angle(&r).to_degrees()));
+            let v = parasitic.map_or(Vector3::repeat(NAN), |r| rotation_vector(&r));
+            self.parasitic_vector
+                .extend([v.x, v.y, v.z].map(f64::to_degrees));
+            self.tensions.extend(&e.tensions);
+            self.lengths.extend(&e.lengths);
+            self.residual.push(e.residual);
+            self.hessian_min_eig.push(if e.hessian_min_eig.is_finite() {
+                e.hessian_min_eig
+            } else {
+                NAN
+            });
+            self.taut.push(e.taut);
+            self.stable.push(e.stable);
+        }
+    }
+
+    fn into_dict(
+        self,
+        py: Python<'_>,
+        out: &Bound<'_, PyDict>,
+        n: usize,
+        d: usize,
+        m: usize,
+    ) -> PyResult<()> {
+        let name = |k: &str| format!("{k}{}", self.suffix);
+        crate::solve::put(py, out, &name("rpy_deg"), self.rpy, &[n, d, 3])?;
+        crate::solve::put(py, out, &name("quaternion"), self.quaternion, &[n, d, 4])?;
+        crate::solve::put(py, out, &name("angle_deg"), self.angle, &[n, d])?;
+        crate::solve::put(py, out, &name("parasitic_deg"), self.parasitic, &[n, d])?;
+        crate::solve::put(
+            py,
+            out,
+            &name("parasitic_vector_deg"),
+            self.parasitic_vector,
+            &[n, d, 3],
+        )?;
+        crate::solve::put(py, out, &name("tensions"), self.tensions, &[n, d, m])?;
+        crate::solve::put(py, out, &name("lengths"), self.lengths, &[n, d, m])?;
+        crate::solve::put(py, out, &name("residual"), self.residual, &[n, d])?;
+        crate::solve::put(
+            py,
+            out,
+            &name("hessian_min_eig"),
+            self.hessian_min_eig,
+            &[n, d],
+        )?;
+        crate::solve::put(py, out, &name("taut"), self.taut, &[n, d])?;
+        crate::solve::put(py, out, &name("stable"), self.stable, &[n, d])?;
+        crate::solve::put(py, out, &name("slack"), self.slack, &[n, d, m])?;
+        crate::solve::put(py, out, &name("equilibria"), self.equilibria, &[n, d])?;
+        Ok(())
+    }
+}
+
+/// `Scene.solve` on a spatial scene (see its doc).
+pub fn solve<'py>(
+    py: Python<'py>,
+    scene: &SpatialScene,
+    points: &Bound<'py, PyAny>,
+    delta_t: Option<&Bound<'py, PyAny>>,
+    which: crate::solve::Which,
+    progress: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let pts = crate::input::points3(py, points)?;
+    let deltas = crate::input::delta_t(&scene.study, delta_t)?;
+    let robot = &scene.robot;
+    let wrap = which.wrap && !robot.loops.is_empty();
+    let (n, d, m) = (pts.len(), deltas.len(), robot.cables.len());
+    type Answers = (Option<Vec<SpatialAnswer>>, Option<Vec<SpatialAnswer>>);
+    let answers: Vec<Answers> = watched(py, progress, Some(n), "points", |w| {
+        pts.par_iter()
+            .map(|p| {
+                w.go_on()?;
+                w.tick();
+                let at = |c| solve_point(robot, c, p, &deltas);
+                Ok((
+                    which.fixed.then(|| at(ContactModel::Fixed)),
+                    wrap.then(|| at(ContactModel::Wrap)),
+                ))
+            })
+            .collect::<Result<Vec<_>, cableloop::Error>>()
+    })?
+    .py_err()?;
+    let mut fixed = which.fixed.then(|| Statics::new(""));
+    let mut drum = wrap.then(|| Statics::new("_wrap"));
+    for (f, w) in &answers {
+        if let (Some(c), Some(a)) = (fixed.as_mut(), f) {
+            c.push(robot, a);
+        }
+        if let (Some(c), Some(a)) = (drum.as_mut(), w) {
+            c.push(robot, a);
+        }
+    }
+    let out = PyDict::new(py);
+    let flat: Vec<f64> = pts.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
+    crate::solve::put(py, &out, "p", flat, &[n, 3])?;
+    crate::solve::put(py, &out, "delta_t", deltas, &[d])?;
+    out.set_item(
+        "cables",
+        robot
+            .cables
+            .iter()
+            .map(|c| c.name.clone())
+            .collect::<Vec<_>>(),
+    )?;
+    for c in [fixed, drum].into_iter().flatten() {
+        c.into_dict(py, &out, n, d, m)?;
+    }
+    Ok(out)
+}
+
+impl PyScene {
+    /// `Scene.run` on a spatial scene: the statics at every via point and δt under both
+    /// contact models and (with `sim`) the rapier3d simulation, as `cableloop run`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_spatial<'py>(
+        &self,
+        py: Python<'py>,
+        scene: &SpatialScene,
+        out: Option<PathBuf>,
+        sim: bool,
+        contact: Option<&str>,
+        rec: &Recording,
+        progress: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let contact = sim
+            .then(|| crate::input::contact(&scene.simulation, contact))
+            .transpose()?;
+        let poses = contact.map(|_| scene.via_b.len() * scene.study.delta_t.len());
+        let outcome = watched(py, progress, poses, "simulation", |w| {
+            job::spatial::run_spatial(scene, contact, w)
+        })?
+        .py_err()?;
+        let csv = report::spatial_results_csv(&scene.robot, &outcome.rows, outcome.sim).py_err()?;
+        let d = PyDict::new(py);
+        d.set_item("results", columns(py, &csv)?)?;
+        write_into(
+            &d,
+            out.as_deref(),
+            rec,
+            |dir| py.detach(|| outcome.write(dir, scene, rec)),
+            |to| {
+                py.detach(|| record::write_spatial_recording(to, scene, &outcome.rows, outcome.sim))
+            },
+            &outcome.notes,
+        )?;
+        Ok(d)
+    }
+
+    /// `Scene.simulate` on a spatial scene: the dynamic run in rapier3d, as `cableloop
+    /// simulate`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn simulate_spatial<'py>(
+        &self,
+        py: Python<'py>,
+        scene: &SpatialScene,
+        out: Option<PathBuf>,
+        contact: Option<&str>,
+        duration: Option<Positive>,
+        rec: &Recording,
+        progress: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let mut scene = scene.clone();
+        if let Some(d) = duration {
+            scene.dynamic.duration = d;
+        }
+        let contact = crate::input::contact(&scene.simulation, contact)?;
+        let units = cableloop::sim::dynamic::progress_units(
+            &scene.dynamic,
+            scene.via_b.len(),
+            scene.simulation.timestep.get(),
+        );
+        let outcome = watched(py, progress, Some(units), "dynamic run", |w| {
+            job::spatial::run_spatial_dynamic(&scene, contact, w)
+        })?
+        .py_err()?;
+        let d = PyDict::new(py);
+        d.set_item("dynamic", columns(py, &outcome.csv)?)?;
+        write_into(
+            &d,
+            out.as_deref(),
+            rec,
+            |dir| py.detach(|| outcome.write(dir, &scene, rec)),
+            |to| py.detach(|| record::write_spatial_dynamic_recording(to, &scene, &outcome.study)),
+            &outcome.notes,
+        )?;
+        Ok(d)
+    }
+}

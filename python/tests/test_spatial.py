@@ -1,0 +1,140 @@
+"""Spatial scenes from Python against the CLI on GRAB with its loop: `Scene.solve` and
+`Scene.modes` against the JSON lines of `cableloop solve` and `cableloop modes` (every number
+the same double), `run` and `simulate` against their CSV files; the planar `modes` against
+the CLI's too; what is not built for spatial scenes says so."""
+
+import json
+
+import numpy as np
+import pytest
+
+import cableloop
+
+from conftest import ROOT, SCENE
+from test_solve import same
+from test_studies import assert_columns, same_files
+
+GRAB = ROOT / "scenes" / "grab33_loop.toml"
+
+
+@pytest.fixture(scope="module")
+def grab():
+    return cableloop.Scene.load(GRAB)
+
+
+def test_a_spatial_scene_loads_with_its_dimension(grab, scene):
+    assert grab.dimension == 3 and scene.dimension == 2
+    assert grab.via_points.shape == (5, 3) and grab.exits.shape == (4, 3)
+    assert grab.anchors.shape == (4, 3) and len(grab.gravity) == 3 and len(grab.com) == 3
+    assert grab.cables == ["C1", "C2", "C3", "C4"] and grab.has_mechanism
+    (loop,) = grab.loops
+    assert loop["name"] == "loop" and len(loop["drum_axis"]) == 3
+    assert "spatial" in repr(grab)
+
+
+def cli_json(cli, *args):
+    return [json.loads(line) for line in cli(*args).stdout.splitlines()]
+
+
+# The via points, a point between them, and one above the exits (no taut equilibrium).
+POINTS = [[-0.5, 0.8, -0.2], [0.0, 1.5, -0.2], [-0.25, 1.18, -0.6], [-0.3, 1.0, -0.4], [0.0, 1.0, 2.0]]
+DELTAS = [0.0, 10.0, 1e-7]
+
+
+def test_solve_matches_the_cli_to_the_last_digit(cli, grab):
+    at = [f"--at={x},{y},{z}" for x, y, z in POINTS]
+    lines = cli_json(cli, "solve", GRAB, *at, *[f"--delta-t={d}" for d in DELTAS])
+    r = grab.solve(POINTS, delta_t=DELTAS)
+    n, d, m = len(POINTS), len(DELTAS), 4
+    assert r["rpy_deg"].shape == (n, d, 3) and r["quaternion_wrap"].shape == (n, d, 4)
+    assert r["tensions"].shape == (n, d, m) and r["slack"].dtype == bool
+    physical = 0
+    for k in range(n):
+        for j in range(d):
+            c = lines[k * d + j]
+            assert c["p"] == POINTS[k] and c["delta_t"] == DELTAS[j]
+            for suffix, key in (("", "statics"), ("_wrap", "statics_wrap")):
+                s = c[key]
+                if "rpy_deg" in s:
+                    physical += 1
+                    same(r[f"rpy_deg{suffix}"][k, j], s["rpy_deg"])
+                    same(r[f"quaternion{suffix}"][k, j], s["quaternion"])
+                    same(r[f"angle_deg{suffix}"][k, j], s["angle_deg"])
+                    same(r[f"tensions{suffix}"][k, j], s["tensions"])
+                    same(r[f"lengths{suffix}"][k, j], s["lengths"])
+                    same(r[f"residual{suffix}"][k, j], s["residual"])
+                    same(r[f"hessian_min_eig{suffix}"][k, j], s["hessian_min_eig"])
+                    assert r[f"taut{suffix}"][k, j] == s["taut"]
+                    assert r[f"stable{suffix}"][k, j] == s["stable"]
+                    assert not r[f"slack{suffix}"][k, j].any()
+                else:
+                    assert np.isnan(r[f"rpy_deg{suffix}"][k, j]).all()
+                    assert not r[f"taut{suffix}"][k, j]
+                    names = [n for n, x in zip(r["cables"], r[f"slack{suffix}"][k, j]) if x]
+                    assert names == s["no_physical_slack"]
+                p = s["parasitic"]
+                same(r[f"parasitic_deg{suffix}"][k, j], p and p["angle_deg"])
+                same(r[f"parasitic_vector_deg{suffix}"][k, j], p and p["rotation_vector_deg"] or [None] * 3)
+                assert r[f"equilibria{suffix}"][k, j] == len(s["equilibria"])
+    assert physical == 2 * (n - 1) * d, "every point but the last is physical"
+    # A tilt of 1e-7 N is finite and its rotation vector's norm is its angle.
+    v, a = r["parasitic_vector_deg"][0, 2], r["parasitic_deg"][0, 2]
+    assert a > 0 and abs(np.linalg.norm(v) / a - 1) < 1e-9
+
+
+@pytest.mark.parametrize("which", ["spatial", "planar"])
+def test_modes_match_the_cli_to_the_last_digit(cli, grab, scene, which):
+    if which == "spatial":
+        sc, path, pts = grab, GRAB, POINTS
+    else:
+        sc, path, pts = scene, SCENE, [[-1.0, 0.0], [0.0, 1.0], [0.0, 3.5]]
+    at = ["--at=" + ",".join(map(str, p)) for p in pts]
+    deltas = [0.0, 10.0]
+    lines = cli_json(cli, "modes", path, *at, *[f"--delta-t={d}" for d in deltas])
+    r = sc.modes(pts, delta_t=deltas)
+    count = 8 if which == "spatial" else 5
+    assert r["frequencies_hz"].shape == (len(pts), 2, count)
+    assert r["modes"].shape == (len(pts), 2, count, count)
+    with_modes = 0
+    for k in range(len(pts)):
+        for j in range(2):
+            c = lines[k * 2 + j]
+            assert r["coordinates"] == c["coordinates"]
+            assert r["taut"][k, j] == c["taut"] and r["stable"][k, j] == c["stable"]
+            if c["frequencies_hz"] is None:
+                assert np.isnan(r["frequencies_hz"][k, j]).all()
+                continue
+            with_modes += 1
+            same(r["frequencies_hz"][k, j], c["frequencies_hz"])
+            same(r["damping_ratios"][k, j], c["damping_ratios"])
+            same(r["modes"][k, j], c["modes"])
+            if which == "spatial":
+                same(r["rpy_deg"][k, j], c["rpy_deg"])
+                same(r["quaternion"][k, j], c["quaternion"])
+            else:
+                same(r["theta_deg"][k, j], c["theta_deg"])
+    assert with_modes == 2 * (len(pts) - 1), "every point but the last has modes"
+
+
+def test_run_and_simulate_match_the_cli(cli, tmp_path, grab, keep_rrd):
+    cli_dir, py_dir = tmp_path / "cli", tmp_path / "py"
+    cli("run", GRAB, "--out", cli_dir)
+    r = grab.run(out=py_dir)
+    assert assert_columns(r["results"], cli_dir / "results.csv") == 5 * 4
+    same_files(cli_dir, py_dir, ["results.csv"])
+    keep_rrd(py_dir / "recording.rrd")
+    cli("simulate", GRAB, "--duration", "2", "--out", cli_dir)
+    r = grab.simulate(duration=2.0, out=py_dir)
+    assert assert_columns(r["dynamic"], cli_dir / "dynamic.csv") > 100
+    same_files(cli_dir, py_dir, ["dynamic.csv"])
+    keep_rrd(py_dir / "dynamic.rrd")
+
+
+def test_what_spatial_scenes_do_not_take_yet_says_so(grab):
+    for call in (grab.optimize, grab.compensate, lambda: grab.map(), lambda: grab.design):
+        with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):
+            call()
+    with pytest.raises(cableloop.InputError, match=r"\(N, 3\) array .*the scene is spatial"):
+        grab.solve([[0.0, 1.0]])
+    with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):
+        cableloop.equilibria(grab, [0.0, 1.0, 0.0])
