@@ -93,6 +93,23 @@ pub fn delta_t(study: &Study, d: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>
     Ok(values)
 }
 
+/// A sequence of exactly N numbers (`names` says which), or `None`.
+pub fn sized<T: Copy, const N: usize>(
+    v: Option<Vec<T>>,
+    what: &str,
+    names: &str,
+) -> PyResult<Option<[T; N]>> {
+    v.map(|v| {
+        <[T; N]>::try_from(v.as_slice()).map_err(|_| {
+            input(format!(
+                "{what}: takes {N} numbers ({names}) on this scene, got {}",
+                v.len()
+            ))
+        })
+    })
+    .transpose()
+}
+
 /// `"fixed"` or `"wrap"`; `None` for the scene's `simulation.contact`.
 pub fn contact(settings: &Simulation, c: Option<&str>) -> PyResult<ContactModel> {
     match c {

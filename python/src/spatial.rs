@@ -1,5 +1,5 @@
 //! Spatial scenes from Python: `Scene.solve` over SO(3) into NumPy arrays named as the CLI's
-//! JSON, and `run` and `simulate` through [`cableloop::job::spatial`] (the CLI's calls).
+//! JSON, and `run`, `simulate` and `map` through [`cableloop::job::spatial`] (the CLI's calls).
 
 use crate::columns::columns;
 use crate::error::IntoPy;
@@ -12,11 +12,12 @@ use cableloop::model::ContactModel;
 use cableloop::model::spatial::SpatialRobot;
 use cableloop::record::{self, Recording};
 use cableloop::report;
-use cableloop::scene::SpatialScene;
 use cableloop::scene::values::Positive;
+use cableloop::scene::{DeltaTs, SpatialScene};
 use cableloop::solvers::spatial::{quaternion_wxyz, rotation_angle, rotation_vector, rpy};
-use cableloop::study::spatial::{SpatialAnswer, solve_point};
+use cableloop::study::spatial::{SpatialAnswer, SpatialMapSpec, solve_point};
 use nalgebra::Vector3;
+use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
@@ -279,4 +280,81 @@ impl PyScene {
         )?;
         Ok(d)
     }
+}
+
+/// The map of a spatial scene: `region` (x0, x1, y0, y1, z0, z1) and `grid` (nx, ny, nz)
+/// default as the CLI's (the via points' box grown by 0.2 m at their mean height; 21 × 21 × 1),
+/// `delta_t` the scene's study.
+pub fn map_spec(
+    scene: &SpatialScene,
+    region: Option<[f64; 6]>,
+    grid: Option<[usize; 3]>,
+    delta_t: Option<&Bound<'_, PyAny>>,
+    contact: Option<&str>,
+) -> PyResult<SpatialMapSpec> {
+    let region = region.unwrap_or_else(|| SpatialMapSpec::default_region(scene));
+    if region.iter().any(|v| !v.is_finite()) {
+        return Err(crate::error::input(format!(
+            "region: every bound must be finite, got {region:?}"
+        )));
+    }
+    let grid = grid.unwrap_or(SpatialMapSpec::DEFAULT_GRID);
+    if grid.contains(&0) {
+        return Err(crate::error::input(format!(
+            "grid: every count must be at least 1, got {grid:?}"
+        )));
+    }
+    let delta_t = DeltaTs::new(crate::input::delta_t(&scene.study, delta_t)?)
+        .map_err(|b| crate::error::input(format!("delta_t: {}", b.0)))?
+        .to_vec();
+    Ok(SpatialMapSpec {
+        region,
+        grid,
+        delta_t,
+        contact: crate::input::contact(&scene.simulation, contact)?,
+    })
+}
+
+/// `Scene.map` on a spatial scene: map.csv's columns shaped (nz, ny, nx, D) with the axes.
+pub fn map<'py>(
+    py: Python<'py>,
+    scene: &SpatialScene,
+    spec: SpatialMapSpec,
+    out: Option<PathBuf>,
+    rec: &Recording,
+    progress: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let rows = spec.grid[1] * spec.grid[2];
+    let outcome = watched(py, progress, Some(rows), "map", |w| {
+        job::spatial::run_spatial_map(scene, spec, w)
+    })?
+    .py_err()?;
+    let s = &outcome.spec;
+    let [nx, ny, nz] = s.grid;
+    let d = PyDict::new(py);
+    let shape = [nz, ny, nx, s.delta_t.len()];
+    d.set_item(
+        "map",
+        crate::studies::grid_shaped(py, &columns(py, &outcome.csv)?, &shape)?,
+    )?;
+    let axes = PyDict::new(py);
+    let x: Vec<f64> = (0..nx).map(|i| s.point(i, 0, 0).x).collect();
+    let y: Vec<f64> = (0..ny).map(|j| s.point(0, j, 0).y).collect();
+    let z: Vec<f64> = (0..nz).map(|k| s.point(0, 0, k).z).collect();
+    axes.set_item("x", x.into_pyarray(py))?;
+    axes.set_item("y", y.into_pyarray(py))?;
+    axes.set_item("z", z.into_pyarray(py))?;
+    axes.set_item("delta_t", s.delta_t.clone().into_pyarray(py))?;
+    d.set_item("axes", axes)?;
+    d.set_item("grid", (nx, ny, nz))?;
+    d.set_item("region", s.region.to_vec())?;
+    write_into(
+        &d,
+        out.as_deref(),
+        rec,
+        |dir| py.detach(|| outcome.write(dir, scene, rec)),
+        |to| py.detach(|| outcome.record(scene, to)),
+        &[],
+    )?;
+    Ok(d)
 }

@@ -60,7 +60,7 @@ fn write_files(
 }
 
 /// The notes, and the paths of what was written into a directory, into `dict`.
-fn put_written(
+pub(crate) fn put_written(
     dict: &Bound<'_, PyDict>,
     written: Option<(&Path, Written)>,
     notes: &[String],
@@ -82,10 +82,10 @@ fn put_written(
 
 /// The map's columns (flat, in map.csv's order: y outer, x, δt innermost) shaped as its grid,
 /// (ny, nx, D); text columns as NumPy arrays of str objects.
-fn grid_shaped<'py>(
+pub(crate) fn grid_shaped<'py>(
     py: Python<'py>,
     flat: &Bound<'py, PyDict>,
-    shape: (usize, usize, usize),
+    shape: &[usize],
 ) -> PyResult<Bound<'py, PyDict>> {
     let np = py.import("numpy")?;
     let out = PyDict::new(py);
@@ -233,8 +233,8 @@ impl PyScene {
     fn map<'py>(
         &self,
         py: Python<'py>,
-        region: Option<[f64; 4]>,
-        grid: Option<[usize; 2]>,
+        region: Option<Vec<f64>>,
+        grid: Option<Vec<usize>>,
         delta_t: Option<&Bound<'py, PyAny>>,
         approach2_only: bool,
         contact: Option<&str>,
@@ -245,12 +245,25 @@ impl PyScene {
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
-        let (_, scene) = self.planar("Scene.map")?;
-        let region = match region {
+        let scene = match &self.body {
+            Body::Planar { scene, .. } => scene,
+            Body::Spatial(s) => {
+                if approach2_only {
+                    return Err(input(
+                        "approach2_only: Approach 2 is planar; a spatial scene has no ICR map",
+                    ));
+                }
+                let region = input::sized(region, "region", "x0, x1, y0, y1, z0, z1")?;
+                let grid = input::sized(grid, "grid", "nx, ny, nz")?;
+                let spec = crate::spatial::map_spec(s, region, grid, delta_t, contact)?;
+                return crate::spatial::map(py, s, spec, out, &rec, progress);
+            }
+        };
+        let region = match input::sized(region, "region", "x0, x1, y0, y1")? {
             Some(r) => Region::new(r).map_err(|b| input(format!("region: {}", b.0)))?,
             None => scene.map_region(),
         };
-        let grid = match grid {
+        let grid = match input::sized(grid, "grid", "nx, ny")? {
             Some(g) => Grid::new(g).map_err(|b| input(format!("grid: {}", b.0)))?,
             None => scene.map.grid,
         };
@@ -304,7 +317,7 @@ impl PyScene {
         let [nx, ny] = spec.grid;
         d.set_item(
             "map",
-            grid_shaped(py, &columns(py, &csv)?, (ny, nx, spec.delta_t.len()))?,
+            grid_shaped(py, &columns(py, &csv)?, &[ny, nx, spec.delta_t.len()])?,
         )?;
         // The grid's axes, the very coordinates of the cells (map.csv's x, y, δt).
         let axes = PyDict::new(py);

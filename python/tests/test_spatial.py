@@ -130,8 +130,29 @@ def test_run_and_simulate_match_the_cli(cli, tmp_path, grab, keep_rrd):
     keep_rrd(py_dir / "dynamic.rrd")
 
 
+def test_map_matches_the_cli(cli, tmp_path, grab, keep_rrd):
+    """A 5 × 4 × 2 box and two loads: map.csv's columns, shaped (nz, ny, nx, D) in its order
+    (z outer, then y, x, δt innermost), against the CLI's file; the axes are the cells'."""
+    cli_dir, py_dir = tmp_path / "cli", tmp_path / "py"
+    box = [-0.6, 0.1, 0.7, 1.6, -0.6, -0.2]
+    cli("map", GRAB, "--region=" + ",".join(map(str, box)), "--grid", "5,4,2",
+        "--delta-t", "0", "--delta-t", "10", "--out", cli_dir)
+    r = grab.map(region=box, grid=[5, 4, 2], delta_t=[0, 10], out=py_dir)
+    same_files(cli_dir, py_dir, ["map.csv"])
+    keep_rrd(py_dir / "map.rrd")
+    m, axes = r["map"], r["axes"]
+    assert m["parasitic_wrap_deg"].shape == (2, 4, 5, 2) and r["grid"] == (5, 4, 2)
+    flat = {k: np.asarray(v).reshape(-1) for k, v in m.items()}
+    assert_columns(flat, cli_dir / "map.csv")
+    assert np.array_equal(m["z"][:, 0, 0, 0], axes["z"]) and np.array_equal(m["x"][0, 0, :, 0], axes["x"])
+    assert np.array_equal(m["y"][0, :, 0, 0], axes["y"]) and list(axes["delta_t"]) == [0, 10]
+    assert m["physical_wrap"].sum() > 0  # the scene's contact model is the drum's
+    with pytest.raises(cableloop.InputError, match=r"region: takes 6 numbers"):
+        grab.map(region=[0, 1, 0, 1])
+
+
 def test_what_spatial_scenes_do_not_take_yet_says_so(grab):
-    for call in (grab.optimize, grab.compensate, lambda: grab.map(), lambda: grab.design):
+    for call in (grab.optimize, grab.compensate, lambda: grab.design):
         with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):
             call()
     with pytest.raises(cableloop.InputError, match=r"\(N, 3\) array .*the scene is spatial"):

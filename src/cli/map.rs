@@ -10,6 +10,7 @@ use super::{note, wrote};
 use cableloop::scene::DeltaTs;
 use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::study::MapSpec;
+use cableloop::study::spatial::SpatialMapSpec;
 use cableloop::{Error, job};
 use clap::Args;
 use std::process::ExitCode;
@@ -120,17 +121,7 @@ impl MapArgs {
                     "map: --region takes X0,X1,Y0,Y1,Z0,Z1 on a spatial scene".into(),
                 ));
             }
-            None => {
-                let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-                for v in &scene.via_b {
-                    for k in 0..3 {
-                        lo[k] = lo[k].min(v[k]);
-                        hi[k] = hi[k].max(v[k]);
-                    }
-                }
-                let z = scene.via_b.iter().map(|v| v.z).sum::<f64>() / scene.via_b.len() as f64;
-                [lo[0] - 0.2, hi[0] + 0.2, lo[1] - 0.2, hi[1] + 0.2, z, z]
-            }
+            None => SpatialMapSpec::default_region(scene),
         };
         let grid = match self.grid {
             Some(GridArg::Spatial(g)) => g,
@@ -139,7 +130,7 @@ impl MapArgs {
                     "map: --grid takes NX,NY,NZ on a spatial scene".into(),
                 ));
             }
-            None => [21, 21, 1],
+            None => SpatialMapSpec::DEFAULT_GRID,
         };
         let delta_t = if self.delta_t.is_empty() {
             scene.study.delta_t.to_vec()
@@ -148,7 +139,7 @@ impl MapArgs {
                 .map_err(|b| Error::Arguments(b.0))?
                 .to_vec()
         };
-        let spec = cableloop::study::spatial::SpatialMapSpec {
+        let spec = SpatialMapSpec {
             region,
             grid,
             delta_t,
@@ -156,9 +147,10 @@ impl MapArgs {
         };
         let dir = self.out.make(&self.scene.scene)?;
         let progress = Progress::new(grid[1] * grid[2], "map");
-        let (rows, written) =
-            job::spatial::run_spatial_map(&dir, scene, &spec, &rec, &|| progress.inc())?;
+        let outcome = job::spatial::run_spatial_map(scene, spec, &|| progress.inc())?;
         progress.finish();
+        let written = outcome.write(&dir, scene, &rec)?;
+        let rows = outcome.cells.len();
         for n in &written.notes {
             note(n);
         }

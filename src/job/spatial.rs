@@ -75,66 +75,91 @@ impl SpatialRunOutcome {
     }
 }
 
-/// `map` on a spatial scene: the cells, `dir/map.csv` and `dir/map.rrd` (as `rec` says).
+/// `map` on a spatial scene: the cells and map.csv.
+pub struct SpatialMapOutcome {
+    pub spec: crate::study::spatial::SpatialMapSpec,
+    pub cells: Vec<crate::study::spatial::SpatialMapCell>,
+    /// map.csv.
+    pub csv: Vec<u8>,
+}
+
+/// Maps `spec` over the scene's robot; `progress` ticks once per grid row (NY × NZ).
 pub fn run_spatial_map(
-    dir: &Path,
     scene: &SpatialScene,
-    spec: &crate::study::spatial::SpatialMapSpec,
-    rec: &Recording,
+    spec: crate::study::spatial::SpatialMapSpec,
     progress: crate::Progress,
-) -> Result<(usize, Written), Error> {
-    let cells = crate::study::spatial::run_spatial_map(&scene.robot, spec, progress)?;
-    let mut w = Written::default();
-    w.file(
-        dir,
-        "map.csv",
-        &report::spatial_map_csv(&cells, spec.contact)?,
-    )?;
-    // A plane (one z point) gets the planar map's figure: θp's angle at the last δt.
-    let [nx, ny, nz] = spec.grid;
-    if let (1, Some(&last)) = (nz, spec.delta_t.last())
-        && last != 0.0
-        && nx >= 2
-        && ny >= 2
-        && spec.region[0] < spec.region[1]
-        && spec.region[2] < spec.region[3]
-    {
-        let values = cells
-            .iter()
-            .filter(|c| c.delta_t == last)
-            .map(|c| c.parasitic.map(f64::to_degrees))
-            .collect();
-        let tag = match spec.contact {
-            ContactModel::Fixed => "",
-            ContactModel::Wrap => " (drum model)",
-        };
-        let layer = report::Layer {
-            name: "thetap".into(),
-            title: format!(
-                "parasitic inclination, rotation angle, δt = {last} N, z = {:.3} m{tag}",
-                spec.point(0, 0, 0).z
-            ),
-            unit: "θp [°]".into(),
-            values,
-        };
-        let via: Vec<(f64, f64)> = scene.via_b.iter().map(|v| (v.x, v.y)).collect();
-        let [x0, x1, y0, y1, _, _] = spec.region;
-        let figures = report::write_layer_figures(
-            dir,
-            [x0, x1, y0, y1],
-            [nx, ny],
-            (&via, &scene.via_names),
-            &[layer],
-        )?;
-        w.figures(&figures);
+) -> Result<SpatialMapOutcome, Error> {
+    let cells = crate::study::spatial::run_spatial_map(&scene.robot, &spec, progress)?;
+    let csv = report::spatial_map_csv(&cells, spec.contact)?;
+    Ok(SpatialMapOutcome { spec, cells, csv })
+}
+
+impl SpatialMapOutcome {
+    /// Writes `dir/map.csv`, a plane's figure and `dir/map.rrd` (as `rec` says); `dir` must
+    /// exist.
+    pub fn write(
+        &self,
+        dir: &Path,
+        scene: &SpatialScene,
+        rec: &Recording,
+    ) -> Result<Written, Error> {
+        let (spec, cells) = (&self.spec, &self.cells);
+        let mut w = Written::default();
+        w.file(dir, "map.csv", &self.csv)?;
+        // A plane (one z point) gets the planar map's figure: θp's angle at the last δt.
+        let [nx, ny, nz] = spec.grid;
+        if let (1, Some(&last)) = (nz, spec.delta_t.last())
+            && last != 0.0
+            && nx >= 2
+            && ny >= 2
+            && spec.region[0] < spec.region[1]
+            && spec.region[2] < spec.region[3]
+        {
+            let values = cells
+                .iter()
+                .filter(|c| c.delta_t == last)
+                .map(|c| c.parasitic.map(f64::to_degrees))
+                .collect();
+            let tag = match spec.contact {
+                ContactModel::Fixed => "",
+                ContactModel::Wrap => " (drum model)",
+            };
+            let layer = report::Layer {
+                name: "thetap".into(),
+                title: format!(
+                    "parasitic inclination, rotation angle, δt = {last} N, z = {:.3} m{tag}",
+                    spec.point(0, 0, 0).z
+                ),
+                unit: "θp [°]".into(),
+                values,
+            };
+            let via: Vec<(f64, f64)> = scene.via_b.iter().map(|v| (v.x, v.y)).collect();
+            let [x0, x1, y0, y1, _, _] = spec.region;
+            let figures = report::write_layer_figures(
+                dir,
+                [x0, x1, y0, y1],
+                [nx, ny],
+                (&via, &scene.via_names),
+                &[layer],
+            )?;
+            w.figures(&figures);
+        }
+        if rec.any() {
+            let to = rec.target(dir, "map.rrd");
+            w.recording(self.record(scene, &to), &to)?;
+        }
+        Ok(w)
     }
-    if rec.any() {
-        let to = rec.target(dir, "map.rrd");
-        let result =
-            record::write_spatial_map_recording(&to, scene, &cells, &spec.delta_t, spec.contact);
-        w.recording(result, &to)?;
+
+    /// The recording alone, to `to`.
+    pub fn record(
+        &self,
+        scene: &SpatialScene,
+        to: &record::Target,
+    ) -> Result<(), record::RecordError> {
+        let s = &self.spec;
+        record::write_spatial_map_recording(to, scene, &self.cells, &s.delta_t, s.contact)
     }
-    Ok((cells.len(), w))
 }
 
 /// `simulate` on a spatial scene: the dynamic run with the statics beside it, and its CSV.

@@ -175,6 +175,23 @@ pub struct SpatialMapSpec {
 }
 
 impl SpatialMapSpec {
+    /// The default region of `scene`'s map: the via points' bounding box grown by 0.2 m in x
+    /// and y, at their mean height (a plane).
+    pub fn default_region(scene: &crate::scene::SpatialScene) -> [f64; 6] {
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for v in &scene.via_b {
+            for k in 0..3 {
+                lo[k] = lo[k].min(v[k]);
+                hi[k] = hi[k].max(v[k]);
+            }
+        }
+        let z = scene.via_b.iter().map(|v| v.z).sum::<f64>() / scene.via_b.len() as f64;
+        [lo[0] - 0.2, hi[0] + 0.2, lo[1] - 0.2, hi[1] + 0.2, z, z]
+    }
+
+    /// The default grid: 21 × 21 × 1.
+    pub const DEFAULT_GRID: [usize; 3] = [21, 21, 1];
+
     /// The grid point (i, j, k), frame b.
     pub fn point(&self, i: usize, j: usize, k: usize) -> Vector3<f64> {
         let at = |lo: f64, hi: f64, n: usize, m: usize| {
