@@ -983,6 +983,61 @@ fn solve_on_a_spatial_scene() {
     );
 }
 
+/// One δt per loop (`--delta-t 10,0`) on GRAB with two loops: `solve`'s and `modes`' JSON
+/// write it as one number per loop, the fixed-anchor tensions carry t2 − t1 = 10 N and
+/// t5 − t4 = 0, and a single value still loads every loop; the wrong count is bad input, as is
+/// a per-loop load on the planar robot (one loop).
+#[test]
+fn a_load_per_loop() {
+    let two = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_two_loops.toml");
+    let r = cableloop(&[
+        "solve",
+        two,
+        "--at=-0.25,1.18,-0.6",
+        "--delta-t",
+        "10,0",
+        "--delta-t",
+        "10",
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let l = lines(&r);
+    assert_eq!(l[0]["delta_t"], serde_json::json!([10.0, 0.0]));
+    assert_eq!(l[1]["delta_t"], serde_json::json!(10.0));
+    let t: Vec<f64> = serde_json::from_value(l[0]["statics"]["tensions"].clone()).unwrap();
+    assert!(
+        (t[1] - t[0] - 10.0).abs() < 1e-9 && (t[4] - t[3]).abs() < 1e-9,
+        "{t:?}"
+    );
+    let t: Vec<f64> = serde_json::from_value(l[1]["statics"]["tensions"].clone()).unwrap();
+    assert!(
+        (t[1] - t[0] - 10.0).abs() < 1e-9 && (t[4] - t[3] - 10.0).abs() < 1e-9,
+        "{t:?}"
+    );
+    let r = cableloop(&["modes", two, "--at=-0.25,1.18,-0.6", "--delta-t", "0,10"]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let l = &lines(&r)[0];
+    assert_eq!(l["delta_t"], serde_json::json!([0.0, 10.0]));
+    assert_eq!(l["frequencies_hz"].as_array().unwrap().len(), 10);
+    assert_bad_input(
+        &["solve", two, "--at=-0.25,1.18,-0.6", "--delta-t", "10,0,3"],
+        "--delta-t: 3 values of δt given, but the robot has 2 loop(s)",
+    );
+    assert_bad_input(
+        &["modes", SCENE, "--at", "0,1", "--delta-t", "10,0"],
+        "--delta-t: 2 values of δt given, but the robot has 1 loop(s)",
+    );
+}
+
 /// `modes` and `simulate --release-from` on a spatial scene: 6 + 2 coordinates for GRAB with
 /// its loop, the orientation as `solve` gives it, ascending frequencies; the ring-down's
 /// columns name the loop's angles; `--at` with a planar point names the dimension.

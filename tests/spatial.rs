@@ -1,7 +1,7 @@
 //! The spatial statics (`dimension = 3`): the planar robot seen in 3-D against the planar
 //! Approach 1, the covering against a denser one, the Hessian against the potential.
 
-use cableloop::model::ContactModel;
+use cableloop::model::{ContactModel, Loads};
 use cableloop::scene::{AnyScene, Scene, SpatialScene};
 use cableloop::solvers::{approach1, spatial};
 use nalgebra::{Rotation3, Vector3};
@@ -121,9 +121,21 @@ fn a_denser_covering_finds_no_more_equilibria() {
         }
         let p = Vector3::new(uni(-0.6, 0.2), uni(0.6, 1.7), uni(-0.8, 0.0));
         let found = spatial::solve(&r, ContactModel::Fixed, &p, 0.0);
-        let dense = spatial::solve_seeded(&r, ContactModel::Fixed, &p, 0.0, 16 * spatial::SEEDS);
+        let dense = spatial::solve_seeded(
+            &r,
+            ContactModel::Fixed,
+            &p,
+            &Loads::every(0.0),
+            16 * spatial::SEEDS,
+        );
         // The comparison can fail: a quarter of the covering misses equilibria here.
-        let few = spatial::solve_seeded(&r, ContactModel::Fixed, &p, 0.0, spatial::SEEDS / 4);
+        let few = spatial::solve_seeded(
+            &r,
+            ContactModel::Fixed,
+            &p,
+            &Loads::every(0.0),
+            spatial::SEEDS / 4,
+        );
         if few.len() < dense.len() {
             sparse_misses += 1;
         }

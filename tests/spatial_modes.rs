@@ -6,7 +6,7 @@
 
 mod common;
 
-use cableloop::model::ContactModel;
+use cableloop::model::{ContactModel, Loads};
 use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::study::modes::{Release, modes_at, modes_at_spatial, ring_down_spatial};
 use nalgebra::Vector3;
@@ -42,7 +42,7 @@ fn the_lifted_robot_has_every_planar_frequency() {
             assert_eq!((v2.x, v2.y, 0.0), (v3.x, v3.y, v3.z));
             for d in [0.0, 20.0] {
                 let a2 = modes_at(&planar.robot, pm, contact, v2, d).unwrap();
-                let a3 = modes_at_spatial(&lifted.robot, sm, contact, v3, d);
+                let a3 = modes_at_spatial(&lifted.robot, sm, contact, v3, &Loads::every(d));
                 let (Some(m2), Some(m3)) = (&a2.modes, &a3.modes) else {
                     assert!(
                         a2.modes.is_none() && a3.modes.is_none(),
@@ -104,7 +104,7 @@ fn free_vibration(name: &str) {
         scene.mechanism.as_ref().unwrap(),
         ContactModel::Wrap,
         &scene.via_b[0],
-        0.0,
+        &Loads::every(0.0),
     )
     .coordinates
     .len();
@@ -129,7 +129,8 @@ fn free_vibration(name: &str) {
                 timestep: None,
                 every: usize::MAX,
             };
-            let mut r = ring_down_spatial(&scene, contact, &v, d, &release, &|| {}).unwrap();
+            let load = Loads::every(d);
+            let mut r = ring_down_spatial(&scene, contact, &v, &load, &release, &|| {}).unwrap();
             let periods = 10.0 / (r.linearised_hz() * r.timestep);
             r.eta.truncate(periods as usize + 1);
             let lin = r.linearised_hz();

@@ -2,7 +2,7 @@
 //! analytic physical equilibrium (angle of the rotation between them) at every via point and
 //! δt of each spatial scene, under both contact models where the robot has loops.
 
-use cableloop::model::ContactModel;
+use cableloop::model::{ContactModel, Loads};
 use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::sim3d::Settler3;
 use cableloop::solvers::spatial;
@@ -18,6 +18,14 @@ fn load(name: &str) -> SpatialScene {
 
 fn check(name: &str, contacts: &[ContactModel]) {
     let s = load(name);
+    let loads: Vec<Loads> = s.study.delta_t.iter().map(|&d| Loads::every(d)).collect();
+    check_loads(name, contacts, &loads);
+}
+
+/// [`check`] under each of `loads` (one δt per loop, or one for every loop); the worst angle.
+fn check_loads(name: &str, contacts: &[ContactModel], loads: &[Loads]) -> f64 {
+    let s = load(name);
+    let mut worst_of_all: f64 = 0.0;
     let mech = s.mechanism.as_ref().expect("a [mechanism]");
     for &contact in contacts {
         let mut settler =
@@ -25,14 +33,14 @@ fn check(name: &str, contacts: &[ContactModel]) {
         let mut worst: f64 = 0.0;
         let mut unsettled = 0;
         for v in &s.via_b {
-            for &dt in s.study.delta_t.iter() {
-                let eqs = spatial::solve(&s.robot, contact, v, dt);
+            for dt in loads {
+                let eqs = spatial::solve_loaded(&s.robot, contact, v, dt);
                 let natural = spatial::solve(&s.robot, contact, v, 0.0);
                 let n = spatial::physical(&natural, &Rotation3::identity())
                     .unwrap()
                     .rot_bp;
                 let t0 = std::time::Instant::now();
-                let result = settler.settle(v, dt);
+                let result = settler.settle_loaded(v, dt);
                 let el = t0.elapsed();
                 let Some(e) = spatial::physical(&eqs, &n) else {
                     // No taut, stable equilibrium: the simulation must not settle either, and
@@ -70,7 +78,9 @@ fn check(name: &str, contacts: &[ContactModel]) {
         println!(
             "{name} {contact:?}: worst {worst:.2e}°, {unsettled} pose(s) with no taut equilibrium"
         );
+        worst_of_all = worst_of_all.max(worst);
     }
+    worst_of_all
 }
 
 #[test]
@@ -84,6 +94,55 @@ fn grab_with_a_loop_settles_on_the_statics() {
         "grab33_loop.toml",
         &[ContactModel::Fixed, ContactModel::Wrap],
     );
+}
+
+/// Each loop loaded on its own: GRAB with two loops settles in rapier3d on the statics under
+/// (10, 0) N and (0, 10) N as under 10 N on both, at every via point and both contact models;
+/// the simulation applies each loop's load to its own end-effector (its own code,
+/// `sim::load`), the statics to its own drum balance. The test has teeth: the equilibrium under
+/// (10, 0) is at least 0.1° (measured 0.447°) from that under 10 N on both at every via point (so a simulation
+/// that loaded both loops alike would miss by that), and its fixed-anchor tensions carry
+/// t2 − t1 = 10 N and t5 − t4 = 0 exactly (the loop balance (1, δt_j) of each loop).
+#[test]
+fn grab_with_two_loops_takes_a_load_per_loop() {
+    let name = "grab33_two_loops.toml";
+    let s = load(name);
+    let (a, b, both) = (
+        Loads::per_loop(vec![10.0, 0.0]),
+        Loads::per_loop(vec![0.0, 10.0]),
+        Loads::every(10.0),
+    );
+    let mut apart: f64 = f64::INFINITY;
+    for v in &s.via_b {
+        let pick = |l: &Loads| {
+            let natural = spatial::solve(&s.robot, ContactModel::Fixed, v, 0.0);
+            let n = spatial::physical(&natural, &Rotation3::identity())
+                .unwrap()
+                .rot_bp;
+            let eqs = spatial::solve_loaded(&s.robot, ContactModel::Fixed, v, l);
+            spatial::physical(&eqs, &n).unwrap().clone()
+        };
+        let (ea, eb) = (pick(&a), pick(&both));
+        assert!(
+            (ea.tensions[1] - ea.tensions[0] - 10.0).abs() < 1e-9,
+            "{:?}",
+            ea.tensions
+        );
+        assert!(
+            (ea.tensions[4] - ea.tensions[3]).abs() < 1e-9,
+            "{:?}",
+            ea.tensions
+        );
+        apart = apart.min(spatial::angle_between(&ea.rot_bp, &eb.rot_bp).to_degrees());
+    }
+    assert!(apart > 0.1, "(10, 0) and (10, 10) N only {apart}° apart");
+    let worst = check_loads(
+        name,
+        &[ContactModel::Fixed, ContactModel::Wrap],
+        &[a, b, both, Loads::every(0.0)],
+    );
+    println!("{name}: per-loop loads settle within {worst:.2e}°; (10, 0) vs 10 N ≥ {apart:.3}°");
+    assert!(worst < 1e-3, "{worst}°");
 }
 
 #[test]

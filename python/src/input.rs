@@ -93,6 +93,55 @@ pub fn delta_t(study: &Study, d: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>
     Ok(values)
 }
 
+/// The loops' loads of a spatial robot with `loops` loops: `None` for the scene's study (each
+/// value on every loop), a number, or a sequence whose items are numbers (every loop alike)
+/// or sequences of one δt per loop.
+pub fn loads(
+    study: &Study,
+    d: Option<&Bound<'_, PyAny>>,
+    loops: usize,
+) -> PyResult<Vec<cableloop::model::Loads>> {
+    use cableloop::model::Loads;
+    let Some(d) = d.filter(|d| !d.is_none()) else {
+        return Ok(study.delta_t.iter().map(|&v| Loads::every(v)).collect());
+    };
+    if let Ok(v) = d.extract::<f64>() {
+        return Ok(vec![Loads::every(finite(v)?)]);
+    }
+    let items: Vec<Bound<'_, PyAny>> = d
+        .try_iter()
+        .and_then(|it| it.collect::<PyResult<Vec<_>>>())
+        .map_err(|_| input("delta_t: must be a number or a sequence [N]"))?;
+    if items.is_empty() {
+        return Err(input("delta_t: give at least one value [N]"));
+    }
+    items
+        .iter()
+        .map(|item| {
+            let load = match item.extract::<f64>() {
+                Ok(v) => Loads::every(finite(v)?),
+                Err(_) => {
+                    let v: Vec<f64> = item.extract().map_err(|_| {
+                        input("delta_t: each item must be a number or one number per loop [N]")
+                    })?;
+                    Loads::per_loop(v.into_iter().map(finite).collect::<PyResult<_>>()?)
+                }
+            };
+            load.check(loops)
+                .map_err(|e| input(format!("delta_t: {e}")))?;
+            Ok(load)
+        })
+        .collect()
+}
+
+fn finite(v: f64) -> PyResult<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(input(format!("delta_t: must be finite, got {v}")))
+    }
+}
+
 /// A sequence of exactly N numbers (`names` says which), or `None`.
 pub fn sized<T: Copy, const N: usize>(
     v: Option<Vec<T>>,

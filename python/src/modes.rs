@@ -39,7 +39,8 @@ impl PyScene {
     /// The MP's modes at positions of P, like `cableloop modes`: at the physical equilibrium
     /// of the statics model `contact` (default the scene's), winches locked, the linearised
     /// articulated MP (the scene's `[mechanism]`). `points` is (N, 2), or (N, 3) on a spatial
-    /// scene; `delta_t` a number or a sequence [N] (default the scene's study).
+    /// scene; `delta_t` a number or a sequence [N] (default the scene's study; on a spatial
+    /// robot with several loops an item may be one δt per loop, as in `solve`).
     ///
     /// Returns a dict, D = len(delta_t), n coordinates (5 in the plane, 6 + 2 per loop in
     /// space): `p`, `delta_t`, `coordinates` (names), `frequencies_hz` and `damping_ratios`
@@ -57,16 +58,16 @@ impl PyScene {
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let (study, settings) = self.settings();
-        let deltas = input::delta_t(study, delta_t)?;
         let contact = input::contact(settings, contact)?;
-        let d = deltas.len();
         let out = PyDict::new(py);
         let mut modal_arrays = (Vec::new(), Vec::new(), Vec::new());
         let mut taut = Vec::new();
         let mut stable = Vec::new();
-        let (n, count, coordinates) = match &self.body {
+        let (n, count, d, coordinates) = match &self.body {
             Body::Planar { scene, .. } => {
                 let mech = scene.mechanism.ok_or(ModesError::NoMechanism).py_err()?;
+                let deltas = input::delta_t(study, delta_t)?;
+                let d = deltas.len();
                 let pts = input::points(py, points)?;
                 let answers = watched(py, progress, Some(pts.len()), "points", |w| {
                     pts.par_iter()
@@ -94,8 +95,9 @@ impl PyScene {
                 let flat: Vec<f64> = pts.iter().flat_map(|p| [p.x, p.y]).collect();
                 put(py, &out, "p", flat, &[pts.len(), 2])?;
                 put(py, &out, "theta_deg", theta, &[pts.len(), d])?;
+                put(py, &out, "delta_t", deltas, &[d])?;
                 let names = cableloop::model::dynamics::COORDINATES.map(String::from);
-                (n, pts.len(), names.to_vec())
+                (n, pts.len(), d, names.to_vec())
             }
             Body::Spatial(scene) => {
                 let mech = scene
@@ -103,6 +105,8 @@ impl PyScene {
                     .as_ref()
                     .ok_or(ModesError::NoMechanism)
                     .py_err()?;
+                let deltas = input::loads(study, delta_t, scene.robot.loops.len())?;
+                let d = deltas.len();
                 let pts = input::points3(py, points)?;
                 let answers = watched(py, progress, Some(pts.len()), "points", |w| {
                     pts.par_iter()
@@ -111,7 +115,7 @@ impl PyScene {
                             w.tick();
                             Ok(deltas
                                 .iter()
-                                .map(|&dt| modes_at_spatial(&scene.robot, mech, contact, p, dt))
+                                .map(|l| modes_at_spatial(&scene.robot, mech, contact, p, l))
                                 .collect::<Vec<_>>())
                         })
                         .collect::<Result<Vec<_>, cableloop::Error>>()
@@ -144,10 +148,10 @@ impl PyScene {
                 put(py, &out, "rpy_deg", rpys, &[np, d, 3])?;
                 put(py, &out, "quaternion", quats, &[np, d, 4])?;
                 put(py, &out, "angle_deg", angles, &[np, d])?;
-                (n, np, names)
+                crate::spatial::put_loads(py, &out, &deltas, scene.robot.loops.len())?;
+                (n, np, d, names)
             }
         };
-        put(py, &out, "delta_t", deltas, &[d])?;
         out.set_item("coordinates", coordinates)?;
         let (f, z, shapes) = modal_arrays;
         put(py, &out, "frequencies_hz", f, &[count, d, n])?;

@@ -270,7 +270,9 @@ impl PyScene {
     /// `parasitic_deg` (N, D) (the parasitic rotation's angle), `parasitic_vector_deg`
     /// (N, D, 3) (its rotation vector), `tensions`, `lengths` (N, D, m), `residual`,
     /// `hessian_min_eig`, `taut`, `stable`, `equilibria` (N, D), `slack` (N, D, m)
-    /// (`no_physical_slack`), and the drum model's with `_wrap` (robots with loops).
+    /// (`no_physical_slack`), and the drum model's with `_wrap` (robots with loops). On a
+    /// robot with several loops an item of `delta_t` may be one δt per loop (`[[10, 0], 10]`,
+    /// as `--delta-t 10,0`); `delta_t` comes back (D, L) then, each loop's δt.
     #[pyo3(signature = (points, delta_t = None, contact = None, progress = true))]
     fn solve<'py>(
         &self,

@@ -8,14 +8,14 @@ use crate::studies::write_into;
 use crate::watch::watched;
 use cableloop::Watch;
 use cableloop::job;
-use cableloop::model::ContactModel;
 use cableloop::model::spatial::SpatialRobot;
+use cableloop::model::{ContactModel, Loads};
 use cableloop::record::{self, Recording};
 use cableloop::report;
 use cableloop::scene::values::Positive;
 use cableloop::scene::{DeltaTs, SpatialScene};
 use cableloop::solvers::spatial::{quaternion_wxyz, rotation_angle, rotation_vector, rpy};
-use cableloop::study::spatial::{SpatialAnswer, SpatialMapSpec, solve_point};
+use cableloop::study::spatial::{SpatialAnswer, SpatialMapSpec, solve_loaded};
 use nalgebra::Vector3;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -146,6 +146,31 @@ impl Statics {
     }
 }
 
+/// `delta_t` into `out`: (D,) when every load is one δt for every loop, else (D, L), each
+/// loop's δt.
+pub fn put_loads(
+    py: Python<'_>,
+    out: &Bound<'_, PyDict>,
+    loads: &[Loads],
+    loops: usize,
+) -> PyResult<()> {
+    let d = loads.len();
+    match loads
+        .iter()
+        .map(Loads::uniform)
+        .collect::<Option<Vec<f64>>>()
+    {
+        Some(v) => crate::solve::put(py, out, "delta_t", v, &[d]),
+        None => {
+            let flat = loads
+                .iter()
+                .flat_map(|l| (0..loops).map(|j| l.of(j)))
+                .collect();
+            crate::solve::put(py, out, "delta_t", flat, &[d, loops])
+        }
+    }
+}
+
 /// `Scene.solve` on a spatial scene (see its doc).
 pub fn solve<'py>(
     py: Python<'py>,
@@ -156,8 +181,8 @@ pub fn solve<'py>(
     progress: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = crate::input::points3(py, points)?;
-    let deltas = crate::input::delta_t(&scene.study, delta_t)?;
     let robot = &scene.robot;
+    let deltas = crate::input::loads(&scene.study, delta_t, robot.loops.len())?;
     let wrap = which.wrap && !robot.loops.is_empty();
     let (n, d, m) = (pts.len(), deltas.len(), robot.cables.len());
     type Answers = (Option<Vec<SpatialAnswer>>, Option<Vec<SpatialAnswer>>);
@@ -166,7 +191,7 @@ pub fn solve<'py>(
             .map(|p| {
                 w.go_on()?;
                 w.tick();
-                let at = |c| solve_point(robot, c, p, &deltas);
+                let at = |c| solve_loaded(robot, c, p, &deltas);
                 Ok((
                     which.fixed.then(|| at(ContactModel::Fixed)),
                     wrap.then(|| at(ContactModel::Wrap)),
@@ -188,7 +213,7 @@ pub fn solve<'py>(
     let out = PyDict::new(py);
     let flat: Vec<f64> = pts.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
     crate::solve::put(py, &out, "p", flat, &[n, 3])?;
-    crate::solve::put(py, &out, "delta_t", deltas, &[d])?;
+    put_loads(py, &out, &deltas, robot.loops.len())?;
     out.set_item(
         "cables",
         robot

@@ -151,6 +151,25 @@ def test_map_matches_the_cli(cli, tmp_path, grab, keep_rrd):
         grab.map(region=[0, 1, 0, 1])
 
 
+def test_a_load_per_loop_matches_the_cli(cli):
+    """GRAB with two loops: `delta_t` items of one δt per loop, as `--delta-t 10,0`."""
+    two = ROOT / "scenes" / "grab33_two_loops.toml"
+    sc = cableloop.Scene.load(two)
+    loads = [[10.0, 0.0], [0.0, 10.0], 10.0]
+    lines = cli_json(cli, "solve", two, "--at=-0.25,1.18,-0.6", "--delta-t", "10,0",
+                     "--delta-t", "0,10", "--delta-t", "10")
+    r = sc.solve([[-0.25, 1.18, -0.6]], delta_t=loads)
+    assert r["delta_t"].tolist() == [[10, 0], [0, 10], [10, 10]]
+    for j, c in enumerate(lines):
+        same(r["rpy_deg"][0, j], c["statics"]["rpy_deg"])
+        same(r["tensions_wrap"][0, j], c["statics_wrap"]["tensions"])
+    m = sc.modes([[-0.25, 1.18, -0.6]], delta_t=[[10.0, 0.0]])
+    (c,) = cli_json(cli, "modes", two, "--at=-0.25,1.18,-0.6", "--delta-t", "10,0")
+    same(m["frequencies_hz"][0, 0], c["frequencies_hz"])
+    with pytest.raises(cableloop.InputError, match="3 values of δt given, but the robot has 2 loop"):
+        sc.solve([[-0.25, 1.18, -0.6]], delta_t=[[1.0, 2.0, 3.0]])
+
+
 def test_what_spatial_scenes_do_not_take_yet_says_so(grab):
     for call in (grab.optimize, grab.compensate, lambda: grab.design):
         with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):

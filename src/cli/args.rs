@@ -2,7 +2,7 @@
 //! that take it, and the typed value parsers of the options that need more than `f64`.
 
 use cableloop::error::EXIT_BAD_INPUT;
-use cableloop::model::ContactModel;
+use cableloop::model::{ContactModel, Loads};
 use cableloop::record::{self, Recording, Viewer};
 use cableloop::scene::values::{self, Grid, Region};
 use cableloop::scene::{Scene, SceneFile, Simulation};
@@ -290,6 +290,38 @@ pub fn parse_grid(s: &str) -> Result<Grid, ArgError> {
 pub fn parse_delta_t(s: &str) -> Result<f64, ParseError> {
     let d: f64 = s.parse()?;
     values::finite(d).map_err(|b| Box::new(ArgError(format!("--delta-t: {b}"))) as ParseError)
+}
+
+/// `--delta-t D` or, for a robot with several loops, `--delta-t D1,D2,…` (one per loop, in
+/// the scene's loop order): each finite.
+pub fn parse_loads(s: &str) -> Result<Loads, ParseError> {
+    let values = s
+        .split(',')
+        .map(|v| parse_delta_t(v.trim()))
+        .collect::<Result<Vec<f64>, _>>()?;
+    Ok(Loads::per_loop(values))
+}
+
+/// The single δt of each of `loads` for a planar robot (one loop), or the error naming
+/// `--delta-t` when one gives several.
+pub fn planar_loads(loads: &[Loads]) -> Result<Vec<f64>, Error> {
+    loads
+        .iter()
+        .map(|l| {
+            l.check(1)
+                .map(|()| l.of(0))
+                .map_err(|e| Error::Arguments(format!("--delta-t: {e}")))
+        })
+        .collect()
+}
+
+/// Each of `loads` checked against a spatial robot with `loops` loops.
+pub fn spatial_loads(loads: Vec<Loads>, loops: usize) -> Result<Vec<Loads>, Error> {
+    for l in &loads {
+        l.check(loops)
+            .map_err(|e| Error::Arguments(format!("--delta-t: {e}")))?;
+    }
+    Ok(loads)
 }
 
 /// `--duration S`: a positive duration [s].

@@ -1,9 +1,12 @@
 //! `cableloop modes`: the MP's natural frequencies, damping ratios and mode shapes at given
 //! positions of P, one JSON object per point and δt on stdout; planar or spatial.
 
-use super::args::{ContactArgs, SceneArgs, parse_coords, parse_delta_t, wrong_at};
+use super::args::{
+    ContactArgs, SceneArgs, parse_coords, parse_loads, planar_loads, spatial_loads, wrong_at,
+};
 use cableloop::Error;
 use cableloop::error::EXIT_SLACK;
+use cableloop::model::Loads;
 use cableloop::report::{self, ReportError};
 use cableloop::scene::AnyScene;
 use cableloop::study::modes::{ModesError, modes_at, modes_at_spatial};
@@ -21,9 +24,10 @@ pub struct ModesArgs {
     /// (write --at=-1,0 for a negative X).
     #[arg(long = "at", value_name = "X,Y[,Z]", value_parser = parse_coords, allow_hyphen_values = true, required = true)]
     at: Vec<Vec<f64>>,
-    /// Loop tension difference δt = t2 − t1 [N]; repeat for more [default: the scene's study].
-    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t)]
-    delta_t: Vec<f64>,
+    /// Loop tension difference δt = t2 − t1 [N] (D1,D2,… one per loop on a spatial robot with
+    /// several); repeat for more [default: the scene's study].
+    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_loads)]
+    delta_t: Vec<Loads>,
     #[command(flatten)]
     contact: ContactArgs,
 }
@@ -35,12 +39,17 @@ impl ModesArgs {
             AnyScene::Planar(s) => {
                 let scene = self.scene.checked(*s)?;
                 let mech = scene.mechanism.ok_or(ModesError::NoMechanism)?;
-                let points = self.queries(2, scene.study.delta_t.to_vec())?;
+                let deltas = if self.delta_t.is_empty() {
+                    scene.study.delta_t.to_vec()
+                } else {
+                    planar_loads(&self.delta_t)?
+                };
+                let points = self.queries(2, &deltas)?;
                 let contact = self.contact.model(&scene.simulation);
                 let answers = points
                     .par_iter()
                     .map(|(p, d)| {
-                        modes_at(&scene.robot, &mech, contact, &Vector2::new(p[0], p[1]), *d)
+                        modes_at(&scene.robot, &mech, contact, &Vector2::new(p[0], p[1]), **d)
                     })
                     .collect::<Result<Vec<_>, _>>()?;
                 answers
@@ -50,7 +59,12 @@ impl ModesArgs {
             }
             AnyScene::Spatial(s) => {
                 let mech = s.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
-                let points = self.queries(3, s.study.delta_t.to_vec())?;
+                let deltas = if self.delta_t.is_empty() {
+                    s.study.delta_t.iter().map(|&d| Loads::every(d)).collect()
+                } else {
+                    spatial_loads(self.delta_t.clone(), s.robot.loops.len())?
+                };
+                let points = self.queries(3, &deltas)?;
                 let contact = self.contact.model(&s.simulation);
                 points
                     .par_iter()
@@ -60,7 +74,7 @@ impl ModesArgs {
                             mech,
                             contact,
                             &Vector3::new(p[0], p[1], p[2]),
-                            *d,
+                            d,
                         );
                         (report::spatial_mode_json(&s.robot, &a), a.modes.is_some())
                     })
@@ -79,21 +93,19 @@ impl ModesArgs {
         })
     }
 
-    /// Every (P, δt) asked, P checked to have the scene's `dim` coordinates; the δt default
-    /// the scene's study.
-    fn queries(&self, dim: usize, study: Vec<f64>) -> Result<Vec<(Vec<f64>, f64)>, Error> {
+    /// Every (P, load) asked, P checked to have the scene's `dim` coordinates.
+    fn queries<'a, L: Sync>(
+        &'a self,
+        dim: usize,
+        deltas: &'a [L],
+    ) -> Result<Vec<(&'a [f64], &'a L)>, Error> {
         if let Some(p) = self.at.iter().find(|p| p.len() != dim) {
             return Err(wrong_at(p.len(), dim));
         }
-        let deltas = if self.delta_t.is_empty() {
-            study
-        } else {
-            self.delta_t.clone()
-        };
         Ok(self
             .at
             .iter()
-            .flat_map(|p| deltas.iter().map(move |&d| (p.clone(), d)))
+            .flat_map(|p| deltas.iter().map(move |d| (p.as_slice(), d)))
             .collect())
     }
 }

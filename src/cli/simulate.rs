@@ -1,10 +1,12 @@
 //! `cableloop simulate`: the dynamic mode, P along the path while the end-effector turns.
 
 use super::args::{
-    ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_coords, parse_delta_t, parse_duration,
+    ContactArgs, OutArgs, RecordArgs, SceneArgs, parse_coords, parse_duration, parse_loads,
+    planar_loads, spatial_loads,
 };
 use super::progress::Progress;
 use super::{note, wrote};
+use cableloop::model::Loads;
 use cableloop::scene::values::Positive;
 use cableloop::scene::{AnyScene, Dynamic, Scene, SpatialScene};
 use cableloop::solvers::modes::Modes;
@@ -37,9 +39,10 @@ pub struct SimulateArgs {
     /// first via point].
     #[arg(long = "at", value_name = "X,Y[,Z]", value_parser = parse_coords, allow_hyphen_values = true, requires = "release_from")]
     at: Option<::std::vec::Vec<f64>>,
-    /// The load while released [N] [default: the scene's dynamic.delta_t].
-    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t, requires = "release_from")]
-    delta_t: Option<f64>,
+    /// The load while released [N] (D1,D2,… one per loop on a spatial robot with several)
+    /// [default: the scene's dynamic.delta_t].
+    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_loads, requires = "release_from")]
+    delta_t: Option<Loads>,
     /// Displacement along the mode: its largest component [m or rad].
     #[arg(
         long,
@@ -132,7 +135,7 @@ impl SimulateArgs {
         k: usize,
         modes: Option<&Modes>,
         scene_dt: f64,
-        (at, delta_t): (String, f64),
+        (at, delta_t): (String, String),
     ) -> Result<(Release, usize), Error> {
         if !(self.amplitude.is_finite() && self.amplitude > 0.0) {
             return Err(Error::Arguments(format!(
@@ -166,7 +169,10 @@ impl SimulateArgs {
             Some(&[x, y]) => nalgebra::Vector2::new(x, y),
             Some(p) => return Err(super::args::wrong_at(p.len(), 2)),
         };
-        let delta_t = self.delta_t.unwrap_or(scene.dynamic.delta_t.get());
+        let delta_t = match &self.delta_t {
+            Some(l) => planar_loads(std::slice::from_ref(l))?[0],
+            None => scene.dynamic.delta_t.get(),
+        };
         let contact = self.contact.model(&scene.simulation);
         let mech = scene.mechanism.ok_or(ModesError::NoMechanism)?;
         let probe = modes_at(&scene.robot, &mech, contact, &p_b, delta_t)?;
@@ -175,12 +181,12 @@ impl SimulateArgs {
             k,
             probe.modes.as_ref(),
             scene.simulation.timestep.get(),
-            (at.clone(), delta_t),
+            (at.clone(), delta_t.to_string()),
         )?;
         let progress = Progress::new(kept + 1, "ring-down");
         let ring = ring_down(&scene, contact, &p_b, delta_t, &release, &|| progress.inc())?;
         progress.finish();
-        let title = ring_title(k, &ring, &at, delta_t, contact)?;
+        let title = ring_title(k, &ring, &at, &delta_t, contact)?;
         let csv = report::ringdown_csv(&scene.robot, &ring)?;
         self.publish(
             &csv,
@@ -204,21 +210,24 @@ impl SimulateArgs {
             Some(&[x, y, z]) => nalgebra::Vector3::new(x, y, z),
             Some(p) => return Err(super::args::wrong_at(p.len(), 3)),
         };
-        let delta_t = self.delta_t.unwrap_or(scene.dynamic.delta_t.get());
+        let loads = match &self.delta_t {
+            Some(l) => spatial_loads(vec![l.clone()], scene.robot.loops.len())?.remove(0),
+            None => Loads::every(scene.dynamic.delta_t.get()),
+        };
         let contact = self.contact.model(&scene.simulation);
         let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
-        let probe = modes_at_spatial(&scene.robot, mech, contact, &p_b, delta_t);
+        let probe = modes_at_spatial(&scene.robot, mech, contact, &p_b, &loads);
         let at = format!("({}, {}, {})", p_b.x, p_b.y, p_b.z);
         let (release, kept) = self.release_settings(
             k,
             probe.modes.as_ref(),
             scene.simulation.timestep.get(),
-            (at.clone(), delta_t),
+            (at.clone(), loads.to_string()),
         )?;
         let progress = Progress::new(kept + 1, "ring-down");
-        let ring = ring_down_spatial(&scene, contact, &p_b, delta_t, &release, &|| progress.inc())?;
+        let ring = ring_down_spatial(&scene, contact, &p_b, &loads, &release, &|| progress.inc())?;
         progress.finish();
-        let title = ring_title(k, &ring, &at, delta_t, contact)?;
+        let title = ring_title(k, &ring, &at, &loads, contact)?;
         let csv = report::spatial_ringdown_csv(&scene.robot, &ring)?;
         self.publish(
             &csv,
@@ -265,7 +274,7 @@ fn ring_title<P, C, V>(
     k: usize,
     ring: &cableloop::study::modes::RingDown<P, C, V>,
     at: &str,
-    delta_t: f64,
+    delta_t: &dyn std::fmt::Display,
     contact: cableloop::model::ContactModel,
 ) -> Result<String, Error> {
     let modes = ring

@@ -1,9 +1,11 @@
 //! `cableloop solve`: given positions of P, one JSON object per point and δt on stdout.
 
-use super::args::{ContactArgs, SceneArgs, parse_coords, parse_delta_t, parse_point};
+use super::args::{
+    ContactArgs, SceneArgs, parse_coords, parse_loads, parse_point, planar_loads, spatial_loads,
+};
 use super::progress::Progress;
 use cableloop::error::EXIT_SLACK;
-use cableloop::model::ContactModel;
+use cableloop::model::{ContactModel, Loads};
 use cableloop::report::{self, ReportError};
 use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::{Error, study};
@@ -24,9 +26,10 @@ pub struct SolveArgs {
     /// A CSV file of `x,y` rows (header optional), positions of P in frame b [m].
     #[arg(long, value_name = "FILE.csv")]
     points: Option<PathBuf>,
-    /// Loop tension difference δt = t2 − t1 [N]; repeat for more [default: the scene's study].
-    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t)]
-    delta_t: Vec<f64>,
+    /// Loop tension difference δt = t2 − t1 [N] (D1,D2,… one per loop on a spatial robot with
+    /// several); repeat for more [default: the scene's study].
+    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_loads)]
+    delta_t: Vec<Loads>,
     /// Also settle each pose in the rapier2d simulation (adds "sim" to each line).
     #[arg(long)]
     sim: bool,
@@ -61,7 +64,7 @@ impl SolveArgs {
         let deltas = if self.delta_t.is_empty() {
             scene.study.delta_t.to_vec()
         } else {
-            self.delta_t.clone()
+            planar_loads(&self.delta_t)?
         };
         let sims = if self.sim {
             let progress = Progress::new(all.len() * deltas.len(), "simulation");
@@ -134,12 +137,17 @@ impl SolveArgs {
                 "solve: give at least one --at X,Y,Z".into(),
             ));
         }
-        let deltas = if self.delta_t.is_empty() {
-            scene.study.delta_t.to_vec()
-        } else {
-            self.delta_t.clone()
-        };
         let robot = &scene.robot;
+        let deltas = if self.delta_t.is_empty() {
+            scene
+                .study
+                .delta_t
+                .iter()
+                .map(|&d| Loads::every(d))
+                .collect()
+        } else {
+            spatial_loads(self.delta_t.clone(), robot.loops.len())?
+        };
         let contact = self.contact.model(&scene.simulation);
         let mut settler = match (&scene.mechanism, self.sim) {
             (Some(m), true) => Some(cableloop::sim3d::Settler3::new(
@@ -160,8 +168,8 @@ impl SolveArgs {
             let sims = match settler.as_mut() {
                 Some(s) => {
                     let mut out = Vec::with_capacity(deltas.len());
-                    for &d in &deltas {
-                        match s.settle(p, d) {
+                    for d in &deltas {
+                        match s.settle_loaded(p, d) {
                             Err(e) if !e.is_unsettled() => {
                                 return Err(e.into());
                             }
@@ -172,11 +180,11 @@ impl SolveArgs {
                 }
                 None => None,
             };
-            let fixed = study::spatial::solve_point(robot, ContactModel::Fixed, p, &deltas);
+            let fixed = study::spatial::solve_loaded(robot, ContactModel::Fixed, p, &deltas);
             let wrap = if robot.loops.is_empty() {
                 Vec::new()
             } else {
-                study::spatial::solve_point(robot, ContactModel::Wrap, p, &deltas)
+                study::spatial::solve_loaded(robot, ContactModel::Wrap, p, &deltas)
             };
             let sims = sims.as_deref().map(|s| (s, contact));
             for (text, ok) in report::spatial_point_lines(robot, p, &fixed, &wrap, sims)? {

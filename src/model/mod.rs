@@ -7,6 +7,7 @@
 //! - `statics`: the wrench matrix and Eq. (11);
 //! - [`dynamics`]: the articulated MP's mass, stiffness and damping matrices at an equilibrium;
 //! - [`stability`]: the potential energy and its Hessian;
+//! - the loops' [`Loads`] (one δt for every loop, or one per loop);
 //! - the robot, its path, the mechanism's parts, and [`interference`] with parry2d.
 
 pub mod anchor;
@@ -15,6 +16,7 @@ mod contact;
 pub mod dynamics;
 mod geometry;
 pub mod interference;
+mod loads;
 mod mechanism;
 pub mod path;
 mod robot;
@@ -26,6 +28,7 @@ pub use anchor::{Anchor, LineOfAction};
 pub use angle::{angle_diff, wrap_angle};
 pub use contact::ContactModel;
 pub use geometry::{CableGeometry, anchor_b, loop_closure, rot_bp};
+pub use loads::Loads;
 pub use mechanism::{Mechanism, Part};
 pub use path::{Path, PathSample};
 pub use robot::{Cable, CableLoop, Robot};

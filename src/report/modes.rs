@@ -87,7 +87,8 @@ pub fn mode_json(a: &ModeAnswer) -> String {
 #[derive(Serialize)]
 struct SpatialModesJson<'a> {
     p: [f64; 3],
-    delta_t: f64,
+    /// A number, or one per loop when they differ.
+    delta_t: &'a crate::model::Loads,
     contact: String,
     rpy_deg: Option<[f64; 3]>,
     quaternion: Option<[f64; 4]>,
@@ -112,7 +113,7 @@ pub fn spatial_mode_json(robot: &SpatialRobot, a: &ModeAnswer<SpatialAnswer, Con
     );
     let json = SpatialModesJson {
         p: [a.pose.p_b.x, a.pose.p_b.y, a.pose.p_b.z],
-        delta_t: a.pose.delta_t,
+        delta_t: &a.pose.loads,
         contact: a.contact.to_string(),
         rpy_deg: rot.map(|r| spatial::rpy(&r).map(f64::to_degrees)),
         quaternion: rot.as_ref().map(wxyz),

@@ -127,7 +127,8 @@ struct SimPoseJson {
 #[derive(Serialize)]
 struct QueryJson<'a> {
     p: [f64; 3],
-    delta_t: f64,
+    /// A number, or one per loop when they differ.
+    delta_t: &'a crate::model::Loads,
     statics: StaticsJson<'a>,
     #[serde(skip_serializing_if = "Option::is_none")]
     statics_wrap: Option<StaticsJson<'a>>,
@@ -187,7 +188,7 @@ pub fn spatial_point_lines(
         .map(|(k, a)| {
             let q = QueryJson {
                 p: [p_b.x, p_b.y, p_b.z],
-                delta_t: a.delta_t,
+                delta_t: &a.loads,
                 statics: statics_json(robot, a),
                 statics_wrap: wrap.get(k).map(|w| statics_json(robot, w)),
                 sim: sims.map(|(s, contact)| {

@@ -16,8 +16,8 @@
 //! Nothing here reads [`crate::solvers`]: the orientation is what rapier3d settles to.
 
 use super::world::{Config3, Report3, SpatialWorld};
-use crate::model::ContactModel;
 use crate::model::spatial::{SpatialMechanism, SpatialRobot};
+use crate::model::{ContactModel, Loads};
 use crate::scene::Simulation;
 use crate::sim::SimError;
 use nalgebra::{Rotation3, Vector3};
@@ -30,7 +30,8 @@ const KINETIC_DAMPING_ABOVE: f64 = 1e4;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settled3 {
     pub target_b: Vector3<f64>,
-    pub delta_t: f64,
+    /// The loops' δt.
+    pub loads: Loads,
     /// Measured configuration.
     pub config: Config3,
     /// Measured tensions [N].
@@ -186,9 +187,18 @@ impl Settler3 {
         Ok((self.world.evaluate()?, false))
     }
 
-    /// Settles the MP at P = `p_b` under loop load `delta_t`. A pose that cannot be settled
-    /// ([`SimError::is_unsettled`]) names itself, P and δt.
+    /// Settles the MP at P = `p_b` under loop load `delta_t` (every loop). A pose that cannot
+    /// be settled ([`SimError::is_unsettled`]) names itself, P and δt.
     pub fn settle(&mut self, p_b: &Vector3<f64>, delta_t: f64) -> Result<Settled3, SimError> {
+        self.settle_loaded(p_b, &Loads::every(delta_t))
+    }
+
+    /// [`Self::settle`] with each loop's own δt.
+    pub fn settle_loaded(
+        &mut self,
+        p_b: &Vector3<f64>,
+        delta_t: &Loads,
+    ) -> Result<Settled3, SimError> {
         self.settle_pose(p_b, delta_t).map_err(|e| match e {
             SimError::NoTangent { strand, .. } => SimError::NoTangent {
                 what: format!(
@@ -201,7 +211,7 @@ impl Settler3 {
         })
     }
 
-    fn settle_pose(&mut self, p_b: &Vector3<f64>, delta_t: f64) -> Result<Settled3, SimError> {
+    fn settle_pose(&mut self, p_b: &Vector3<f64>, delta_t: &Loads) -> Result<Settled3, SimError> {
         let steps0 = self.world.steps();
         let n = self.world.robot().loops.len();
         let (start, rest) = match self.warm.take() {
@@ -232,7 +242,7 @@ impl Settler3 {
             }
         };
         self.world.set_rest_lengths(&rest);
-        self.world.set_delta_t(delta_t);
+        self.world.set_loads(delta_t);
         self.world.place(&start);
         let mut corrections = 0;
         loop {
@@ -261,7 +271,7 @@ impl Settler3 {
                 self.warm = Some((m.clone(), self.world.rest_lengths().to_vec()));
                 return Ok(Settled3 {
                     target_b: *p_b,
-                    delta_t,
+                    loads: delta_t.clone(),
                     tensions: report.tensions(),
                     rest_lengths: self.world.rest_lengths().to_vec(),
                     steps: self.world.steps() - steps0,

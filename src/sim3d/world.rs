@@ -36,9 +36,9 @@
 
 use super::cable::{Cable3, End, Geometry3};
 use crate::convert::dim3::{from_glam, mat_to_glam, pose, rot_from_glam, to_glam};
-use crate::model::ContactModel;
 use crate::model::spatial::{SpatialMechanism, SpatialPart, SpatialRobot};
 use crate::model::wrap_angle;
+use crate::model::{ContactModel, Loads};
 use crate::sim::cable::tendon_tension;
 use crate::sim::gear::GearCoupling;
 use crate::sim::load::LoadMoment;
@@ -428,9 +428,14 @@ impl SpatialWorld {
 
     /// The loop loads: δt for every loop (through the load moment on its end-effector).
     pub fn set_delta_t(&mut self, delta_t: f64) {
+        self.set_loads(&Loads::every(delta_t));
+    }
+
+    /// Each loop's own δt_j (`loads`), through the load moment on its end-effector.
+    pub fn set_loads(&mut self, loads: &Loads) {
         for (j, lp) in self.robot.loops.iter().enumerate() {
             let n = self.mechanism.loops[j].gear_ratio;
-            self.load[j] = LoadMoment::for_delta_t(delta_t, lp.radius, n).on_end_effector;
+            self.load[j] = LoadMoment::for_delta_t(loads.of(j), lp.radius, n).on_end_effector;
         }
     }
 

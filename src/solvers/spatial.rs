@@ -22,8 +22,8 @@
 //!
 //! Approach 2 (the ICR) has no spatial counterpart in the paper: it stays planar.
 
-use crate::model::ContactModel;
 use crate::model::spatial::{SpatialLine, SpatialRobot, column, exp_so3};
+use crate::model::{ContactModel, Loads};
 use nalgebra::{Matrix6, Matrix6x3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3, Vector6};
 
 /// Seed orientations of the covering of SO(3).
@@ -107,11 +107,11 @@ struct Unknowns {
     /// For each cable: the index into `free` of the unknown it follows (its own, or its loop's
     /// first strand's).
     column: Vec<usize>,
-    delta_t: f64,
+    loads: Loads,
 }
 
 impl Unknowns {
-    fn new(robot: &SpatialRobot, delta_t: f64) -> Self {
+    fn new(robot: &SpatialRobot, loads: &Loads) -> Self {
         let free = robot.unknown_cables();
         let at = |c: usize| free.iter().position(|&f| f == c).unwrap_or(0);
         let column = (0..robot.cables.len())
@@ -123,14 +123,14 @@ impl Unknowns {
         Self {
             free,
             column,
-            delta_t,
+            loads: loads.clone(),
         }
     }
 
     /// t_i = α_i τ_column(i) + β_i for each cable at this pose: (1, 0) for an unknown; for a
     /// second strand the drum's balance about its axis, c_1 t_1 + c_2 t_2 = r δt (c the
     /// strands' moment arms, [`SpatialRobot::drum_arm`]): (−c_1/c_2, r δt/c_2), which is
-    /// (1, δt) with fixed anchors. `None` where c_2 vanishes.
+    /// (1, δt) with fixed anchors, δt the loop's own. `None` where c_2 vanishes.
     fn coefficients(
         &self,
         robot: &SpatialRobot,
@@ -146,7 +146,7 @@ impl Unknowns {
                     let first = lp.strands[0];
                     let c1 = robot.drum_arm(contact, j, 0, &lines[first], p_b, rot);
                     let c2 = robot.drum_arm(contact, j, 1, &lines[i], p_b, rot);
-                    (c2 != 0.0).then(|| (-c1 / c2, lp.radius * self.delta_t / c2))
+                    (c2 != 0.0).then(|| (-c1 / c2, lp.radius * self.loads.of(j) / c2))
                 }
                 _ => Some((1.0, 0.0)),
             })
@@ -335,7 +335,17 @@ pub fn solve(
     p_b: &Vector3<f64>,
     delta_t: f64,
 ) -> Vec<SpatialEquilibrium> {
-    solve_seeded(robot, contact, p_b, delta_t, SEEDS)
+    solve_loaded(robot, contact, p_b, &Loads::every(delta_t))
+}
+
+/// [`solve`] with each loop's own δt (`loads`, one value for every loop or one per loop).
+pub fn solve_loaded(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    loads: &Loads,
+) -> Vec<SpatialEquilibrium> {
+    solve_seeded(robot, contact, p_b, loads, SEEDS)
 }
 
 /// [`solve`] with `seeds` seed orientations (the completeness test's denser covering).
@@ -343,10 +353,10 @@ pub fn solve_seeded(
     robot: &SpatialRobot,
     contact: ContactModel,
     p_b: &Vector3<f64>,
-    delta_t: f64,
+    loads: &Loads,
     seeds: usize,
 ) -> Vec<SpatialEquilibrium> {
-    let unknowns = Unknowns::new(robot, delta_t);
+    let unknowns = Unknowns::new(robot, loads);
     if unknowns.free.is_empty() || unknowns.free.len() > MAX_FREE {
         // Not a determined problem (the scene's rules refuse such robots).
         return Vec::new();

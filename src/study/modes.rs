@@ -13,10 +13,10 @@
 //! bodies, joints and force elements, an independent code from the eigenproblem.
 
 use super::pose::{Models, PoseAnswer, solve_query};
-use super::spatial::{SpatialAnswer, solve_point};
+use super::spatial::{SpatialAnswer, solve_loaded};
 use crate::model::dynamics::{self, COORDINATES, DOF};
 use crate::model::spatial::{SpatialMechanism, SpatialRobot};
-use crate::model::{ContactModel, Mechanism, Robot};
+use crate::model::{ContactModel, Loads, Mechanism, Robot};
 use crate::scene::{Scene, SpatialScene};
 use crate::sim::{Config, Energy, Settler, SimError, SimWorld};
 use crate::sim3d::{Config3, Settler3, SpatialWorld};
@@ -37,7 +37,8 @@ pub enum ModesError {
     Architecture(#[from] ArchitectureError),
     /// `at` is P written as the scene's dimension has it, "(x, y)" or "(x, y, z)".
     #[error("no taut, stable equilibrium at P = {at}, δt = {delta_t} N: the MP has no modes there")]
-    NoEquilibrium { at: String, delta_t: f64 },
+    /// `delta_t` as the dimension writes it: `20`, or `10,0` (one per loop).
+    NoEquilibrium { at: String, delta_t: String },
     #[error("--release-from: the MP has {count} modes, numbered 1 to {count}; got {asked}")]
     NoSuchMode { asked: usize, count: usize },
     /// The simulation of a ring-down could not run or settle.
@@ -124,7 +125,7 @@ pub fn modes_at(
     Ok(answer)
 }
 
-/// The modes of the spatial MP with P at `p_b` and every loop's tension difference `delta_t`
+/// The modes of the spatial MP with P at `p_b` and the loops' tension differences `loads`
 /// [N], at the physical equilibrium of `contact` (the one `solve` reports), over the
 /// coordinates of [`dynamics::Linearised`]: 6 + 2 per loop.
 pub fn modes_at_spatial(
@@ -132,10 +133,10 @@ pub fn modes_at_spatial(
     mech: &SpatialMechanism,
     contact: ContactModel,
     p_b: &Vector3<f64>,
-    delta_t: f64,
+    loads: &Loads,
 ) -> ModeAnswer<SpatialAnswer, Config3> {
-    // One δt asked, one answer back.
-    let pose = solve_point(robot, contact, p_b, &[delta_t]).remove(0);
+    // One load asked, one answer back.
+    let pose = solve_loaded(robot, contact, p_b, std::slice::from_ref(loads)).remove(0);
     let mut answer = ModeAnswer {
         contact,
         pose,
@@ -151,8 +152,14 @@ pub fn modes_at_spatial(
         .loops
         .iter()
         .zip(&mech.loops)
-        .map(|(lp, parts)| {
-            gear_deflection(lp.radius, delta_t, parts.gear_ratio, parts.gear_stiffness)
+        .enumerate()
+        .map(|(j, (lp, parts))| {
+            gear_deflection(
+                lp.radius,
+                loads.of(j),
+                parts.gear_ratio,
+                parts.gear_stiffness,
+            )
         })
         .collect();
     let config = Config3 {
@@ -370,7 +377,7 @@ fn released_mode<P, C>(
     release: &Release,
     scene_dt: f64,
     at: String,
-    delta_t: f64,
+    delta_t: String,
 ) -> Result<Plan, ModesError> {
     let (Some(modes), Some(mass)) = (answer.modes.clone(), answer.mass.clone()) else {
         return Err(ModesError::NoEquilibrium { at, delta_t });
@@ -476,7 +483,7 @@ pub fn ring_down(
         release,
         scene.simulation.timestep.get(),
         at,
-        delta_t,
+        delta_t.to_string(),
     )?;
     let mut settler = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
     let settled = settler.settle(p_b, delta_t)?;
@@ -491,31 +498,31 @@ pub fn ring_down(
     ring(settler.into_world(), answer, rest, release, plan, progress)
 }
 
-/// The spatial ring-down: settles (`p_b`, `delta_t`) in rapier3d under `contact` and releases
+/// The spatial ring-down: settles (`p_b`, `loads`) in rapier3d under `contact` and releases
 /// it from a mode of [`modes_at_spatial`], as [`ring_down`] does in the plane.
 pub fn ring_down_spatial(
     scene: &SpatialScene,
     contact: ContactModel,
     p_b: &Vector3<f64>,
-    delta_t: f64,
+    loads: &Loads,
     release: &Release,
     progress: crate::Progress,
 ) -> Result<RingDown<SpatialAnswer, Config3, Vector3<f64>>, ModesError> {
     let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
     let at = format!("({}, {}, {})", p_b.x, p_b.y, p_b.z);
-    let answer = modes_at_spatial(&scene.robot, mech, contact, p_b, delta_t);
+    let answer = modes_at_spatial(&scene.robot, mech, contact, p_b, loads);
     let plan = released_mode(
         &answer,
         release,
         scene.simulation.timestep.get(),
         at.clone(),
-        delta_t,
+        loads.to_string(),
     )?;
     let mut settler = Settler3::new(&scene.robot, mech, contact, &scene.simulation, p_b)?;
-    let settled = settler.settle(p_b, delta_t)?;
+    let settled = settler.settle_loaded(p_b, loads)?;
     if !settled.slack.is_empty() {
         return Err(SimError::Unsettled {
-            what: format!("the pose P = {at} at δt = {delta_t} N"),
+            what: format!("the pose P = {at} at δt = {loads} N"),
             slack: settled.slack,
         }
         .into());

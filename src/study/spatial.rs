@@ -2,8 +2,8 @@
 //! the physical one (taut and stable: nearest the identity at δt = 0, nearest the natural
 //! orientation under load) and the parasitic inclination between the two.
 
-use crate::model::ContactModel;
 use crate::model::spatial::SpatialRobot;
+use crate::model::{ContactModel, Loads};
 use crate::solvers::spatial::{self, SpatialEquilibrium};
 use nalgebra::{Rotation3, Vector3};
 
@@ -13,7 +13,8 @@ pub struct SpatialAnswer {
     pub contact: ContactModel,
     /// P, frame b [m].
     pub p_b: Vector3<f64>,
-    pub delta_t: f64,
+    /// The loops' δt.
+    pub loads: Loads,
     /// Every equilibrium, sorted by rotation angle from the identity.
     pub equilibria: Vec<SpatialEquilibrium>,
     /// Index of the physical equilibrium in `equilibria`.
@@ -51,23 +52,35 @@ impl SpatialAnswer {
     }
 }
 
-/// The answers at `p_b` for each of `deltas` under `contact`.
+/// The answers at `p_b` for each of `deltas` (every loop alike) under `contact`.
 pub fn solve_point(
     robot: &SpatialRobot,
     contact: ContactModel,
     p_b: &Vector3<f64>,
     deltas: &[f64],
 ) -> Vec<SpatialAnswer> {
+    let loads: Vec<Loads> = deltas.iter().map(|&d| Loads::every(d)).collect();
+    solve_loaded(robot, contact, p_b, &loads)
+}
+
+/// The answers at `p_b` for each of `loads` (one δt for every loop, or one per loop) under
+/// `contact`.
+pub fn solve_loaded(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    loads: &[Loads],
+) -> Vec<SpatialAnswer> {
     let natural_eqs = spatial::solve(robot, contact, p_b, 0.0);
     let identity = Rotation3::identity();
     let natural = spatial::physical(&natural_eqs, &identity).map(|e| e.rot_bp);
-    deltas
+    loads
         .iter()
-        .map(|&d| {
-            let equilibria = if d == 0.0 {
+        .map(|d| {
+            let equilibria = if d.is_zero() {
                 natural_eqs.clone()
             } else {
-                spatial::solve(robot, contact, p_b, d)
+                spatial::solve_loaded(robot, contact, p_b, d)
             };
             let reference = natural.unwrap_or(identity);
             let physical = spatial::physical(&equilibria, &reference)
@@ -75,7 +88,7 @@ pub fn solve_point(
             SpatialAnswer {
                 contact,
                 p_b: *p_b,
-                delta_t: d,
+                loads: d.clone(),
                 equilibria,
                 physical,
                 natural,
@@ -240,9 +253,10 @@ pub fn run_spatial_map(
                     let p = spec.point(i, j, k);
                     solve_point(robot, spec.contact, &p, &spec.delta_t)
                         .into_iter()
-                        .map(move |a| SpatialMapCell {
+                        .zip(&spec.delta_t)
+                        .map(move |(a, &delta_t)| SpatialMapCell {
                             p_b: p,
-                            delta_t: a.delta_t,
+                            delta_t,
                             rot_bp: a.physical().map(|e| e.rot_bp),
                             parasitic: a.parasitic().map(|r| spatial::rotation_angle(&r)),
                             min_tension: a
