@@ -157,6 +157,7 @@ fn spatial_settle(c: &mut Criterion) {
                     &dynamic,
                     &s.via_b,
                     ContactModel::Wrap,
+                    &cableloop::model::Loads::every(dynamic.delta_t.get()),
                     &|| {},
                 )
                 .unwrap(),

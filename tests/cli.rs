@@ -985,8 +985,9 @@ fn solve_on_a_spatial_scene() {
 
 /// One δt per loop (`--delta-t 10,0`) on GRAB with two loops: `solve`'s and `modes`' JSON
 /// write it as one number per loop, the fixed-anchor tensions carry t2 − t1 = 10 N and
-/// t5 − t4 = 0, and a single value still loads every loop; the wrong count is bad input, as is
-/// a per-loop load on the planar robot (one loop).
+/// t5 − t4 = 0, and a single value still loads every loop; the dynamic run's measured δt of
+/// each loop at rest is the statics'; the wrong count is bad input, as is a per-loop load on
+/// the planar robot (one loop).
 #[test]
 fn a_load_per_loop() {
     let two = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_two_loops.toml");
@@ -1028,6 +1029,44 @@ fn a_load_per_loop() {
     let l = &lines(&r)[0];
     assert_eq!(l["delta_t"], serde_json::json!([0.0, 10.0]));
     assert_eq!(l["frequencies_hz"].as_array().unwrap().len(), 10);
+    // The dynamic run under (10, 0): during the first rest at V1 the simulation's measured
+    // t2 − t1 and t5 − t4 are the drum model's (`solve`, the scene's contact `wrap`).
+    let v1 = cableloop(&["solve", two, "--at=-0.5,0.8,-0.2", "--delta-t", "10,0"]);
+    let t: Vec<f64> =
+        serde_json::from_value(lines(&v1)[0]["statics_wrap"]["tensions"].clone()).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let r = cableloop(&[
+        "simulate",
+        two,
+        "--delta-t",
+        "10,0",
+        "--duration",
+        "2",
+        "--no-rrd",
+        "--out",
+        out,
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let (header, rows) =
+        csv_rows(&std::fs::read_to_string(dir.path().join("dynamic.csv")).unwrap());
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (time, a, b) = (col("time_s"), col("loop_dt_sim"), col("loop_b_dt_sim"));
+    let rest: Vec<&Vec<String>> = rows
+        .iter()
+        .filter(|r| r[time].parse::<f64>().unwrap() < 1.9)
+        .collect();
+    assert!(rest.len() > 100);
+    for r in rest {
+        let (da, db) = (r[a].parse::<f64>().unwrap(), r[b].parse::<f64>().unwrap());
+        assert!((da - (t[1] - t[0])).abs() < 1e-3, "{da} vs {}", t[1] - t[0]);
+        assert!((db - (t[4] - t[3])).abs() < 1e-3, "{db} vs {}", t[4] - t[3]);
+    }
     assert_bad_input(
         &["solve", two, "--at=-0.25,1.18,-0.6", "--delta-t", "10,0,3"],
         "--delta-t: 3 values of δt given, but the robot has 2 loop(s)",

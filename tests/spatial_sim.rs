@@ -209,6 +209,7 @@ fn the_spatial_dynamic_run_reproduces_the_planar_one() {
         &s.dynamic,
         &s.via_b,
         contact,
+        &Loads::every(s.dynamic.delta_t.get()),
         &|| {},
     )
     .unwrap();
@@ -270,6 +271,7 @@ fn the_spatial_end_effector_follows_its_command() {
         &dynamic,
         &s.via_b,
         ContactModel::Wrap,
+        &Loads::every(dynamic.delta_t.get()),
         &|| {},
     )
     .unwrap();

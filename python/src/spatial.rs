@@ -171,6 +171,16 @@ pub fn put_loads(
     }
 }
 
+/// The dynamic run's loads: `dynamic.delta_t` on every loop, or `delta_t` (a number, or one
+/// per loop).
+pub fn dynamic_loads(scene: &SpatialScene, delta_t: Option<&Bound<'_, PyAny>>) -> PyResult<Loads> {
+    let Some(d) = delta_t.filter(|d| !d.is_none()) else {
+        return Ok(Loads::every(scene.dynamic.delta_t.get()));
+    };
+    let list = pyo3::types::PyList::new(d.py(), [d])?;
+    Ok(crate::input::loads(&scene.study, Some(list.as_any()), scene.robot.loops.len())?.remove(0))
+}
+
 /// `Scene.solve` on a spatial scene (see its doc).
 pub fn solve<'py>(
     py: Python<'py>,
@@ -276,6 +286,7 @@ impl PyScene {
         out: Option<PathBuf>,
         contact: Option<&str>,
         duration: Option<Positive>,
+        loads: &Loads,
         rec: &Recording,
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
@@ -290,7 +301,7 @@ impl PyScene {
             scene.simulation.timestep.get(),
         );
         let outcome = watched(py, progress, Some(units), "dynamic run", |w| {
-            job::spatial::run_spatial_dynamic(&scene, contact, w)
+            job::spatial::run_spatial_dynamic(&scene, contact, loads, w)
         })?
         .py_err()?;
         let d = PyDict::new(py);

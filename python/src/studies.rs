@@ -165,7 +165,9 @@ impl PyScene {
     /// Returns `{"dynamic": {column: array} of dynamic.csv (one row per 1/sample_rate s),
     /// "notes", "files"}`; with `out` writes dynamic.csv and (with `rrd`) dynamic.rrd.
     /// `connect` and `spawn` stream the recording to a viewer, as in `run`.
-    #[pyo3(signature = (out = None, contact = None, duration = None, rrd = true, connect = None, spawn = false, progress = true))]
+    /// `delta_t` [N] overrides `dynamic.delta_t` (on a spatial robot with several loops, a
+    /// sequence of one δt per loop).
+    #[pyo3(signature = (out = None, contact = None, duration = None, rrd = true, connect = None, spawn = false, progress = true, delta_t = None))]
     #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
@@ -177,6 +179,7 @@ impl PyScene {
         connect: Option<&Bound<'py, PyAny>>,
         spawn: bool,
         progress: bool,
+        delta_t: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
         let duration = duration
@@ -185,11 +188,20 @@ impl PyScene {
         let mut scene = match &self.body {
             Body::Planar { scene, .. } => scene.as_ref().clone(),
             Body::Spatial(s) => {
-                return self.simulate_spatial(py, s, out, contact, duration, &rec, progress);
+                let loads = crate::spatial::dynamic_loads(s, delta_t)?;
+                return self
+                    .simulate_spatial(py, s, out, contact, duration, &loads, &rec, progress);
             }
         };
         if let Some(d) = duration {
             scene.dynamic.duration = d;
+        }
+        if let Some(d) = delta_t.filter(|d| !d.is_none()) {
+            let v: f64 = d
+                .extract()
+                .map_err(|_| input("delta_t: must be a number [N] on a planar scene"))?;
+            scene.dynamic.delta_t = cableloop::scene::values::Finite::new(v)
+                .map_err(|b| input(format!("delta_t: {}", b.0)))?;
         }
         let contact = input::contact(&scene.simulation, contact)?;
         let units = cableloop::sim::dynamic::progress_units(

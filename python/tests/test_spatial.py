@@ -170,6 +170,18 @@ def test_a_load_per_loop_matches_the_cli(cli):
         sc.solve([[-0.25, 1.18, -0.6]], delta_t=[[1.0, 2.0, 3.0]])
 
 
+def test_the_dynamic_run_takes_a_load_per_loop(cli, tmp_path, scene):
+    two = ROOT / "scenes" / "grab33_two_loops.toml"
+    cli("simulate", two, "--delta-t", "10,0", "--duration", "2", "--no-rrd", "--out", tmp_path / "cli")
+    r = cableloop.Scene.load(two).simulate(out=tmp_path / "py", duration=2.0, delta_t=[10.0, 0.0], rrd=False)
+    same_files(tmp_path / "cli", tmp_path / "py", ["dynamic.csv"])
+    assert abs(r["dynamic"]["loop_b_dt_sim"][0]) < 0.1 and abs(r["dynamic"]["loop_dt_sim"][0] - 10) < 0.1
+    # The planar run's δt overridden as `simulate --delta-t 0`.
+    cli("simulate", SCENE, "--delta-t", "0", "--duration", "1", "--no-rrd", "--out", tmp_path / "c2")
+    scene.simulate(out=tmp_path / "p2", duration=1.0, delta_t=0.0, rrd=False)
+    same_files(tmp_path / "c2", tmp_path / "p2", ["dynamic.csv"])
+
+
 def test_what_spatial_scenes_do_not_take_yet_says_so(grab):
     for call in (grab.optimize, grab.compensate, lambda: grab.design):
         with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):

@@ -7,7 +7,7 @@ use super::args::{
 use super::progress::Progress;
 use super::{note, wrote};
 use cableloop::model::Loads;
-use cableloop::scene::values::Positive;
+use cableloop::scene::values::{Finite, Positive};
 use cableloop::scene::{AnyScene, Dynamic, Scene, SpatialScene};
 use cableloop::solvers::modes::Modes;
 use cableloop::study::modes::{
@@ -39,9 +39,9 @@ pub struct SimulateArgs {
     /// first via point].
     #[arg(long = "at", value_name = "X,Y[,Z]", value_parser = parse_coords, allow_hyphen_values = true, requires = "release_from")]
     at: Option<::std::vec::Vec<f64>>,
-    /// The load while released [N] (D1,D2,… one per loop on a spatial robot with several)
-    /// [default: the scene's dynamic.delta_t].
-    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_loads, requires = "release_from")]
+    /// The load of the run, or while released [N] (D1,D2,… one per loop on a spatial robot
+    /// with several) [default: the scene's dynamic.delta_t].
+    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_loads)]
     delta_t: Option<Loads>,
     /// Displacement along the mode: its largest component [m or rad].
     #[arg(
@@ -64,6 +64,10 @@ impl SimulateArgs {
             return self.release(k, scene, &rec);
         }
         self.set_duration(&mut scene.dynamic)?;
+        if let Some(l) = &self.delta_t {
+            let d = planar_loads(std::slice::from_ref(l))?[0];
+            scene.dynamic.delta_t = Finite::new(d).map_err(|b| Error::Arguments(b.0))?;
+        }
         let timestep = scene.simulation.timestep.get();
         let units = cableloop::sim::dynamic::progress_units(
             &scene.dynamic,
@@ -113,6 +117,7 @@ impl SimulateArgs {
             return self.release_spatial(k, scene, &rec);
         }
         self.set_duration(&mut scene.dynamic)?;
+        let loads = self.spatial_loads(&scene)?;
         let contact = self.contact.model(&scene.simulation);
         let units = cableloop::sim::dynamic::progress_units(
             &scene.dynamic,
@@ -120,7 +125,8 @@ impl SimulateArgs {
             scene.simulation.timestep.get(),
         );
         let progress = Progress::new(units, "dynamic run");
-        let outcome = job::spatial::run_spatial_dynamic(&scene, contact, &|| progress.inc())?;
+        let outcome =
+            job::spatial::run_spatial_dynamic(&scene, contact, &loads, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
         let written = outcome.write(&dir, &scene, &rec)?;
@@ -198,6 +204,15 @@ impl SimulateArgs {
         )
     }
 
+    /// `--delta-t` checked against the spatial robot's loops, or `dynamic.delta_t` on every
+    /// loop.
+    fn spatial_loads(&self, scene: &SpatialScene) -> Result<Loads, Error> {
+        Ok(match &self.delta_t {
+            Some(l) => spatial_loads(vec![l.clone()], scene.robot.loops.len())?.remove(0),
+            None => Loads::every(scene.dynamic.delta_t.get()),
+        })
+    }
+
     /// `--release-from K` on a spatial scene.
     fn release_spatial(
         &self,
@@ -210,10 +225,7 @@ impl SimulateArgs {
             Some(&[x, y, z]) => nalgebra::Vector3::new(x, y, z),
             Some(p) => return Err(super::args::wrong_at(p.len(), 3)),
         };
-        let loads = match &self.delta_t {
-            Some(l) => spatial_loads(vec![l.clone()], scene.robot.loops.len())?.remove(0),
-            None => Loads::every(scene.dynamic.delta_t.get()),
-        };
+        let loads = self.spatial_loads(&scene)?;
         let contact = self.contact.model(&scene.simulation);
         let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
         let probe = modes_at_spatial(&scene.robot, mech, contact, &p_b, &loads);

@@ -170,14 +170,16 @@ pub struct SpatialDynamicOutcome {
     pub notes: Vec<String>,
 }
 
-/// Runs the spatial scene's `[dynamic]` section under `contact`; `progress` is called per
-/// [`crate::sim::dynamic::progress_units`].
+/// Runs the spatial scene's `[dynamic]` section under `contact` and the loops' `loads`;
+/// `progress` is called per [`crate::sim::dynamic::progress_units`].
 pub fn run_spatial_dynamic(
     scene: &SpatialScene,
     contact: ContactModel,
+    loads: &crate::model::Loads,
     progress: crate::Progress,
 ) -> Result<SpatialDynamicOutcome, Error> {
-    let study = crate::study::spatial_dynamic::run_spatial_dynamic_study(scene, contact, progress)?;
+    let study =
+        crate::study::spatial_dynamic::run_spatial_dynamic_study(scene, contact, loads, progress)?;
     let csv = report::spatial_dynamic_csv(&scene.robot, &study)?;
     let mut notes = Vec::new();
     notes.extend(super::slack_rows_note(

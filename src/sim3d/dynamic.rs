@@ -10,9 +10,9 @@
 
 use super::settle::{Settled3, Settler3};
 use super::world::Config3;
-use crate::model::ContactModel;
 use crate::model::path;
 use crate::model::spatial::{SpatialMechanism, SpatialRobot};
+use crate::model::{ContactModel, Loads};
 use crate::scene::{Dynamic, Simulation};
 use crate::sim::SimError;
 use crate::sim::dynamic::{Clock, Entry, FEEDFORWARD_POINTS, FeedForward, ee_law, run_phase};
@@ -53,7 +53,8 @@ pub struct DynamicRow3 {
 }
 
 /// Runs the dynamic mode of a spatial robot along the polyline `via_b` (at least 2 via
-/// points); `progress` is called once per feed-forward pose and once per recorded instant
+/// points) under each loop's δt `loads` (the scene's `dynamic.delta_t` on every loop, or one
+/// per loop); `progress` is called once per feed-forward pose and once per recorded instant
 /// ([`crate::sim::dynamic::progress_units`]). Returns the rows and the settled start.
 #[allow(clippy::too_many_arguments)]
 pub fn run_dynamic3(
@@ -63,6 +64,7 @@ pub fn run_dynamic3(
     dynamic: &Dynamic,
     via_b: &[Vector3<f64>],
     contact: ContactModel,
+    loads: &Loads,
     progress: crate::Progress,
 ) -> Result<(Vec<DynamicRow3>, Settled3), SimError> {
     if via_b.len() < 2 {
@@ -72,14 +74,14 @@ pub fn run_dynamic3(
     }
     let acc = path::cumulative(via_b);
     let point_at = |s: f64| path::point_on(via_b, &acc, s);
-    let delta_t = dynamic.delta_t.get();
+    let delta_t = loads;
     let mut settler = Settler3::new(robot, mechanism, contact, settings, &point_at(1.0))?;
     let mut entries = Vec::with_capacity(FEEDFORWARD_POINTS);
     let mut start = None;
     for j in (0..FEEDFORWARD_POINTS).rev() {
         let s = j as f64 / (FEEDFORWARD_POINTS - 1) as f64;
         let p = point_at(s);
-        let settled = match settler.settle(&p, delta_t) {
+        let settled = match settler.settle_loaded(&p, delta_t) {
             Err(SimError::Unsettled { slack, .. }) => {
                 return Err(SimError::Unsettled {
                     what: format!(

@@ -7,8 +7,8 @@
 //! loop), so that a row shows how far the moving MP is from the quasi-static one, and its
 //! rotation from the natural pose — the parasitic inclination while the end-effectors turn.
 
-use super::spatial::solve_point;
-use crate::model::ContactModel;
+use super::spatial::solve_loaded;
+use crate::model::{ContactModel, Loads};
 use crate::scene::SpatialScene;
 use crate::sim::SimError;
 use crate::sim3d::{DynamicRow3, run_dynamic3};
@@ -32,10 +32,12 @@ pub struct SpatialDynamicStudy {
     pub samples: Vec<SpatialDynamicSample>,
 }
 
-/// Runs the `[dynamic]` section of a spatial scene under `contact` and attaches the statics.
+/// Runs the `[dynamic]` section of a spatial scene under `contact` and the loops' `loads`
+/// (`dynamic.delta_t` on every loop, or one δt per loop) and attaches the statics.
 pub fn run_spatial_dynamic_study(
     scene: &SpatialScene,
     contact: ContactModel,
+    loads: &Loads,
     progress: crate::Progress,
 ) -> Result<SpatialDynamicStudy, SimError> {
     let mechanism = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
@@ -46,18 +48,19 @@ pub fn run_spatial_dynamic_study(
         &scene.dynamic,
         &scene.via_b,
         contact,
+        loads,
         progress,
     )?;
     let robot = &scene.robot;
     let deltas = if robot.loops.is_empty() {
-        vec![0.0]
+        vec![Loads::every(0.0)]
     } else {
-        vec![0.0, scene.dynamic.delta_t.get()]
+        vec![Loads::every(0.0), loads.clone()]
     };
     let samples = rows
         .into_par_iter()
         .map(|row| {
-            let answers = solve_point(robot, contact, &row.config.p_b, &deltas);
+            let answers = solve_loaded(robot, contact, &row.config.p_b, &deltas);
             let rot = |k: usize| answers.get(k).and_then(|a| a.physical()).map(|e| e.rot_bp);
             SpatialDynamicSample {
                 natural: rot(0),
