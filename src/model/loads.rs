@@ -61,13 +61,13 @@ impl Loads {
 }
 
 impl std::fmt::Display for Loads {
-    /// `10` or `10,0` (as `--delta-t` takes it).
+    /// `10`, or `(10, 0)` one per loop (never `10,0`, which reads as a decimal comma).
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self.uniform() {
             Some(d) => write!(f, "{d}"),
             None => {
                 let v: Vec<String> = self.0.iter().map(f64::to_string).collect();
-                write!(f, "{}", v.join(","))
+                write!(f, "({})", v.join(", "))
             }
         }
     }
@@ -95,7 +95,7 @@ mod tests {
         let each = Loads::per_loop(vec![10.0, 0.0]);
         assert_eq!((each.of(0), each.of(1)), (10.0, 0.0));
         assert_eq!(each.uniform(), None);
-        assert_eq!(each.to_string(), "10,0");
+        assert_eq!(each.to_string(), "(10, 0)");
         assert_eq!(serde_json::to_string(&each).unwrap(), "[10.0,0.0]");
         assert!(each.check(2).is_ok() && every.check(2).is_ok());
         assert!(each.check(1).unwrap_err().contains("2 values of δt given"));
