@@ -9,7 +9,8 @@ import numpy.typing as npt
 __version__: str
 
 Contact = Literal["fixed", "wrap"]
-Loads = Union[float, Sequence[float], None]
+Loads = Union[float, Sequence[Union[float, Sequence[float]]], None]
+"""A δt [N], or a sequence of them; on a spatial robot with several loops an item may be one δt per loop."""
 Dir = Union[str, PathLike[str], None]
 # A running Rerun viewer to stream the recording to: True for rerun+http://127.0.0.1:9876/proxy
 # (the viewer's local address), or its URL.
@@ -132,7 +133,9 @@ class Scene:
         connect: Connect = None,
         spawn: bool = False,
         progress: bool = True,
-    ) -> dict[str, Any]: ...
+        delta_t: Union[float, Sequence[float], None] = None,
+    ) -> dict[str, Any]:
+        """`delta_t` overrides dynamic.delta_t (one per loop on a spatial robot with several)."""
     def map(
         self,
         region: Optional[Sequence[float]] = None,
