@@ -133,8 +133,8 @@ fn spatial_settle(c: &mut Criterion) {
                 Settler3::new(&s.robot, &m, ContactModel::Wrap, &s.simulation, &s.via_b[0])
                     .unwrap();
             for v in &s.via_b {
-                for &d in s.study.delta_t.iter() {
-                    black_box(settler.settle(v, d).unwrap());
+                for d in s.study.delta_t.loads() {
+                    black_box(settler.settle_loaded(v, d).unwrap());
                 }
             }
         })

@@ -58,7 +58,7 @@ fn balance(robot: &Robot, p_b: &Vector2<f64>, theta: f64, t: &[f64], delta_t: f6
 #[test]
 fn residual_below_1e_10_at_every_path_sample() {
     for scene in [common::cirp2018(), common::other()] {
-        for &d in &scene.study.delta_t {
+        for d in scene.study.delta_t.values() {
             for s in scene.path.sample() {
                 let eqs = approach1::solve(&scene.robot, &s.p_b, d).unwrap();
                 assert!(!eqs.is_empty());
@@ -87,7 +87,7 @@ fn residual_below_1e_10_at_every_path_sample() {
 fn seven_equations_by_levenberg_marquardt_agree() {
     for scene in [common::cirp2018(), common::other()] {
         let mut worst: f64 = 0.0;
-        for &d in &scene.study.delta_t {
+        for d in scene.study.delta_t.values() {
             for s in scene.path.sample().iter().step_by(10) {
                 for e in approach1::solve(&scene.robot, &s.p_b, d).unwrap() {
                     let mut x0 = vec![e.theta + 0.03];

@@ -79,7 +79,7 @@ fn direct_roots(robot: &Robot, p_b: &Vector2<f64>, d: f64) -> Vec<f64> {
 
 fn check_against_direct(scene: &Scene) -> f64 {
     let mut worst: f64 = 0.0;
-    for &d in &scene.study.delta_t {
+    for d in scene.study.delta_t.values() {
         for s in scene.path.sample() {
             let sol = approach2::solve(&scene.robot, &s.p_b, d).unwrap();
             let direct = direct_roots(&scene.robot, &s.p_b, d);

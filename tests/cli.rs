@@ -1077,6 +1077,93 @@ fn a_load_per_loop() {
     );
 }
 
+/// `run` and `map` on GRAB with two loops take the study's per-loop loads (`[10.0, 0.0]` in
+/// `[study] delta_t`, `--delta-t 10,0` on `map`): results.csv and map.csv name each loop's δt
+/// in a column of its own; under (10, 0) the fixed-anchor tensions carry t2 − t1 = 10 N and
+/// t5 − t4 = 0 (each loop's balance: loading both alike would give t5 − t4 = 10 N), the
+/// rapier3d simulation settles on the statics (its own load per end-effector) within 1e-3°,
+/// and a map cell is `solve`'s answer at its point.
+#[test]
+fn run_and_map_take_a_load_per_loop() {
+    let two = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_two_loops.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let r = cableloop(&["run", two, "--no-rrd", "--out", out]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let (header, rows) =
+        csv_rows(&std::fs::read_to_string(dir.path().join("results.csv")).unwrap());
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("{name} in {header:?}"))
+    };
+    assert!(!header.iter().any(|h| h == "delta_t"), "{header:?}");
+    let (a, b) = (col("delta_t_loop"), col("delta_t_loop_b"));
+    let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
+    let loads: Vec<(&str, &str)> = rows[..4]
+        .iter()
+        .map(|r| (r[a].as_str(), r[b].as_str()))
+        .collect();
+    assert_eq!(loads, [("0", "0"), ("10", "0"), ("0", "10"), ("10", "10")]);
+    assert_eq!(rows.len(), 5 * 4);
+    for row in &rows {
+        let (da, db) = (f(row, "delta_t_loop"), f(row, "delta_t_loop_b"));
+        assert!((f(row, "t2") - f(row, "t1") - da).abs() < 1e-9, "{row:?}");
+        assert!((f(row, "t5") - f(row, "t4") - db).abs() < 1e-9, "{row:?}");
+        assert!(f(row, "sim_error_deg") < 1e-3, "{row:?}");
+    }
+    let map_dir = dir.path().join("map");
+    let r = cableloop(&[
+        "map",
+        two,
+        "--grid",
+        "3,2,1",
+        "--delta-t",
+        "10,0",
+        "--delta-t",
+        "0",
+        "--no-rrd",
+        "--out",
+        map_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let (header, rows) = csv_rows(&std::fs::read_to_string(map_dir.join("map.csv")).unwrap());
+    assert_eq!(header[3..5], ["delta_t_loop", "delta_t_loop_b"]);
+    assert_eq!((rows[0][3].as_str(), rows[0][4].as_str()), ("10", "0"));
+    let at = format!("--at={},{},{}", rows[0][0], rows[0][1], rows[0][2]);
+    let s = cableloop(&["solve", two, &at, "--delta-t", "10,0"]);
+    let angle = lines(&s)[0]["statics_wrap"]["parasitic"]["angle_deg"]
+        .as_f64()
+        .unwrap();
+    let p = header
+        .iter()
+        .position(|h| h == "parasitic_wrap_deg")
+        .unwrap();
+    let mapped: f64 = rows[0][p].parse().unwrap();
+    assert!(
+        angle > 0.1 && (mapped - angle).abs() < 1e-9,
+        "{mapped} vs {angle}"
+    );
+    let r = cableloop(&["map", two, "--delta-t", "1,2,3", "--no-rrd", "--out", out]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&r.stderr).contains("--delta-t: 3 values of δt given"),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+}
+
 /// `modes` and `simulate --release-from` on a spatial scene: 6 + 2 coordinates for GRAB with
 /// its loop, the orientation as `solve` gives it, ascending frequencies; the ring-down's
 /// columns name the loop's angles; `--at` with a planar point names the dimension.

@@ -108,7 +108,7 @@ fn a_ramp_is_followed() {
 fn drum_model_commands_hold_the_end_effector_in_the_wrap_simulation() {
     use cableloop::study::run_compensation_with;
     let mut scene = common::cirp2018();
-    let deltas = scene.study.delta_t.to_vec();
+    let deltas = scene.study.delta_t.values();
     common::set_compensate(&mut scene, 2, &deltas, [0.0, 0.0]);
     let wrap = ContactModel::Wrap;
     let comp = run_compensation(&scene, wrap, &|| {}).unwrap();

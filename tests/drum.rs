@@ -127,7 +127,7 @@ fn drum_model_matches_the_wrap_simulation() {
     let mut settler = Settler::new(&scene.robot, &mech, &scene.simulation, WRAP).unwrap();
     let (mut worst, mut worst_t, mut fixed_gap) = (0.0f64, 0.0f64, 0.0f64);
     for (k, v) in scene.path.via_b.iter().enumerate() {
-        for &d in &scene.study.delta_t {
+        for d in scene.study.delta_t.values() {
             let q = solve_query(&scene.robot, Models::approach1(WRAP), v, d).unwrap();
             let r = settler.settle(v, d).unwrap();
             let what = format!("V{} δt = {d}", k + 1);

@@ -26,7 +26,7 @@ fn the_default_scene_is_table_1() {
     assert_eq!(s.robot.loops[0].radius, 0.03);
     assert_eq!(s.path.via_b.len(), 7);
     assert_eq!(s.path.samples, 301);
-    assert_eq!(&*s.study.delta_t, &[0.0, 5.0, 10.0, 20.0, 40.0]);
+    assert_eq!(s.study.delta_t.values(), [0.0, 5.0, 10.0, 20.0, 40.0]);
 }
 
 #[test]
@@ -136,6 +136,12 @@ fn each_rule_names_file_field_and_problem() {
             "delta_t = [0.0, 5.0, 10.0, 20.0, 40.0]",
             "delta_t = [0.0, inf]",
             "study.delta_t[1]: must be a finite number",
+        ),
+        (
+            "delta_t = [0.0, 5.0, 10.0, 20.0, 40.0]",
+            "delta_t = [0.0, [10.0, 0.0]]",
+            "study.delta_t[1]: loads the loops differently ((10, 0)), but a planar robot's \
+             statics load every loop with one δt: give one number",
         ),
         (
             "mass = 12.0",

@@ -49,7 +49,7 @@ fn the_planar_robot_in_3d_reproduces_approach1() {
     let mut turned_over = 0;
     for contact in [ContactModel::Fixed, ContactModel::Wrap] {
         for v in &planar.path.via_b {
-            for &dt in planar.study.delta_t.iter() {
+            for dt in planar.study.delta_t.values() {
                 let eq2 = approach1::solve_with(&planar.robot, contact, v, dt).unwrap();
                 let eq3 = spatial::solve(&s.robot, contact, &Vector3::new(v.x, v.y, 0.0), dt);
                 let mut in_plane = Vec::new();
@@ -324,6 +324,48 @@ fn spatial_scene_errors_name_the_field() {
     // A planar command refuses a spatial scene, naming `dimension`.
     let e = Scene::from_toml(&text, "x.toml").unwrap_err();
     assert_eq!(e.field, "dimension");
+    // A study load of one δt per loop has one value per loop (cirp2018_3d has one loop).
+    let e = bad("delta_t = [0.0, 5.0", "delta_t = [0.0, [5.0, 1.0]");
+    assert_eq!(
+        (e.field.as_str(), e.problem.as_str()),
+        (
+            "study.delta_t[1]",
+            "2 values of δt given, but the robot has 1 loop(s): give one value for every \
+             loop, or one per loop"
+        ),
+        "{e}"
+    );
+    let e = bad("delta_t = [0.0, 5.0", "delta_t = [0.0, [5.0, nan]");
+    assert_eq!(
+        (e.field.as_str(), e.problem.as_str()),
+        ("study.delta_t[1][1]", "must be a finite number, got NaN"),
+        "{e}"
+    );
+    let e = bad("delta_t = [0.0, 5.0", "delta_t = [0.0, []");
+    assert_eq!(e.field, "study.delta_t[1]", "{e}");
+    let e = bad("delta_t = [0.0, 5.0", "delta_t = [0.0, \"5\"");
+    assert!(
+        e.problem
+            .contains("expected a number, or a list of one number per loop"),
+        "{e}"
+    );
+}
+
+/// `[study] delta_t` of GRAB with two loops mixes loads on every loop (`0.0`, `10.0`) with one
+/// δt per loop (`[10.0, 0.0]`), in the scene's loop order.
+#[test]
+fn a_study_load_per_loop_is_read_in_loop_order() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let AnyScene::Spatial(s) =
+        AnyScene::load(format!("{dir}/scenes/grab33_two_loops.toml")).unwrap()
+    else {
+        panic!("spatial")
+    };
+    let loads = s.study.delta_t.loads();
+    let per: Vec<(f64, f64)> = loads.iter().map(|l| (l.of(0), l.of(1))).collect();
+    assert_eq!(per, [(0.0, 0.0), (10.0, 0.0), (0.0, 10.0), (10.0, 10.0)]);
+    assert_eq!(loads[1].to_string(), "(10, 0)");
+    assert_eq!(loads[3].uniform(), Some(10.0));
 }
 
 /// The README's minimal spatial scene loads and does what the README says of it: at

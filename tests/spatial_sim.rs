@@ -18,7 +18,7 @@ fn load(name: &str) -> SpatialScene {
 
 fn check(name: &str, contacts: &[ContactModel]) {
     let s = load(name);
-    let loads: Vec<Loads> = s.study.delta_t.iter().map(|&d| Loads::every(d)).collect();
+    let loads: Vec<Loads> = s.study.delta_t.loads().to_vec();
     check_loads(name, contacts, &loads);
 }
 

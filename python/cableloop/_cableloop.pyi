@@ -88,8 +88,8 @@ class Scene:
     @property
     def via_names(self) -> list[str]: ...
     @property
-    def delta_t(self) -> list[float]:
-        """The study's loop tension differences [N]."""
+    def delta_t(self) -> list[Union[float, list[float]]]:
+        """The study's loads [N]: a δt for every loop, or a list of one δt per loop."""
     @property
     def contact(self) -> Contact: ...
     @property

@@ -75,8 +75,8 @@ pub fn point(p: &Bound<'_, PyAny>) -> PyResult<Vector2<f64>> {
 /// Loop tension differences δt [N]: `None` for the scene's study, a number, or a sequence.
 pub fn delta_t(study: &Study, d: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<f64>> {
     let values: Vec<f64> = match d {
-        None => return Ok(study.delta_t.to_vec()),
-        Some(d) if d.is_none() => return Ok(study.delta_t.to_vec()),
+        None => return Ok(study.delta_t.values()),
+        Some(d) if d.is_none() => return Ok(study.delta_t.values()),
         Some(d) => match d.extract::<f64>() {
             Ok(v) => vec![v],
             Err(_) => d
@@ -103,7 +103,7 @@ pub fn loads(
 ) -> PyResult<Vec<cableloop::model::Loads>> {
     use cableloop::model::Loads;
     let Some(d) = d.filter(|d| !d.is_none()) else {
-        return Ok(study.delta_t.iter().map(|&v| Loads::every(v)).collect());
+        return Ok(study.delta_t.loads().to_vec());
     };
     if let Ok(v) = d.extract::<f64>() {
         return Ok(vec![Loads::every(finite(v)?)]);

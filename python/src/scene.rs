@@ -289,10 +289,17 @@ impl PyScene {
         }
     }
 
-    /// The study's loop tension differences δt [N].
+    /// The study's loads [N]: each a δt for every loop, or a list of one δt per loop.
     #[getter]
-    fn delta_t(&self) -> Vec<f64> {
-        self.settings().0.delta_t.to_vec()
+    fn delta_t<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyList>> {
+        let list = pyo3::types::PyList::empty(py);
+        for l in self.settings().0.delta_t.loads() {
+            match l.uniform() {
+                Some(d) => list.append(d)?,
+                None => list.append(l.values().to_vec())?,
+            }
+        }
+        Ok(list)
     }
 
     /// The scene's contact model of the loop: `"fixed"` (the paper's anchors) or `"wrap"`

@@ -12,8 +12,8 @@ use cableloop::model::spatial::SpatialRobot;
 use cableloop::model::{ContactModel, Loads};
 use cableloop::record::{self, Recording};
 use cableloop::report;
+use cableloop::scene::SpatialScene;
 use cableloop::scene::values::Positive;
-use cableloop::scene::{DeltaTs, SpatialScene};
 use cableloop::solvers::spatial::{quaternion_wxyz, rotation_angle, rotation_vector, rpy};
 use cableloop::study::spatial::{SpatialAnswer, SpatialMapSpec, solve_loaded};
 use nalgebra::Vector3;
@@ -340,9 +340,7 @@ pub fn map_spec(
             "grid: every count must be at least 1, got {grid:?}"
         )));
     }
-    let delta_t = DeltaTs::new(crate::input::delta_t(&scene.study, delta_t)?)
-        .map_err(|b| crate::error::input(format!("delta_t: {}", b.0)))?
-        .to_vec();
+    let delta_t = crate::input::loads(&scene.study, delta_t, scene.robot.loops.len())?;
     Ok(SpatialMapSpec {
         region,
         grid,
@@ -380,7 +378,7 @@ pub fn map<'py>(
     axes.set_item("x", x.into_pyarray(py))?;
     axes.set_item("y", y.into_pyarray(py))?;
     axes.set_item("z", z.into_pyarray(py))?;
-    axes.set_item("delta_t", s.delta_t.clone().into_pyarray(py))?;
+    put_loads(py, &axes, &s.delta_t, scene.robot.loops.len())?;
     d.set_item("axes", axes)?;
     d.set_item("grid", (nx, ny, nz))?;
     d.set_item("region", s.region.to_vec())?;

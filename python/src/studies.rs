@@ -287,7 +287,7 @@ impl PyScene {
         let spec = MapSpec {
             region: region.bounds(),
             grid: grid.size(),
-            delta_t: delta_t.to_vec(),
+            delta_t: delta_t.values(),
             approach1: !approach2_only,
             contact: input::contact(&scene.simulation, contact)?,
             mechanism: scene.mechanism,

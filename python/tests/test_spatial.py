@@ -170,6 +170,24 @@ def test_a_load_per_loop_matches_the_cli(cli):
         sc.solve([[-0.25, 1.18, -0.6]], delta_t=[[1.0, 2.0, 3.0]])
 
 
+def test_run_and_map_take_a_load_per_loop(cli, tmp_path):
+    """GRAB with two loops: the study's `[10.0, 0.0]` in `run`, `delta_t` items per loop in
+    `map`, each loop's δt a column of its own, the files the CLI's byte for byte."""
+    two = ROOT / "scenes" / "grab33_two_loops.toml"
+    sc = cableloop.Scene.load(two)
+    assert sc.delta_t == [0.0, [10.0, 0.0], [0.0, 10.0], 10.0]
+    cli("run", two, "--no-sim", "--no-rrd", "--out", tmp_path / "cli")
+    r = sc.run(out=tmp_path / "py", sim=False, rrd=False)
+    same_files(tmp_path / "cli", tmp_path / "py", ["results.csv"])
+    assert list(r["results"]["delta_t_loop_b"][:4]) == [0, 0, 10, 10]
+    cli("map", two, "--grid", "3,2,1", "--delta-t", "10,0", "--delta-t", "0", "--no-rrd",
+        "--out", tmp_path / "cm")
+    m = sc.map(grid=[3, 2, 1], delta_t=[[10.0, 0.0], 0.0], out=tmp_path / "pm", rrd=False)
+    same_files(tmp_path / "cm", tmp_path / "pm", ["map.csv"])
+    assert m["axes"]["delta_t"].tolist() == [[10, 0], [0, 0]]
+    assert m["map"]["delta_t_loop"].shape == (1, 2, 3, 2)
+
+
 def test_the_dynamic_run_takes_a_load_per_loop(cli, tmp_path, scene):
     two = ROOT / "scenes" / "grab33_two_loops.toml"
     cli("simulate", two, "--delta-t", "10,0", "--duration", "2", "--no-rrd", "--out", tmp_path / "cli")

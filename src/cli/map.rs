@@ -2,11 +2,12 @@
 //! the interference over a grid of positions of P.
 
 use super::args::{
-    ContactArgs, GridArg, OutArgs, RecordArgs, RegionArg, SceneArgs, parse_delta_t, parse_grid_arg,
-    parse_region_arg,
+    ContactArgs, GridArg, OutArgs, RecordArgs, RegionArg, SceneArgs, parse_grid_arg, parse_loads,
+    parse_region_arg, planar_loads, spatial_loads,
 };
 use super::progress::Progress;
 use super::{note, wrote};
+use cableloop::model::Loads;
 use cableloop::scene::DeltaTs;
 use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::study::MapSpec;
@@ -28,9 +29,10 @@ pub struct MapArgs {
     /// NX,NY grid points (NX,NY,NZ on a spatial scene).
     #[arg(long, value_name = "NX,NY[,NZ]", value_parser = parse_grid_arg)]
     grid: Option<GridArg>,
-    /// Loop tension difference [N]; repeat for more [default: the scene's map.delta_t].
-    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_delta_t)]
-    delta_t: Vec<f64>,
+    /// Loop tension difference [N] (D1,D2,… one per loop on a spatial robot with several);
+    /// repeat for more [default: the scene's map.delta_t, on a spatial scene its study's].
+    #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_loads)]
+    delta_t: Vec<Loads>,
     /// Approach 2 only (θn2, θp2): no equilibria, stability or capacity.
     #[arg(long)]
     approach2_only: bool,
@@ -67,12 +69,14 @@ impl MapArgs {
         };
         let delta_t = match self.delta_t.is_empty() {
             true => scene.map_delta_t().clone(),
-            false => DeltaTs::new(self.delta_t.clone()).map_err(|b| Error::Arguments(b.0))?,
+            false => {
+                DeltaTs::new(planar_loads(&self.delta_t)?).map_err(|b| Error::Arguments(b.0))?
+            }
         };
         let spec = MapSpec {
             region: region.unwrap_or_else(|| scene.map_region()).bounds(),
             grid: grid.unwrap_or(scene.map.grid).size(),
-            delta_t: delta_t.to_vec(),
+            delta_t: delta_t.values(),
             approach1: !self.approach2_only,
             contact: self.contact.model(&scene.simulation),
             mechanism: scene.mechanism,
@@ -133,11 +137,9 @@ impl MapArgs {
             None => SpatialMapSpec::DEFAULT_GRID,
         };
         let delta_t = if self.delta_t.is_empty() {
-            scene.study.delta_t.to_vec()
+            scene.study.delta_t.loads().to_vec()
         } else {
-            DeltaTs::new(self.delta_t.clone())
-                .map_err(|b| Error::Arguments(b.0))?
-                .to_vec()
+            spatial_loads(self.delta_t.clone(), scene.robot.loops.len())?
         };
         let spec = SpatialMapSpec {
             region,

@@ -40,7 +40,7 @@ impl ModesArgs {
                 let scene = self.scene.checked(*s)?;
                 let mech = scene.mechanism.ok_or(ModesError::NoMechanism)?;
                 let deltas = if self.delta_t.is_empty() {
-                    scene.study.delta_t.to_vec()
+                    scene.study.delta_t.values()
                 } else {
                     planar_loads(&self.delta_t)?
                 };
@@ -60,7 +60,7 @@ impl ModesArgs {
             AnyScene::Spatial(s) => {
                 let mech = s.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
                 let deltas = if self.delta_t.is_empty() {
-                    s.study.delta_t.iter().map(|&d| Loads::every(d)).collect()
+                    s.study.delta_t.loads().to_vec()
                 } else {
                     spatial_loads(self.delta_t.clone(), s.robot.loops.len())?
                 };

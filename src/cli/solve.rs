@@ -62,7 +62,7 @@ impl SolveArgs {
             ));
         }
         let deltas = if self.delta_t.is_empty() {
-            scene.study.delta_t.to_vec()
+            scene.study.delta_t.values()
         } else {
             planar_loads(&self.delta_t)?
         };
@@ -139,12 +139,7 @@ impl SolveArgs {
         }
         let robot = &scene.robot;
         let deltas = if self.delta_t.is_empty() {
-            scene
-                .study
-                .delta_t
-                .iter()
-                .map(|&d| Loads::every(d))
-                .collect()
+            scene.study.delta_t.loads().to_vec()
         } else {
             spatial_loads(self.delta_t.clone(), robot.loops.len())?
         };

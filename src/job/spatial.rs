@@ -28,7 +28,7 @@ pub fn run_spatial(
     let no_physical: Vec<String> = rows
         .iter()
         .filter(|r| r.fixed.physical().is_none())
-        .map(|r| format!("{} at δt = {} N", r.via, r.delta_t))
+        .map(|r| format!("{} at δt = {} N", r.via, r.loads))
         .collect();
     if !no_physical.is_empty() {
         notes.push(format!(
@@ -90,7 +90,7 @@ pub fn run_spatial_map(
     progress: crate::Progress,
 ) -> Result<SpatialMapOutcome, Error> {
     let cells = crate::study::spatial::run_spatial_map(&scene.robot, &spec, progress)?;
-    let csv = report::spatial_map_csv(&cells, spec.contact)?;
+    let csv = report::spatial_map_csv(&scene.robot, &cells, &spec.delta_t, spec.contact)?;
     Ok(SpatialMapOutcome { spec, cells, csv })
 }
 
@@ -108,8 +108,9 @@ impl SpatialMapOutcome {
         w.file(dir, "map.csv", &self.csv)?;
         // A plane (one z point) gets the planar map's figure: θp's angle at the last δt.
         let [nx, ny, nz] = spec.grid;
-        if let (1, Some(&last)) = (nz, spec.delta_t.last())
-            && last != 0.0
+        let shown = spec.delta_t.len().saturating_sub(1);
+        if let (1, Some(last)) = (nz, spec.delta_t.last())
+            && !last.is_zero()
             && nx >= 2
             && ny >= 2
             && spec.region[0] < spec.region[1]
@@ -117,7 +118,7 @@ impl SpatialMapOutcome {
         {
             let values = cells
                 .iter()
-                .filter(|c| c.delta_t == last)
+                .filter(|c| c.load == shown)
                 .map(|c| c.parasitic.map(f64::to_degrees))
                 .collect();
             let tag = match spec.contact {

@@ -20,8 +20,8 @@ use super::draw::{
 };
 use super::plot::{Model, Plot, Series, delta_t_color, model_color};
 use super::{RecordError, Target, save};
-use crate::model::ContactModel;
 use crate::model::spatial::SpatialMechanism;
+use crate::model::{ContactModel, Loads};
 use crate::scene::SpatialScene;
 use crate::solvers::spatial;
 use crate::study::spatial::SpatialRow;
@@ -35,6 +35,17 @@ pub(super) fn p3(v: &Vector3<f64>) -> [f32; 3] {
 
 pub(super) fn dt_name(d: f64) -> String {
     format!("dt{d}").replace('.', "_")
+}
+
+/// `dt10` for δt = 10 N on every loop, `dt10_and_0` for (10, 0): an entity path's part.
+fn loads_name(l: &Loads) -> String {
+    match l.uniform() {
+        Some(d) => dt_name(d),
+        None => {
+            let v: Vec<String> = l.values().iter().map(|d| d.to_string()).collect();
+            format!("dt{}", v.join("_and_")).replace('.', "_")
+        }
+    }
 }
 
 /// A circle of radius `r` about `centre` normal to `axis` (frame b), 33 points.
@@ -251,12 +262,12 @@ pub(super) fn log_cables(
 /// from the statics. The last two are the tensions and the error.
 fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool) -> Vec<Plot> {
     let robot = &scene.robot;
-    let deltas: Vec<f64> = scene
+    let deltas: Vec<&Loads> = scene
         .study
         .delta_t
+        .loads()
         .iter()
-        .copied()
-        .filter(|d| *d != 0.0)
+        .filter(|d| !d.is_zero())
         .collect();
     let mut models: Vec<(&str, &str)> = vec![("statics", "θp [°], fixed anchors")];
     if !robot.loops.is_empty() {
@@ -270,7 +281,7 @@ fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool) -> Vec<Plot> 
         let mut plot = Plot::new(title, format!("/plots/parasitic/{m}"));
         for (colour, &d) in deltas.iter().enumerate() {
             let values = rows.iter().enumerate().map(|(k, r)| {
-                let v = (r.delta_t == d).then(|| match m {
+                let v = (&r.loads == d).then(|| match m {
                     "statics" => r.fixed.parasitic().map(|p| spatial::rotation_angle(&p)),
                     "statics_wrap" => r
                         .wrap
@@ -281,7 +292,7 @@ fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool) -> Vec<Plot> 
                     _ => {
                         let natural = rows
                             .iter()
-                            .find(|x| x.via == r.via && x.delta_t == 0.0)
+                            .find(|x| x.via == r.via && x.loads.is_zero())
                             .and_then(|x| x.sim.as_ref())
                             .and_then(|s| s.as_ref().ok());
                         let settled = r.sim.as_ref().and_then(|s| s.as_ref().ok());
@@ -293,7 +304,7 @@ fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool) -> Vec<Plot> 
                 (k as f64, v.flatten().map(f64::to_degrees))
             });
             plot = plot.with(Series::new(
-                format!("plots/parasitic/{m}/{}", dt_name(d)),
+                format!("plots/parasitic/{m}/{}", loads_name(d)),
                 format!("{m}, δt = {d} N"),
                 delta_t_color(colour),
                 values,
@@ -507,7 +518,7 @@ pub fn write_spatial_map_recording(
     to: &Target,
     scene: &SpatialScene,
     cells: &[crate::study::spatial::SpatialMapCell],
-    delta_t: &[f64],
+    delta_t: &[Loads],
     contact: ContactModel,
 ) -> Result<(), RecordError> {
     let values: Vec<f64> = cells.iter().filter_map(|c| c.parasitic).collect();
@@ -529,20 +540,21 @@ pub fn write_spatial_map_recording(
     } else {
         0.01
     };
-    let shown = delta_t.last().copied().unwrap_or(0.0);
+    let shown = delta_t.len().saturating_sub(1);
+    let shown_load = delta_t.get(shown).map_or("0".into(), |l| l.to_string());
     let contact = match contact {
         ContactModel::Wrap => "drum model",
         ContactModel::Fixed => "fixed anchors",
     };
     save(to, |rec| {
         let mut map_view = View::spatial_3d(format!(
-            "parasitic inclination's angle, δt = {shown} N ({contact}; the other δt hidden: \
+            "parasitic inclination's angle, δt = {shown_load} N ({contact}; the other δt hidden: \
              the blueprint panel shows them)"
         ))
         .contents(["/world/**"])
         .eye(view.0, view.1);
-        for &d in delta_t.iter().filter(|&&d| d != shown) {
-            map_view = map_view.hide(format!("/world/map/{}", dt_name(d)));
+        for (_, d) in delta_t.iter().enumerate().filter(|(k, _)| *k != shown) {
+            map_view = map_view.hide(format!("/world/map/{}", loads_name(d)));
         }
         Blueprint::new(Layout::Vertical(
             vec![
@@ -556,8 +568,8 @@ pub fn write_spatial_map_recording(
         ))
         .send(rec)?;
         log_static_scene(rec, scene)?;
-        for &d in delta_t {
-            let at: Vec<_> = cells.iter().filter(|c| c.delta_t == d).collect();
+        for (k, d) in delta_t.iter().enumerate() {
+            let at: Vec<_> = cells.iter().filter(|c| c.load == k).collect();
             let colors: Vec<Color> = at
                 .iter()
                 .map(|c| match c.parasitic {
@@ -569,7 +581,7 @@ pub fn write_spatial_map_recording(
                 })
                 .collect();
             rec.log_static(
-                format!("world/map/{}", dt_name(d)),
+                format!("world/map/{}", loads_name(d)),
                 &Points3D::new(at.iter().map(|c| p3(&c.p_b)))
                     .with_colors(colors)
                     .with_radii([radius as f32]),

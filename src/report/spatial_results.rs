@@ -1,6 +1,7 @@
 //! `results.csv` of `cableloop run` on a spatial scene: one row per via point and δt.
 //!
-//! Columns: `via,px,py,pz,delta_t`, then for the statics with fixed anchor points
+//! Columns: `via,px,py,pz,delta_t` (with a load that differs between loops, `delta_t_<loop>`
+//! for each loop in the scene's order instead of `delta_t`), then for the statics with fixed anchor points
 //! `roll_deg,pitch_deg,yaw_deg,angle_deg,parasitic_deg,t1…tm,taut,stable,equilibria,slack`
 //! (the physical equilibrium: taut and stable, nearest the natural pose; roll, pitch, yaw are
 //! rotations about the fixed x, y, z axes applied in that order, `angle_deg` the rotation's
@@ -11,10 +12,31 @@
 //! under the simulation's contact model). An undefined value is an empty cell.
 
 use super::ReportError;
-use crate::model::ContactModel;
 use crate::model::spatial::SpatialRobot;
+use crate::model::{ContactModel, Loads};
 use crate::solvers::spatial;
 use crate::study::spatial::{SpatialAnswer, SpatialRow};
+
+/// The load's columns: `delta_t` when every load of the list is one δt for every loop, else
+/// `delta_t_<loop>` per loop in the scene's order.
+pub(super) fn load_header(robot: &SpatialRobot, loads: &[&Loads]) -> Vec<String> {
+    match loads.iter().all(|l| l.uniform().is_some()) {
+        true => vec!["delta_t".into()],
+        false => robot
+            .loops
+            .iter()
+            .map(|l| format!("delta_t_{}", l.name))
+            .collect(),
+    }
+}
+
+/// The cells of [`load_header`]'s columns for `l`.
+pub(super) fn load_cells(header: &[String], l: &Loads) -> Vec<String> {
+    match (header.len(), l.uniform()) {
+        (1, Some(d)) if header[0] == "delta_t" => vec![d.to_string()],
+        (n, _) => (0..n).map(|j| l.of(j).to_string()).collect(),
+    }
+}
 
 fn num(v: Option<f64>) -> String {
     v.filter(|x| x.is_finite())
@@ -70,9 +92,9 @@ pub fn spatial_results_csv(
 ) -> Result<Vec<u8>, ReportError> {
     let fail = |e: csv::Error| ReportError::new("results.csv", e.to_string());
     let mut w = csv::Writer::from_writer(Vec::new());
-    let mut header: Vec<String> = ["via", "px", "py", "pz", "delta_t"]
-        .map(String::from)
-        .to_vec();
+    let mut header: Vec<String> = ["via", "px", "py", "pz"].map(String::from).to_vec();
+    let loads = load_header(robot, &rows.iter().map(|r| &r.loads).collect::<Vec<_>>());
+    header.extend(loads.iter().cloned());
     header.extend(statics_header(robot, ""));
     let loops = !robot.loops.is_empty();
     if loops {
@@ -98,8 +120,8 @@ pub fn spatial_results_csv(
             r.p_b.x.to_string(),
             r.p_b.y.to_string(),
             r.p_b.z.to_string(),
-            r.delta_t.to_string(),
         ];
+        c.extend(load_cells(&loads, &r.loads));
         c.extend(statics_cells(robot, &r.fixed));
         if let Some(wa) = r.wrap.as_ref().filter(|_| loops) {
             c.extend(statics_cells(robot, wa));

@@ -361,7 +361,7 @@ pub fn summary(
         cables: scene.robot.cables.iter().map(|c| c.name.clone()).collect(),
         path_length_m: scene.path.length(),
         samples: study.samples.len(),
-        delta_t: scene.study.delta_t.to_vec(),
+        delta_t: scene.study.delta_t.values(),
         max_abs_thetan1_minus_thetan2_deg: max_abs(
             nat.iter().map(|a| diff(a.theta1(), a.theta2())),
         ),

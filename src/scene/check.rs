@@ -53,3 +53,15 @@ pub(super) fn no_such_cable<'a>(name: &str, names: impl Iterator<Item = &'a Stri
         )
     }
 }
+
+/// A load list `field` that fits a robot with `loops` loops ([`values::DeltaTs::check`]); the
+/// error names the item, `study.delta_t[1]`.
+pub(super) fn loads(
+    field: &str,
+    list: &values::DeltaTs,
+    loops: usize,
+    per_loop: bool,
+) -> Result<(), SceneError> {
+    list.check(loops, per_loop)
+        .map_err(|(k, problem)| SceneError::at(format!("{field}[{k}]"), problem))
+}

@@ -203,6 +203,14 @@ pub fn dimension(text: &str, file: &str) -> Result<u8, SceneError> {
 fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
     let robot = robot::robot(raw)?;
     let path = path::path(&raw.path)?;
+    let loops = robot.loops.len();
+    check::loads("study.delta_t", &raw.study.delta_t, loops, false)?;
+    if let Some(d) = &raw.map.delta_t {
+        check::loads("map.delta_t", d, loops, false)?;
+    }
+    if let Some(d) = &raw.compensate.delta_t {
+        check::loads("compensate.delta_t", d, loops, false)?;
+    }
     let mechanism = match &raw.mechanism {
         Some(m) => Some(mechanism::mechanism(m, &robot)?),
         None => None,
@@ -212,7 +220,7 @@ fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
         None => None,
     };
     let optimize = match &raw.optimize {
-        Some(o) => Some(optimize::optimize(o, raw, &raw.study.delta_t)?),
+        Some(o) => Some(optimize::optimize(o, raw, &raw.study.delta_t.values())?),
         None => None,
     };
     Ok(Scene {

@@ -357,6 +357,7 @@ impl SpatialScene {
             cables,
             loops,
         };
+        super::check::loads("study.delta_t", &raw.study.delta_t, robot.loops.len(), true)?;
         let mechanism = match &raw.mechanism {
             Some(m) => Some(mechanism(m, &robot)?),
             None => None,

@@ -3,6 +3,7 @@
 //! region and grid. A scene field of one of these types cannot hold a bad value, and the
 //! error names the field (serde_path_to_error) with the same words the rule uses everywhere.
 
+use crate::model::Loads;
 use serde::Deserialize;
 use std::fmt;
 
@@ -143,59 +144,141 @@ impl<const MIN: usize> TryFrom<usize> for Count<MIN> {
     }
 }
 
-/// Loop tension differences δt [N]: at least one, each finite (an element that is not names
-/// itself, `study.delta_t[2]`).
+/// Loads, as loop tension differences δt [N]: at least one, each a number (every loop alike)
+/// or a list of one number per loop (`[[10, 0], 10]`), every number finite (one that is not
+/// names itself, `study.delta_t[2]`, `study.delta_t[1][0]`). Whether a list fits the robot's
+/// loops is the scene's rule ([`DeltaTs::check`]), as it needs the robot.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(try_from = "Vec<Finite>")]
-pub struct DeltaTs(Vec<f64>);
+#[serde(try_from = "Vec<LoadItem>")]
+pub struct DeltaTs(Vec<Loads>);
+
+/// One item of a load list: a number (every loop alike), or one number per loop.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadItem(Loads);
+
+impl<'de> Deserialize<'de> for LoadItem {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Item;
+        impl<'de> serde::de::Visitor<'de> for Item {
+            type Value = LoadItem;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number, or a list of one number per loop")
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<LoadItem, E> {
+                let d = finite(v).map_err(E::custom)?;
+                Ok(LoadItem(Loads::every(d)))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<LoadItem, E> {
+                self.visit_f64(v as f64)
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<LoadItem, E> {
+                self.visit_f64(v as f64)
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> Result<LoadItem, A::Error> {
+                let mut each = Vec::new();
+                while let Some(v) = seq.next_element::<Finite>()? {
+                    each.push(v.get());
+                }
+                if each.is_empty() {
+                    return Err(serde::de::Error::custom("must list at least one value"));
+                }
+                Ok(LoadItem(Loads::per_loop(each)))
+            }
+        }
+        d.deserialize_any(Item)
+    }
+}
 
 impl DeltaTs {
-    /// The list, checked.
+    /// The list of δt values, each on every loop, checked.
     pub fn new(values: Vec<f64>) -> Result<Self, Broken> {
-        if values.is_empty() {
-            return Err(Broken("must list at least one value".into()));
-        }
         for v in &values {
             finite(*v)?;
         }
-        Ok(Self(values))
+        Self::of_loads(values.into_iter().map(Loads::every).collect())
+    }
+
+    /// The list of loads (each one δt for every loop, or one per loop), checked.
+    pub fn of_loads(loads: Vec<Loads>) -> Result<Self, Broken> {
+        if loads.is_empty() {
+            return Err(Broken("must list at least one value".into()));
+        }
+        for l in &loads {
+            if l.values().is_empty() {
+                return Err(Broken("a load must list at least one value".into()));
+            }
+            for v in l.values() {
+                finite(*v)?;
+            }
+        }
+        Ok(Self(loads))
     }
 
     /// δt = 0 alone.
     pub fn zero() -> Self {
-        Self(vec![0.0])
+        Self(vec![Loads::every(0.0)])
     }
 
-    /// The values, in the order given.
-    pub fn values(&self) -> &[f64] {
+    /// The loads, in the order given.
+    pub fn loads(&self) -> &[Loads] {
         &self.0
     }
 
-    /// Adds a value at the end.
+    /// The δt of each load on loop 0: the whole list for a planar scene, whose every load is one
+    /// δt for every loop ([`DeltaTs::check`] with `per_loop` false).
+    pub fn values(&self) -> Vec<f64> {
+        self.0.iter().map(|l| l.of(0)).collect()
+    }
+
+    /// How many loads.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Never (the list has at least one load).
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// Whether `d` on every loop is in the list.
+    pub fn contains_every(&self, d: f64) -> bool {
+        self.0.iter().any(|l| l.uniform() == Some(d))
+    }
+
+    /// Adds δt = `d` on every loop at the end.
     pub fn push(&mut self, d: Finite) {
-        self.0.push(d.get());
+        self.0.push(Loads::every(d.get()));
+    }
+
+    /// The rule that needs the robot: a list of one value per loop has one per each of the
+    /// robot's `loops`; and where `per_loop` is false (the planar statics, which load every
+    /// loop alike) a list's values are all equal. The error is `(index, problem)`.
+    pub fn check(&self, loops: usize, per_loop: bool) -> Result<(), (usize, String)> {
+        for (k, l) in self.0.iter().enumerate() {
+            if l.values().len() > 1 {
+                if !per_loop && l.uniform().is_none() {
+                    return Err((
+                        k,
+                        format!(
+                            "loads the loops differently ({l}), but a planar robot's statics \
+                             load every loop with one δt: give one number"
+                        ),
+                    ));
+                }
+                l.check(loops).map_err(|e| (k, e))?;
+            }
+        }
+        Ok(())
     }
 }
 
-impl<'a> IntoIterator for &'a DeltaTs {
-    type Item = &'a f64;
-    type IntoIter = std::slice::Iter<'a, f64>;
-    fn into_iter(self) -> Self::IntoIter {
-        self.0.iter()
-    }
-}
-
-impl TryFrom<Vec<Finite>> for DeltaTs {
+impl TryFrom<Vec<LoadItem>> for DeltaTs {
     type Error = Broken;
-    fn try_from(v: Vec<Finite>) -> Result<Self, Broken> {
-        Self::new(v.into_iter().map(Finite::get).collect())
-    }
-}
-
-impl std::ops::Deref for DeltaTs {
-    type Target = [f64];
-    fn deref(&self) -> &[f64] {
-        &self.0
+    fn try_from(v: Vec<LoadItem>) -> Result<Self, Broken> {
+        Self::of_loads(v.into_iter().map(|item| item.0).collect())
     }
 }
 
@@ -302,7 +385,7 @@ mod tests {
             DeltaTs::new(vec![]).unwrap_err().0,
             "must list at least one value"
         );
-        assert_eq!(&*DeltaTs::new(vec![0.0, 20.0]).unwrap(), &[0.0, 20.0]);
+        assert_eq!(DeltaTs::new(vec![0.0, 20.0]).unwrap().values(), [0.0, 20.0]);
         assert_eq!(
             Region::new([1.0, -1.0, 0.0, 1.0]).unwrap_err().0,
             "needs x0 < x1 and y0 < y1, got [1.0, -1.0, 0.0, 1.0]"

@@ -245,8 +245,9 @@ pub fn run_compensation_with(
     stops.sort_by(|a, b| a.0.total_cmp(&b.0));
     let tasks: Vec<(f64, Method)> = scene
         .compensate_delta_t()
-        .iter()
-        .flat_map(|&d| Method::ALL.map(|m| (d, m)))
+        .values()
+        .into_iter()
+        .flat_map(|d| Method::ALL.map(|m| (d, m)))
         .collect();
     // One settler per task; each task settles its samples in path order.
     let per_task = tasks

@@ -86,7 +86,7 @@ impl DesignMetrics {
 pub fn objective_scene(scene: &Scene, opt: &Optimize) -> Scene {
     let mut s = scene.clone();
     s.path.samples = opt.samples;
-    if !s.study.delta_t.contains(&opt.delta_t) {
+    if !s.study.delta_t.contains_every(opt.delta_t) {
         let d = crate::scene::values::Finite::new(opt.delta_t).expect("a validated design δt");
         s.study.delta_t.push(d);
     }

@@ -89,7 +89,7 @@ fn nearest_sample(samples: &[PathSample], s: f64) -> usize {
 pub fn run_path_study(scene: &Scene, models: Models) -> Result<PathStudy, ArchitectureError> {
     let samples = scene.path.sample();
     let mut deltas = vec![0.0];
-    deltas.extend(scene.study.delta_t.iter().copied());
+    deltas.extend(scene.study.delta_t.values());
     let raw = samples
         .par_iter()
         .map(|s| solve_raw(&scene.robot, models, &s.p_b, &deltas))

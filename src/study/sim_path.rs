@@ -134,9 +134,10 @@ pub fn run_sim_study(
     let loaded = scene
         .study
         .delta_t
-        .iter()
+        .values()
+        .into_iter()
         .map(|d| {
-            let k = deltas.iter().position(|x| x == d).unwrap_or(0);
+            let k = deltas.iter().position(|x| *x == d).unwrap_or(0);
             tracks[k].clone()
         })
         .collect();
@@ -156,9 +157,9 @@ pub fn sim_study_poses(scene: &Scene, samples: usize) -> usize {
 /// The δt tracks the simulation settles: 0 (for θ_p) and the study's, each once.
 fn sim_deltas(scene: &Scene) -> Vec<f64> {
     let mut deltas = vec![0.0];
-    for d in &scene.study.delta_t {
-        if !deltas.contains(d) {
-            deltas.push(*d);
+    for d in scene.study.delta_t.values() {
+        if !deltas.contains(&d) {
+            deltas.push(d);
         }
     }
     deltas

@@ -97,13 +97,14 @@ pub fn solve_loaded(
         .collect()
 }
 
-/// One row of a spatial path study: a via point and a δt.
+/// One row of a spatial path study: a via point and a load.
 #[derive(Debug, Clone)]
 pub struct SpatialRow {
     /// The via point's name.
     pub via: String,
     pub p_b: Vector3<f64>,
-    pub delta_t: f64,
+    /// The loops' δt.
+    pub loads: Loads,
     /// The statics with fixed anchor points.
     pub fixed: SpatialAnswer,
     /// The drum model (only for a robot with loops).
@@ -132,7 +133,7 @@ pub fn run_spatial_path(
     progress: crate::Progress,
 ) -> Result<Vec<SpatialRow>, crate::sim::SimError> {
     let robot = &scene.robot;
-    let deltas: Vec<f64> = scene.study.delta_t.to_vec();
+    let deltas = scene.study.delta_t.loads();
     let mut settler = match (sim, &scene.mechanism) {
         (Some(contact), Some(m)) => Some(crate::sim3d::Settler3::new(
             robot,
@@ -146,13 +147,13 @@ pub fn run_spatial_path(
     };
     let mut rows = Vec::new();
     for (v, name) in scene.via_b.iter().zip(&scene.via_names) {
-        let fixed = solve_point(robot, ContactModel::Fixed, v, &deltas);
+        let fixed = solve_loaded(robot, ContactModel::Fixed, v, deltas);
         let wrap =
-            (!robot.loops.is_empty()).then(|| solve_point(robot, ContactModel::Wrap, v, &deltas));
+            (!robot.loops.is_empty()).then(|| solve_loaded(robot, ContactModel::Wrap, v, deltas));
         for (k, f) in fixed.into_iter().enumerate() {
             let sim = match settler.as_mut() {
                 Some(s) => {
-                    let r = s.settle(v, deltas[k]);
+                    let r = s.settle_loaded(v, &deltas[k]);
                     progress.tick();
                     progress.go_on()?;
                     match r {
@@ -166,7 +167,7 @@ pub fn run_spatial_path(
             rows.push(SpatialRow {
                 via: name.clone(),
                 p_b: *v,
-                delta_t: deltas[k],
+                loads: deltas[k].clone(),
                 fixed: f,
                 wrap: wrap.as_ref().map(|w| w[k].clone()),
                 sim,
@@ -183,7 +184,8 @@ pub struct SpatialMapSpec {
     pub region: [f64; 6],
     /// NX, NY, NZ (each ≥ 1; a count of 1 puts the points at the middle of its range).
     pub grid: [usize; 3],
-    pub delta_t: Vec<f64>,
+    /// The loads mapped, each one δt for every loop or one per loop.
+    pub delta_t: Vec<Loads>,
     pub contact: ContactModel,
 }
 
@@ -220,11 +222,12 @@ impl SpatialMapSpec {
     }
 }
 
-/// One cell of a spatial map: the statics' physical equilibrium at a P and δt.
+/// One cell of a spatial map: the statics' physical equilibrium at a P and load.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpatialMapCell {
     pub p_b: Vector3<f64>,
-    pub delta_t: f64,
+    /// Index of the load in the map's `delta_t`.
+    pub load: usize,
     /// The physical equilibrium's orientation.
     pub rot_bp: Option<Rotation3<f64>>,
     /// The angle of the parasitic inclination [rad].
@@ -251,12 +254,12 @@ pub fn run_spatial_map(
             let cells: Vec<SpatialMapCell> = (0..nx)
                 .flat_map(|i| {
                     let p = spec.point(i, j, k);
-                    solve_point(robot, spec.contact, &p, &spec.delta_t)
+                    solve_loaded(robot, spec.contact, &p, &spec.delta_t)
                         .into_iter()
-                        .zip(&spec.delta_t)
-                        .map(move |(a, &delta_t)| SpatialMapCell {
+                        .enumerate()
+                        .map(move |(load, a)| SpatialMapCell {
                             p_b: p,
-                            delta_t,
+                            load,
                             rot_bp: a.physical().map(|e| e.rot_bp),
                             parasitic: a.parasitic().map(|r| spatial::rotation_angle(&r)),
                             min_tension: a
