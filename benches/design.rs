@@ -1,7 +1,6 @@
 //! Costs of the issue-5 tools beyond the maps: one evaluation of the design objective, one
 //! interference check, one compensation row (command + settle), and the default `optimize`.
 
-use cableloop::model::interference::Checker;
 use cableloop::scene::{ContactModel, Scene, parse};
 use cableloop::study::optimize::{evaluate, objective_scene, run_optimize};
 use cableloop::study::run_compensation;
@@ -26,7 +25,7 @@ fn design(c: &mut Criterion) {
                 .violation
         })
     });
-    let checker = Checker::new(&scene.robot, scene.interference.as_ref().unwrap());
+    let checker = scene.interference_checker().unwrap();
     let p = Vector2::new(0.3, 0.8);
     g.bench_function("interference check, one pose (3 cables, 3 shapes)", |b| {
         b.iter(|| checker.check(&p, 0.05, 0.3, -0.15).len())

@@ -1422,3 +1422,59 @@ fn map_on_a_spatial_scene() {
         "X0,X1,Y0,Y1,Z0,Z1",
     );
 }
+
+/// The interference checks on a spatial scene: `solve` on the lifted paper robot names what
+/// the planar `solve` names (P = (0.1, 2.6): the strands meet, `C1×C2`), under both contact
+/// models and at rapier3d's settled pose; `run` on GRAB with its loop writes `interference`,
+/// `interference_wrap` and `sim_interference` (the sketched parts are clear of the path).
+#[test]
+fn spatial_interference_in_solve_and_run() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let plane = cableloop(&[
+        "solve",
+        &format!("{dir}/scenes/cirp2018.toml"),
+        "--at=0,2.7",
+        "--delta-t",
+        "20",
+    ]);
+    let expected = lines(&plane)[0]["interference"].clone();
+    assert_eq!(expected, serde_json::json!(["C1×C2"]));
+    let space = cableloop(&[
+        "solve",
+        &format!("{dir}/scenes/cirp2018_3d.toml"),
+        "--at=0.1,2.6,0",
+        "--delta-t",
+        "20",
+        "--sim",
+    ]);
+    let l = &lines(&space)[0];
+    assert_eq!(l["statics"]["interference"], expected);
+    assert_eq!(l["statics_wrap"]["interference"], expected);
+    assert_eq!(l["sim"]["settled"], true, "{l}");
+    assert_eq!(l["sim"]["interference"], expected, "{l}");
+    let out = tempfile::tempdir().unwrap();
+    let r = cableloop(&[
+        "run",
+        &format!("{dir}/scenes/grab33_loop.toml"),
+        "--no-rrd",
+        "--out",
+        out.path().to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let (header, rows) =
+        csv_rows(&std::fs::read_to_string(out.path().join("results.csv")).unwrap());
+    let n = header.len();
+    assert_eq!(
+        header[n - 3..],
+        ["interference", "interference_wrap", "sim_interference"]
+    );
+    assert!(
+        rows.iter().all(|r| r[n - 3..] == ["none", "none", "none"]),
+        "{rows:?}"
+    );
+}

@@ -1,10 +1,13 @@
-//! Cable interference with parry2d, against geometry worked out by hand.
+//! Cable interference with parry2d and parry3d, against geometry worked out by hand and the
+//! planar robot lifted into space against the plane.
 
 mod common;
 
+use cableloop::model::ContactModel;
 use cableloop::model::interference::{Checker, segment_distance};
-use cableloop::scene::Scene;
-use nalgebra::Vector2;
+use cableloop::scene::{AnyScene, Scene, SpatialScene};
+use cableloop::study::spatial::{answer_interference, solve_point};
+use nalgebra::{Rotation3, Vector2, Vector3};
 
 fn with_shapes(extra: &str) -> Scene {
     let text =
@@ -18,7 +21,28 @@ fn with_shapes(extra: &str) -> Scene {
 }
 
 fn checker(scene: &Scene) -> Checker {
-    Checker::new(&scene.robot, scene.interference.as_ref().unwrap())
+    scene.interference_checker().unwrap()
+}
+
+/// scenes/cirp2018_3d.toml with `extra` in place of its `[interference]` section (the section
+/// as it is when `extra` is `None`).
+fn spatial(extra: Option<&str>) -> SpatialScene {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/cirp2018_3d.toml"
+    ))
+    .unwrap();
+    let text = match extra {
+        None => text,
+        Some(e) => {
+            let at = text.find("[interference]").unwrap();
+            format!("{}[interference]\nclearance = 0.005\n{e}", &text[..at])
+        }
+    };
+    match AnyScene::from_toml(&text, "x").unwrap() {
+        AnyScene::Spatial(s) => *s,
+        AnyScene::Planar(_) => panic!("spatial"),
+    }
 }
 
 /// Table 1 along its path: nothing interferes at the via points (the MP tilts at most 11°).
@@ -183,5 +207,161 @@ fn interference_rules_name_their_field() {
     assert_eq!(
         err("[[interference.shapes]]\nname = \"drum\"\ncentre = [0.0, 0.0]\nradius = 0.1\n"),
         "x: interference.shapes[3].name: `drum` is already interference.shapes[1]"
+    );
+}
+
+/// The paper's robot lifted into space (scenes/cirp2018_3d.toml: its support plate a prism
+/// about the plane, the drum and gear discs balls) finds with parry3d what parry2d finds in the
+/// plane (scenes/cirp2018.toml) over the README's interference map region, at every grid point
+/// where both statics give the same physical equilibrium, at δt = 0 and 20 N. A disc's distance
+/// to a segment in its plane is the ball's, a polygon's the prism's, so the lists are equal.
+/// The region holds interfering points (the strands meeting as B_1, B_2 come level with their
+/// exits), counted, so a checker that found nothing would fail.
+#[test]
+fn the_lifted_robot_finds_the_planes_interferences() {
+    let plane = common::cirp2018();
+    let k2 = checker(&plane);
+    let space = spatial(None);
+    let k3 = space.interference_checker().unwrap();
+    let (mut compared, mut interfering) = (0, 0);
+    for j in 0..18 {
+        for i in 0..21 {
+            let (x, y) = (-2.0 + 4.0 * i as f64 / 20.0, -0.5 + 3.4 * j as f64 / 17.0);
+            for d in [0.0, 20.0] {
+                let p = Vector2::new(x, y);
+                let Ok(q) = cableloop::study::solve_query(
+                    &plane.robot,
+                    cableloop::study::Models::PAPER,
+                    &p,
+                    d,
+                ) else {
+                    continue;
+                };
+                let Some(th) = q.loaded.theta1() else {
+                    continue;
+                };
+                let a = &solve_point(
+                    &space.robot,
+                    ContactModel::Fixed,
+                    &Vector3::new(x, y, 0.0),
+                    &[d],
+                )[0];
+                let Some(e) = a.physical() else { continue };
+                if (e.rot_bp.angle() - th.abs()).abs() > 1e-6 {
+                    continue;
+                }
+                let (l2, l3) = (
+                    k2.check(&p, th, 0.0, 0.0),
+                    answer_interference(&k3, a).unwrap(),
+                );
+                assert_eq!(l2, l3, "P = ({x}, {y}), δt = {d}");
+                compared += 1;
+                interfering += usize::from(!l2.is_empty());
+            }
+        }
+    }
+    println!("{compared} poses compared, {interfering} interfering");
+    assert!(
+        compared > 400 && interfering >= 5,
+        "{compared}, {interfering}"
+    );
+}
+
+/// Out of the plane, by hand: C3 at V4 runs from B_3 = (0.25, 1.25, 0) to A_3 = (2, 3, 0) in
+/// frame b (P = (0, 1, 0), R = I), its midpoint (1.125, 2.125, 0), i.e. (1.125, 1.125, 0) in
+/// frame p. A ball of radius 0.01 centred d above that midpoint along z is d − 0.01 from the
+/// cable (z is normal to the cable), flagged below the clearance 0.005, i.e. for d < 0.015; a
+/// check that projected onto the plane would flag every d.
+#[test]
+fn a_ball_above_the_cable_is_as_far_as_its_height() {
+    for (d, flagged) in [(0.014, true), (0.016, false), (0.05, false)] {
+        let s = spatial(Some(&format!(
+            "[[interference.shapes]]\nname = \"ball\"\ncentre = [1.125, 1.125, {d}]\nradius = 0.01\n"
+        )));
+        let k = s.interference_checker().unwrap();
+        let found = k.check(
+            &Vector3::new(0.0, 1.0, 0.0),
+            &Rotation3::identity(),
+            &[],
+            &[],
+        );
+        assert_eq!(
+            found.contains(&"C3×ball".to_string()),
+            flagged,
+            "d = {d}: {found:?}"
+        );
+    }
+}
+
+/// A solid on the end-effector turns with ψ about the end-effector's axis (z through
+/// (−0.25, 0.1, 0)_p): the 3-D pointer (the plane's bar, 0.1 m thick) from the axis up to
+/// y = 0.5 crosses a strand at ψ = 0 and is clear at ±90°.
+#[test]
+fn a_spatial_end_effector_solid_turns_with_psi() {
+    let s = spatial(Some(
+        "[[interference.shapes]]\nname = \"pointer\"\nbody = \"end_effector\"\n\
+         hull = [[-0.26, 0.1, -0.05], [-0.24, 0.1, -0.05], [-0.24, 0.5, -0.05], [-0.26, 0.5, -0.05],\
+         [-0.26, 0.1, 0.05], [-0.24, 0.1, 0.05], [-0.24, 0.5, 0.05], [-0.26, 0.5, 0.05]]\n",
+    ));
+    let k = s.interference_checker().unwrap();
+    let p = Vector3::new(0.0, 1.0, 0.0);
+    let level = Rotation3::identity();
+    let up = k.check(&p, &level, &[0.0], &[0.0]);
+    assert!(
+        up.iter().any(|x| x == "C1×pointer" || x == "C2×pointer"),
+        "{up:?}"
+    );
+    for psi in [std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2] {
+        let flat = k.check(&p, &level, &[0.0], &[psi]);
+        assert!(
+            !flat.iter().any(|x| x.contains("pointer")),
+            "ψ = {psi}: {flat:?}"
+        );
+    }
+}
+
+#[test]
+fn spatial_interference_rules_name_their_field() {
+    let err = |extra: &str| {
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/scenes/cirp2018_3d.toml"
+        ))
+        .unwrap();
+        let at = text.find("[interference]").unwrap();
+        let text = format!("{}[interference]\n{extra}", &text[..at]);
+        AnyScene::from_toml(&text, "x").unwrap_err().to_string()
+    };
+    let shape = |body: &str| format!("[[interference.shapes]]\nname = \"s\"\n{body}\n");
+    assert_eq!(
+        err(&shape(
+            "polygon = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]"
+        )),
+        "x: interference.shapes[0].polygon: a spatial scene's shape is a solid: the convex \
+         `hull` of its points, or a ball (`centre` and `radius`)"
+    );
+    assert_eq!(
+        err(&shape(
+            "hull = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]"
+        )),
+        "x: interference.shapes[0].hull: needs at least 4 points, got 3"
+    );
+    assert_eq!(
+        err(&shape(
+            "hull = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]]"
+        )),
+        "x: interference.shapes[0].hull: its points lie in one plane (or on one line): a solid \
+         needs a volume"
+    );
+    assert_eq!(
+        err(&shape(
+            "body = \"drum\"\nloop = \"other\"\ncentre = [0.0, 0.0, 0.0]\nradius = 0.1"
+        )),
+        "x: interference.shapes[0].loop: no loop is named `other` (the loops: loop)"
+    );
+    assert_eq!(
+        err(&shape("centre = [0.0, 0.0]\nradius = 0.1")),
+        "x: interference.shapes[0].centre: must have 3 components [x, y, z] (the scene is \
+         spatial, dimension = 3), got 2"
     );
 }

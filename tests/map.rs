@@ -130,10 +130,7 @@ fn approach2_only_map() {
 #[test]
 fn map_cells_carry_the_interference() {
     let scene = common::cirp2018();
-    let checker = cableloop::model::interference::Checker::new(
-        &scene.robot,
-        scene.interference.as_ref().unwrap(),
-    );
+    let checker = scene.interference_checker().unwrap();
     let spec = MapSpec {
         region: [-0.5, 0.5, 2.0, 2.74],
         grid: [3, 5],

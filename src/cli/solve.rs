@@ -138,6 +138,7 @@ impl SolveArgs {
             ));
         }
         let robot = &scene.robot;
+        let checker = scene.interference_checker();
         let deltas = if self.delta_t.is_empty() {
             scene.study.delta_t.loads().to_vec()
         } else {
@@ -182,7 +183,9 @@ impl SolveArgs {
                 study::spatial::solve_loaded(robot, ContactModel::Wrap, p, &deltas)
             };
             let sims = sims.as_deref().map(|s| (s, contact));
-            for (text, ok) in report::spatial_point_lines(robot, p, &fixed, &wrap, sims)? {
+            let lines =
+                report::spatial_point_lines(robot, p, &fixed, &wrap, sims, checker.as_ref())?;
+            for (text, ok) in lines {
                 all_ok &= ok;
                 stdout
                     .write_all(text.as_bytes())

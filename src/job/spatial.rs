@@ -89,7 +89,9 @@ pub fn run_spatial_map(
     spec: crate::study::spatial::SpatialMapSpec,
     progress: crate::Progress,
 ) -> Result<SpatialMapOutcome, Error> {
-    let cells = crate::study::spatial::run_spatial_map(&scene.robot, &spec, progress)?;
+    let checker = scene.interference_checker();
+    let cells =
+        crate::study::spatial::run_spatial_map(&scene.robot, &spec, checker.as_ref(), progress)?;
     let csv = report::spatial_map_csv(&scene.robot, &cells, &spec.delta_t, spec.contact)?;
     Ok(SpatialMapOutcome { spec, cells, csv })
 }

@@ -1,5 +1,5 @@
 //! Cable interference: each cable segment A_i–B_i against the MP's part shapes and the other
-//! cables, with parry2d.
+//! cables, with parry2d here and parry3d in [`space`] (one set of rules, [`find`], for both).
 //!
 //! A shape is given in frame p with the MP level and the drum and end-effector at their
 //! reference (θ = φ = ψ = 0). A support shape moves with the MP; a drum (end-effector) shape
@@ -14,9 +14,11 @@
 //! A loop's strands are never checked against a drum shape: they wind on it (the `fixed`
 //! contact idealises where they leave it).
 
+pub mod space;
+
 use super::{Robot, rot_bp};
 use crate::convert::{pose, to_glam};
-use nalgebra::Vector2;
+use nalgebra::{SVector, Vector2};
 use parry2d_f64::math::Pose;
 use parry2d_f64::query;
 use parry2d_f64::shape::{Ball, ConvexPolygon, Segment, Shape};
@@ -57,40 +59,106 @@ pub enum Outline {
     },
 }
 
-/// One shape of the MP.
+/// One shape of the MP: its outline `O` is a planar [`Outline`] or a spatial [`space::Solid`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct PartShape {
+pub struct PartShape<O = Outline> {
     pub name: String,
     pub body: Body,
-    pub outline: Outline,
+    /// The loop whose drum or end-effector a `drum` or `end_effector` shape rides on (index
+    /// into the robot's loops; 0 for a support shape, and in the plane).
+    pub loop_index: usize,
+    pub outline: O,
     /// Indices of the cables that end on this shape.
     pub attached: Vec<usize>,
 }
 
 /// The scene's shapes and clearance, validated.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Interference {
+pub struct Interference<O = Outline> {
     /// [m]
     pub clearance: f64,
-    pub shapes: Vec<PartShape>,
-    /// Axis of the drum and of the end-effector, frame p [m] (where their shapes turn).
-    pub drum_axis_p: Vector2<f64>,
-    pub end_effector_axis_p: Vector2<f64>,
+    pub shapes: Vec<PartShape<O>>,
+}
+
+/// A shape placed at the pose being checked, as [`find`] asks it: the distance from a segment
+/// (frame b) and whether a segment enters it.
+pub(crate) trait Placed<const D: usize> {
+    fn distance(&self, a: &SVector<f64, D>, b: &SVector<f64, D>) -> f64;
+    fn entered(&self, a: &SVector<f64, D>, b: &SVector<f64, D>) -> bool;
+}
+
+/// The rules, in either dimension: each cable `i` (segment `ends[i]`, frame b) against each
+/// shape it is not exempt from (`exempt[k]`, a loop's strands on its drum) — entering it for a
+/// shape it ends on (the segment up to one clearance short of its anchor), else closer than
+/// `clearance` — and against each later cable (`segment_distance` < `clearance`). Named
+/// `C3×support` or `C1×C2`, in cable order.
+pub(crate) fn find<const D: usize>(
+    names: &[&str],
+    ends: &[(SVector<f64, D>, SVector<f64, D>)],
+    shapes: &[(&PartShape<impl Sized>, &[usize], &dyn Placed<D>)],
+    clearance: f64,
+    segment_distance: impl Fn(
+        &SVector<f64, D>,
+        &SVector<f64, D>,
+        &SVector<f64, D>,
+        &SVector<f64, D>,
+    ) -> f64,
+) -> Vec<String> {
+    let mut found = Vec::new();
+    for (i, (a, b)) in ends.iter().enumerate() {
+        for (s, exempt, placed) in shapes {
+            if exempt.contains(&i) {
+                continue;
+            }
+            let hit = if s.attached.contains(&i) {
+                let length = (b - a).norm();
+                length > clearance && {
+                    let short = a + (b - a) * ((length - clearance) / length);
+                    placed.entered(a, &short)
+                }
+            } else {
+                placed.distance(a, b) < clearance
+            };
+            if hit {
+                found.push(format!("{}×{}", names[i], s.name));
+            }
+        }
+        for (j, (c, d)) in ends.iter().enumerate().skip(i + 1) {
+            if segment_distance(a, b, c, d) < clearance {
+                found.push(format!("{}×{}", names[i], names[j]));
+            }
+        }
+    }
+    found
 }
 
 /// A shape as parry sees it: in its body's frame, with the body's pivot at the origin.
 struct Local {
+    part: PartShape,
     shape: Box<dyn Shape>,
     /// Pivot (the body's axis) in frame p [m].
     pivot_p: Vector2<f64>,
     /// Where the shape's own origin is relative to the pivot before the body turns, frame p
     /// (zero for a polygon, whose vertices are kept relative to the pivot) [m].
     offset_p: Vector2<f64>,
-    body: Body,
-    name: String,
-    attached: Vec<usize>,
     /// Cables not to check against this shape at all (loop strands on a drum shape).
     exempt: Vec<usize>,
+}
+
+/// A parry2d shape at its pose in frame b.
+struct At<'a>(&'a dyn Shape, Pose);
+
+impl Placed<2> for At<'_> {
+    fn distance(&self, a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
+        let seg = Segment::new(to_glam(a), to_glam(b));
+        query::distance(&Pose::IDENTITY, &seg, &self.1, self.0)
+            .map_or(f64::INFINITY, |d| d.distance)
+    }
+    fn entered(&self, a: &Vector2<f64>, b: &Vector2<f64>) -> bool {
+        let seg = Segment::new(to_glam(a), to_glam(b));
+        query::intersection_test(&Pose::IDENTITY, &seg, &self.1, self.0)
+            .is_ok_and(|x| x.intersecting)
+    }
 }
 
 /// Checks poses of one robot for interference (shapes built once).
@@ -101,17 +169,23 @@ pub struct Checker {
 }
 
 impl Checker {
-    /// Builds the parry shapes of `interference` for `robot`.
-    pub fn new(robot: &Robot, interference: &Interference) -> Self {
+    /// Builds the parry shapes of `interference` for `robot`, whose end-effector turns about
+    /// `end_effector_axis_p` (frame p; the mechanism's end-effector centre).
+    pub fn new(
+        robot: &Robot,
+        interference: &Interference,
+        end_effector_axis_p: Vector2<f64>,
+    ) -> Self {
         let strands: Vec<usize> = robot.loops.iter().flat_map(|l| l.strands).collect();
+        let drum_axis_p = robot.loops.first().map_or(Vector2::zeros(), |l| l.c_p);
         let shapes = interference
             .shapes
             .iter()
             .map(|s| {
                 let pivot_p = match s.body {
                     Body::Support => Vector2::zeros(),
-                    Body::Drum => interference.drum_axis_p,
-                    Body::EndEffector => interference.end_effector_axis_p,
+                    Body::Drum => drum_axis_p,
+                    Body::EndEffector => end_effector_axis_p,
                 };
                 let (shape, offset_p): (Box<dyn Shape>, _) = match &s.outline {
                     Outline::Polygon(v) => {
@@ -129,12 +203,10 @@ impl Checker {
                     }
                 };
                 Local {
+                    part: s.clone(),
                     shape,
                     pivot_p,
                     offset_p,
-                    body: s.body,
-                    name: s.name.clone(),
-                    attached: s.attached.clone(),
                     exempt: if s.body == Body::Drum {
                         strands.clone()
                     } else {
@@ -158,46 +230,27 @@ impl Checker {
         let cables = &self.robot.cables;
         let ends: Vec<(Vector2<f64>, Vector2<f64>)> =
             cables.iter().map(|c| (c.a_b, p_b + rot * c.b_p)).collect();
-        let identity = Pose::IDENTITY;
-        let mut found = Vec::new();
-        for (i, (a, b)) in ends.iter().enumerate() {
-            for s in &self.shapes {
-                if s.exempt.contains(&i) {
-                    continue;
-                }
-                let turn = match s.body {
+        let placed: Vec<At> = self
+            .shapes
+            .iter()
+            .map(|s| {
+                let turn = match s.part.body {
                     Body::Support => 0.0,
                     Body::Drum => phi,
                     Body::EndEffector => psi,
                 };
                 let origin_b = p_b + rot * (s.pivot_p + rot_bp(turn) * s.offset_p);
-                let at = pose(&origin_b, theta + turn);
-                let hit = if s.attached.contains(&i) {
-                    let length = (b - a).norm();
-                    if length <= self.clearance {
-                        false
-                    } else {
-                        let short = a + (b - a) * ((length - self.clearance) / length);
-                        let seg = Segment::new(to_glam(a), to_glam(&short));
-                        query::intersection_test(&identity, &seg, &at, s.shape.as_ref())
-                            .is_ok_and(|x| x.intersecting)
-                    }
-                } else {
-                    let seg = Segment::new(to_glam(a), to_glam(b));
-                    query::distance(&identity, &seg, &at, s.shape.as_ref())
-                        .is_ok_and(|d| d.distance < self.clearance)
-                };
-                if hit {
-                    found.push(format!("{}×{}", cables[i].name, s.name));
-                }
-            }
-            for (j, (c, d)) in ends.iter().enumerate().skip(i + 1) {
-                if segment_distance(a, b, c, d) < self.clearance {
-                    found.push(format!("{}×{}", cables[i].name, cables[j].name));
-                }
-            }
-        }
-        found
+                At(s.shape.as_ref(), pose(&origin_b, theta + turn))
+            })
+            .collect();
+        let shapes: Vec<(&PartShape, &[usize], &dyn Placed<2>)> = self
+            .shapes
+            .iter()
+            .zip(&placed)
+            .map(|(s, at)| (&s.part, s.exempt.as_slice(), at as &dyn Placed<2>))
+            .collect();
+        let names: Vec<&str> = cables.iter().map(|c| c.name.as_str()).collect();
+        find(&names, &ends, &shapes, self.clearance, segment_distance)
     }
 }
 

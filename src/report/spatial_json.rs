@@ -11,12 +11,15 @@
 //! `angle_deg` (the rotation's angle), `tensions`, `taut`, `stable` and `slack` (the slack
 //! cables of the equilibrium nearest the reference when none is physical), its `parasitic`
 //! inclination from the natural pose (`angle_deg` and `rotation_vector_deg`, its components
-//! about the frame's axes), then every equilibrium with the same fields.
+//! about the frame's axes), then every equilibrium with the same fields; with the scene's
+//! `[interference]`, the physical equilibrium's `interference` (`null` without one; the
+//! settled pose's in `sim`).
 
 use crate::model::ContactModel;
+use crate::model::interference::space::Checker;
 use crate::model::spatial::SpatialRobot;
 use crate::solvers::spatial::{self, SpatialEquilibrium};
-use crate::study::spatial::SpatialAnswer;
+use crate::study::spatial::{SpatialAnswer, answer_interference};
 use serde::Serialize;
 
 pub(super) use spatial::quaternion_wxyz as wxyz;
@@ -71,9 +74,16 @@ struct StaticsJson<'a> {
     parasitic: Option<ParasiticJson>,
     equilibria: Vec<EquilibriumJson>,
     cables: Vec<&'a str>,
+    /// With `[interference]`: the physical equilibrium's (`null` without one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    interference: Option<Option<Vec<String>>>,
 }
 
-fn statics_json<'a>(robot: &'a SpatialRobot, a: &SpatialAnswer) -> StaticsJson<'a> {
+fn statics_json<'a>(
+    robot: &'a SpatialRobot,
+    a: &SpatialAnswer,
+    checker: Option<&Checker>,
+) -> StaticsJson<'a> {
     let parasitic = a.parasitic().map(|r| {
         let v = spatial::rotation_vector(&r);
         let angle = spatial::rotation_angle(&r);
@@ -97,6 +107,7 @@ fn statics_json<'a>(robot: &'a SpatialRobot, a: &SpatialAnswer) -> StaticsJson<'
             .map(|e| EquilibriumJson::new(robot, e))
             .collect(),
         cables: robot.cables.iter().map(|c| c.name.as_str()).collect(),
+        interference: checker.map(|c| answer_interference(c, a)),
     }
 }
 
@@ -122,6 +133,9 @@ struct SimPoseJson {
     /// simulation's contact model.
     error_deg: Option<f64>,
     steps: usize,
+    /// With `[interference]`: the settled configuration's (its φ, ψ).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    interference: Option<Vec<String>>,
 }
 
 #[derive(Serialize)]
@@ -139,6 +153,7 @@ struct QueryJson<'a> {
 fn sim_json(
     s: &Result<crate::sim3d::Settled3, crate::sim::SimError>,
     analytic: Option<&SpatialEquilibrium>,
+    checker: Option<&Checker>,
 ) -> SimJson {
     let s = match s {
         Ok(s) => s,
@@ -163,6 +178,10 @@ fn sim_json(
             error_deg: analytic
                 .map(|e| spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees()),
             steps: s.steps,
+            interference: checker.map(|c| {
+                let q = &s.config;
+                c.check(&q.p_b, &q.rot_bp, &q.phi, &q.psi)
+            }),
         }),
         slack: s.slack.clone(),
     }
@@ -181,6 +200,7 @@ pub fn spatial_point_lines(
         &[Result<crate::sim3d::Settled3, crate::sim::SimError>],
         ContactModel,
     )>,
+    checker: Option<&Checker>,
 ) -> Result<Vec<(String, bool)>, super::ReportError> {
     fixed
         .iter()
@@ -189,14 +209,14 @@ pub fn spatial_point_lines(
             let q = QueryJson {
                 p: [p_b.x, p_b.y, p_b.z],
                 delta_t: &a.loads,
-                statics: statics_json(robot, a),
-                statics_wrap: wrap.get(k).map(|w| statics_json(robot, w)),
+                statics: statics_json(robot, a, checker),
+                statics_wrap: wrap.get(k).map(|w| statics_json(robot, w, checker)),
                 sim: sims.map(|(s, contact)| {
                     let answer = match contact {
                         ContactModel::Wrap => wrap.get(k).unwrap_or(a),
                         ContactModel::Fixed => a,
                     };
-                    sim_json(&s[k], answer.physical())
+                    sim_json(&s[k], answer.physical(), checker)
                 }),
             };
             let mut text = serde_json::to_string(&q)

@@ -1,7 +1,8 @@
 //! `map.csv` of `cableloop map` on a spatial scene: one row per grid point and δt (z outer,
 //! then y, x inner, δt innermost): `x,y,z,delta_t` (`delta_t_<loop>` per loop when a load
 //! differs between loops), then `roll_deg,pitch_deg,yaw_deg,angle_deg,
-//! parasitic_deg,min_tension,physical,equilibria` (the physical equilibrium: taut and stable,
+//! parasitic_deg,min_tension,physical,equilibria` (and `interference` with the scene's
+//! `[interference]`: `none` or the pairs) (the physical equilibrium: taut and stable,
 //! nearest the natural pose; empty cells where there is none). Under the drum model every
 //! statics column carries the suffix `_wrap`, as in the planar files.
 
@@ -31,6 +32,10 @@ pub fn spatial_map_csv(
     for n in ["min_tension", "physical", "equilibria"] {
         header.push(format!("{n}{w_}"));
     }
+    let checks = cells.iter().any(|c| c.interference.is_some());
+    if checks {
+        header.push(format!("interference{w_}"));
+    }
     w.write_record(&header).map_err(fail)?;
     let num = |v: Option<f64>| {
         v.filter(|x| x.is_finite())
@@ -52,6 +57,14 @@ pub fn spatial_map_csv(
         row.push(num(c.min_tension));
         row.push(c.rot_bp.is_some().to_string());
         row.push(c.equilibria.to_string());
+        if checks {
+            row.push(
+                c.interference
+                    .as_ref()
+                    .and_then(|i| i.as_deref())
+                    .map_or(String::new(), super::results::interference_cell),
+            );
+        }
         w.write_record(&row).map_err(fail)?;
     }
     w.into_inner()

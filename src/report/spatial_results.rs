@@ -9,7 +9,9 @@
 //! suffix `_wrap` for the drum model when the robot has loops, and with the simulation
 //! `sim_roll_deg,sim_pitch_deg,sim_yaw_deg,sim_error_deg,sim_t1…sim_tm,sim_steps,sim_slack`
 //! (`sim_error_deg`: the angle between the settled orientation and the statics' physical one
-//! under the simulation's contact model). An undefined value is an empty cell.
+//! under the simulation's contact model), and with the scene's `[interference]`
+//! `interference` (the fixed-anchor equilibrium's), `interference_wrap` and `sim_interference`
+//! (`none`, or the pairs joined by `;`). An undefined value is an empty cell.
 
 use super::ReportError;
 use crate::model::spatial::SpatialRobot;
@@ -113,6 +115,16 @@ pub fn spatial_results_csv(
         header.extend((1..=robot.cables.len()).map(|i| format!("sim_t{i}")));
         header.extend(["sim_steps", "sim_slack"].map(String::from));
     }
+    let checks = rows.iter().any(|r| r.interference.is_some());
+    if checks {
+        header.push("interference".into());
+        if loops {
+            header.push("interference_wrap".into());
+        }
+        if sim.is_some() {
+            header.push("sim_interference".into());
+        }
+    }
     w.write_record(&header).map_err(fail)?;
     for r in rows {
         let mut c = vec![
@@ -144,6 +156,21 @@ pub fn spatial_results_csv(
                 _ => String::new(),
             };
             c.push(slack);
+        }
+        if checks {
+            let cell = |k: usize| {
+                r.interference
+                    .as_ref()
+                    .and_then(|i| i[k].as_deref())
+                    .map_or(String::new(), super::results::interference_cell)
+            };
+            c.push(cell(0));
+            if loops {
+                c.push(cell(1));
+            }
+            if sim.is_some() {
+                c.push(cell(2));
+            }
         }
         w.write_record(&c).map_err(fail)?;
     }

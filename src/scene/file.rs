@@ -95,33 +95,41 @@ pub struct FreeFile {
     pub upper: Vec<f64>,
 }
 
-/// Shapes of the MP's parts and the clearance the cables need.
+/// Shapes of the MP's parts and the clearance the cables need, in a scene of dimension `N`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct InterferenceFile {
+pub struct InterferenceFile<const N: usize = 2> {
     /// Smallest allowed distance from a cable to a shape it does not end on, and between two
     /// cables [m]; default 0.005.
     #[serde(default)]
     pub clearance: Option<f64>,
     #[serde(default)]
-    pub shapes: Vec<ShapeFile>,
+    pub shapes: Vec<ShapeFile<N>>,
 }
 
-/// One part's outline, in frame p (the end-effector's turns with the end-effector).
+/// One part's outline (a solid in space), in frame p (the end-effector's turns with the
+/// end-effector).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ShapeFile {
+pub struct ShapeFile<const N: usize = 2> {
     /// Name used in reports (`C3×support`).
     pub name: String,
     /// `support` (default), `drum` or `end_effector`: the body the shape moves with.
     #[serde(default)]
     pub body: Body,
-    /// A convex polygon, counter-clockwise or not, frame p at θ = 0 [m] …
+    /// On a spatial robot, the loop whose drum or end-effector carries the shape (its name;
+    /// default the first loop).
+    #[serde(default, rename = "loop")]
+    pub loop_name: Option<String>,
+    /// In the plane, a convex polygon, counter-clockwise or not, frame p at θ = 0 [m] …
     #[serde(default, deserialize_with = "exact::optional_points")]
-    pub polygon: Option<Vec<[f64; 2]>>,
-    /// … or a disc: centre (frame p) and radius [m].
+    pub polygon: Option<Vec<[f64; N]>>,
+    /// … in space the convex hull of these points, frame p at R = I [m] …
+    #[serde(default, deserialize_with = "exact::optional_points")]
+    pub hull: Option<Vec<[f64; N]>>,
+    /// … or a disc (a ball in space): centre (frame p) and radius [m].
     #[serde(default, deserialize_with = "exact::optional_point")]
-    pub centre: Option<[f64; 2]>,
+    pub centre: Option<[f64; N]>,
     #[serde(default)]
     pub radius: Option<f64>,
     /// Cables that end on this shape: checked only for entering it, not for clearance.

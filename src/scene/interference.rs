@@ -1,12 +1,14 @@
-//! `[interference]`: the parts' shapes (convex polygons or discs, each on a body that exists)
-//! and the cables that end on them.
+//! `[interference]`: the parts' shapes (convex polygons or discs in the plane, convex hulls or
+//! balls in space, each on a body that exists) and the cables that end on them.
 
 use super::SceneError;
 use super::check::{fail, non_negative, point, positive};
 use super::file::InterferenceFile;
+use crate::model::interference::space::Solid;
 use crate::model::interference::{self, Body, Interference, Outline, PartShape};
+use crate::model::spatial::{SpatialMechanism, SpatialRobot};
 use crate::model::{Mechanism, Robot};
-use nalgebra::Vector2;
+use nalgebra::Vector3;
 
 /// The interference checks of a scene file, for its `robot` (and `mechanism`, whose
 /// end-effector axis an `end_effector` shape turns about).
@@ -26,6 +28,18 @@ pub(super) fn interference(
             return fail(
                 at("name"),
                 format!("`{}` is already interference.shapes[{j}]", s.name),
+            );
+        }
+        if s.hull.is_some() {
+            return fail(
+                at("hull"),
+                "is a spatial scene's solid: give `polygon` in the plane",
+            );
+        }
+        if s.loop_name.is_some() {
+            return fail(
+                at("loop"),
+                "is read on spatial scenes only (the plane's shapes ride on the first loop)",
             );
         }
         let body = match s.body {
@@ -74,29 +88,154 @@ pub(super) fn interference(
                 );
             }
         };
-        let mut attached = Vec::with_capacity(s.attached.len());
-        for (c, name) in s.attached.iter().enumerate() {
-            match robot.cables.iter().position(|x| &x.name == name) {
-                Some(idx) => attached.push(idx),
-                None => {
-                    return fail(
-                        format!("{}[{c}]", at("attached")),
-                        super::check::no_such_cable(name, robot.cables.iter().map(|c| &c.name)),
-                    );
-                }
-            }
-        }
+        let attached = attached_cables(
+            &at("attached"),
+            &s.attached,
+            robot.cables.iter().map(|c| &c.name),
+        )?;
         shapes.push(PartShape {
             name: s.name.clone(),
             body,
+            loop_index: 0,
             outline,
             attached,
         });
     }
-    Ok(Interference {
-        clearance,
-        shapes,
-        drum_axis_p: robot.loops.first().map_or(Vector2::zeros(), |l| l.c_p),
-        end_effector_axis_p: mechanism.map_or(Vector2::zeros(), |m| m.end_effector.com_p),
-    })
+    Ok(Interference { clearance, shapes })
+}
+
+/// The interference checks of a spatial scene file, for its `robot` and `mechanism`: the
+/// plane's rules with solids (`hull`: at least 4 points with a volume, or `centre` and
+/// `radius`: a ball) and, for a drum or end-effector shape, the loop it rides on (`loop`, by
+/// name; default the first).
+pub(super) fn spatial_interference(
+    i: &InterferenceFile<3>,
+    robot: &SpatialRobot,
+    mechanism: Option<&SpatialMechanism>,
+) -> Result<Interference<Solid>, SceneError> {
+    let clearance = non_negative("interference.clearance", i.clearance.unwrap_or(0.005))?;
+    let mut shapes: Vec<PartShape<Solid>> = Vec::with_capacity(i.shapes.len());
+    for (k, s) in i.shapes.iter().enumerate() {
+        let at = |name: &str| format!("interference.shapes[{k}].{name}");
+        if s.name.trim().is_empty() {
+            return fail(at("name"), "must not be empty");
+        }
+        if let Some(j) = shapes.iter().position(|o| o.name == s.name) {
+            return fail(
+                at("name"),
+                format!("`{}` is already interference.shapes[{j}]", s.name),
+            );
+        }
+        if s.polygon.is_some() {
+            return fail(
+                at("polygon"),
+                "a spatial scene's shape is a solid: the convex `hull` of its points, or a ball \
+                 (`centre` and `radius`)",
+            );
+        }
+        let loop_index = match (&s.loop_name, s.body) {
+            (Some(_), Body::Support) => {
+                return fail(at("loop"), "a support shape rides on no loop");
+            }
+            (Some(name), _) => match robot.loops.iter().position(|l| &l.name == name) {
+                Some(j) => j,
+                None => {
+                    let names: Vec<&str> = robot.loops.iter().map(|l| l.name.as_str()).collect();
+                    return fail(
+                        at("loop"),
+                        format!(
+                            "no loop is named `{name}` (the loops: {})",
+                            names.join(", ")
+                        ),
+                    );
+                }
+            },
+            (None, _) => 0,
+        };
+        match s.body {
+            Body::Drum if robot.loops.is_empty() => {
+                return fail(at("body"), "`drum` needs a [[loops]] entry (its axis)");
+            }
+            Body::EndEffector if mechanism.is_none() => {
+                return fail(
+                    at("body"),
+                    "`end_effector` needs the [mechanism] section (its axis is \
+                     mechanism.loops[j].ee_axis through ee_centre)",
+                );
+            }
+            _ => {}
+        }
+        let point3 = |field: &str, v: [f64; 3]| -> Result<Vector3<f64>, SceneError> {
+            for (c, x) in v.iter().enumerate() {
+                super::check::finite(&format!("{field}[{c}]"), *x)?;
+            }
+            Ok(Vector3::new(v[0], v[1], v[2]))
+        };
+        let outline = match (&s.hull, s.centre, s.radius) {
+            (Some(v), None, None) => {
+                if v.len() < 4 {
+                    return fail(
+                        at("hull"),
+                        format!("needs at least 4 points, got {}", v.len()),
+                    );
+                }
+                let pts = v
+                    .iter()
+                    .enumerate()
+                    .map(|(c, q)| point3(&format!("{}[{c}]", at("hull")), *q))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let solid = Solid::Hull(pts);
+                if !solid.has_volume() {
+                    return fail(
+                        at("hull"),
+                        "its points lie in one plane (or on one line): a solid needs a volume",
+                    );
+                }
+                solid
+            }
+            (None, Some(c), Some(r)) => Solid::Ball {
+                centre_p: point3(&at("centre"), c)?,
+                radius: positive(&at("radius"), r)?,
+            },
+            _ => {
+                return fail(
+                    at("hull"),
+                    "give either `hull` or both `centre` and `radius`",
+                );
+            }
+        };
+        let attached = attached_cables(
+            &at("attached"),
+            &s.attached,
+            robot.cables.iter().map(|c| &c.name),
+        )?;
+        shapes.push(PartShape {
+            name: s.name.clone(),
+            body: s.body,
+            loop_index,
+            outline,
+            attached,
+        });
+    }
+    Ok(Interference { clearance, shapes })
+}
+
+/// The indices of the cables named in `attached` (field `field[c]` names a missing one).
+fn attached_cables<'a>(
+    field: &str,
+    attached: &[String],
+    names: impl Iterator<Item = &'a String> + Clone,
+) -> Result<Vec<usize>, SceneError> {
+    attached
+        .iter()
+        .enumerate()
+        .map(|(c, name)| {
+            names.clone().position(|x| x == name).ok_or_else(|| {
+                SceneError::at(
+                    format!("{field}[{c}]"),
+                    super::check::no_such_cable(name, names.clone()),
+                )
+            })
+        })
+        .collect()
 }

@@ -136,9 +136,13 @@ impl Scene {
 
     /// The interference checker of the scene's `[interference]` section, if it has one.
     pub fn interference_checker(&self) -> Option<crate::model::interference::Checker> {
-        self.interference
-            .as_ref()
-            .map(|i| crate::model::interference::Checker::new(&self.robot, i))
+        self.interference.as_ref().map(|i| {
+            let ee_axis_p = self
+                .mechanism
+                .as_ref()
+                .map_or(nalgebra::Vector2::zeros(), |m| m.end_effector.com_p);
+            crate::model::interference::Checker::new(&self.robot, i, ee_axis_p)
+        })
     }
 }
 

@@ -4,7 +4,8 @@
 //! in frame b), `[[cables]]` (`exit` ^b a_i, `anchor` ^p b_i, `stiffness`), `[[loops]]` (the
 //! planar fields plus `drum_axis`, frame p), `[path]` (via points in frame b), `[study]` and
 //! `[simulation]` (its `contact` is the statics' contact model), `[dynamic]` (the planar
-//! section: its δt acts on every loop, its turns on every end-effector). Each value is checked while it
+//! section: its δt acts on every loop, its turns on every end-effector), `[interference]` (the
+//! plane's section with solids: `hull` or a ball, and each shape's `loop`). Each value is checked while it
 //! is read ([`Finite`], [`Positive`]); the rules that span fields (names, strands on their
 //! drum's rim, the count of unknowns) are checked by [`SpatialScene::from_file`], each naming
 //! its field.
@@ -12,6 +13,8 @@
 use super::exact;
 use super::values::{Finite, NonNegative, Positive};
 use super::{Dynamic, SceneError, Simulation, Study};
+use crate::model::interference::Interference;
+use crate::model::interference::space::{Checker, Solid};
 use crate::model::spatial::{
     SpatialCable, SpatialLoop, SpatialLoopParts, SpatialMechanism, SpatialPart, SpatialRobot,
 };
@@ -66,6 +69,9 @@ pub struct SpatialSceneFile {
     /// The MP's parts for the simulation; without it the simulation is not available.
     #[serde(default)]
     pub mechanism: Option<SpatialMechanismFile>,
+    /// The parts' solids for the interference checks (none without it).
+    #[serde(default)]
+    pub interference: Option<super::file::InterferenceFile<3>>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -225,6 +231,8 @@ pub struct SpatialScene {
     pub dynamic: Dynamic,
     /// `None` without a `[mechanism]` section (no simulation then).
     pub mechanism: Option<SpatialMechanism>,
+    /// `None` without an `[interference]` section (no checks then).
+    pub interference: Option<Interference<Solid>>,
 }
 
 /// Tolerance of "the anchor lies on the drum's rim" [m].
@@ -362,6 +370,14 @@ impl SpatialScene {
             Some(m) => Some(mechanism(m, &robot)?),
             None => None,
         };
+        let interference = match &raw.interference {
+            Some(i) => Some(super::interference::spatial_interference(
+                i,
+                &robot,
+                mechanism.as_ref(),
+            )?),
+            None => None,
+        };
         Ok(Self {
             robot,
             via_b,
@@ -370,7 +386,15 @@ impl SpatialScene {
             simulation: raw.simulation,
             dynamic: raw.dynamic,
             mechanism,
+            interference,
         })
+    }
+
+    /// The interference checker of the scene's `[interference]` section, if it has one.
+    pub fn interference_checker(&self) -> Option<Checker> {
+        self.interference
+            .as_ref()
+            .map(|i| Checker::new(&self.robot, i, self.mechanism.as_ref()))
     }
 }
 

@@ -21,7 +21,6 @@
 use super::path::run_path_study;
 use super::pose::{Models, parasitic};
 use crate::model::ContactModel;
-use crate::model::interference::Checker;
 use crate::scene::design::{apply, bounds, design_vector};
 use crate::scene::{Optimize, Scene, SceneFile};
 use crate::sim::{Settler, SimError};
@@ -118,10 +117,7 @@ pub fn evaluate(
     let mean_thetap = worst_thetap
         .map(|_| thetap.iter().flatten().map(|t| t.abs()).sum::<f64>() / thetap.len() as f64);
     let (mut violation, mut infeasible, mut min_tension) = (0.0, 0, f64::INFINITY);
-    let checker = scene
-        .interference
-        .as_ref()
-        .map(|i| Checker::new(&scene.robot, i));
+    let checker = scene.interference_checker();
     let mut interfering = 0;
     let thetan: Vec<Option<f64>> = study.natural.answers.iter().map(|a| a.theta1()).collect();
     let worst_thetan = thetan.iter().flatten().map(|t| t.abs()).reduce(f64::max);

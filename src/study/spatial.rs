@@ -2,6 +2,7 @@
 //! the physical one (taut and stable: nearest the identity at δt = 0, nearest the natural
 //! orientation under load) and the parasitic inclination between the two.
 
+use crate::model::interference::space::Checker;
 use crate::model::spatial::SpatialRobot;
 use crate::model::{ContactModel, Loads};
 use crate::solvers::spatial::{self, SpatialEquilibrium};
@@ -111,6 +112,17 @@ pub struct SpatialRow {
     pub wrap: Option<SpatialAnswer>,
     /// The rapier3d simulation's settled pose (under `sim_contact`), or why it did not settle.
     pub sim: Option<Result<crate::sim3d::Settled3, crate::sim::SimError>>,
+    /// With the scene's `[interference]`: the interferences of the physical equilibrium of
+    /// `fixed` and of `wrap` (drums and end-effectors at their reference) and of the settled
+    /// configuration (its φ, ψ); `None` where there is no such pose.
+    pub interference: Option<[Option<Vec<String>>; 3]>,
+}
+
+/// The interferences of `a`'s physical equilibrium (drums and end-effectors at their reference,
+/// as in the plane), `None` without one.
+pub fn answer_interference(checker: &Checker, a: &SpatialAnswer) -> Option<Vec<String>> {
+    a.physical()
+        .map(|e| checker.check(&a.p_b, &e.rot_bp, &[], &[]))
 }
 
 impl SpatialRow {
@@ -145,6 +157,7 @@ pub fn run_spatial_path(
         (Some(_), None) => return Err(crate::sim::SimError::NoMechanism),
         (None, _) => None,
     };
+    let checker = scene.interference_checker();
     let mut rows = Vec::new();
     for (v, name) in scene.via_b.iter().zip(&scene.via_names) {
         let fixed = solve_loaded(robot, ContactModel::Fixed, v, deltas);
@@ -164,13 +177,30 @@ pub fn run_spatial_path(
                 }
                 None => None,
             };
+            let wrap = wrap.as_ref().map(|w| w[k].clone());
+            let interference = checker.as_ref().map(|c| {
+                let settled = sim.as_ref().and_then(|s| s.as_ref().ok());
+                [
+                    answer_interference(c, &f),
+                    wrap.as_ref().and_then(|w| answer_interference(c, w)),
+                    settled.map(|s| {
+                        c.check(
+                            &s.config.p_b,
+                            &s.config.rot_bp,
+                            &s.config.phi,
+                            &s.config.psi,
+                        )
+                    }),
+                ]
+            });
             rows.push(SpatialRow {
                 via: name.clone(),
                 p_b: *v,
                 loads: deltas[k].clone(),
                 fixed: f,
-                wrap: wrap.as_ref().map(|w| w[k].clone()),
+                wrap,
                 sim,
+                interference,
             });
         }
     }
@@ -235,6 +265,9 @@ pub struct SpatialMapCell {
     /// The smallest tension of the physical equilibrium [N].
     pub min_tension: Option<f64>,
     pub equilibria: usize,
+    /// With `[interference]` (else `None`): the physical equilibrium's interferences (`None`
+    /// without one).
+    pub interference: Option<Option<Vec<String>>>,
 }
 
 /// Maps `spec` in parallel; cells with z outer, then y, x inner, δt innermost. `progress`
@@ -242,6 +275,7 @@ pub struct SpatialMapCell {
 pub fn run_spatial_map(
     robot: &SpatialRobot,
     spec: &SpatialMapSpec,
+    checker: Option<&Checker>,
     progress: crate::Progress,
 ) -> Result<Vec<SpatialMapCell>, crate::Cancelled> {
     use rayon::prelude::*;
@@ -266,6 +300,7 @@ pub fn run_spatial_map(
                                 .physical()
                                 .map(|e| e.tensions.iter().copied().fold(f64::INFINITY, f64::min)),
                             equilibria: a.equilibria.len(),
+                            interference: checker.map(|c| answer_interference(c, &a)),
                         })
                 })
                 .collect();
