@@ -365,3 +365,63 @@ fn spatial_interference_rules_name_their_field() {
          spatial, dimension = 3), got 2"
     );
 }
+
+/// The dynamic run of the paper's robot in both engines (rapier2d on `cirp2018`, rapier3d on
+/// `cirp2018_3d`, the same laws: the end-effector turns 720° out and back) with a pointer on
+/// the end-effector (a bar from its axis up to y = 0.5 in the plane, the same bar 0.1 m thick
+/// in space) sweeping through the strands at each turn: at every recorded instant parry2d on
+/// the planar configuration and parry3d on the spatial one name the same pairs, but for the
+/// instants where the two runs straddle a crossing (the runs agree to 1.4e-6 m and 4e-4° in ψ,
+/// so at most a few rows per crossing; measured: 789 of 3001 instants interfering, none
+/// differing). ψ is taken from the start in both (the drums' absolute angles differ between
+/// the engines' cold starts).
+#[test]
+fn the_dynamic_runs_sweep_the_same_interferences() {
+    let plane = with_shapes(
+        "[[interference.shapes]]\nname = \"pointer\"\nbody = \"end_effector\"\n\
+         polygon = [[-0.26, 0.1], [-0.24, 0.1], [-0.24, 0.5], [-0.26, 0.5]]\n",
+    );
+    let space = spatial(Some(
+        "[[interference.shapes]]\nname = \"pointer\"\nbody = \"end_effector\"\n\
+         hull = [[-0.26, 0.1, -0.05], [-0.24, 0.1, -0.05], [-0.24, 0.5, -0.05], [-0.26, 0.5, -0.05],\
+         [-0.26, 0.1, 0.05], [-0.24, 0.1, 0.05], [-0.24, 0.5, 0.05], [-0.26, 0.5, 0.05]]\n",
+    ));
+    let contact = ContactModel::Fixed;
+    let (rows2, _) = cableloop::sim::run_dynamic(
+        &plane.robot,
+        plane.mechanism.as_ref().unwrap(),
+        &plane.simulation,
+        &plane.dynamic,
+        &plane.path,
+        contact,
+        &|| {},
+    )
+    .unwrap();
+    let (rows3, _) = cableloop::sim3d::run_dynamic3(
+        &space.robot,
+        space.mechanism.as_ref().unwrap(),
+        &space.simulation,
+        &space.dynamic,
+        &space.via_b,
+        contact,
+        &cableloop::model::Loads::every(space.dynamic.delta_t.get()),
+        &|| {},
+    )
+    .unwrap();
+    let (k2, k3) = (checker(&plane), space.interference_checker().unwrap());
+    let (a0, b0) = (rows2[0].config.psi, rows3[0].config.psi[0]);
+    let (mut hits, mut differ) = (0, 0);
+    for (a, b) in rows2.iter().zip(&rows3) {
+        let (ca, cb) = (&a.config, &b.config);
+        let l2 = k2.check(&ca.p_b, ca.theta, 0.0, ca.psi - a0);
+        let l3 = k3.check(&cb.p_b, &cb.rot_bp, &[0.0], &[cb.psi[0] - b0]);
+        hits += usize::from(!l2.is_empty());
+        differ += usize::from(l2 != l3);
+    }
+    println!(
+        "{} instants, {hits} interfering, {differ} differ",
+        rows2.len()
+    );
+    assert!(hits > 100, "{hits}");
+    assert!(differ <= 8, "{differ} of {} instants differ", rows2.len());
+}

@@ -31,10 +31,10 @@ pub fn run_dynamic(
         .map(|k| study::dynamic_interference(&k, samples));
     let csv = report::dynamic_csv(&scene.robot, &study, interference.as_deref())?;
     let mut notes = Vec::new();
-    if let Some(w) = interference
-        .as_ref()
-        .and_then(|rows| report::dynamic_interference_warning(rows, samples))
-    {
+    if let Some(w) = interference.as_ref().and_then(|rows| {
+        let times: Vec<f64> = samples.iter().map(|s| s.row.time).collect();
+        report::dynamic_interference_warning(rows, &times)
+    }) {
         notes.push(w);
     }
     notes.extend(super::slack_rows_note(

@@ -183,8 +183,25 @@ pub fn run_spatial_dynamic(
 ) -> Result<SpatialDynamicOutcome, Error> {
     let study =
         crate::study::spatial_dynamic::run_spatial_dynamic_study(scene, contact, loads, progress)?;
-    let csv = report::spatial_dynamic_csv(&scene.robot, &study)?;
+    let interference = scene.interference_checker().map(|k| {
+        let rows: Vec<Vec<String>> = study
+            .samples
+            .iter()
+            .map(|s| {
+                let c = &s.row.config;
+                k.check(&c.p_b, &c.rot_bp, &c.phi, &c.psi)
+            })
+            .collect();
+        rows
+    });
+    let csv = report::spatial_dynamic_csv(&scene.robot, &study, interference.as_deref())?;
     let mut notes = Vec::new();
+    if let Some(w) = interference.as_ref().and_then(|rows| {
+        let times: Vec<f64> = study.samples.iter().map(|s| s.row.time).collect();
+        report::dynamic_interference_warning(rows, &times)
+    }) {
+        notes.push(w);
+    }
     notes.extend(super::slack_rows_note(
         study.samples.iter().map(|s| s.row.tensions.as_slice()),
     ));

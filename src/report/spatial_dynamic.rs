@@ -9,7 +9,9 @@
 //! suffix `_wrap` when the run's contact model is the drum's. Then per loop `<loop>_psi_deg`,
 //! `<loop>_psi_cmd_deg`, `<loop>_phi_deg` (the end-effector's and the drum's rotations relative
 //! to the support, unwrapped), `<loop>_gear_error_deg`, `<loop>_dt_sim` (t_second − t_first),
-//! then `t1…tm`, `kinetic_energy` and `slack`. An undefined value is an empty cell.
+//! then `t1…tm`, `kinetic_energy`, `slack` and, with the scene's `[interference]`, the
+//! measured configuration's `interference` (`none` or the pairs). An undefined value is an
+//! empty cell.
 
 use super::{ReportError, num};
 use crate::model::spatial::SpatialRobot;
@@ -20,11 +22,16 @@ use crate::study::spatial_dynamic::SpatialDynamicStudy;
 pub fn spatial_dynamic_csv(
     robot: &SpatialRobot,
     study: &SpatialDynamicStudy,
+    interference: Option<&[Vec<String>]>,
 ) -> Result<Vec<u8>, ReportError> {
-    rows(robot, study).map_err(|e| ReportError::new("dynamic.csv", e))
+    rows(robot, study, interference).map_err(|e| ReportError::new("dynamic.csv", e))
 }
 
-fn rows(robot: &SpatialRobot, study: &SpatialDynamicStudy) -> Result<Vec<u8>, csv::Error> {
+fn rows(
+    robot: &SpatialRobot,
+    study: &SpatialDynamicStudy,
+    interference: Option<&[Vec<String>]>,
+) -> Result<Vec<u8>, csv::Error> {
     let w = study.contact.suffix();
     let loops = !robot.loops.is_empty();
     let mut header: Vec<String> = [
@@ -60,9 +67,12 @@ fn rows(robot: &SpatialRobot, study: &SpatialDynamicStudy) -> Result<Vec<u8>, cs
     }
     header.extend((1..=robot.cables.len()).map(|i| format!("t{i}")));
     header.extend(["kinetic_energy", "slack"].map(String::from));
+    if interference.is_some() {
+        header.push("interference".into());
+    }
     let mut out = csv::Writer::from_writer(Vec::new());
     out.write_record(&header)?;
-    for d in &study.samples {
+    for (k, d) in study.samples.iter().enumerate() {
         let r = &d.row;
         let c = &r.config;
         let mut row: Vec<String> = [r.time, r.s]
@@ -98,6 +108,9 @@ fn rows(robot: &SpatialRobot, study: &SpatialDynamicStudy) -> Result<Vec<u8>, cs
             &r.tensions,
             robot.cables.iter().map(|c| c.name.as_str()),
         ));
+        if let Some(i) = interference {
+            row.push(super::results::interference_cell(&i[k]));
+        }
         out.write_record(&row)?;
     }
     out.into_inner()

@@ -1,7 +1,7 @@
 //! What the commands say on stderr when a cable interferes (the simulation has no contacts, so
 //! a cable crossing a body passes through it: this is how that is reported).
 
-use crate::study::{DynamicSample, PathInterference, PathStudy};
+use crate::study::{PathInterference, PathStudy};
 
 /// The warnings of a run: the first interfering sample of Approach 1, and of the simulation.
 pub fn path_interference_warnings(i: &PathInterference, study: &PathStudy) -> Vec<String> {
@@ -35,10 +35,7 @@ pub fn path_interference_warnings(i: &PathInterference, study: &PathStudy) -> Ve
 }
 
 /// The warning of a dynamic run whose rows (`rows`, one per sample) name interferences.
-pub fn dynamic_interference_warning(
-    rows: &[Vec<String>],
-    samples: &[DynamicSample],
-) -> Option<String> {
+pub fn dynamic_interference_warning(rows: &[Vec<String>], times: &[f64]) -> Option<String> {
     let hits: Vec<usize> = (0..rows.len()).filter(|&k| !rows[k].is_empty()).collect();
     let &k = hits.first()?;
     Some(format!(
@@ -46,7 +43,7 @@ pub fn dynamic_interference_warning(
          `interference`; the simulation has no contacts, so it passes through); first at t = \
          {:.2} s: {}",
         hits.len(),
-        samples[k].row.time,
+        times[k],
         rows[k].join(", ")
     ))
 }
