@@ -386,28 +386,7 @@ fn the_dynamic_runs_sweep_the_same_interferences() {
          hull = [[-0.26, 0.1, -0.05], [-0.24, 0.1, -0.05], [-0.24, 0.5, -0.05], [-0.26, 0.5, -0.05],\
          [-0.26, 0.1, 0.05], [-0.24, 0.1, 0.05], [-0.24, 0.5, 0.05], [-0.26, 0.5, 0.05]]\n",
     ));
-    let contact = ContactModel::Fixed;
-    let (rows2, _) = cableloop::sim::run_dynamic(
-        &plane.robot,
-        plane.mechanism.as_ref().unwrap(),
-        &plane.simulation,
-        &plane.dynamic,
-        &plane.path,
-        contact,
-        &|| {},
-    )
-    .unwrap();
-    let (rows3, _) = cableloop::sim3d::run_dynamic3(
-        &space.robot,
-        space.mechanism.as_ref().unwrap(),
-        &space.simulation,
-        &space.dynamic,
-        &space.via_b,
-        contact,
-        &cableloop::model::Loads::every(space.dynamic.delta_t.get()),
-        &|| {},
-    )
-    .unwrap();
+    let (rows2, rows3) = common::both_dynamic_runs(&plane, &space, ContactModel::Fixed);
     let (k2, k3) = (checker(&plane), space.interference_checker().unwrap());
     let (a0, b0) = (rows2[0].config.psi, rows3[0].config.psi[0]);
     let (mut hits, mut differ) = (0, 0);

@@ -2,6 +2,8 @@
 //! analytic physical equilibrium (angle of the rotation between them) at every via point and
 //! δt of each spatial scene, under both contact models where the robot has loops.
 
+mod common;
+
 use cableloop::model::{ContactModel, Loads};
 use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::sim3d::Settler3;
@@ -191,28 +193,7 @@ fn the_spatial_dynamic_run_reproduces_the_planar_one() {
     let planar = cableloop::scene::Scene::load(format!("{dir}/scenes/cirp2018.toml")).unwrap();
     let s = load("cirp2018_3d.toml");
     assert_eq!(planar.dynamic, s.dynamic, "the same [dynamic] laws");
-    let contact = ContactModel::Fixed;
-    let (rows2, _) = cableloop::sim::run_dynamic(
-        &planar.robot,
-        planar.mechanism.as_ref().unwrap(),
-        &planar.simulation,
-        &planar.dynamic,
-        &planar.path,
-        contact,
-        &|| {},
-    )
-    .unwrap();
-    let (rows3, _) = cableloop::sim3d::run_dynamic3(
-        &s.robot,
-        s.mechanism.as_ref().unwrap(),
-        &s.simulation,
-        &s.dynamic,
-        &s.via_b,
-        contact,
-        &Loads::every(s.dynamic.delta_t.get()),
-        &|| {},
-    )
-    .unwrap();
+    let (rows2, rows3) = common::both_dynamic_runs(&planar, &s, ContactModel::Fixed);
     assert_eq!(rows2.len(), 3001);
     assert_eq!(rows2.len(), rows3.len());
     let (a0, b0) = (&rows2[0].config, &rows3[0].config);

@@ -75,7 +75,7 @@ pub fn write_spatial_map_recording(
     _to: &Target,
     _scene: &crate::scene::SpatialScene,
     _cells: &[crate::study::spatial::SpatialMapCell],
-    _delta_t: &[f64],
+    _delta_t: &[crate::model::Loads],
     _contact: crate::model::ContactModel,
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)

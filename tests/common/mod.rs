@@ -126,3 +126,37 @@ pub fn set_compensate(scene: &mut Scene, samples: usize, delta_t: &[f64], ee_deg
     scene.compensate.delta_t = Some(DeltaTs::new(delta_t.to_vec()).unwrap());
     scene.compensate.ee_orientation = ee_deg.map(|v| Finite::new(v).unwrap());
 }
+
+/// The `[dynamic]` run of a planar scene on rapier2d and of a spatial one on rapier3d under
+/// `contact` (the spatial one under its own `dynamic.delta_t` on every loop).
+pub fn both_dynamic_runs(
+    plane: &Scene,
+    space: &cableloop::scene::SpatialScene,
+    contact: cableloop::model::ContactModel,
+) -> (
+    Vec<cableloop::sim::DynamicRow>,
+    Vec<cableloop::sim3d::DynamicRow3>,
+) {
+    let (rows2, _) = cableloop::sim::run_dynamic(
+        &plane.robot,
+        plane.mechanism.as_ref().unwrap(),
+        &plane.simulation,
+        &plane.dynamic,
+        &plane.path,
+        contact,
+        &|| {},
+    )
+    .unwrap();
+    let (rows3, _) = cableloop::sim3d::run_dynamic3(
+        &space.robot,
+        space.mechanism.as_ref().unwrap(),
+        &space.simulation,
+        &space.dynamic,
+        &space.via_b,
+        contact,
+        &cableloop::model::Loads::every(space.dynamic.delta_t.get()),
+        &|| {},
+    )
+    .unwrap();
+    (rows2, rows3)
+}
