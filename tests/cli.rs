@@ -1477,4 +1477,30 @@ fn spatial_interference_in_solve_and_run() {
         rows.iter().all(|r| r[n - 3..] == ["none", "none", "none"]),
         "{rows:?}"
     );
+    // `map` on the lifted robot: the column, and its figure on a plane; the cell at (0.1, 2.6)
+    // is `solve`'s answer there.
+    let m = out.path().join("map");
+    let r = cableloop(&[
+        "map",
+        &format!("{dir}/scenes/cirp2018_3d.toml"),
+        "--region=0.1,0.3,2.4,2.6,0,0",
+        "--grid",
+        "2,2,1",
+        "--delta-t",
+        "20",
+        "--no-rrd",
+        "--out",
+        m.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    assert!(m.join("map_interference.png").is_file());
+    let (header, rows) = csv_rows(&std::fs::read_to_string(m.join("map.csv")).unwrap());
+    let col = header.iter().position(|h| h == "interference").unwrap();
+    let at: Vec<&str> = rows.iter().map(|r| r[col].as_str()).collect();
+    assert_eq!((at[0], at[2]), ("none", "C1×C2"), "{rows:?}");
 }

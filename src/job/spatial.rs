@@ -127,15 +127,35 @@ impl SpatialMapOutcome {
                 ContactModel::Fixed => "",
                 ContactModel::Wrap => " (drum model)",
             };
-            let layer = report::Layer {
+            let z = spec.point(0, 0, 0).z;
+            let mut layers = vec![report::Layer {
                 name: "thetap".into(),
                 title: format!(
-                    "parasitic inclination, rotation angle, δt = {last} N, z = {:.3} m{tag}",
-                    spec.point(0, 0, 0).z
+                    "parasitic inclination, rotation angle, δt = {last} N, z = {z:.3} m{tag}"
                 ),
                 unit: "θp [°]".into(),
                 values,
-            };
+            }];
+            if scene.interference.is_some() {
+                layers.push(report::Layer {
+                    name: "interference".into(),
+                    title: format!(
+                        "cable interferences{tag} at δt = {last} N, z = {z:.3} m: 0 = free \
+                         (grey: no equilibrium)"
+                    ),
+                    unit: "interferences".into(),
+                    values: cells
+                        .iter()
+                        .filter(|c| c.load == shown)
+                        .map(|c| {
+                            c.interference
+                                .as_ref()
+                                .and_then(|i| i.as_ref())
+                                .map(|l| l.len() as f64)
+                        })
+                        .collect(),
+                });
+            }
             let via: Vec<(f64, f64)> = scene.via_b.iter().map(|v| (v.x, v.y)).collect();
             let [x0, x1, y0, y1, _, _] = spec.region;
             let figures = report::write_layer_figures(
@@ -143,7 +163,7 @@ impl SpatialMapOutcome {
                 [x0, x1, y0, y1],
                 [nx, ny],
                 (&via, &scene.via_names),
-                &[layer],
+                &layers,
             )?;
             w.figures(&figures);
         }
