@@ -177,7 +177,15 @@ fn free_vibration_matches_the_linearised_frequencies() {
                 timestep: None,
                 every: usize::MAX,
             };
-            let mut r = ring_down(&scene, contact, &v, d, &release, &|| {}).unwrap();
+            let modes = modes_at(
+                &scene.robot,
+                scene.mechanism.as_ref().unwrap(),
+                contact,
+                &v,
+                d,
+            )
+            .unwrap();
+            let mut r = ring_down(&scene, modes, &v, d, &release, &|| {}).unwrap();
             // 10 periods suffice.
             let periods = 10.0 / (r.linearised_hz() * r.timestep);
             r.eta.truncate(periods as usize + 1);
@@ -239,7 +247,15 @@ fn energy_stays_within_the_integrators_bound_without_drift() {
         timestep: Some(dt),
         every: 1,
     };
-    let r = ring_down(&scene, ContactModel::Fixed, &v1, 20.0, &release, &|| {}).unwrap();
+    let modes = modes_at(
+        &scene.robot,
+        scene.mechanism.as_ref().unwrap(),
+        ContactModel::Fixed,
+        &v1,
+        20.0,
+    )
+    .unwrap();
+    let r = ring_down(&scene, modes, &v1, 20.0, &release, &|| {}).unwrap();
     let energy: Vec<f64> = r.samples.iter().map(|s| s.energy.total()).collect();
     let e0 = energy[0];
     // The mode's energy: ½ ω² η₀² with mass-normalised shapes (η₀ the released amplitude's).

@@ -130,7 +130,14 @@ fn free_vibration(name: &str) {
                 every: usize::MAX,
             };
             let load = Loads::every(d);
-            let mut r = ring_down_spatial(&scene, contact, &v, &load, &release, &|| {}).unwrap();
+            let modes = modes_at_spatial(
+                &scene.robot,
+                scene.mechanism.as_ref().unwrap(),
+                contact,
+                &v,
+                &load,
+            );
+            let mut r = ring_down_spatial(&scene, modes, &v, &load, &release, &|| {}).unwrap();
             let periods = 10.0 / (r.linearised_hz() * r.timestep);
             r.eta.truncate(periods as usize + 1);
             let lin = r.linearised_hz();

@@ -190,7 +190,7 @@ impl SimulateArgs {
             (at.clone(), delta_t.to_string()),
         )?;
         let progress = Progress::new(kept + 1, "ring-down");
-        let ring = ring_down(&scene, contact, &p_b, delta_t, &release, &|| progress.inc())?;
+        let ring = ring_down(&scene, probe, &p_b, delta_t, &release, &|| progress.inc())?;
         progress.finish();
         let title = ring_title(k, &ring, &at, &delta_t, contact)?;
         let csv = report::ringdown_csv(&scene.robot, &ring)?;
@@ -237,7 +237,7 @@ impl SimulateArgs {
             (at.clone(), loads.to_string()),
         )?;
         let progress = Progress::new(kept + 1, "ring-down");
-        let ring = ring_down_spatial(&scene, contact, &p_b, &loads, &release, &|| progress.inc())?;
+        let ring = ring_down_spatial(&scene, probe, &p_b, &loads, &release, &|| progress.inc())?;
         progress.finish();
         let title = ring_title(k, &ring, &at, &loads, contact)?;
         let csv = report::spatial_ringdown_csv(&scene.robot, &ring)?;

@@ -459,16 +459,19 @@ fn ring<W: Ringing, P>(
     })
 }
 
-/// Settles the planar pose (`p_b`, `delta_t`) in the simulation under `contact` and releases
-/// it from a mode (see [`Release`]). `progress` is called once per kept instant.
+/// Settles the planar pose (`p_b`, `delta_t`) in the simulation under `answer`'s contact model
+/// and releases it from one of `answer`'s modes (see [`Release`]); `answer` is [`modes_at`]
+/// there (the caller has it already: the release's time step comes from its frequencies).
+/// `progress` is called once per kept instant.
 pub fn ring_down(
     scene: &Scene,
-    contact: ContactModel,
+    answer: ModeAnswer,
     p_b: &Vector2<f64>,
     delta_t: f64,
     release: &Release,
     progress: crate::Progress,
 ) -> Result<RingDown, ModesError> {
+    let contact = answer.contact;
     let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
     if release.mode >= DOF {
         return Err(ModesError::NoSuchMode {
@@ -477,7 +480,6 @@ pub fn ring_down(
         });
     }
     let at = format!("({}, {})", p_b.x, p_b.y);
-    let answer = modes_at(&scene.robot, mech, contact, p_b, delta_t)?;
     let plan = released_mode(
         &answer,
         release,
@@ -498,19 +500,20 @@ pub fn ring_down(
     ring(settler.into_world(), answer, rest, release, plan, progress)
 }
 
-/// The spatial ring-down: settles (`p_b`, `loads`) in rapier3d under `contact` and releases
-/// it from a mode of [`modes_at_spatial`], as [`ring_down`] does in the plane.
+/// The spatial ring-down: settles (`p_b`, `loads`) in rapier3d under `answer`'s contact model
+/// and releases it from one of `answer`'s modes ([`modes_at_spatial`] there), as
+/// [`ring_down`] does in the plane.
 pub fn ring_down_spatial(
     scene: &SpatialScene,
-    contact: ContactModel,
+    answer: ModeAnswer<SpatialAnswer, Config3>,
     p_b: &Vector3<f64>,
     loads: &Loads,
     release: &Release,
     progress: crate::Progress,
 ) -> Result<RingDown<SpatialAnswer, Config3, Vector3<f64>>, ModesError> {
     let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
+    let contact = answer.contact;
     let at = format!("({}, {}, {})", p_b.x, p_b.y, p_b.z);
-    let answer = modes_at_spatial(&scene.robot, mech, contact, p_b, loads);
     let plan = released_mode(
         &answer,
         release,
