@@ -8,7 +8,8 @@
 //! - [`cable`]: a cable as a tendon-like force element with its winch;
 //! - [`gear`]: the drum–end-effector gear coupling;
 //! - [`load`]: the load moment through which δt enters;
-//! - [`world`]: the bodies, joints and force elements stepped together;
+//! - [`world`]: the bodies, joints and force elements stepped together ([`engine`]: rapier's
+//!   sets and step, one source for both dimensions);
 //! - [`relax`]: the settling's fictitious inertias and time step (dynamic relaxation);
 //! - [`settle`]: the quasi-static study of one pose (settling and winch corrections);
 //! - [`dynamic`]: the timed run along the path.
@@ -16,11 +17,15 @@
 mod body_state;
 pub mod cable;
 pub mod dynamic;
+pub(crate) mod engine;
 pub mod gear;
 pub mod load;
 pub mod relax;
 pub mod settle;
 pub mod world;
+
+/// The dimension of [`engine`]'s rapier.
+use rapier2d_f64 as rapier;
 
 pub use body_state::BodyState;
 pub use cable::{Attachment, CableElement, CableGeometry, Pull, Winch};

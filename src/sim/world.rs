@@ -15,6 +15,7 @@
 use super::SimError;
 use super::body_state::BodyState;
 use super::cable::{Attachment, CableElement, Pull, Winch};
+use super::engine::Rapier;
 use super::gear::{GearCoupling, GearTorques};
 use super::load::LoadMoment;
 use super::relax::Relaxation;
@@ -24,9 +25,8 @@ use crate::model::{Mechanism, Robot, cross, rot_bp};
 use crate::scene::{ContactModel, Simulation};
 use nalgebra::Vector2;
 use rapier2d_f64::prelude::{
-    CCDSolver, ColliderSet, DefaultBroadPhase, ImpulseJointSet, IntegrationParameters,
-    IslandManager, MassProperties, MultibodyJointSet, NarrowPhase, PhysicsPipeline,
-    RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SoftBodySet, Vector,
+    ColliderSet, ImpulseJointSet, IntegrationParameters, MassProperties, RevoluteJointBuilder,
+    RigidBodyBuilder, RigidBodyHandle, RigidBodySet, Vector,
 };
 
 /// A configuration of the MP: the support's pose and the drum's and end-effector's rotations
@@ -111,22 +111,6 @@ pub struct StepStatus {
 /// A part's mass properties for rapier, on a body whose origin is at `origin_p` (frame p).
 fn part_mass_properties(part: &crate::model::Part, origin_p: &Vector2<f64>) -> MassProperties {
     MassProperties::new(to_glam(&(part.com_p - origin_p)), part.mass, part.inertia)
-}
-
-/// rapier's sets and solvers.
-struct Rapier {
-    bodies: RigidBodySet,
-    colliders: ColliderSet,
-    impulse_joints: ImpulseJointSet,
-    multibody_joints: MultibodyJointSet,
-    pipeline: PhysicsPipeline,
-    islands: IslandManager,
-    broad_phase: DefaultBroadPhase,
-    narrow_phase: NarrowPhase,
-    ccd: CCDSolver,
-    soft_bodies: SoftBodySet,
-    params: IntegrationParameters,
-    gravity: Vector,
 }
 
 /// The simulated robot.
@@ -373,20 +357,7 @@ impl SimWorld {
             bodies[h].recompute_mass_properties_from_colliders(&no_colliders);
         }
         let params = integration_parameters(settings.timestep.get());
-        let rapier = Rapier {
-            bodies,
-            colliders: ColliderSet::new(),
-            impulse_joints,
-            multibody_joints: MultibodyJointSet::new(),
-            pipeline: PhysicsPipeline::new(),
-            islands: IslandManager::new(),
-            broad_phase: DefaultBroadPhase::new(),
-            narrow_phase: NarrowPhase::new(),
-            ccd: CCDSolver::new(),
-            soft_bodies: SoftBodySet::new(),
-            params,
-            gravity: to_glam(&robot.g_b),
-        };
+        let rapier = Rapier::new(bodies, impulse_joints, params, to_glam(&robot.g_b));
         let mut world = Self {
             rapier,
             support,
@@ -723,21 +694,7 @@ impl SimWorld {
         bodies[d].add_torque(g.drum, true);
         bodies[e].add_torque(g.end_effector + self.load.on_end_effector, true);
         let r = &mut self.rapier;
-        r.pipeline.step(
-            r.gravity,
-            &r.params,
-            &mut r.islands,
-            &mut r.broad_phase,
-            &mut r.narrow_phase,
-            &mut r.bodies,
-            &mut r.colliders,
-            &mut r.impulse_joints,
-            &mut r.multibody_joints,
-            &mut r.soft_bodies,
-            &mut r.ccd,
-            &(),
-            &(),
-        );
+        r.step();
         for (k, h) in [s, d, e].into_iter().enumerate() {
             let a = r.bodies[h].rotation().angle();
             self.angles[k] += wrap_angle(a - wrap_angle(self.angles[k]));

@@ -13,8 +13,16 @@
 
 mod cable;
 pub mod dynamic;
+/// rapier's sets and step: [`crate::sim::engine`]'s source, compiled with rapier3d (loading
+/// one file as two modules is the point: one source, two dimensions).
+#[allow(clippy::duplicate_mod)]
+#[path = "../sim/engine.rs"]
+pub(crate) mod engine;
 pub mod settle;
 pub mod world;
+
+/// The dimension of [`engine`]'s rapier.
+use rapier3d_f64 as rapier;
 
 pub use dynamic::{DynamicRow3, run_dynamic3};
 pub use settle::{Settled3, Settler3};

@@ -35,6 +35,7 @@
 //! rotation about each axis and tracked unwrapped.
 
 use super::cable::{Cable3, End, Geometry3};
+use super::engine::Rapier;
 use crate::convert::dim3::{from_glam, mat_to_glam, pose, rot_from_glam, to_glam};
 use crate::model::spatial::{SpatialMechanism, SpatialPart, SpatialRobot};
 use crate::model::wrap_angle;
@@ -45,9 +46,8 @@ use crate::sim::load::LoadMoment;
 use crate::sim::{Energy, SimError};
 use nalgebra::{Rotation3, Unit, Vector3};
 use rapier3d_f64::prelude::{
-    CCDSolver, ColliderSet, DefaultBroadPhase, ImpulseJointSet, IntegrationParameters,
-    IslandManager, MassProperties, MultibodyJointSet, NarrowPhase, PhysicsPipeline,
-    RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SoftBodySet, Vector,
+    ColliderSet, ImpulseJointSet, IntegrationParameters, MassProperties, RevoluteJointBuilder,
+    RigidBodyBuilder, RigidBodyHandle, RigidBodySet, Vector,
 };
 
 /// The spatial MP's configuration: the support's pose and each loop's drum and end-effector
@@ -100,21 +100,6 @@ impl Report3 {
     pub fn tensions(&self) -> Vec<f64> {
         self.pulls.iter().map(|p| p.tension).collect()
     }
-}
-
-struct Rapier {
-    bodies: RigidBodySet,
-    colliders: ColliderSet,
-    impulse_joints: ImpulseJointSet,
-    multibody_joints: MultibodyJointSet,
-    pipeline: PhysicsPipeline,
-    islands: IslandManager,
-    broad_phase: DefaultBroadPhase,
-    narrow_phase: NarrowPhase,
-    ccd: CCDSolver,
-    soft_bodies: SoftBodySet,
-    params: IntegrationParameters,
-    gravity: Vector,
 }
 
 /// The spatial MP's bodies, joints and force elements.
@@ -250,20 +235,7 @@ impl SpatialWorld {
             robot: robot.clone(),
             mechanism: mechanism.clone(),
             cables,
-            rapier: Rapier {
-                bodies,
-                colliders: ColliderSet::new(),
-                impulse_joints,
-                multibody_joints: MultibodyJointSet::new(),
-                pipeline: PhysicsPipeline::new(),
-                islands: IslandManager::new(),
-                broad_phase: DefaultBroadPhase::new(),
-                narrow_phase: NarrowPhase::new(),
-                ccd: CCDSolver::new(),
-                soft_bodies: SoftBodySet::new(),
-                params,
-                gravity: to_glam(&robot.g_b),
-            },
+            rapier: Rapier::new(bodies, impulse_joints, params, to_glam(&robot.g_b)),
             support,
             drums,
             end_effectors,
@@ -644,21 +616,7 @@ impl SpatialWorld {
         }
         self.previous_lengths = Some(report.pulls.iter().map(|p| p.length).collect());
         let r = &mut self.rapier;
-        r.pipeline.step(
-            r.gravity,
-            &r.params,
-            &mut r.islands,
-            &mut r.broad_phase,
-            &mut r.narrow_phase,
-            &mut r.bodies,
-            &mut r.colliders,
-            &mut r.impulse_joints,
-            &mut r.multibody_joints,
-            &mut r.soft_bodies,
-            &mut r.ccd,
-            &(),
-            &(),
-        );
+        r.step();
         // Unwrapped relative angles.
         let rs = rot_from_glam(r.bodies[self.support].rotation());
         for (j, (lp, parts)) in self
