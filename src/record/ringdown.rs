@@ -152,15 +152,7 @@ pub fn write_spatial_ringdown_recording(
         for s in &ring.samples {
             let c = &s.config;
             rec.set_duration_secs("sim_time", s.time);
-            spatial::log_mp(
-                rec,
-                scene,
-                scene.mechanism.as_ref(),
-                &c.p_b,
-                &c.rot_bp,
-                &c.phi,
-                &c.psi,
-            )?;
+            spatial::log_config(rec, scene, c)?;
             spatial::log_cables(rec, scene, &s.pull_points_b, &s.tensions, t_max)?;
         }
         cols.send(rec, Timeline::Seconds("sim_time"))?;

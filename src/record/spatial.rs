@@ -20,7 +20,6 @@ use super::draw::{
 };
 use super::plot::{Model, Plot, Series, delta_t_color, model_color};
 use super::{RecordError, Target, save};
-use crate::model::spatial::SpatialMechanism;
 use crate::model::{ContactModel, Loads};
 use crate::scene::SpatialScene;
 use crate::solvers::spatial;
@@ -399,7 +398,7 @@ pub fn write_spatial_recording(
                 }),
             };
             if let Some((p, rot, phi, psi, tensions)) = drawn {
-                log_mp(rec, scene, scene.mechanism.as_ref(), &p, &rot, &phi, &psi)?;
+                log_mp(rec, scene, &p, &rot, &phi, &psi)?;
                 let to: Vec<Vector3<f64>> = robot
                     .cables
                     .iter()
@@ -434,10 +433,18 @@ pub fn write_spatial_recording(
 
 /// The MP at a pose: support polygon and spokes, H, drums with their marks, end-effectors.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn log_mp(
+/// [`log_mp`] at a simulated configuration (P, ^bR_p, each drum's φ and end-effector's ψ).
+pub(super) fn log_config(
     rec: &rerun::RecordingStream,
     scene: &SpatialScene,
-    mech: Option<&SpatialMechanism>,
+    c: &crate::sim3d::Config3,
+) -> rerun::RecordingStreamResult<()> {
+    log_mp(rec, scene, &c.p_b, &c.rot_bp, &c.phi, &c.psi)
+}
+
+fn log_mp(
+    rec: &rerun::RecordingStream,
+    scene: &SpatialScene,
     p: &Vector3<f64>,
     rot: &Rotation3<f64>,
     phi: &[f64],
@@ -474,7 +481,7 @@ pub(super) fn log_mp(
             * Rotation3::from_axis_angle(&lp.axis_p, phi[j])
             * (robot.cables[lp.strands[0]].b_p - lp.c_p);
         drums.push(vec![p3(&c), p3(&(c + e))]);
-        if let Some(parts) = mech.and_then(|m| m.loops.get(j)) {
+        if let Some(parts) = scene.mechanism.as_ref().and_then(|m| m.loops.get(j)) {
             let ke = rot * parts.ee_axis_p.into_inner();
             let ce = p + rot * parts.end_effector.com_p;
             let radius = 0.06;

@@ -15,7 +15,7 @@
 use super::columns::{Columns, Timeline};
 use super::draw::GHOST1;
 use super::plot::{Model, Plot, Series, model_color};
-use super::spatial::{log_cables, log_mp, log_static_scene, p3, robot_beside, support_polygon};
+use super::spatial::{log_cables, log_config, log_static_scene, p3, robot_beside, support_polygon};
 use super::{RecordError, Target, save};
 use crate::scene::SpatialScene;
 use crate::solvers::spatial;
@@ -117,15 +117,7 @@ pub fn write_spatial_dynamic_recording(
                     .with_colors([Color::from_rgb(255, 80, 80)])
                     .with_radii([0.01]),
             )?;
-            log_mp(
-                rec,
-                scene,
-                scene.mechanism.as_ref(),
-                &c.p_b,
-                &c.rot_bp,
-                &c.phi,
-                &c.psi,
-            )?;
+            log_config(rec, scene, c)?;
             log_cables(rec, scene, &r.pull_points_b, &r.tensions, t_max)?;
             if let Some(q) = d.loaded {
                 rec.log(
