@@ -105,7 +105,9 @@ class Scene:
         progress: bool = True,
     ) -> dict[str, Any]:
         """Arrays (N, D), (N, D, m), (N,) … named like the CLI's columns; points (N, 3) and
-        the JSON's orientation arrays (rpy_deg, quaternion, …) on a spatial scene; see help()."""
+        the JSON's orientation arrays (rpy_deg, quaternion, …) on a spatial scene, with its
+        [interference] also `interference` (N × D nested lists of pairs, None without an
+        equilibrium); see help()."""
     def modes(
         self,
         points: npt.ArrayLike,

@@ -272,7 +272,9 @@ impl PyScene {
     /// `hessian_min_eig`, `taut`, `stable`, `equilibria` (N, D), `slack` (N, D, m)
     /// (`no_physical_slack`), and the drum model's with `_wrap` (robots with loops). On a
     /// robot with several loops an item of `delta_t` may be one δt per loop (`[[10, 0], 10]`,
-    /// as `--delta-t 10,0`); `delta_t` comes back (D, L) then, each loop's δt.
+    /// as `--delta-t 10,0`); `delta_t` comes back (D, L) then, each loop's δt. With the scene's
+    /// `[interference]`, `interference` (and `interference_wrap`): N × D nested lists of the
+    /// physical equilibrium's pairs (`["C1×C2"]`), None without one.
     #[pyo3(signature = (points, delta_t = None, contact = None, progress = true))]
     fn solve<'py>(
         &self,

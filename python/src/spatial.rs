@@ -15,7 +15,7 @@ use cableloop::report;
 use cableloop::scene::SpatialScene;
 use cableloop::scene::values::Positive;
 use cableloop::solvers::spatial::{quaternion_wxyz, rotation_angle, rotation_vector, rpy};
-use cableloop::study::spatial::{SpatialAnswer, SpatialMapSpec, solve_loaded};
+use cableloop::study::spatial::{SpatialAnswer, SpatialMapSpec, answer_interference, solve_loaded};
 use nalgebra::Vector3;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -234,6 +234,22 @@ pub fn solve<'py>(
     )?;
     for c in [fixed, drum].into_iter().flatten() {
         c.into_dict(py, &out, n, d, m)?;
+    }
+    // With `[interference]`: each physical equilibrium's pairs (None without one), (N, D)
+    // nested lists, as the JSON's `interference` of each statics object.
+    if let Some(k) = scene.interference_checker() {
+        for (w, pick) in [("", 0), ("_wrap", 1)] {
+            let lists: Option<Vec<Vec<Option<Vec<String>>>>> = answers
+                .iter()
+                .map(|a| {
+                    let at = if pick == 0 { a.0.as_ref() } else { a.1.as_ref() }?;
+                    Some(at.iter().map(|x| answer_interference(&k, x)).collect())
+                })
+                .collect();
+            if let Some(l) = lists {
+                out.set_item(format!("interference{w}"), l)?;
+            }
+        }
     }
     Ok(out)
 }

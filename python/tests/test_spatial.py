@@ -142,7 +142,9 @@ def test_map_matches_the_cli(cli, tmp_path, grab, keep_rrd):
     keep_rrd(py_dir / "map.rrd")
     m, axes = r["map"], r["axes"]
     assert m["parasitic_wrap_deg"].shape == (2, 4, 5, 2) and r["grid"] == (5, 4, 2)
-    flat = {k: np.asarray(v).reshape(-1) for k, v in m.items()}
+    # A text column (interference) comes shaped as an object array: flattened to a list.
+    flat = {k: (lambda a: a.tolist() if a.dtype == object else a)(np.asarray(v).reshape(-1))
+            for k, v in m.items()}
     assert_columns(flat, cli_dir / "map.csv")
     assert np.array_equal(m["z"][:, 0, 0, 0], axes["z"]) and np.array_equal(m["x"][0, 0, :, 0], axes["x"])
     assert np.array_equal(m["y"][0, :, 0, 0], axes["y"]) and list(axes["delta_t"]) == [0, 10]
@@ -208,3 +210,15 @@ def test_what_spatial_scenes_do_not_take_yet_says_so(grab):
         grab.solve([[0.0, 1.0]])
     with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):
         cableloop.equilibria(grab, [0.0, 1.0, 0.0])
+
+
+def test_solve_names_the_interferences_as_the_cli(cli):
+    """The lifted paper robot at (0.1, 2.6, 0), δt = 20 N: the strands meet (`C1×C2`), in
+    `interference` and `interference_wrap` as in the CLI's statics objects; None where an
+    equilibrium is missing is the JSON's null."""
+    c3 = ROOT / "scenes" / "cirp2018_3d.toml"
+    (line,) = cli_json(cli, "solve", c3, "--at=0.1,2.6,0", "--delta-t", "20")
+    r = cableloop.Scene.load(c3).solve([[0.1, 2.6, 0.0], [0.0, 1.0, 0.0]], delta_t=20.0)
+    assert r["interference"][0][0] == line["statics"]["interference"] == ["C1×C2"]
+    assert r["interference_wrap"][0][0] == line["statics_wrap"]["interference"]
+    assert r["interference"][1][0] == []
