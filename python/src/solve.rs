@@ -260,7 +260,10 @@ impl PyScene {
     /// - `taut`, `stable` (N, D) bool; `slack` (N, D, m) bool: the cables the branch would
     ///   need in compression where no equilibrium is physical; `equilibria` (N, D) how many;
     /// - the drum model: the same Approach 1 keys with `_wrap` (`theta1_wrap_deg`, …) and
-    ///   `no_tangent_wrap` (N, m) the strands with no tangent line at some orientation.
+    ///   `no_tangent_wrap` (N, m) the strands with no tangent line at some orientation;
+    /// - with the scene's `[interference]`, `interference`: N × D nested lists of the pairs
+    ///   at Approach 1's θ (`["C1×C2"]`, the CLI's `interference`), None without a physical
+    ///   equilibrium.
     ///
     /// NaN exactly where the CLI writes an empty cell (no physical equilibrium, no root).
     /// The GIL is released while the points are solved in parallel.
@@ -295,27 +298,48 @@ impl PyScene {
         let deltas = input::delta_t(&scene.study, delta_t)?;
         let robot = &scene.robot;
         let (n, d, m) = (pts.len(), deltas.len(), robot.cables.len());
-        let (fixed, wrap, a2) = crate::watch::watched(py, progress, Some(n), "points", |w| {
-            || -> Result<_, cableloop::Error> {
-                let answers = solve_all(robot, &pts, &deltas, which, w)?;
-                let mut fixed = which.fixed.then(|| Columns::new(n, d, m, ""));
-                let mut wrap = which.wrap.then(|| Columns::new(n, d, m, "_wrap"));
-                let mut a2 = Approach2::new(n, d);
-                for a in &answers {
-                    if let (Some(c), Some(q)) = (fixed.as_mut(), a.paper.as_deref()) {
-                        c.push(robot, q);
+        let checker = scene.interference_checker();
+        let (fixed, wrap, a2, interference) =
+            crate::watch::watched(py, progress, Some(n), "points", |w| {
+                || -> Result<_, cableloop::Error> {
+                    let answers = solve_all(robot, &pts, &deltas, which, w)?;
+                    let mut fixed = which.fixed.then(|| Columns::new(n, d, m, ""));
+                    let mut wrap = which.wrap.then(|| Columns::new(n, d, m, "_wrap"));
+                    let mut a2 = Approach2::new(n, d);
+                    for a in &answers {
+                        if let (Some(c), Some(q)) = (fixed.as_mut(), a.paper.as_deref()) {
+                            c.push(robot, q);
+                        }
+                        if let (Some(c), Some(q)) = (wrap.as_mut(), a.drum.as_deref()) {
+                            c.push(robot, q);
+                        }
+                        if let Some(q) = a.paper.as_deref().or(a.drum.as_deref()) {
+                            a2.push(q);
+                        }
                     }
-                    if let (Some(c), Some(q)) = (wrap.as_mut(), a.drum.as_deref()) {
-                        c.push(robot, q);
-                    }
-                    if let Some(q) = a.paper.as_deref().or(a.drum.as_deref()) {
-                        a2.push(q);
-                    }
-                }
-                Ok((fixed, wrap, a2))
-            }()
-        })?
-        .py_err()?;
+                    // As the CLI's `interference`: at Approach 1's θ, drum and end-effector at
+                    // their reference; None without an equilibrium.
+                    let interference: Option<Vec<Vec<Option<Vec<String>>>>> =
+                        checker.as_ref().and_then(|k| {
+                            answers
+                                .iter()
+                                .map(|a| {
+                                    let qs = a.paper.as_deref()?;
+                                    Some(
+                                        qs.iter()
+                                            .map(|q| {
+                                                let l = &q.loaded;
+                                                l.theta1().map(|th| k.check(&l.p_b, th, 0.0, 0.0))
+                                            })
+                                            .collect(),
+                                    )
+                                })
+                                .collect()
+                        });
+                    Ok((fixed, wrap, a2, interference))
+                }()
+            })?
+            .py_err()?;
         let out = PyDict::new(py);
         let flat: Vec<f64> = pts.iter().flat_map(|p| [p.x, p.y]).collect();
         put(py, &out, "p", flat, &[n, 2])?;
@@ -338,6 +362,9 @@ impl PyScene {
         put(py, &out, "icr", a2.icr, &[n, d, 2])?;
         if let Some(c) = wrap {
             c.into_dict(py, &out)?;
+        }
+        if let Some(l) = interference {
+            out.set_item("interference", l)?;
         }
         Ok(out)
     }

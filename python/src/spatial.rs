@@ -242,7 +242,11 @@ pub fn solve<'py>(
             let lists: Option<Vec<Vec<Option<Vec<String>>>>> = answers
                 .iter()
                 .map(|a| {
-                    let at = if pick == 0 { a.0.as_ref() } else { a.1.as_ref() }?;
+                    let at = if pick == 0 {
+                        a.0.as_ref()
+                    } else {
+                        a.1.as_ref()
+                    }?;
                     Some(at.iter().map(|x| answer_interference(&k, x)).collect())
                 })
                 .collect();

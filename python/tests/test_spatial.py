@@ -222,3 +222,7 @@ def test_solve_names_the_interferences_as_the_cli(cli):
     assert r["interference"][0][0] == line["statics"]["interference"] == ["C1×C2"]
     assert r["interference_wrap"][0][0] == line["statics_wrap"]["interference"]
     assert r["interference"][1][0] == []
+    # The planar robot names the same pair at the same P (Approach 1's θ, as its CLI line).
+    (line,) = cli_json(cli, "solve", SCENE, "--at=0.1,2.6", "--delta-t", "20")
+    r = cableloop.Scene.load(SCENE).solve([[0.1, 2.6]], delta_t=20.0)
+    assert r["interference"][0][0] == line["interference"] == ["C1×C2"]
