@@ -8,7 +8,9 @@
 //! - [`dynamics`]: the articulated MP's mass, stiffness and damping matrices at an equilibrium;
 //! - [`stability`]: the potential energy and its Hessian;
 //! - the loops' [`Loads`] (one δt for every loop, or one per loop);
-//! - the robot, its path, the mechanism's parts, and [`interference`] with parry2d.
+//! - the robot, its path, the mechanism's parts, and [`interference`] with parry2d (parry3d
+//!   in [`interference::space`]);
+//! - a swivel [`pulley`] at an exit (both dimensions; not wired into the robots yet).
 
 pub mod anchor;
 mod angle;
@@ -19,6 +21,7 @@ pub mod interference;
 mod loads;
 mod mechanism;
 pub mod path;
+pub mod pulley;
 mod robot;
 pub mod spatial;
 pub mod stability;
