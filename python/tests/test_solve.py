@@ -92,8 +92,8 @@ def test_one_contact_model_alone_gives_the_same_numbers(scene):
     assert "theta1_wrap_deg" not in fixed and "theta1_deg" not in wrap
     for one in (fixed, wrap):
         for k, v in one.items():
-            if k == "cables":
-                assert v == both[k]
+            if isinstance(v, list):  # the cable names, the interference lists
+                assert v == both[k], k
             else:
                 assert np.array_equal(v, both[k], equal_nan=v.dtype.kind == "f"), k
 
