@@ -12,6 +12,18 @@ fn cableloop(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// `cableloop args…`, which must exit 0 (its stderr shown when it does not).
+fn succeeds(args: &[&str]) -> Output {
+    let r = cableloop(args);
+    assert_eq!(
+        r.status.code(),
+        Some(0),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    r
+}
+
 fn lines(out: &Output) -> Vec<serde_json::Value> {
     String::from_utf8_lossy(&out.stdout)
         .lines()
@@ -23,13 +35,7 @@ fn lines(out: &Output) -> Vec<serde_json::Value> {
 fn run_writes_results_and_summary() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("o");
-    let r = cableloop(&["run", SCENE, "--out", out.to_str().unwrap()]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    succeeds(&["run", SCENE, "--out", out.to_str().unwrap()]);
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
     let header = csv.lines().next().unwrap();
     assert!(header.starts_with(
@@ -115,7 +121,7 @@ fn no_rrd_skips_the_recordings() {
 
 #[test]
 fn solve_prints_one_line_per_point_and_delta_t() {
-    let r = cableloop(&[
+    let r = succeeds(&[
         "solve",
         SCENE,
         "--at",
@@ -126,12 +132,6 @@ fn solve_prints_one_line_per_point_and_delta_t() {
         "--delta-t",
         "20",
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let v = lines(&r);
     assert_eq!(v.len(), 4);
     assert_eq!(v[0]["p"], serde_json::json!([0.0, 1.0]));
@@ -307,18 +307,12 @@ fn run_with_a_robot_approach_2_does_not_handle() {
     )
     .unwrap();
     let out = dir.path().join("o");
-    let r = cableloop(&[
+    let r = succeeds(&[
         "run",
         scene.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     assert!(String::from_utf8_lossy(&r.stderr).contains("Approach 2 does not handle this robot"));
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
     let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
@@ -363,13 +357,7 @@ fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
 fn run_adds_the_simulation_and_no_sim_skips_it() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("o");
-    let r = cableloop(&["run", SCENE, "--out", out.to_str().unwrap()]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    succeeds(&["run", SCENE, "--out", out.to_str().unwrap()]);
     let (header, rows) = csv_rows(&std::fs::read_to_string(out.join("results.csv")).unwrap());
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     for name in [
@@ -417,7 +405,7 @@ fn run_adds_the_simulation_and_no_sim_skips_it() {
 
 #[test]
 fn solve_sim_adds_the_settled_pose() {
-    let r = cableloop(&[
+    let r = succeeds(&[
         "solve",
         SCENE,
         "--at",
@@ -429,12 +417,6 @@ fn solve_sim_adds_the_settled_pose() {
         "--contact",
         "wrap",
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let ls = lines(&r);
     assert_eq!(ls.len(), 2);
     for l in &ls {
@@ -482,7 +464,7 @@ fn sim_needs_a_mechanism() {
 #[test]
 fn simulate_writes_the_dynamic_run() {
     let dir = tempfile::tempdir().unwrap();
-    let r = cableloop(&[
+    succeeds(&[
         "simulate",
         SCENE,
         "--duration",
@@ -490,12 +472,6 @@ fn simulate_writes_the_dynamic_run() {
         "--out",
         dir.path().to_str().unwrap(),
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let text = std::fs::read_to_string(dir.path().join("dynamic.csv")).unwrap();
     assert!(!text.contains("NaN") && !text.to_lowercase().contains("inf"));
     if cfg!(feature = "rerun") {
@@ -528,7 +504,7 @@ fn simulate_writes_the_dynamic_run() {
 fn map_writes_csv_figures_and_recording() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let r = cableloop(&[
+    succeeds(&[
         "map",
         SCENE,
         "--grid",
@@ -538,12 +514,6 @@ fn map_writes_csv_figures_and_recording() {
         "--out",
         out,
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let csv = std::fs::read_to_string(dir.path().join("map.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 21 * 11);
     assert!(!csv.contains("NaN"));
@@ -589,18 +559,12 @@ fn compensate_writes_csv_and_figure() {
         );
     std::fs::write(&scene, text).unwrap();
     let out = dir.path().join("o");
-    let r = cableloop(&[
+    let r = succeeds(&[
         "compensate",
         scene.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let csv = std::fs::read_to_string(out.join("compensation.csv")).unwrap();
     let (header, rows) = csv_rows(&csv);
     assert_eq!(
@@ -659,18 +623,12 @@ fn optimize_writes_a_scene_that_run_accepts() {
         .replace("polish_iterations = 150", "polish_iterations = 5");
     std::fs::write(&scene, text).unwrap();
     let out = dir.path().join("o");
-    let r = cableloop(&[
+    succeeds(&[
         "optimize",
         scene.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     for f in [
         "optimized.toml",
         "optimize.csv",
@@ -686,7 +644,7 @@ fn optimize_writes_a_scene_that_run_accepts() {
     let trace = std::fs::read_to_string(out.join("optimize_trace.csv")).unwrap();
     // The start, 24 particles × (3 + 1) swarm evaluations, then the polish.
     assert!(trace.lines().count() > 1 + 1 + 24 * 4);
-    let run = cableloop(&[
+    succeeds(&[
         "run",
         out.join("optimized.toml").to_str().unwrap(),
         "--no-sim",
@@ -694,12 +652,6 @@ fn optimize_writes_a_scene_that_run_accepts() {
         "--out",
         dir.path().join("run").to_str().unwrap(),
     ]);
-    assert_eq!(
-        run.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
     // A scene without [optimize] is bad input.
     let bare = dir.path().join("bare.toml");
     let text = std::fs::read_to_string(SCENE).unwrap();
@@ -732,19 +684,13 @@ fn interference_is_flagged_by_run_and_solve() {
         );
     std::fs::write(&scene, text).unwrap();
     let out = dir.path().join("o");
-    let r = cableloop(&[
+    let r = succeeds(&[
         "run",
         scene.to_str().unwrap(),
         "--no-rrd",
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let stderr = String::from_utf8_lossy(&r.stderr);
     assert!(stderr.contains("sample(s) interfere"), "{stderr}");
     assert!(
@@ -820,7 +766,7 @@ fn solve_reports_the_drum_model_and_a_bad_drum_is_refused() {
 /// [mechanism] is bad input.
 #[test]
 fn modes_prints_frequencies_and_shapes() {
-    let r = cableloop(&[
+    let r = succeeds(&[
         "modes",
         SCENE,
         "--at",
@@ -831,12 +777,6 @@ fn modes_prints_frequencies_and_shapes() {
         "--delta-t",
         "20",
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let v = lines(&r);
     assert_eq!(v.len(), 4);
     for l in &v {
@@ -879,7 +819,7 @@ fn modes_prints_frequencies_and_shapes() {
 fn simulate_releases_a_mode() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let r = cableloop(&[
+    let r = succeeds(&[
         "simulate",
         SCENE,
         "--release-from",
@@ -889,12 +829,6 @@ fn simulate_releases_a_mode() {
         "--out",
         out,
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let stderr = String::from_utf8_lossy(&r.stderr);
     assert!(stderr.contains("mode 2: 12.3"), "{stderr}");
     let (header, rows) =
@@ -916,13 +850,7 @@ fn simulate_releases_a_mode() {
 #[test]
 fn solve_on_a_spatial_scene() {
     let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33.toml");
-    let r = cableloop(&["solve", grab, "--at=-0.25,1.18,-0.6"]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    let r = succeeds(&["solve", grab, "--at=-0.25,1.18,-0.6"]);
     let l = lines(&r);
     assert_eq!(l.len(), 1);
     assert_eq!(l[0]["p"], serde_json::json!([-0.25, 1.18, -0.6]));
@@ -991,7 +919,7 @@ fn solve_on_a_spatial_scene() {
 #[test]
 fn a_load_per_loop() {
     let two = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_two_loops.toml");
-    let r = cableloop(&[
+    let r = succeeds(&[
         "solve",
         two,
         "--at=-0.25,1.18,-0.6",
@@ -1000,12 +928,6 @@ fn a_load_per_loop() {
         "--delta-t",
         "10",
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let l = lines(&r);
     assert_eq!(l[0]["delta_t"], serde_json::json!([10.0, 0.0]));
     assert_eq!(l[1]["delta_t"], serde_json::json!(10.0));
@@ -1019,13 +941,7 @@ fn a_load_per_loop() {
         (t[1] - t[0] - 10.0).abs() < 1e-9 && (t[4] - t[3] - 10.0).abs() < 1e-9,
         "{t:?}"
     );
-    let r = cableloop(&["modes", two, "--at=-0.25,1.18,-0.6", "--delta-t", "0,10"]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    let r = succeeds(&["modes", two, "--at=-0.25,1.18,-0.6", "--delta-t", "0,10"]);
     let l = &lines(&r)[0];
     assert_eq!(l["delta_t"], serde_json::json!([0.0, 10.0]));
     assert_eq!(l["frequencies_hz"].as_array().unwrap().len(), 10);
@@ -1036,7 +952,7 @@ fn a_load_per_loop() {
         serde_json::from_value(lines(&v1)[0]["statics_wrap"]["tensions"].clone()).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let r = cableloop(&[
+    succeeds(&[
         "simulate",
         two,
         "--delta-t",
@@ -1047,12 +963,6 @@ fn a_load_per_loop() {
         "--out",
         out,
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let (header, rows) =
         csv_rows(&std::fs::read_to_string(dir.path().join("dynamic.csv")).unwrap());
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
@@ -1088,13 +998,7 @@ fn run_and_map_take_a_load_per_loop() {
     let two = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_two_loops.toml");
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let r = cableloop(&["run", two, "--no-rrd", "--out", out]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    succeeds(&["run", two, "--no-rrd", "--out", out]);
     let (header, rows) =
         csv_rows(&std::fs::read_to_string(dir.path().join("results.csv")).unwrap());
     let col = |name: &str| {
@@ -1119,7 +1023,7 @@ fn run_and_map_take_a_load_per_loop() {
         assert!(f(row, "sim_error_deg") < 1e-3, "{row:?}");
     }
     let map_dir = dir.path().join("map");
-    let r = cableloop(&[
+    succeeds(&[
         "map",
         two,
         "--grid",
@@ -1132,12 +1036,6 @@ fn run_and_map_take_a_load_per_loop() {
         "--out",
         map_dir.to_str().unwrap(),
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let (header, rows) = csv_rows(&std::fs::read_to_string(map_dir.join("map.csv")).unwrap());
     assert_eq!(header[3..5], ["delta_t_loop", "delta_t_loop_b"]);
     assert_eq!((rows[0][3].as_str(), rows[0][4].as_str()), ("10", "0"));
@@ -1170,13 +1068,7 @@ fn run_and_map_take_a_load_per_loop() {
 #[test]
 fn modes_and_ring_down_on_a_spatial_scene() {
     let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
-    let r = cableloop(&["modes", grab, "--at=-0.25,1.18,-0.6", "--delta-t", "10"]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    let r = succeeds(&["modes", grab, "--at=-0.25,1.18,-0.6", "--delta-t", "10"]);
     let l = &lines(&r)[0];
     let coords: Vec<String> = serde_json::from_value(l["coordinates"].clone()).unwrap();
     let want = ["px", "py", "pz", "wx", "wy", "wz", "loop_phi", "loop_psi"];
@@ -1193,7 +1085,7 @@ fn modes_and_ring_down_on_a_spatial_scene() {
     );
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let r = cableloop(&[
+    let r = succeeds(&[
         "simulate",
         grab,
         "--release-from",
@@ -1204,12 +1096,6 @@ fn modes_and_ring_down_on_a_spatial_scene() {
         "--out",
         out,
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let stderr = String::from_utf8_lossy(&r.stderr);
     assert!(
         stderr.contains(&format!("mode 1: {:.3} Hz", f[0])),
@@ -1276,13 +1162,7 @@ fn simulate_on_a_spatial_scene() {
     let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let r = cableloop(&["simulate", scene, "--duration", "6", "--out", out]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    succeeds(&["simulate", scene, "--duration", "6", "--out", out]);
     let text = std::fs::read_to_string(dir.path().join("dynamic.csv")).unwrap();
     assert!(!text.contains("NaN") && !text.to_lowercase().contains("inf"));
     if cfg!(feature = "rerun") {
@@ -1329,13 +1209,7 @@ fn run_on_a_spatial_scene() {
     let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("o");
-    let r = cableloop(&["run", scene, "--out", out.to_str().unwrap()]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    succeeds(&["run", scene, "--out", out.to_str().unwrap()]);
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -1453,19 +1327,13 @@ fn spatial_interference_in_solve_and_run() {
     assert_eq!(l["sim"]["settled"], true, "{l}");
     assert_eq!(l["sim"]["interference"], expected, "{l}");
     let out = tempfile::tempdir().unwrap();
-    let r = cableloop(&[
+    succeeds(&[
         "run",
         &format!("{dir}/scenes/grab33_loop.toml"),
         "--no-rrd",
         "--out",
         out.path().to_str().unwrap(),
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     let (header, rows) =
         csv_rows(&std::fs::read_to_string(out.path().join("results.csv")).unwrap());
     let n = header.len();
@@ -1480,7 +1348,7 @@ fn spatial_interference_in_solve_and_run() {
     // `map` on the lifted robot: the column, and its figure on a plane; the cell at (0.1, 2.6)
     // is `solve`'s answer there.
     let m = out.path().join("map");
-    let r = cableloop(&[
+    succeeds(&[
         "map",
         &format!("{dir}/scenes/cirp2018_3d.toml"),
         "--region=0.1,0.3,2.4,2.6,0,0",
@@ -1492,12 +1360,6 @@ fn spatial_interference_in_solve_and_run() {
         "--out",
         m.to_str().unwrap(),
     ]);
-    assert_eq!(
-        r.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&r.stderr)
-    );
     assert!(m.join("map_interference.png").is_file());
     let (header, rows) = csv_rows(&std::fs::read_to_string(m.join("map.csv")).unwrap());
     let col = header.iter().position(|h| h == "interference").unwrap();
