@@ -553,15 +553,27 @@ pub fn write_spatial_map_recording(
         ContactModel::Wrap => "drum model",
         ContactModel::Fixed => "fixed anchors",
     };
+    // With `[interference]`, one more layer per δt, hidden: red where a cable interferes.
+    let checks = cells.iter().any(|c| c.interference.is_some());
     save(to, |rec| {
+        let hidden = if checks {
+            "the other δt and the interference layers hidden"
+        } else {
+            "the other δt hidden"
+        };
         let mut map_view = View::spatial_3d(format!(
-            "parasitic inclination's angle, δt = {shown_load} N ({contact}; the other δt hidden: \
-             the blueprint panel shows them)"
+            "parasitic inclination's angle, δt = {shown_load} N ({contact}; {hidden}: the \
+             blueprint panel shows them)"
         ))
         .contents(["/world/**"])
         .eye(view.0, view.1);
         for (_, d) in delta_t.iter().enumerate().filter(|(k, _)| *k != shown) {
             map_view = map_view.hide(format!("/world/map/{}", loads_name(d)));
+        }
+        if checks {
+            for d in delta_t {
+                map_view = map_view.hide(format!("/world/interference/{}", loads_name(d)));
+            }
         }
         Blueprint::new(Layout::Vertical(
             vec![
@@ -593,6 +605,23 @@ pub fn write_spatial_map_recording(
                     .with_colors(colors)
                     .with_radii([radius as f32]),
             )?;
+            if checks {
+                // Red: a cable interferes; green: free; grey: no physical equilibrium.
+                let colours: Vec<Color> = at
+                    .iter()
+                    .map(|c| match c.interference.as_ref().and_then(|i| i.as_ref()) {
+                        Some(l) if !l.is_empty() => Color::from_rgb(230, 60, 60),
+                        Some(_) => Color::from_rgb(90, 170, 110),
+                        None => Color::from_rgb(200, 200, 200),
+                    })
+                    .collect();
+                rec.log_static(
+                    format!("world/interference/{}", loads_name(d)),
+                    &Points3D::new(at.iter().map(|c| p3(&c.p_b)))
+                        .with_colors(colours)
+                        .with_radii([radius as f32]),
+                )?;
+            }
         }
         let range = if values.is_empty() {
             (0.0, 1.0)
