@@ -89,8 +89,19 @@ def live(cableloop: str, rerun: str, work: Path, name: str, args: list, rrd: str
         url = f"rerun+http://127.0.0.1:{port}/proxy"
         subprocess.run([cableloop, *args, "--out", str(out), f"--connect={url}"],
                        check=True, stdout=subprocess.DEVNULL)
+        # The command has flushed its stream before it exits, but the server may still be
+        # writing what it received: stop it once --save's file has stopped growing (0.5 s
+        # unchanged, at most 15 s). Terminating at once lost the last chunks of one run in CI.
+        settled_since, last = time.monotonic(), -1
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline:
+            size = saved.stat().st_size if saved.exists() else -1
+            if size != last:
+                settled_since, last = time.monotonic(), size
+            elif time.monotonic() - settled_since >= 0.5:
+                break
+            time.sleep(0.1)
     finally:
-        # The command has flushed its stream before it exits; then the server may stop.
         server.terminate()
         server.wait(timeout=30)
     compare(name, saved, out / rrd)
