@@ -203,16 +203,12 @@ pub fn run_spatial_dynamic(
 ) -> Result<SpatialDynamicOutcome, Error> {
     let study =
         crate::study::spatial_dynamic::run_spatial_dynamic_study(scene, contact, loads, progress)?;
-    let interference = scene.interference_checker().map(|k| {
-        let rows: Vec<Vec<String>> = study
+    let interference: Option<Vec<Vec<String>>> = scene.interference_checker().map(|k| {
+        study
             .samples
             .iter()
-            .map(|s| {
-                let c = &s.row.config;
-                k.check(&c.p_b, &c.rot_bp, &c.phi, &c.psi)
-            })
-            .collect();
-        rows
+            .map(|s| crate::study::spatial::config_interference(&k, &s.row.config))
+            .collect()
     });
     let csv = report::spatial_dynamic_csv(&scene.robot, &study, interference.as_deref())?;
     let mut notes = Vec::new();

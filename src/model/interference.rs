@@ -93,7 +93,7 @@ pub(crate) trait Placed<const D: usize> {
 /// `clearance` — and against each later cable (`segment_distance` < `clearance`). Named
 /// `C3×support` or `C1×C2`, in cable order.
 pub(crate) fn find<const D: usize>(
-    names: &[&str],
+    names: &[String],
     ends: &[(SVector<f64, D>, SVector<f64, D>)],
     shapes: &[(&PartShape<impl Sized>, &[usize], &dyn Placed<D>)],
     clearance: f64,
@@ -164,6 +164,8 @@ impl Placed<2> for At<'_> {
 /// Checks poses of one robot for interference (shapes built once).
 pub struct Checker {
     robot: Robot,
+    /// The cables' names, in order (how the results name them).
+    names: Vec<String>,
     clearance: f64,
     shapes: Vec<Local>,
 }
@@ -217,6 +219,7 @@ impl Checker {
             .collect();
         Self {
             robot: robot.clone(),
+            names: robot.cables.iter().map(|c| c.name.clone()).collect(),
             clearance: interference.clearance,
             shapes,
         }
@@ -249,8 +252,13 @@ impl Checker {
             .zip(&placed)
             .map(|(s, at)| (&s.part, s.exempt.as_slice(), at as &dyn Placed<2>))
             .collect();
-        let names: Vec<&str> = cables.iter().map(|c| c.name.as_str()).collect();
-        find(&names, &ends, &shapes, self.clearance, segment_distance)
+        find(
+            &self.names,
+            &ends,
+            &shapes,
+            self.clearance,
+            segment_distance,
+        )
     }
 }
 

@@ -19,7 +19,7 @@ use crate::model::ContactModel;
 use crate::model::interference::space::Checker;
 use crate::model::spatial::SpatialRobot;
 use crate::solvers::spatial::{self, SpatialEquilibrium};
-use crate::study::spatial::{SpatialAnswer, answer_interference};
+use crate::study::spatial::{SpatialAnswer, answer_interference, config_interference};
 use serde::Serialize;
 
 pub(super) use spatial::quaternion_wxyz as wxyz;
@@ -178,10 +178,7 @@ fn sim_json(
             error_deg: analytic
                 .map(|e| spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees()),
             steps: s.steps,
-            interference: checker.map(|c| {
-                let q = &s.config;
-                c.check(&q.p_b, &q.rot_bp, &q.phi, &q.psi)
-            }),
+            interference: checker.map(|c| config_interference(c, &s.config)),
         }),
         slack: s.slack.clone(),
     }

@@ -125,6 +125,12 @@ pub fn answer_interference(checker: &Checker, a: &SpatialAnswer) -> Option<Vec<S
         .map(|e| checker.check(&a.p_b, &e.rot_bp, &[], &[]))
 }
 
+/// The interferences of a simulated configuration (its P, ^bR_p and each drum's φ and
+/// end-effector's ψ).
+pub fn config_interference(checker: &Checker, c: &crate::sim3d::Config3) -> Vec<String> {
+    checker.check(&c.p_b, &c.rot_bp, &c.phi, &c.psi)
+}
+
 impl SpatialRow {
     /// The statics under `contact`.
     pub fn answer(&self, contact: ContactModel) -> &SpatialAnswer {
@@ -183,14 +189,7 @@ pub fn run_spatial_path(
                 [
                     answer_interference(c, &f),
                     wrap.as_ref().and_then(|w| answer_interference(c, w)),
-                    settled.map(|s| {
-                        c.check(
-                            &s.config.p_b,
-                            &s.config.rot_bp,
-                            &s.config.phi,
-                            &s.config.psi,
-                        )
-                    }),
+                    settled.map(|s| config_interference(c, &s.config)),
                 ]
             });
             rows.push(SpatialRow {

@@ -190,7 +190,12 @@ impl Checker {
             .zip(&placed)
             .map(|(s, at)| (&s.part, s.exempt.as_slice(), at as &dyn Placed<3>))
             .collect();
-        let names: Vec<&str> = self.names.iter().map(String::as_str).collect();
-        find(&names, &ends, &shapes, self.clearance, segment_distance)
+        find(
+            &self.names,
+            &ends,
+            &shapes,
+            self.clearance,
+            segment_distance,
+        )
     }
 }
