@@ -9,7 +9,7 @@ use cableloop::study::{Compensation, Method, run_compensation, solve_query};
 fn via_rows(comp: &Compensation, method: Method, delta_t: f64) -> Vec<(String, f64, f64)> {
     comp.rows
         .iter()
-        .filter(|r| r.method == method && r.delta_t == delta_t && r.via.is_some())
+        .filter(|r| r.method == method && r.loads.of(0) == delta_t && r.via.is_some())
         .map(|r| {
             let m = r.outcome.as_ref().expect("a command at every via point");
             assert!(m.settled && m.slack.is_empty(), "{r:?}");
@@ -26,7 +26,7 @@ fn via_rows(comp: &Compensation, method: Method, delta_t: f64) -> Vec<(String, f
 #[test]
 fn approach1_compensation_holds_the_end_effector_to_0_01_deg() {
     let mut scene = common::cirp2018();
-    common::set_compensate(&mut scene, 2, &[0.0, 20.0], [0.0, 0.0]);
+    common::set_compensate(&mut scene.compensate, 2, &[0.0, 20.0], [0.0, 0.0]);
     let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
     for dt in [0.0, 20.0] {
         let a1 = via_rows(&comp, Method::Approach1, dt);
@@ -66,7 +66,7 @@ fn approach1_compensation_holds_the_end_effector_to_0_01_deg() {
 #[test]
 fn approach2_sits_between_naive_and_approach1() {
     let mut scene = common::cirp2018();
-    common::set_compensate(&mut scene, 2, &[20.0], [0.0, 0.0]);
+    common::set_compensate(&mut scene.compensate, 2, &[20.0], [0.0, 0.0]);
     let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
     let a2 = via_rows(&comp, Method::Approach2, 20.0);
     let a1 = via_rows(&comp, Method::Approach1, 20.0);
@@ -82,7 +82,7 @@ fn approach2_sits_between_naive_and_approach1() {
 #[test]
 fn a_ramp_is_followed() {
     let mut scene = common::cirp2018();
-    common::set_compensate(&mut scene, 11, &[10.0], [0.0, 90.0]);
+    common::set_compensate(&mut scene.compensate, 11, &[10.0], [0.0, 90.0]);
     let comp = run_compensation(&scene, ContactModel::Fixed, &|| {}).unwrap();
     let rows: Vec<_> = comp
         .rows
@@ -109,14 +109,14 @@ fn drum_model_commands_hold_the_end_effector_in_the_wrap_simulation() {
     use cableloop::study::run_compensation_with;
     let mut scene = common::cirp2018();
     let deltas = scene.study.delta_t.values();
-    common::set_compensate(&mut scene, 2, &deltas, [0.0, 0.0]);
+    common::set_compensate(&mut scene.compensate, 2, &deltas, [0.0, 0.0]);
     let wrap = ContactModel::Wrap;
     let comp = run_compensation(&scene, wrap, &|| {}).unwrap();
     let paper = run_compensation_with(&scene, wrap, ContactModel::Fixed, &|| {}).unwrap();
     let mut worst_paper_20 = 0.0f64;
     for &dt in &deltas {
         for (r, f) in comp.rows.iter().zip(&paper.rows) {
-            if r.method != Method::Approach1 || r.delta_t != dt || r.via.is_none() {
+            if r.method != Method::Approach1 || r.loads.of(0) != dt || r.via.is_none() {
                 continue;
             }
             let Ok(m) = &r.outcome else {
@@ -145,4 +145,97 @@ fn drum_model_commands_hold_the_end_effector_in_the_wrap_simulation() {
         "the paper's model left only {worst_paper_20}° in the wrap simulation"
     );
     assert_eq!(Method::Approach1.name(wrap), "approach1_wrap");
+}
+
+/// The one design in both dimensions: `cirp2018_3d` (the paper's robot lifted into space) is
+/// compensated as `cirp2018`, row by row (same s, δt, method; 3 samples and the 7 via points,
+/// δt 0 and 20 N, the end-effector ramped 0 → 90° so that ψ and the drum differ from row to
+/// row), under both contact models:
+/// - naive: the same winch lengths (both from the level MP's geometry; 1e-12 m) and the same
+///   EE error in both simulations within 1e-5° (measured ≤ 2e-7° on the default scene; the
+///   errors are 16° here). The spatial error is the twist of the settled support about the
+///   end-effector's axis plus ψ: had the twist been read as 0, the two would differ by the
+///   support's θ (≈ 11°); had it the wrong sign, by 2θ.
+/// - approach1 (the statics over SO(3) in space, Approach 1 in the plane): lengths within
+///   1e-8 m (two independent solvers of one statics) and both EE errors below 1e-5°.
+///
+/// Every row has a command, settles taut and has the same status in both.
+#[test]
+fn the_lifted_robot_is_compensated_as_the_planar_one() {
+    use cableloop::model::Loads;
+    let mut plane = common::cirp2018();
+    let mut space = common::spatial_scene("cirp2018_3d.toml");
+    common::set_compensate(&mut plane.compensate, 3, &[0.0, 20.0], [0.0, 90.0]);
+    common::set_compensate(&mut space.compensate, 3, &[0.0, 20.0], [0.0, 90.0]);
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        let p = run_compensation(&plane, contact, &|| {}).unwrap();
+        let s = run_compensation(&space, contact, &|| {}).unwrap();
+        assert_eq!(s.methods, [Method::Naive, Method::Approach1]);
+        let mut compared = 0;
+        for r in &s.rows {
+            let q = p
+                .rows
+                .iter()
+                .find(|q| q.s == r.s && q.loads == r.loads && q.method == r.method)
+                .expect("the same row in the plane");
+            let what = format!("{contact} {:?} s {} δt {}", r.method, r.s, r.loads);
+            assert_eq!(
+                (r.p_b.x, r.p_b.y, r.p_b.z),
+                (q.p_b.x, q.p_b.y, 0.0),
+                "{what}"
+            );
+            assert_eq!(r.status(), q.status(), "{what}");
+            let (Some(ls), Some(lp)) = (&r.rest_lengths, &q.rest_lengths) else {
+                panic!("{what}: no command");
+            };
+            let tol = if r.method == Method::Naive {
+                1e-12
+            } else {
+                1e-8
+            };
+            for (a, b) in ls.iter().zip(lp) {
+                assert!((a - b).abs() < tol, "{what}: lengths {ls:?} vs {lp:?}");
+            }
+            let (ms, mp) = (r.outcome.as_ref().unwrap(), q.outcome.as_ref().unwrap());
+            assert!(ms.settled && mp.settled, "{what}");
+            let (es, ep) = (ms.ee_error.to_degrees(), mp.ee_error.to_degrees());
+            match r.method {
+                Method::Naive => assert!((es - ep).abs() < 1e-5, "{what}: EE {es}° vs {ep}°"),
+                _ => assert!(es.abs() < 1e-5 && ep.abs() < 1e-5, "{what}: {es}°, {ep}°"),
+            }
+            assert!(
+                (ms.theta - mp.theta.abs()).abs() < 1e-6,
+                "{what}: tilt vs θ"
+            );
+            compared += 1;
+        }
+        // 3 samples and 7 via points, V1, V4 and V7 on the samples: 7 stops × 2 loads × 2
+        // methods, every one settled and compared.
+        assert_eq!(compared, 28, "{contact}");
+        assert!(s.rows.iter().all(|r| r.loads != Loads::every(10.0)));
+    }
+}
+
+/// A robot that tilts about every axis: on `grab33_loop` (wrap contact, GRAB's scene loads)
+/// the statics' commands hold the end-effector to 1e-5° of the desired angle about its axis at
+/// every via point and 3 path samples while the naive ones, which take the support as level,
+/// miss by more than 0.1° (measured 0.34° at V5, up to 31° elsewhere); P within 1e-6 m.
+#[test]
+fn grab_with_a_loop_is_compensated_in_space() {
+    let mut scene = common::spatial_scene("grab33_loop.toml");
+    common::set_compensate(&mut scene.compensate, 3, &[0.0, 20.0], [0.0, 45.0]);
+    let comp = run_compensation(&scene, ContactModel::Wrap, &|| {}).unwrap();
+    // 3 samples and 5 via points, the first and last on samples: 6 stops.
+    assert_eq!(comp.rows.len(), 6 * 2 * 2);
+    for r in &comp.rows {
+        let m = r.outcome.as_ref().expect("a command at every stop");
+        assert!(m.settled && m.slack.is_empty(), "{r:?}");
+        let e = m.ee_error.to_degrees();
+        match r.method {
+            Method::Approach1 => {
+                assert!(e.abs() < 1e-5 && m.p_error < 1e-6, "{r:?}");
+            }
+            _ => assert!(e.abs() > 0.1, "naive {e}° at s {}", r.s),
+        }
+    }
 }

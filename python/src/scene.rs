@@ -55,8 +55,8 @@ impl PyScene {
         match &self.body {
             Body::Planar { raw, scene } => Ok((raw, scene)),
             Body::Spatial(_) => Err(input(format!(
-                "{what}: not built for spatial scenes yet (so far solve, modes, run and \
-                 simulate take them)"
+                "{what}: not built for spatial scenes yet (so far solve, modes, run, \
+                 simulate, map and compensate take them)"
             ))),
         }
     }

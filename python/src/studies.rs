@@ -346,8 +346,9 @@ impl PyScene {
     }
 
     /// Model-based compensation, like `cableloop compensate`: the motor commands for the
-    /// scene's `[compensate]` end-effector orientation computed naively, with Approach 2 and
-    /// with Approach 1, each held in the simulation.
+    /// scene's `[compensate]` end-effector orientation computed naively, with Approach 2 (planar
+    /// scenes) and with Approach 1 (in space: the statics over SO(3)), each held in the
+    /// simulation.
     ///
     /// Returns `{"compensation": {column: array} of compensation.csv, "table": str (the
     /// table the CLI prints), "notes", "files"}`; with `out` writes compensation.csv and
@@ -360,19 +361,11 @@ impl PyScene {
         contact: Option<&str>,
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let (_, scene) = self.planar("Scene.compensate")?;
-        let contact = input::contact(&scene.simulation, contact)?;
-        let rows = study::compensation_rows(scene);
-        let outcome = watched(py, progress, Some(rows), "compensation", |w| {
-            job::run_compensate(scene, contact, w)
-        })?
-        .py_err()?;
-        let d = PyDict::new(py);
-        d.set_item("compensation", columns(py, &outcome.csv)?)?;
-        d.set_item("table", outcome.table.as_str())?;
-        let write = |dir: &Path| py.detach(|| outcome.write(dir, scene));
-        write_files(&d, out.as_deref(), write, &outcome.notes)?;
-        Ok(d)
+        let contact = input::contact(self.settings().1, contact)?;
+        match &self.body {
+            Body::Planar { scene, .. } => compensate(py, &**scene, contact, out, progress),
+            Body::Spatial(s) => compensate(py, &**s, contact, out, progress),
+        }
     }
 
     /// Design optimisation, like `cableloop optimize`: the free parameters of the scene's
@@ -414,4 +407,28 @@ impl PyScene {
         write_files(&d, out.as_deref(), write, &outcome.notes)?;
         Ok(d)
     }
+}
+
+/// `Scene.compensate` on a scene of either dimension.
+fn compensate<'py, const D: usize, S>(
+    py: Python<'py>,
+    scene: &S,
+    contact: cableloop::model::ContactModel,
+    out: Option<PathBuf>,
+    progress: bool,
+) -> PyResult<Bound<'py, PyDict>>
+where
+    S: cableloop::study::Compensated<D> + cableloop::job::compensate::Named,
+{
+    let rows = study::compensation_rows(scene);
+    let outcome = watched(py, progress, Some(rows), "compensation", |w| {
+        job::run_compensate(scene, contact, w)
+    })?
+    .py_err()?;
+    let d = PyDict::new(py);
+    d.set_item("compensation", columns(py, &outcome.csv)?)?;
+    d.set_item("table", outcome.table.as_str())?;
+    let write = |dir: &Path| py.detach(|| outcome.write(dir, scene));
+    write_files(&d, out.as_deref(), write, &outcome.notes)?;
+    Ok(d)
 }

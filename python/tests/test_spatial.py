@@ -202,8 +202,25 @@ def test_the_dynamic_run_takes_a_load_per_loop(cli, tmp_path, scene):
     same_files(tmp_path / "c2", tmp_path / "p2", ["dynamic.csv"])
 
 
+def test_compensate_on_a_spatial_scene_matches_the_cli(cli, tmp_path):
+    """GRAB with its loop, 3 path samples: the same compensation.csv and table as the CLI's
+    (naive and approach1_wrap rows, no Approach 2 in space), the statics' commands within 1e-5°
+    of the desired end-effector angle."""
+    scene = tmp_path / "grab_comp.toml"
+    scene.write_text(GRAB.read_text() + "\n[compensate]\nsamples = 3\ndelta_t = [0.0, 20.0]\n")
+    table = cli("compensate", scene, "--out", tmp_path / "cli").stdout
+    r = cableloop.Scene.load(scene).compensate(out=tmp_path / "py", progress=False)
+    assert assert_columns(r["compensation"], tmp_path / "cli" / "compensation.csv") == 24
+    assert r["table"].strip() == table.strip()
+    same_files(tmp_path / "cli", tmp_path / "py", ["compensation.csv"])
+    c = r["compensation"]
+    assert set(c["method"]) == {"naive", "approach1_wrap"} and "pz" in c and "tilt_deg" in c
+    statics = np.array(c["method"]) == "approach1_wrap"
+    assert np.all(np.abs(c["ee_error_deg"][statics]) < 1e-5)
+
+
 def test_what_spatial_scenes_do_not_take_yet_says_so(grab):
-    for call in (grab.optimize, grab.compensate, lambda: grab.design):
+    for call in (grab.optimize, lambda: grab.design):
         with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):
             call()
     with pytest.raises(cableloop.InputError, match=r"\(N, 3\) array .*the scene is spatial"):

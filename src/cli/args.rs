@@ -38,12 +38,6 @@ pub struct SceneArgs {
 }
 
 impl SceneArgs {
-    /// Reads and validates the scene; Approach 1 must handle its robot, and Approach 2 not
-    /// handling it is a note.
-    pub fn load(&self) -> Result<Scene, Error> {
-        self.checked(Scene::load(&self.scene)?)
-    }
-
     /// The scene's text, the file as parsed, and the validated scene (for `optimize`, which
     /// writes a changed copy of the text).
     pub fn read(&self) -> Result<(String, SceneFile, Scene), Error> {
@@ -53,7 +47,8 @@ impl SceneArgs {
         Ok((text, raw, scene))
     }
 
-    /// [`Self::load`]'s checks on a scene already read.
+    /// A planar scene's checks: Approach 1 must handle its robot, and Approach 2 not handling
+    /// it is a note.
     pub fn checked(&self, scene: Scene) -> Result<Scene, Error> {
         approach1::check_architecture(&scene.robot).map_err(|source| Error::Unsupported {
             file: Some(self.scene.display().to_string()),

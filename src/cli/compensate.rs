@@ -1,9 +1,12 @@
 //! `cableloop compensate`: the motor commands for a desired end-effector orientation, computed
-//! three ways and each held in the simulation.
+//! three ways (two in space) and each held in the simulation; planar or spatial scenes.
 
 use super::args::{ContactArgs, OutArgs, SceneArgs};
 use super::progress::Progress;
 use super::{note, wrote};
+use cableloop::job::compensate::Named;
+use cableloop::scene::AnyScene;
+use cableloop::study::Compensated;
 use cableloop::{Error, job, study};
 use clap::Args;
 use std::process::ExitCode;
@@ -20,14 +23,30 @@ pub struct CompensateArgs {
 
 impl CompensateArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
-        let scene = self.scene.load()?;
-        let progress = Progress::new(study::compensation_rows(&scene), "compensation");
-        let outcome = job::run_compensate(&scene, self.contact.model(&scene.simulation), &|| {
-            progress.inc()
-        })?;
+        match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) => {
+                let scene = self.scene.checked(*s)?;
+                let contact = self.contact.model(&scene.simulation);
+                self.compensate(&scene, contact)
+            }
+            AnyScene::Spatial(s) => {
+                let contact = self.contact.model(&s.simulation);
+                self.compensate(&*s, contact)
+            }
+        }
+    }
+
+    /// The study on a scene of either dimension, its files and its table.
+    fn compensate<const D: usize, S: Compensated<D> + Named>(
+        &self,
+        scene: &S,
+        contact: cableloop::model::ContactModel,
+    ) -> Result<ExitCode, Error> {
+        let progress = Progress::new(study::compensation_rows(scene), "compensation");
+        let outcome = job::run_compensate(scene, contact, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
-        let written = outcome.write(&dir, &scene)?;
+        let written = outcome.write(&dir, scene)?;
         println!("{}", outcome.table);
         for n in &outcome.notes {
             note(n);

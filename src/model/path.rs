@@ -1,6 +1,6 @@
 //! The prescribed path of P: a polyline through via points, sampled by arc length.
 
-use nalgebra::{SVector, Vector2};
+use nalgebra::SVector;
 
 /// Cumulative arc length at every via point of a polyline in any dimension [m]; the first is 0.
 pub fn cumulative<const D: usize>(via: &[SVector<f64, D>]) -> Vec<f64> {
@@ -33,11 +33,11 @@ pub fn point_on<const D: usize>(via: &[SVector<f64, D>], acc: &[f64], s: f64) ->
     via[0]
 }
 
-/// A validated polyline path in frame b.
+/// A validated polyline path in frame b, in `D` dimensions (the planar robot's by default).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Path {
+pub struct Path<const D: usize = 2> {
     /// Via points V_k, frame b [m].
-    pub via_b: Vec<Vector2<f64>>,
+    pub via_b: Vec<SVector<f64, D>>,
     /// Labels of the via points (`V1`, …).
     pub via_names: Vec<String>,
     /// Number of samples, both ends included.
@@ -46,14 +46,14 @@ pub struct Path {
 
 /// One sample of the path.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PathSample {
+pub struct PathSample<const D: usize = 2> {
     /// Normalised arc length: 0 at the first via point, 1 at the last.
     pub s: f64,
     /// Position of P, frame b [m].
-    pub p_b: Vector2<f64>,
+    pub p_b: SVector<f64, D>,
 }
 
-impl Path {
+impl<const D: usize> Path<D> {
     fn cumulative(&self) -> Vec<f64> {
         cumulative(&self.via_b)
     }
@@ -74,17 +74,17 @@ impl Path {
     }
 
     /// The point at normalised arc length `s` ∈ [0, 1] (clamped).
-    pub fn point_at(&self, s: f64) -> Vector2<f64> {
+    pub fn point_at(&self, s: f64) -> SVector<f64, D> {
         self.point_on(&self.cumulative(), s)
     }
 
     /// [`Self::point_at`] with the cumulative lengths already computed.
-    fn point_on(&self, acc: &[f64], s: f64) -> Vector2<f64> {
+    fn point_on(&self, acc: &[f64], s: f64) -> SVector<f64, D> {
         point_on(&self.via_b, acc, s)
     }
 
     /// `samples` points equally spaced in arc length, the first and last via points included.
-    pub fn sample(&self) -> Vec<PathSample> {
+    pub fn sample(&self) -> Vec<PathSample<D>> {
         let n = self.samples;
         let acc = self.cumulative();
         (0..n)
@@ -96,5 +96,20 @@ impl Path {
                 }
             })
             .collect()
+    }
+
+    /// The samples and the via points merged by arc length, in path order: (s, P, the via
+    /// point's name); a via point that falls on a sample (within 1e-12 in s) names it.
+    pub fn stops(&self) -> Vec<(f64, SVector<f64, D>, Option<String>)> {
+        let mut stops: Vec<(f64, SVector<f64, D>, Option<String>)> =
+            self.sample().iter().map(|x| (x.s, x.p_b, None)).collect();
+        for ((s, p_b), name) in self.via_s().iter().zip(&self.via_b).zip(&self.via_names) {
+            match stops.iter_mut().find(|x| (x.0 - s).abs() < 1e-12) {
+                Some(x) => x.2 = Some(name.clone()),
+                None => stops.push((*s, *p_b, Some(name.clone()))),
+            }
+        }
+        stops.sort_by(|a, b| a.0.total_cmp(&b.0));
+        stops
     }
 }

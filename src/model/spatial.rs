@@ -486,6 +486,18 @@ pub fn column(line: &SpatialLine) -> Vector6<f64> {
     Vector6::new(u.x, u.y, u.z, m.x, m.y, m.z)
 }
 
+/// The angle of `rot` about `axis_p` (unit, frame p): the twist of the swing–twist
+/// decomposition ^bR_p = S · Rot(axis_p, τ), where the swing S turns about an axis normal to
+/// `axis_p`; τ = 2 atan2(q_v · a, q_w) for the rotation's unit quaternion q, wrapped to
+/// (−π, π]. A rotation about `axis_p` itself gives its own angle, so a planar robot's θ.
+///
+/// The angle of an end-effector about its axis in frame b is this twist of the support's
+/// ^bR_p about the end-effector's axis plus its ψ: ^bR_e = ^bR_p Rot(a, ψ) = S Rot(a, τ + ψ).
+pub fn twist_angle(rot: &Rotation3<f64>, axis_p: &Unit<Vector3<f64>>) -> f64 {
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(rot);
+    super::wrap_angle(2.0 * q.imag().dot(axis_p).atan2(q.w))
+}
+
 /// exp([ω]×): the rotation by |ω| about ω (frame b).
 #[inline]
 pub fn exp_so3(omega: &Vector3<f64>) -> Rotation3<f64> {
@@ -503,4 +515,28 @@ fn pose_of(q: &DVector<f64>, rot0: &Rotation3<f64>) -> (Vector3<f64>, Rotation3<
 #[inline]
 pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
     v.cross_matrix()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::twist_angle;
+    use nalgebra::{Rotation3, Unit, Vector3};
+
+    /// By hand: Rot(x, 0.2) · Rot(z, 0.5) is a swing about x (normal to z) after a twist of 0.5
+    /// about z, and so is Rot(z, 0.5) · Rot(x, 0.2) = Rot(R_z x, 0.2) · Rot(z, 0.5) (its swing
+    /// axis R_z(0.5) x is normal to z too); a swing alone has no twist; a turn of 3 rad about
+    /// −z is a twist of −3 about z, and of 3 about −z.
+    #[test]
+    fn the_twist_is_the_turn_about_the_axis_left_after_the_swing() {
+        let (x, z) = (Vector3::x_axis(), Vector3::z_axis());
+        let rx = Rotation3::from_axis_angle(&x, 0.2);
+        let rz = Rotation3::from_axis_angle(&z, 0.5);
+        assert!((twist_angle(&(rx * rz), &z) - 0.5).abs() < 1e-14);
+        assert!((twist_angle(&(rz * rx), &z) - 0.5).abs() < 1e-14);
+        assert!(twist_angle(&rx, &z).abs() < 1e-14);
+        let minus_z = Unit::new_normalize(-z.into_inner());
+        let r = Rotation3::from_axis_angle(&minus_z, 3.0);
+        assert!((twist_angle(&r, &z) + 3.0).abs() < 1e-12);
+        assert!((twist_angle(&r, &minus_z) - 3.0).abs() < 1e-12);
+    }
 }

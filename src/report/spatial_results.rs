@@ -22,13 +22,15 @@ use crate::study::spatial::{SpatialAnswer, SpatialRow};
 /// The load's columns: `delta_t` when every load of the list is one δt for every loop, else
 /// `delta_t_<loop>` per loop in the scene's order.
 pub(super) fn load_header(robot: &SpatialRobot, loads: &[&Loads]) -> Vec<String> {
+    let names: Vec<&str> = robot.loops.iter().map(|l| l.name.as_str()).collect();
+    load_columns(&names, loads)
+}
+
+/// [`load_header`] for loops named `loops`.
+pub(super) fn load_columns(loops: &[&str], loads: &[&Loads]) -> Vec<String> {
     match loads.iter().all(|l| l.uniform().is_some()) {
         true => vec!["delta_t".into()],
-        false => robot
-            .loops
-            .iter()
-            .map(|l| format!("delta_t_{}", l.name))
-            .collect(),
+        false => loops.iter().map(|l| format!("delta_t_{l}")).collect(),
     }
 }
 

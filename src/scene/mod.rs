@@ -249,8 +249,8 @@ pub fn parse(text: &str, file: &str) -> Result<SceneFile, SceneError> {
             file: file.to_string(),
             field: "dimension".into(),
             problem: "this is a spatial scene (dimension = 3); so far `cableloop solve`, `run`, \
-                      `simulate`, `modes` and `map` read spatial scenes (`optimize` and \
-                      `compensate` do not yet)"
+                      `simulate`, `modes`, `map` and `compensate` read spatial scenes \
+                      (`optimize` does not yet)"
                 .into(),
         });
     }

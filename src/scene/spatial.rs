@@ -12,7 +12,7 @@
 
 use super::exact;
 use super::values::{Finite, NonNegative, Positive};
-use super::{Dynamic, SceneError, Simulation, Study};
+use super::{Compensate, Dynamic, SceneError, Simulation, Study};
 use crate::model::interference::Interference;
 use crate::model::interference::space::{Checker, Solid};
 use crate::model::spatial::{
@@ -72,6 +72,9 @@ pub struct SpatialSceneFile {
     /// The parts' solids for the interference checks (none without it).
     #[serde(default)]
     pub interference: Option<super::file::InterferenceFile<3>>,
+    /// The model-based compensation of `cableloop compensate`.
+    #[serde(default)]
+    pub compensate: Compensate,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -233,6 +236,7 @@ pub struct SpatialScene {
     pub mechanism: Option<SpatialMechanism>,
     /// `None` without an `[interference]` section (no checks then).
     pub interference: Option<Interference<Solid>>,
+    pub compensate: Compensate,
 }
 
 /// Tolerance of "the anchor lies on the drum's rim" [m].
@@ -366,6 +370,9 @@ impl SpatialScene {
             loops,
         };
         super::check::loads("study.delta_t", &raw.study.delta_t, robot.loops.len(), true)?;
+        if let Some(d) = &raw.compensate.delta_t {
+            super::check::loads("compensate.delta_t", d, robot.loops.len(), true)?;
+        }
         let mechanism = match &raw.mechanism {
             Some(m) => Some(mechanism(m, &robot)?),
             None => None,
@@ -387,7 +394,25 @@ impl SpatialScene {
             dynamic: raw.dynamic,
             mechanism,
             interference,
+            compensate: raw.compensate.clone(),
         })
+    }
+
+    /// The path through the via points with `samples` samples (both ends included).
+    pub fn path(&self, samples: usize) -> crate::model::Path<3> {
+        crate::model::Path {
+            via_b: self.via_b.clone(),
+            via_names: self.via_names.clone(),
+            samples,
+        }
+    }
+
+    /// The compensation's loads: the scene's `compensate.delta_t`, or the study's [N].
+    pub fn compensate_delta_t(&self) -> &super::values::DeltaTs {
+        self.compensate
+            .delta_t
+            .as_ref()
+            .unwrap_or(&self.study.delta_t)
     }
 
     /// The interference checker of the scene's `[interference]` section, if it has one.

@@ -155,6 +155,11 @@ impl Settler3 {
         })
     }
 
+    /// The world (its cables' lengths at a configuration are the inverse model's).
+    pub fn world(&self) -> &SpatialWorld {
+        &self.world
+    }
+
     /// The world, left at the last settled pose (the dynamic run's start).
     pub fn into_world(self) -> SpatialWorld {
         self.world
@@ -209,6 +214,45 @@ impl Settler3 {
             },
             e => e,
         })
+    }
+
+    /// Holds the winch lengths `rest` under `loads` with no correction, the MP placed at rest in
+    /// `start`, until it is quiet (kinetic energy and residual below the thresholds): where
+    /// those commands put the MP (the compensation's check). The settled state and whether it
+    /// became quiet within `max_steps` (not an error when it did not).
+    pub fn settle_commanded(
+        &mut self,
+        rest: &[f64],
+        start: &Config3,
+        loads: &Loads,
+    ) -> Result<(Settled3, bool), SimError> {
+        let steps0 = self.world.steps();
+        self.world.set_rest_lengths(rest);
+        self.world.set_loads(loads);
+        self.world.place(start);
+        let (report, quiet) = self.run_until_settled()?;
+        let m = self.world.config();
+        let slack = report
+            .pulls
+            .iter()
+            .zip(&self.world.robot().cables)
+            .filter(|(p, _)| p.tension <= 0.0)
+            .map(|(_, c)| c.name.clone())
+            .collect();
+        let settled = Settled3 {
+            target_b: start.p_b,
+            loads: loads.clone(),
+            tensions: report.tensions(),
+            rest_lengths: rest.to_vec(),
+            steps: self.world.steps() - steps0,
+            corrections: 0,
+            kinetic_energy: report.kinetic_energy,
+            residual: report.residual_max(),
+            position_error: (m.p_b - start.p_b).norm(),
+            slack,
+            config: m,
+        };
+        Ok((settled, quiet))
     }
 
     fn settle_pose(&mut self, p_b: &Vector3<f64>, delta_t: &Loads) -> Result<Settled3, SimError> {

@@ -22,12 +22,25 @@
 //! the same state whatever the method: the MP at rest at p, level, with the drum and the
 //! end-effector at the naive angles (φ = ψ_d / n, ψ = ψ_d); so the simulation, not the start,
 //! decides where each command puts the MP.
+//!
+//! **In space** the same study, one implementation ([`Compensated`] gives each dimension's
+//! commands and simulation): the end-effector's absolute orientation is its angle about its
+//! axis in frame b, τ_j(^bR_p) + ψ_j with τ_j the twist of the support's rotation about the
+//! end-effector's axis ([`crate::model::spatial::twist_angle`]; a planar robot lifted into
+//! space has τ = θ). `naive` assumes ^bR_p = I; `approach1` takes ^bR_p and the tensions of
+//! the statics over SO(3) under the simulation's contact model (Approach 1's model: every
+//! tension, not the orientation alone), each loop's gear deflection e_j = τ_L,j / k_g,j and each
+//! cable's stretch; there is no Approach 2 in space. Every end-effector is commanded to the same
+//! desired angle; a row's error is the largest over the end-effectors, the support's settled
+//! tilt its rotation angle from level.
 
 use super::pose::{Models, solve_query};
-use crate::model::angle_diff;
-use crate::scene::{ContactModel, Scene};
+use crate::model::spatial::twist_angle;
+use crate::model::{ContactModel, Loads, Path, angle_diff};
+use crate::scene::{Compensate, Scene, SpatialScene};
 use crate::sim::{Config, LoadMoment, Settler, SimError};
-use nalgebra::Vector2;
+use crate::sim3d::{Config3, Settler3};
+use nalgebra::{Rotation3, SVector, Vector2, Vector3};
 use rayon::prelude::*;
 
 /// How the motor commands are computed.
@@ -57,11 +70,12 @@ impl Method {
 /// What the simulation did with one method's commands.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Measured {
-    /// θ + ψ − ψ_d, wrapped to (−π, π] [rad].
+    /// The end-effector's absolute orientation minus the desired one, wrapped to (−π, π] [rad]
+    /// (θ + ψ − ψ_d in the plane; in space the largest over the end-effectors).
     pub ee_error: f64,
     /// |P − p| [m].
     pub p_error: f64,
-    /// θ of the support [rad].
+    /// θ of the support in the plane; in space its rotation angle from level (≥ 0) [rad].
     pub theta: f64,
     /// Settled (kinetic energy and residual below the scene's thresholds).
     pub settled: bool,
@@ -71,15 +85,15 @@ pub struct Measured {
 
 /// One path sample, one load, one method.
 #[derive(Debug, Clone, PartialEq)]
-pub struct CompensationRow {
+pub struct CompensationRow<const D: usize = 2> {
     /// Normalised arc length.
     pub s: f64,
     /// Target position of P, frame b [m].
-    pub p_b: Vector2<f64>,
+    pub p_b: SVector<f64, D>,
     /// The via point's name when the row is at one.
     pub via: Option<String>,
-    /// [N]
-    pub delta_t: f64,
+    /// The loops' δt [N].
+    pub loads: Loads,
     pub method: Method,
     /// Desired absolute end-effector orientation [rad].
     pub ee_desired: f64,
@@ -115,7 +129,7 @@ impl std::fmt::Display for Status {
     }
 }
 
-impl CompensationRow {
+impl<const D: usize> CompensationRow<D> {
     /// How the row ended.
     pub fn status(&self) -> Status {
         match &self.outcome {
@@ -130,78 +144,317 @@ impl CompensationRow {
 /// The whole compensation study: one row per path sample or via point, load and method
 /// (points inner, in path order).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Compensation {
-    pub rows: Vec<CompensationRow>,
+pub struct Compensation<const D: usize = 2> {
+    pub rows: Vec<CompensationRow<D>>,
     /// The simulation's contact model, and the statics model of the `approach1` method.
     pub contact: ContactModel,
+    /// The methods compared, in the report's order.
+    pub methods: &'static [Method],
 }
 
-/// Computes one method's commands and the configuration it predicts; Approach 1 under the
-/// contact model `contact` (the simulation's).
-fn command(
-    scene: &Scene,
-    contact: ContactModel,
-    settler: &Settler,
-    p_b: &Vector2<f64>,
-    delta_t: f64,
-    ee_desired: f64,
-    method: Method,
-) -> Result<(Vec<f64>, Config), String> {
-    let mech = scene
-        .mechanism
-        .as_ref()
-        .ok_or("the scene has no [mechanism]")?;
-    let n = mech.gear_ratio;
-    let world = settler.world();
-    let rigid = |theta: f64| {
-        let phi = (ee_desired - theta) / n;
-        let at = Config {
-            p_b: *p_b,
-            theta,
-            phi,
-            psi: n * phi,
-        };
-        (world.lengths(&at), at)
-    };
-    if method == Method::Naive {
-        return Ok(rigid(0.0));
+/// What the compensation needs of a scene in `D` dimensions: its settings and path, each
+/// method's commands and the simulation that holds them. The study itself
+/// ([`run_compensation`]) is written once for both.
+pub trait Compensated<const D: usize>: Sync {
+    /// The simulation that holds the commands.
+    type Settler;
+    /// The methods with an answer in this dimension.
+    const METHODS: &'static [Method];
+    fn settings(&self) -> &Compensate;
+    /// The path, sampled as the settings ask.
+    fn path(&self) -> Path<D>;
+    /// The loads, each one row block.
+    fn loads(&self) -> &[Loads];
+    /// A simulation under `contact` (refused without a `[mechanism]`).
+    fn settler(&self, contact: ContactModel) -> Result<Self::Settler, SimError>;
+    /// One method's winch lengths for the desired orientation `ee_desired` at `p_b` under
+    /// `loads`, Approach 1 under the contact model `statics`; why not, when it has none.
+    fn command(
+        &self,
+        statics: ContactModel,
+        settler: &Self::Settler,
+        p_b: &SVector<f64, D>,
+        loads: &Loads,
+        ee_desired: f64,
+        method: Method,
+    ) -> Result<Vec<f64>, String>;
+    /// Holds `rest` from the common start (level at `p_b`, drums and end-effectors at the
+    /// naive angles) until the MP settles, and measures it.
+    fn hold(
+        &self,
+        settler: &mut Self::Settler,
+        rest: &[f64],
+        p_b: &SVector<f64, D>,
+        loads: &Loads,
+        ee_desired: f64,
+    ) -> Result<Measured, SimError>;
+}
+
+/// Why a statics answer gives no command.
+fn no_command(slack: &[String]) -> String {
+    if slack.is_empty() {
+        "no taut stable equilibrium".to_string()
+    } else {
+        format!("no taut equilibrium ({} slack)", slack.join(", "))
     }
-    let query = solve_query(&scene.robot, Models::with_approach2(contact), p_b, delta_t)
-        .map_err(|e| e.to_string())?;
-    let loaded = &query.loaded;
-    let why = || {
-        if loaded.slack.is_empty() {
-            "no taut stable equilibrium".to_string()
-        } else {
-            format!("no taut equilibrium ({} slack)", loaded.slack.join(", "))
+}
+
+impl Compensated<2> for Scene {
+    type Settler = Settler;
+    const METHODS: &'static [Method] = &Method::ALL;
+
+    fn settings(&self) -> &Compensate {
+        &self.compensate
+    }
+
+    fn path(&self) -> Path<2> {
+        Path {
+            samples: self.compensate.samples.get(),
+            ..self.path.clone()
         }
-    };
-    match method {
-        Method::Approach2 => {
-            let theta = loaded.theta2().ok_or_else(why)?;
-            Ok(rigid(theta))
-        }
-        _ => {
-            let eq = loaded.equilibrium().ok_or_else(why)?;
-            let radius = scene.robot.loops[0].radius;
-            let tau = LoadMoment::for_delta_t(delta_t, radius, n).on_end_effector;
-            let deflection = tau / mech.gear_stiffness;
-            let psi = ee_desired - eq.theta;
-            let at = Config {
+    }
+
+    fn loads(&self) -> &[Loads] {
+        self.compensate_delta_t().loads()
+    }
+
+    fn settler(&self, contact: ContactModel) -> Result<Settler, SimError> {
+        let mech = self.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
+        Settler::new(&self.robot, mech, &self.simulation, contact)
+    }
+
+    fn command(
+        &self,
+        statics: ContactModel,
+        settler: &Settler,
+        p_b: &Vector2<f64>,
+        loads: &Loads,
+        ee_desired: f64,
+        method: Method,
+    ) -> Result<Vec<f64>, String> {
+        let delta_t = loads.of(0);
+        let mech = self
+            .mechanism
+            .as_ref()
+            .ok_or("the scene has no [mechanism]")?;
+        let n = mech.gear_ratio;
+        let world = settler.world();
+        let rigid = |theta: f64| {
+            let phi = (ee_desired - theta) / n;
+            world.lengths(&Config {
                 p_b: *p_b,
-                theta: eq.theta,
-                phi: (psi - deflection) / n,
-                psi,
-            };
-            let rest = world
-                .lengths(&at)
-                .iter()
-                .zip(&eq.tensions)
-                .zip(&scene.robot.cables)
-                .map(|((l, t), c)| l - t / c.stiffness)
-                .collect();
-            Ok((rest, at))
+                theta,
+                phi,
+                psi: n * phi,
+            })
+        };
+        if method == Method::Naive {
+            return Ok(rigid(0.0));
         }
+        let query = solve_query(&self.robot, Models::with_approach2(statics), p_b, delta_t)
+            .map_err(|e| e.to_string())?;
+        let loaded = &query.loaded;
+        let why = || no_command(&loaded.slack);
+        match method {
+            Method::Approach2 => Ok(rigid(loaded.theta2().ok_or_else(why)?)),
+            _ => {
+                let eq = loaded.equilibrium().ok_or_else(why)?;
+                let radius = self.robot.loops[0].radius;
+                let tau = LoadMoment::for_delta_t(delta_t, radius, n).on_end_effector;
+                let deflection = tau / mech.gear_stiffness;
+                let psi = ee_desired - eq.theta;
+                let at = Config {
+                    p_b: *p_b,
+                    theta: eq.theta,
+                    phi: (psi - deflection) / n,
+                    psi,
+                };
+                Ok(world
+                    .lengths(&at)
+                    .iter()
+                    .zip(&eq.tensions)
+                    .zip(&self.robot.cables)
+                    .map(|((l, t), c)| l - t / c.stiffness)
+                    .collect())
+            }
+        }
+    }
+
+    fn hold(
+        &self,
+        settler: &mut Settler,
+        rest: &[f64],
+        p_b: &Vector2<f64>,
+        loads: &Loads,
+        ee_desired: f64,
+    ) -> Result<Measured, SimError> {
+        let n = self
+            .mechanism
+            .as_ref()
+            .ok_or(SimError::NoMechanism)?
+            .gear_ratio;
+        let start = Config {
+            p_b: *p_b,
+            theta: 0.0,
+            phi: ee_desired / n,
+            psi: ee_desired,
+        };
+        let settled = settler.settle_commanded(rest, &start, loads.of(0))?;
+        let c = settled.config;
+        Ok(Measured {
+            ee_error: angle_diff(c.theta + c.psi, ee_desired),
+            p_error: (c.p_b - p_b).norm(),
+            theta: c.theta,
+            settled: settled.settled,
+            slack: settled.slack,
+        })
+    }
+}
+
+impl SpatialScene {
+    /// The configuration with the support at ^bR_p = `rot` and every end-effector at the
+    /// absolute angle `ee_desired` about its axis, each drum where the gear puts it with the
+    /// mesh deflected by `deflection[j]` (ψ_j = ee_desired − τ_j(rot), φ_j = (ψ_j − e_j)/n_j).
+    fn aimed(
+        &self,
+        p_b: &Vector3<f64>,
+        rot: Rotation3<f64>,
+        ee_desired: f64,
+        deflection: &[f64],
+    ) -> Result<Config3, String> {
+        let mech = self
+            .mechanism
+            .as_ref()
+            .ok_or("the scene has no [mechanism]")?;
+        let psi: Vec<f64> = mech
+            .loops
+            .iter()
+            .map(|l| ee_desired - twist_angle(&rot, &l.ee_axis_p))
+            .collect();
+        let phi = mech
+            .loops
+            .iter()
+            .zip(&psi)
+            .zip(deflection)
+            .map(|((l, psi), e)| (psi - e) / l.gear_ratio)
+            .collect();
+        Ok(Config3 {
+            p_b: *p_b,
+            rot_bp: rot,
+            phi,
+            psi,
+        })
+    }
+}
+
+impl Compensated<3> for SpatialScene {
+    type Settler = Settler3;
+    /// No Approach 2 in space.
+    const METHODS: &'static [Method] = &[Method::Naive, Method::Approach1];
+
+    fn settings(&self) -> &Compensate {
+        &self.compensate
+    }
+
+    fn path(&self) -> Path<3> {
+        SpatialScene::path(self, self.compensate.samples.get())
+    }
+
+    fn loads(&self) -> &[Loads] {
+        self.compensate_delta_t().loads()
+    }
+
+    fn settler(&self, contact: ContactModel) -> Result<Settler3, SimError> {
+        let mech = self.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
+        Settler3::new(&self.robot, mech, contact, &self.simulation, &self.via_b[0])
+    }
+
+    fn command(
+        &self,
+        statics: ContactModel,
+        settler: &Settler3,
+        p_b: &Vector3<f64>,
+        loads: &Loads,
+        ee_desired: f64,
+        method: Method,
+    ) -> Result<Vec<f64>, String> {
+        let world = settler.world();
+        let loops = self.robot.loops.len();
+        let lengths = |c: &Config3| world.lengths(c).map_err(|e| e.to_string());
+        if method != Method::Approach1 {
+            // Naive (no Approach 2 in space: not among METHODS).
+            let at = self.aimed(p_b, Rotation3::identity(), ee_desired, &vec![0.0; loops])?;
+            return lengths(&at);
+        }
+        let mech = self
+            .mechanism
+            .as_ref()
+            .ok_or("the scene has no [mechanism]")?;
+        let answer =
+            super::spatial::solve_loaded(&self.robot, statics, p_b, std::slice::from_ref(loads))
+                .swap_remove(0);
+        let Some(eq) = answer.physical() else {
+            let slack = answer.no_physical_slack(&self.robot).unwrap_or_default();
+            return Err(no_command(&slack));
+        };
+        let deflection: Vec<f64> = self
+            .robot
+            .loops
+            .iter()
+            .zip(&mech.loops)
+            .enumerate()
+            .map(|(j, (lp, parts))| {
+                let tau = LoadMoment::for_delta_t(loads.of(j), lp.radius, parts.gear_ratio)
+                    .on_end_effector;
+                tau / parts.gear_stiffness
+            })
+            .collect();
+        let at = self.aimed(p_b, eq.rot_bp, ee_desired, &deflection)?;
+        Ok(lengths(&at)?
+            .iter()
+            .zip(&eq.tensions)
+            .zip(&self.robot.cables)
+            .map(|((l, t), c)| l - t / c.stiffness)
+            .collect())
+    }
+
+    fn hold(
+        &self,
+        settler: &mut Settler3,
+        rest: &[f64],
+        p_b: &Vector3<f64>,
+        loads: &Loads,
+        ee_desired: f64,
+    ) -> Result<Measured, SimError> {
+        let mech = self.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
+        let start = Config3 {
+            p_b: *p_b,
+            rot_bp: Rotation3::identity(),
+            phi: mech
+                .loops
+                .iter()
+                .map(|l| ee_desired / l.gear_ratio)
+                .collect(),
+            psi: vec![ee_desired; mech.loops.len()],
+        };
+        let (settled, quiet) = settler.settle_commanded(rest, &start, loads)?;
+        let c = &settled.config;
+        let ee_error = mech
+            .loops
+            .iter()
+            .zip(&c.psi)
+            .map(|(l, psi)| angle_diff(twist_angle(&c.rot_bp, &l.ee_axis_p) + psi, ee_desired))
+            .fold(
+                0.0,
+                |worst: f64, e| if e.abs() > worst.abs() { e } else { worst },
+            );
+        Ok(Measured {
+            ee_error,
+            p_error: (c.p_b - p_b).norm(),
+            theta: crate::solvers::spatial::rotation_angle(&c.rot_bp),
+            settled: quiet,
+            slack: settled.slack,
+        })
     }
 }
 
@@ -209,73 +462,42 @@ fn command(
 /// load, every method, each command settled in the simulation under `contact`, Approach 1's
 /// commands computed with the same contact model. `progress` is called once per row (from any
 /// thread).
-pub fn run_compensation(
-    scene: &Scene,
+pub fn run_compensation<const D: usize, S: Compensated<D>>(
+    scene: &S,
     contact: ContactModel,
     progress: crate::Progress,
-) -> Result<Compensation, SimError> {
+) -> Result<Compensation<D>, SimError> {
     run_compensation_with(scene, contact, contact, progress)
 }
 
 /// [`run_compensation`] with Approach 1's commands computed under `statics` while the
 /// simulation runs under `contact` (to measure what the wrong model costs: the paper's anchors
 /// in a simulation of the real drum). The report names the methods by `contact`.
-pub fn run_compensation_with(
-    scene: &Scene,
+pub fn run_compensation_with<const D: usize, S: Compensated<D>>(
+    scene: &S,
     contact: ContactModel,
     statics: ContactModel,
     progress: crate::Progress,
-) -> Result<Compensation, SimError> {
-    let mech = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
-    let settings = &scene.compensate;
-    let path = crate::model::Path {
-        samples: settings.samples.get(),
-        ..scene.path.clone()
-    };
-    // The samples and the via points, merged by arc length (a via point that falls on a sample
-    // names it).
-    let mut stops: Vec<(f64, Vector2<f64>, Option<String>)> =
-        path.sample().iter().map(|x| (x.s, x.p_b, None)).collect();
-    for ((s, p_b), name) in path.via_s().iter().zip(&path.via_b).zip(&path.via_names) {
-        match stops.iter_mut().find(|x| (x.0 - s).abs() < 1e-12) {
-            Some(x) => x.2 = Some(name.clone()),
-            None => stops.push((*s, *p_b, Some(name.clone()))),
-        }
-    }
-    stops.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let tasks: Vec<(f64, Method)> = scene
-        .compensate_delta_t()
-        .values()
-        .into_iter()
-        .flat_map(|d| Method::ALL.map(|m| (d, m)))
+) -> Result<Compensation<D>, SimError> {
+    let settings = scene.settings();
+    let stops = scene.path().stops();
+    let tasks: Vec<(&Loads, Method)> = scene
+        .loads()
+        .iter()
+        .flat_map(|d| S::METHODS.iter().map(move |m| (d, *m)))
         .collect();
     // One settler per task; each task settles its samples in path order.
     let per_task = tasks
         .par_iter()
-        .map(|&(delta_t, method)| {
-            let mut settler = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
+        .map(|&(loads, method)| {
+            let mut settler = scene.settler(contact)?;
             let mut rows = Vec::with_capacity(stops.len());
             for (s, p_b, via) in &stops {
                 let ee_desired = settings.ee_at(*s);
-                let cmd = command(scene, statics, &settler, p_b, delta_t, ee_desired, method);
+                let cmd = scene.command(statics, &settler, p_b, loads, ee_desired, method);
                 let (rest_lengths, outcome) = match cmd {
-                    Ok((rest, _predicted)) => {
-                        let n = mech.gear_ratio;
-                        let start = Config {
-                            p_b: *p_b,
-                            theta: 0.0,
-                            phi: ee_desired / n,
-                            psi: ee_desired,
-                        };
-                        let settled = settler.settle_commanded(&rest, &start, delta_t)?;
-                        let c = settled.config;
-                        let measured = Measured {
-                            ee_error: angle_diff(c.theta + c.psi, ee_desired),
-                            p_error: (c.p_b - p_b).norm(),
-                            theta: c.theta,
-                            settled: settled.settled,
-                            slack: settled.slack,
-                        };
+                    Ok(rest) => {
+                        let measured = scene.hold(&mut settler, &rest, p_b, loads, ee_desired)?;
                         (Some(rest), Ok(measured))
                     }
                     Err(why) => (None, Err(why)),
@@ -286,7 +508,7 @@ pub fn run_compensation_with(
                     s: *s,
                     p_b: *p_b,
                     via: via.clone(),
-                    delta_t,
+                    loads: loads.clone(),
                     method,
                     ee_desired,
                     rest_lengths,
@@ -299,12 +521,12 @@ pub fn run_compensation_with(
     Ok(Compensation {
         rows: per_task.into_iter().flatten().collect(),
         contact,
+        methods: S::METHODS,
     })
 }
 
 /// Rows `cableloop compensate` writes for a scene, at most (for the progress bar).
-pub fn compensation_rows(scene: &Scene) -> usize {
-    (scene.compensate.samples.get() + scene.path.via_b.len())
-        * scene.compensate_delta_t().len()
-        * Method::ALL.len()
+pub fn compensation_rows<const D: usize, S: Compensated<D>>(scene: &S) -> usize {
+    let path = scene.path();
+    (path.samples + path.via_b.len()) * scene.loads().len() * S::METHODS.len()
 }

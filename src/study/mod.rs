@@ -25,8 +25,8 @@ pub mod spatial;
 pub mod spatial_dynamic;
 
 pub use compensate::{
-    Compensation, CompensationRow, Method, Status, compensation_rows, run_compensation,
-    run_compensation_with,
+    Compensated, Compensation, CompensationRow, Method, Status, compensation_rows,
+    run_compensation, run_compensation_with,
 };
 pub use dynamic::{DynamicSample, DynamicStudy, run_dynamic_study};
 pub use interference::{PathInterference, dynamic_interference, path_interference};

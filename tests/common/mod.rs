@@ -118,13 +118,18 @@ pub fn missed_root(found: &[f64], g: impl Fn(f64) -> Option<f64>, n: usize) -> O
     None
 }
 
-/// Sets the scene's `[compensate]` section: `samples` path samples, the loads `delta_t` [N],
+/// Sets a scene's `[compensate]` section: `samples` path samples, the loads `delta_t` [N],
 /// the desired end-effector orientation from `ee_deg[0]` to `ee_deg[1]` [deg].
-pub fn set_compensate(scene: &mut Scene, samples: usize, delta_t: &[f64], ee_deg: [f64; 2]) {
+pub fn set_compensate(
+    c: &mut cableloop::scene::Compensate,
+    samples: usize,
+    delta_t: &[f64],
+    ee_deg: [f64; 2],
+) {
     use cableloop::scene::values::{Count, DeltaTs, Finite};
-    scene.compensate.samples = Count::new(samples).unwrap();
-    scene.compensate.delta_t = Some(DeltaTs::new(delta_t.to_vec()).unwrap());
-    scene.compensate.ee_orientation = ee_deg.map(|v| Finite::new(v).unwrap());
+    c.samples = Count::new(samples).unwrap();
+    c.delta_t = Some(DeltaTs::new(delta_t.to_vec()).unwrap());
+    c.ee_orientation = ee_deg.map(|v| Finite::new(v).unwrap());
 }
 
 /// The `[dynamic]` run of a planar scene on rapier2d and of a spatial one on rapier3d under
@@ -159,4 +164,14 @@ pub fn both_dynamic_runs(
     )
     .unwrap();
     (rows2, rows3)
+}
+
+/// The spatial scene `scenes/<name>`.
+pub fn spatial_scene(name: &str) -> cableloop::scene::SpatialScene {
+    use cableloop::scene::AnyScene;
+    let dir = env!("CARGO_MANIFEST_DIR");
+    match AnyScene::load(format!("{dir}/scenes/{name}")).unwrap() {
+        AnyScene::Spatial(s) => *s,
+        AnyScene::Planar(_) => panic!("{name} is planar"),
+    }
 }
