@@ -1,7 +1,7 @@
 //! The swivel pulley's geometry (`model::pulley`) against cases worked out by hand, and its
 //! length's gradient against finite differences.
 
-use cableloop::model::pulley::{Pulley, PulleyError, swivel_angle};
+use cableloop::model::pulley::{Pulley, PulleyError};
 use nalgebra::{Vector2, Vector3};
 
 /// By hand: D = 0, k = z, r = 0.1 m, A = (1, 0, 1) m. w = (1, 0, 0), u = x, C = (0.1, 0, 0);
@@ -17,6 +17,7 @@ fn a_spatial_pulley_worked_by_hand() {
         entry_b: Vector3::zeros(),
         axis_b: Vector3::z(),
         radius: 0.1,
+        reference_b: Vector3::x(),
     };
     let w = p.wrap_to(&Vector3::new(1.0, 0.0, 1.0)).unwrap();
     assert!((w.wrap - 0.8072131).abs() < 1e-7, "{}", w.wrap);
@@ -33,7 +34,7 @@ fn a_spatial_pulley_worked_by_hand() {
     assert!((a - w.exit_b).dot(&(w.exit_b - w.centre_b)).abs() < 1e-12);
     let turned = p.wrap_to(&Vector3::new(0.0, 1.0, 1.0)).unwrap();
     assert!((turned.length - w.length).abs() < 1e-12 && (turned.wrap - w.wrap).abs() < 1e-12);
-    let sigma = swivel_angle(&p, &Vector3::x(), &turned);
+    let sigma = p.swivel_angle(&turned);
     assert!(
         (sigma - std::f64::consts::FRAC_PI_2).abs() < 1e-12,
         "{sigma}"
@@ -52,6 +53,7 @@ fn a_planar_pulley_worked_by_hand() {
         entry_b: Vector2::zeros(),
         axis_b: Vector2::y(),
         radius: 0.1,
+        reference_b: Vector2::x(),
     };
     let w = p.wrap_to(&Vector2::new(1.0, 1.0)).unwrap();
     assert!((w.wrap - 0.8072131).abs() < 1e-7);
@@ -86,6 +88,7 @@ fn the_length_grows_along_the_free_span() {
         entry_b: Vector3::new(0.5, -0.2, 2.0),
         axis_b: k,
         radius: 0.03,
+        reference_b: Vector3::zeros(),
     };
     let h = 1e-6;
     let mut worst: f64 = 0.0;
@@ -111,6 +114,7 @@ fn the_length_grows_along_the_free_span() {
         entry_b: Vector2::new(-2.0, 3.0),
         axis_b: Vector2::new(0.3, 1.0).normalize(),
         radius: 0.015,
+        reference_b: Vector2::zeros(),
     };
     let a = Vector2::new(-0.3, 1.2);
     let w = q.wrap_to(&a).unwrap();
@@ -130,6 +134,7 @@ fn an_anchor_without_a_tangent_line_is_named() {
         entry_b: Vector3::zeros(),
         axis_b: Vector3::z(),
         radius: 0.1,
+        reference_b: Vector3::x(),
     };
     assert_eq!(
         p.wrap_to(&Vector3::new(0.0, 0.0, 2.0)),

@@ -1,6 +1,8 @@
 //! The spatial statics (`dimension = 3`): the planar robot seen in 3-D against the planar
 //! Approach 1, the covering against a denser one, the Hessian against the potential.
 
+mod common;
+
 use cableloop::model::{ContactModel, Loads};
 use cableloop::scene::{AnyScene, Scene, SpatialScene};
 use cableloop::solvers::{approach1, spatial};
@@ -17,11 +19,7 @@ fn scenes() -> (Scene, SpatialScene) {
 }
 
 fn grab() -> SpatialScene {
-    let dir = env!("CARGO_MANIFEST_DIR");
-    let AnyScene::Spatial(s) = AnyScene::load(format!("{dir}/scenes/grab33.toml")).unwrap() else {
-        panic!("grab33.toml is not spatial");
-    };
-    *s
+    common::spatial_scene("grab33.toml")
 }
 
 /// Whether `r` maps the z axis to itself (a rotation about z) or to −z (the MP turned over).
@@ -154,11 +152,17 @@ fn a_denser_covering_finds_no_more_equilibria() {
 }
 
 /// The stability Hessian (central differences of the analytic generalised forces) against
-/// second differences of the potential V itself, at GRAB's physical equilibrium (point anchors)
-/// and at the planar robot's under the drum model (wrapped arcs and the drum coordinate).
+/// second differences of the potential V itself, at GRAB's physical equilibrium (point anchors,
+/// with and without its pulleys: the pulleys' arcs are in V's lengths, their tangent points
+/// only in the forces' directions), at GRAB with its loop over pulleys (δt = 20 N, the drum
+/// coordinate; fixed anchors, whose drum force is conservative — out of the drum's plane the
+/// drum model's is not, see `model::spatial`), and at the planar robot's under the drum model
+/// (wrapped arcs and the drum coordinate).
 #[test]
 fn the_hessian_is_the_potentials() {
     let g = grab();
+    let straight = common::spatial_scene("grab33_no_pulleys.toml");
+    let looped = common::spatial_scene("grab33_loop.toml");
     let (_, flat) = scenes();
     let cases = [
         (
@@ -166,6 +170,18 @@ fn the_hessian_is_the_potentials() {
             ContactModel::Fixed,
             Vector3::new(-0.25, 1.18, -0.6),
             0.0,
+        ),
+        (
+            &straight.robot,
+            ContactModel::Fixed,
+            Vector3::new(-0.25, 1.18, -0.6),
+            0.0,
+        ),
+        (
+            &looped.robot,
+            ContactModel::Fixed,
+            Vector3::new(0.0, 1.5, -0.2),
+            20.0,
         ),
         (
             &flat.robot,
@@ -267,10 +283,11 @@ fn rpy_is_fixed_axes_x_then_y_then_z() {
 }
 
 /// GRAB's physical equilibrium balances, recomputed here from the scene's numbers alone:
-/// Σ t_i (A_i − B_i)/|A_i − B_i| + m g = 0 and the moments about P, with B_i = P + R ^p b_i.
+/// Σ t_i (A_i − B_i)/|A_i − B_i| + m g = 0 and the moments about P, with B_i = P + R ^p b_i
+/// (the cables straight from their exits: GRAB without its pulleys).
 #[test]
 fn grabs_equilibrium_balances_by_hand() {
-    let g = grab();
+    let g = common::spatial_scene("grab33_no_pulleys.toml");
     let p = Vector3::new(-0.25, 1.18, -0.6);
     let eqs = spatial::solve(&g.robot, ContactModel::Fixed, &p, 0.0);
     let e = spatial::physical(&eqs, &Rotation3::identity()).unwrap();
@@ -421,6 +438,7 @@ fn the_fleet_angle_takes_the_cosine_off_the_strands_moment() {
                 b_p: Vector3::new(0.0, r, 0.0),
                 stiffness: 1e5,
                 damping: 0.0,
+                pulley: None,
             },
             SpatialCable {
                 name: "C2".into(),
@@ -428,6 +446,7 @@ fn the_fleet_angle_takes_the_cosine_off_the_strands_moment() {
                 b_p: Vector3::new(0.0, -r, 0.0),
                 stiffness: 1e5,
                 damping: 0.0,
+                pulley: None,
             },
         ],
         loops: vec![SpatialLoop {
@@ -459,7 +478,8 @@ fn the_fleet_angle_takes_the_cosine_off_the_strands_moment() {
     let k = e.rot_bp * lp.axis_p.into_inner();
     let lines = robot.lines(ContactModel::Wrap, &at, &e.rot_bp).unwrap();
     let cos_beta = |i: usize| {
-        let u = (robot.cables[i].a_b - lines[i].at_b).normalize();
+        // The free span, from the tangent point to where it leaves its pulley.
+        let u = (lines[i].exit_b - lines[i].at_b).normalize();
         (1.0 - u.dot(&k).powi(2)).sqrt()
     };
     let [first, second] = lp.strands;

@@ -18,10 +18,11 @@ fn load(name: &str) -> SpatialScene {
     }
 }
 
-fn check(name: &str, contacts: &[ContactModel]) {
+/// [`check_loads`] under the scene's study loads; the worst angle [deg].
+fn check(name: &str, contacts: &[ContactModel]) -> f64 {
     let s = load(name);
     let loads: Vec<Loads> = s.study.delta_t.loads().to_vec();
-    check_loads(name, contacts, &loads);
+    check_loads(name, contacts, &loads)
 }
 
 /// [`check`] under each of `loads` (one δt per loop, or one for every loop); the worst angle.
@@ -69,6 +70,21 @@ fn check_loads(name: &str, contacts: &[ContactModel], loads: &[Loads]) -> f64 {
                 };
                 let settled = result.unwrap();
                 let angle = spatial::angle_between(&settled.config.rot_bp, &e.rot_bp).to_degrees();
+                // Each plain cable's length in the simulation (what its winch holds plus the
+                // stretch) is the statics' from its exit (over its pulley) to its anchor.
+                for (i, c) in s.robot.cables.iter().enumerate() {
+                    if s.robot.loop_of(i).is_some() {
+                        continue;
+                    }
+                    let sim = settled.rest_lengths[i] + settled.tensions[i] / c.stiffness;
+                    assert!(
+                        (sim - e.lengths[i]).abs() < 1e-6,
+                        "{name} {v:?} δt {dt}: {} is {sim} m long in the simulation, {} m in \
+                         the statics",
+                        c.name,
+                        e.lengths[i]
+                    );
+                }
                 println!(
                     "{name} {contact:?} {v:?} δt {dt}: {angle:.2e}° steps {} corr {} {:?} t {:?} vs {:?}",
                     settled.steps, settled.corrections, el, settled.tensions, e.tensions
@@ -85,17 +101,45 @@ fn check_loads(name: &str, contacts: &[ContactModel], loads: &[Loads]) -> f64 {
     worst_of_all
 }
 
+/// GRAB over its swivel pulleys, and without them: rapier3d settles on the statics within
+/// 1e-4° at every via point (measured ≤ 6.6e-6° with the pulleys). The simulation's pulley is
+/// its own code (`sim3d::cable`: cdpr_matlab's tangent angle 2 atan(q + √(1 − 2r/(u·v) + q²)));
+/// the statics' is `model::pulley` (the wrap angle α − acos(r/ρ) in the pulley's plane). The
+/// agreement has teeth: the pulleys move GRAB's equilibrium by 0.5° or more at every via point
+/// (measured 0.69–1.38°), so a simulation that let its cables go from D misses, and each
+/// cable's simulated length matches the statics' to 1e-6 m ([`check_loads`]), so one that
+/// dropped the wrapped arc (9–25 mm) misses too (tried: it fails).
 #[test]
 fn grab_settles_on_the_statics() {
-    check("grab33.toml", &[ContactModel::Fixed]);
+    let with = check("grab33.toml", &[ContactModel::Fixed]);
+    let without = check("grab33_no_pulleys.toml", &[ContactModel::Fixed]);
+    assert!(with < 1e-4 && without < 1e-4, "{with}°, {without}°");
+    let (a, b) = (load("grab33.toml"), load("grab33_no_pulleys.toml"));
+    for v in &a.via_b {
+        let pose = |s: &SpatialScene| {
+            let eqs = spatial::solve(&s.robot, ContactModel::Fixed, v, 0.0);
+            spatial::physical(&eqs, &Rotation3::identity())
+                .unwrap()
+                .rot_bp
+        };
+        let moved = spatial::angle_between(&pose(&a), &pose(&b)).to_degrees();
+        assert!(
+            moved > 0.5,
+            "{v:?}: the pulleys move the MP by {moved}° only"
+        );
+    }
 }
 
+/// GRAB with its loop, every cable over a pulley (the strands' common tangents to the pulley
+/// and the drum under `wrap`): rapier3d settles on the statics within 1e-4° at every via point
+/// and study δt under both contact models (measured ≤ 2.4e-5°).
 #[test]
 fn grab_with_a_loop_settles_on_the_statics() {
-    check(
+    let worst = check(
         "grab33_loop.toml",
         &[ContactModel::Fixed, ContactModel::Wrap],
     );
+    assert!(worst < 1e-4, "{worst}°");
 }
 
 /// Each loop loaded on its own: GRAB with two loops settles in rapier3d on the statics under

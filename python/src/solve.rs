@@ -277,7 +277,9 @@ impl PyScene {
     /// robot with several loops an item of `delta_t` may be one δt per loop (`[[10, 0], 10]`,
     /// as `--delta-t 10,0`); `delta_t` comes back (D, L) then, each loop's δt. With the scene's
     /// `[interference]`, `interference` (and `interference_wrap`): N × D nested lists of the
-    /// physical equilibrium's pairs (`["C1×C2"]`), None without one.
+    /// physical equilibrium's pairs (`["C1×C2"]`), None without one. With pulleys (the JSON's
+    /// `pulleys`): `pulley_exit` (N, D, m, 3) where each cable leaves its pulley (frame b, m),
+    /// `pulley_wrap_deg` and `swivel_deg` (N, D, m), NaN for a cable without one.
     #[pyo3(signature = (points, delta_t = None, contact = None, progress = true))]
     fn solve<'py>(
         &self,

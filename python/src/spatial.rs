@@ -15,7 +15,9 @@ use cableloop::report;
 use cableloop::scene::SpatialScene;
 use cableloop::scene::values::Positive;
 use cableloop::solvers::spatial::{quaternion_wxyz, rotation_angle, rotation_vector, rpy};
-use cableloop::study::spatial::{SpatialAnswer, SpatialMapSpec, answer_interference, solve_loaded};
+use cableloop::study::spatial::{
+    SpatialAnswer, SpatialMapSpec, answer_interference, over_pulleys, solve_loaded,
+};
 use nalgebra::Vector3;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -41,6 +43,10 @@ struct Statics {
     stable: Vec<bool>,
     slack: Vec<bool>,
     equilibria: Vec<i64>,
+    /// With pulleys: B (3 per cable), β and σ per cable [m, deg], NaN for a cable without one.
+    pulley_exit: Vec<f64>,
+    pulley_wrap: Vec<f64>,
+    swivel: Vec<f64>,
 }
 
 impl Statics {
@@ -60,6 +66,9 @@ impl Statics {
             stable: Vec::new(),
             slack: Vec::new(),
             equilibria: Vec::new(),
+            pulley_exit: Vec::new(),
+            pulley_wrap: Vec::new(),
+            swivel: Vec::new(),
         }
     }
 
@@ -72,6 +81,19 @@ impl Statics {
             let slack = a.no_physical_slack(robot).unwrap_or_default();
             self.slack
                 .extend(robot.cables.iter().map(|c| slack.contains(&c.name)));
+            let states = a
+                .physical()
+                .and_then(|e| over_pulleys(robot, a.contact, &a.p_b, &e.rot_bp));
+            if robot.cables.iter().any(|c| c.pulley.is_some()) {
+                for k in 0..m {
+                    let s = states.as_ref().and_then(|v| v[k]);
+                    self.pulley_exit
+                        .extend(s.map_or([NAN; 3], |s| [s.exit_b.x, s.exit_b.y, s.exit_b.z]));
+                    self.pulley_wrap
+                        .push(s.map_or(NAN, |s| s.wrap.to_degrees()));
+                    self.swivel.push(s.map_or(NAN, |s| s.swivel.to_degrees()));
+                }
+            }
             let Some(e) = a.physical() else {
                 self.rpy.extend([NAN; 3]);
                 self.quaternion.extend([NAN; 4]);
@@ -142,6 +164,23 @@ impl Statics {
         crate::solve::put(py, out, &name("stable"), self.stable, &[n, d])?;
         crate::solve::put(py, out, &name("slack"), self.slack, &[n, d, m])?;
         crate::solve::put(py, out, &name("equilibria"), self.equilibria, &[n, d])?;
+        if !self.pulley_wrap.is_empty() {
+            crate::solve::put(
+                py,
+                out,
+                &name("pulley_exit"),
+                self.pulley_exit,
+                &[n, d, m, 3],
+            )?;
+            crate::solve::put(
+                py,
+                out,
+                &name("pulley_wrap_deg"),
+                self.pulley_wrap,
+                &[n, d, m],
+            )?;
+            crate::solve::put(py, out, &name("swivel_deg"), self.swivel, &[n, d, m])?;
+        }
         Ok(())
     }
 }

@@ -67,6 +67,11 @@ def test_solve_matches_the_cli_to_the_last_digit(cli, grab):
                     assert r[f"taut{suffix}"][k, j] == s["taut"]
                     assert r[f"stable{suffix}"][k, j] == s["stable"]
                     assert not r[f"slack{suffix}"][k, j].any()
+                    # GRAB's pulleys: where each cable leaves its pulley, as the JSON says.
+                    for i, p in enumerate(s["pulleys"]):
+                        same(r[f"pulley_exit{suffix}"][k, j, i], p["exit"])
+                        same(r[f"pulley_wrap_deg{suffix}"][k, j, i], p["wrap_deg"])
+                        same(r[f"swivel_deg{suffix}"][k, j, i], p["swivel_deg"])
                 else:
                     assert np.isnan(r[f"rpy_deg{suffix}"][k, j]).all()
                     assert not r[f"taut{suffix}"][k, j]

@@ -1,7 +1,7 @@
 //! A swivel pulley at a cable's exit (issue 33's model), one implementation for both
 //! dimensions (`D` = 2 or 3): where the cable leaves the pulley for its anchor, the arc it wraps
-//! and its whole length. Not wired into the robots yet: the statics, the simulation and the
-//! scenes take it next.
+//! and its whole length. The spatial statics use it ([`super::spatial`]); the simulation has
+//! its own code for the same geometry (`sim3d::cable`), so that the two cross-check.
 //!
 //! **Data** (frame b): D, where the cable enters the pulley's groove, on the swivel axis; k,
 //! the swivel axis (unit), along which the cable travels when it reaches D (it comes from the
@@ -32,7 +32,7 @@
 //! A planar pulley is the same with k and A in the robot's plane (u then lies in it: its swivel
 //! is locked by symmetry).
 
-use nalgebra::{SVector, Vector3};
+use nalgebra::SVector;
 
 /// A swivel pulley, frame b.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,6 +43,9 @@ pub struct Pulley<const D: usize> {
     pub axis_b: SVector<f64, D>,
     /// r > 0 [m].
     pub radius: f64,
+    /// The direction normal to k from which the swivel angle is measured (unit; reported only,
+    /// the geometry does not need it).
+    pub reference_b: SVector<f64, D>,
 }
 
 /// Where the cable runs over the pulley towards an anchor A, frame b.
@@ -113,12 +116,14 @@ impl<const D: usize> Pulley<D> {
     }
 }
 
-/// σ, the swivel angle of a spatial pulley: the angle about k from `reference_b` (normal to k)
-/// to u, right-handed [rad], in (−π, π].
-pub fn swivel_angle(pulley: &Pulley<3>, reference_b: &Vector3<f64>, wrapped: &Wrapped<3>) -> f64 {
-    let u = wrapped.towards_b;
-    reference_b
-        .cross(&u)
-        .dot(&pulley.axis_b)
-        .atan2(reference_b.dot(&u))
+impl Pulley<3> {
+    /// σ, the swivel angle: the angle about k from `reference_b` to u, right-handed [rad], in
+    /// (−π, π] (cdpr_matlab's: u = i cos σ + j sin σ with i the reference and j = k × i).
+    pub fn swivel_angle(&self, wrapped: &Wrapped<3>) -> f64 {
+        let u = wrapped.towards_b;
+        self.reference_b
+            .cross(&u)
+            .dot(&self.axis_b)
+            .atan2(self.reference_b.dot(&u))
+    }
 }

@@ -1,7 +1,11 @@
 //! The spatial robot (scenes with `dimension = 3`) and the statics of its MP over SO(3).
 //!
 //! Frames as in the plane: b is the fixed frame, p the MP's, ^bR_p its orientation (`rot_bp`)
-//! and P its reference point. Each cable leaves the frame at A_i (frame b). A plain cable, or a
+//! and P its reference point. Each cable leaves the frame at A_i (frame b), or, with a swivel
+//! pulley entered at A_i ([`super::pulley`]), at the pulley's tangent point B_i, which moves
+//! with the pose; its length then gains the arc r_p β_i it wraps, whose derivative along the
+//! pull point's motion is the free span's unit vector, so the force, the wrench and the
+//! potential below need nothing else. A plain cable, or a
 //! loop strand under the paper's `fixed` model, pulls at B_i (frame p). A strand on the drum
 //! (`wrap`) leaves the drum (centre ^p c, radius r, unit axis ^p k) at its tangent point T_i.
 //!
@@ -39,6 +43,7 @@
 //! `tests/spatial.rs`.
 
 use super::ContactModel;
+use super::pulley::{Pulley, Wrapped};
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Unit, Vector3, Vector6};
 
 /// One cable from exit A_i (frame b) to anchor B_i (frame p).
@@ -53,6 +58,8 @@ pub struct SpatialCable {
     pub stiffness: f64,
     /// Axial damping of the whole cable [N·s/m]; used by the simulation only.
     pub damping: f64,
+    /// The swivel pulley at the exit, entered at A_i (`None`: the cable leaves from A_i).
+    pub pulley: Option<Pulley<3>>,
 }
 
 /// One rigid part of the articulated spatial MP.
@@ -129,12 +136,31 @@ pub struct SpatialLine {
     pub at_b: Vector3<f64>,
     /// Unit vector from `at_b` towards A_i.
     pub u_b: Vector3<f64>,
-    /// |A_i − `at_b`| [m].
+    /// |E_i − `at_b`|, E_i where the cable leaves the frame [m].
     pub free_length: f64,
+    /// E_i: A_i, or with a pulley the point B_i where the cable leaves its groove [m].
+    pub exit_b: Vector3<f64>,
+    /// The pulley's wrap angle β_i from A_i to B_i (0 without a pulley) [rad].
+    pub pulley_wrap: f64,
+    /// r_p β_i, the length wrapped on the pulley (0 without one) [m].
+    pub pulley_arc: f64,
     /// Moment about P of a unit tension: (X_i − P) × u_i [m].
     pub moment_b: Vector3<f64>,
     /// Δγ of the wrapped arc for a drum strand (0 for a point anchor) [rad].
     pub arc: f64,
+}
+
+/// Where `cable` leaves the frame towards `to_b`: (E, β, r_p β) — its exit A with (0, 0)
+/// without a pulley, the pulley's tangent point B, wrap angle and wrapped length with one;
+/// `None` where the pulley has no tangent line to `to_b`.
+fn leave(cable: &SpatialCable, to_b: &Vector3<f64>) -> Option<(Vector3<f64>, f64, f64)> {
+    match &cable.pulley {
+        None => Some((cable.a_b, 0.0, 0.0)),
+        Some(p) => {
+            let w = p.wrap_to(to_b).ok()?;
+            Some((w.exit_b, w.wrap, p.radius * w.wrap))
+        }
+    }
 }
 
 /// σ of a loop's strand by its side: +1 for the first strand, −1 for the second.
@@ -173,7 +199,15 @@ impl SpatialRobot {
 
     /// Cable `i`'s line of action with P at `p_b` and orientation `rot_bp` under `contact`;
     /// `None` where it has none (a point anchor on its exit, a drum strand whose exit is within
-    /// the drum radius of the drum's axis).
+    /// the drum radius of the drum's axis, an anchor on its pulley's swivel axis or inside its
+    /// groove's circle).
+    ///
+    /// With a pulley the cable leaves the frame at the pulley's tangent point B towards the
+    /// point X it pulls ([`Pulley::wrap_to`]). For a strand on the drum X is the drum's tangent
+    /// point T, which depends on B: the common tangent of the groove and the drum is found by
+    /// alternating the two tangencies (T from B, then B from T) from B = A until B moves less
+    /// than 1e-14 m; each round shrinks the error by about (r_p + r)/|B − T| (≈ 0.03 on GRAB),
+    /// so a few rounds suffice, and 100 without converging give `None`.
     pub fn line(
         &self,
         contact: ContactModel,
@@ -189,7 +223,8 @@ impl SpatialRobot {
         let Some((j, side)) = drum else {
             let rho_b = rot_bp * cable.b_p;
             let at_b = p_b + rho_b;
-            let d = cable.a_b - at_b;
+            let (exit_b, pulley_wrap, pulley_arc) = leave(cable, &at_b)?;
+            let d = exit_b - at_b;
             let l = d.norm();
             return (l > 0.0).then(|| {
                 let u_b = d / l;
@@ -197,6 +232,9 @@ impl SpatialRobot {
                     at_b,
                     u_b,
                     free_length: l,
+                    exit_b,
+                    pulley_wrap,
+                    pulley_arc,
                     moment_b: rho_b.cross(&u_b),
                     arc: 0.0,
                 }
@@ -207,18 +245,39 @@ impl SpatialRobot {
         let r = lp.radius;
         let k_b = rot_bp * lp.axis_p.into_inner();
         let c_b = p_b + rot_bp * lp.c_p;
-        let v = cable.a_b - c_b;
-        let v_perp = v - k_b * v.dot(&k_b);
-        let d2 = v_perp.norm_squared();
-        let s2 = d2 - r * r;
-        if s2.is_nan() || s2 <= 0.0 {
-            return None;
+        // T − C for a strand coming from `e_b` (see the module doc).
+        let tangent = |e_b: &Vector3<f64>| -> Option<Vector3<f64>> {
+            let v = e_b - c_b;
+            let v_perp = v - k_b * v.dot(&k_b);
+            let d2 = v_perp.norm_squared();
+            let s2 = d2 - r * r;
+            if s2.is_nan() || s2 <= 0.0 {
+                return None;
+            }
+            let (d, s) = (d2.sqrt(), s2.sqrt());
+            let n = v_perp / d;
+            Some((n * r + k_b.cross(&n) * (sigma * s)) * (r / d))
+        };
+        let (mut exit_b, mut pulley_wrap, mut pulley_arc) = (cable.a_b, 0.0, 0.0);
+        let mut t_rel = tangent(&exit_b)?;
+        if cable.pulley.is_some() {
+            let mut converged = false;
+            for _ in 0..100 {
+                let (e, w, a) = leave(cable, &(c_b + t_rel))?;
+                let moved = (e - exit_b).norm();
+                (exit_b, pulley_wrap, pulley_arc) = (e, w, a);
+                t_rel = tangent(&exit_b)?;
+                if moved < 1e-14 {
+                    converged = true;
+                    break;
+                }
+            }
+            if !converged {
+                return None;
+            }
         }
-        let (d, s) = (d2.sqrt(), s2.sqrt());
-        let n = v_perp / d;
-        let t_rel = (n * r + k_b.cross(&n) * (sigma * s)) * (r / d);
         let at_b = c_b + t_rel;
-        let free = cable.a_b - at_b;
+        let free = exit_b - at_b;
         let l = free.norm();
         let u_b = free / l;
         // Δγ: from the anchor's direction R (b − c), seen in the drum's plane, to T − C.
@@ -229,9 +288,18 @@ impl SpatialRobot {
             at_b,
             u_b,
             free_length: l,
+            exit_b,
+            pulley_wrap,
+            pulley_arc,
             moment_b: (at_b - p_b).cross(&u_b),
             arc,
         })
+    }
+
+    /// Cable `i`'s pulley over to the point `to_b` (frame b), `None` without a pulley or
+    /// without a tangent line.
+    pub fn pulley_wrap(&self, i: usize, to_b: &Vector3<f64>) -> Option<Wrapped<3>> {
+        self.cables[i].pulley.as_ref()?.wrap_to(to_b).ok()
     }
 
     /// The moment about loop `j`'s drum axis of a unit tension in its strand `side` (0 first,
@@ -289,12 +357,14 @@ impl SpatialRobot {
     }
 
     /// The effective length ℓ_i of cable `i` pulling along `line` with the drums turned by `phi`
-    /// relative to the support (see the module doc): the free length, minus σ r Δγ of the
+    /// relative to the support (see the module doc): the arc on its pulley (if any) and the free
+    /// length, minus σ r Δγ of the
     /// wrapped arc (Δγ = 0 for a point anchor), plus σ r φ for a loop strand [m].
     pub fn effective_length(&self, i: usize, line: &SpatialLine, phi: &[f64]) -> f64 {
+        let from_exit = line.pulley_arc + line.free_length;
         match self.strand_sigma_r(i) {
-            Some((j, sr)) => line.free_length - sr * line.arc + sr * phi[j],
-            None => line.free_length,
+            Some((j, sr)) => from_exit - sr * line.arc + sr * phi[j],
+            None => from_exit,
         }
     }
 

@@ -8,7 +8,9 @@
 //!   equilibrium without the simulation): the support as the polygon of its anchors with
 //!   spokes to H, each drum as its rim with a mark turning with it, each end-effector as a
 //!   disc with a pointer;
-//! - `world/cables/<name>` — from A_i to where the cable pulls, coloured by tension, labelled;
+//! - `world/cables/<name>` — from A_i (over its pulley's groove to where it leaves it, with a
+//!   pulley) to where the cable pulls, coloured by tension, labelled;
+//! - `world/frame/pulleys/<name>` — each pulley's groove, swivelled to the pose;
 //! - `world/ghosts/{statics,statics_wrap}` — the analytic poses' support polygons;
 //! - `plots/parasitic/{statics,statics_wrap,sim}/dt<δt>`, `plots/tension/<name>`,
 //!   `plots/sim_error` — scalars on the same timeline.
@@ -244,9 +246,27 @@ pub(super) fn log_cables(
             Some(_) => String::new(),
             None => text(i),
         };
+        // Over its pulley: from the entry point D round the groove to B, then the free span.
+        let mut strip = vec![p3(&c.a_b)];
+        if let (Some(p), Some(w)) = (&c.pulley, robot.pulley_wrap(i, to)) {
+            let on_groove =
+                |g: f64| w.centre_b + (-w.towards_b * g.cos() + p.axis_b * g.sin()) * p.radius;
+            const ARC: usize = 16;
+            strip.extend((1..=ARC).map(|k| p3(&on_groove(w.wrap * k as f64 / ARC as f64))));
+            let rim: Vec<[f32; 3]> = (0..=48)
+                .map(|k| p3(&on_groove(std::f64::consts::TAU * k as f64 / 48.0)))
+                .collect();
+            rec.log(
+                format!("world/frame/pulleys/{}", c.name),
+                &LineStrips3D::new([rim])
+                    .with_colors([Color::from_rgb(90, 90, 90)])
+                    .with_radii([0.002]),
+            )?;
+        }
+        strip.push(p3(to));
         rec.log(
             format!("world/cables/{}", c.name),
-            &LineStrips3D::new([vec![p3(&c.a_b), p3(to)]])
+            &LineStrips3D::new([strip])
                 .with_colors([color])
                 .with_radii([0.004])
                 .with_labels([label]),

@@ -13,13 +13,17 @@
 //! inclination from the natural pose (`angle_deg` and `rotation_vector_deg`, its components
 //! about the frame's axes), then every equilibrium with the same fields; with the scene's
 //! `[interference]`, the physical equilibrium's `interference` (`null` without one; the
-//! settled pose's in `sim`).
+//! settled pose's in `sim`). With pulleys each equilibrium's `pulleys` gives per cable (`null`
+//! for one without) its `exit` B, `wrap_deg` and `swivel_deg`; `lengths` run from the entry
+//! point D over the pulley to the pull point.
 
 use crate::model::ContactModel;
 use crate::model::interference::space::Checker;
 use crate::model::spatial::SpatialRobot;
 use crate::solvers::spatial::{self, SpatialEquilibrium};
-use crate::study::spatial::{SpatialAnswer, answer_interference, config_interference};
+use crate::study::spatial::{
+    SpatialAnswer, answer_interference, config_interference, over_pulleys,
+};
 use serde::Serialize;
 
 pub(super) use spatial::quaternion_wxyz as wxyz;
@@ -36,10 +40,45 @@ struct EquilibriumJson {
     stable: bool,
     slack: Vec<String>,
     hessian_min_eig: Option<f64>,
+    /// With pulleys: per cable (`null` for one without) where it leaves its pulley.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pulleys: Option<Vec<Option<PulleyJson>>>,
+}
+
+/// Where a cable runs over its pulley at an equilibrium.
+#[derive(Serialize)]
+struct PulleyJson {
+    /// B, where it leaves the groove, frame b [m].
+    exit: [f64; 3],
+    /// β, the angle it wraps from the entry point D to B [deg].
+    wrap_deg: f64,
+    /// σ, the pulley's swivel angle about its axis from its reference direction [deg].
+    swivel_deg: f64,
+}
+
+/// [`PulleyJson`] of each cable at `e` (see [`over_pulleys`]).
+fn pulleys(
+    robot: &SpatialRobot,
+    a: &SpatialAnswer,
+    e: &SpatialEquilibrium,
+) -> Option<Vec<Option<PulleyJson>>> {
+    let states = over_pulleys(robot, a.contact, &a.p_b, &e.rot_bp)?;
+    Some(
+        states
+            .into_iter()
+            .map(|s| {
+                s.map(|s| PulleyJson {
+                    exit: [s.exit_b.x, s.exit_b.y, s.exit_b.z],
+                    wrap_deg: s.wrap.to_degrees(),
+                    swivel_deg: s.swivel.to_degrees(),
+                })
+            })
+            .collect(),
+    )
 }
 
 impl EquilibriumJson {
-    fn new(robot: &SpatialRobot, e: &SpatialEquilibrium) -> Self {
+    fn new(robot: &SpatialRobot, a: &SpatialAnswer, e: &SpatialEquilibrium) -> Self {
         Self {
             rpy_deg: spatial::rpy(&e.rot_bp).map(f64::to_degrees),
             quaternion: wxyz(&e.rot_bp),
@@ -51,6 +90,7 @@ impl EquilibriumJson {
             stable: e.stable,
             slack: e.slack(robot),
             hessian_min_eig: e.hessian_min_eig.is_finite().then_some(e.hessian_min_eig),
+            pulleys: pulleys(robot, a, e),
         }
     }
 }
@@ -98,13 +138,13 @@ fn statics_json<'a>(
             ContactModel::Fixed => "fixed",
             ContactModel::Wrap => "wrap",
         },
-        physical: a.physical().map(|e| EquilibriumJson::new(robot, e)),
+        physical: a.physical().map(|e| EquilibriumJson::new(robot, a, e)),
         no_physical_slack,
         parasitic,
         equilibria: a
             .equilibria
             .iter()
-            .map(|e| EquilibriumJson::new(robot, e))
+            .map(|e| EquilibriumJson::new(robot, a, e))
             .collect(),
         cables: robot.cables.iter().map(|c| c.name.as_str()).collect(),
         interference: checker.map(|c| answer_interference(c, a)),

@@ -15,6 +15,7 @@ use super::values::{Finite, NonNegative, Positive};
 use super::{Compensate, Dynamic, SceneError, Simulation, Study};
 use crate::model::interference::Interference;
 use crate::model::interference::space::{Checker, Solid};
+use crate::model::pulley::Pulley;
 use crate::model::spatial::{
     SpatialCable, SpatialLoop, SpatialLoopParts, SpatialMechanism, SpatialPart, SpatialRobot,
 };
@@ -106,6 +107,25 @@ pub struct SpatialCableFile {
     /// [N·s/m] (simulation only); default 1000.
     #[serde(default = "default_damping")]
     pub damping: NonNegative,
+    /// A swivel pulley entered at `exit` (none: the cable leaves from `exit`).
+    #[serde(default)]
+    pub pulley: Option<PulleyFile>,
+}
+
+/// A swivel pulley at a cable's exit ([`crate::model::pulley`]).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PulleyFile {
+    /// The swivel axis k, frame b, any length > 0: the cable's direction of travel where it
+    /// enters the groove at the exit.
+    #[serde(deserialize_with = "exact::point")]
+    pub axis: Point3,
+    /// The groove's radius r > 0 [m].
+    pub radius: Positive,
+    /// The direction the swivel angle is measured from, frame b (its part normal to `axis`);
+    /// default: any direction normal to `axis`.
+    #[serde(default, deserialize_with = "exact::optional_point")]
+    pub reference: Option<Point3>,
 }
 
 fn default_stiffness() -> Positive {
@@ -280,12 +300,17 @@ impl SpatialScene {
                     ),
                 );
             }
+            let pulley = match &c.pulley {
+                Some(p) => Some(pulley(&format!("cables[{i}].pulley"), p, a_b)?),
+                None => None,
+            };
             cables.push(SpatialCable {
                 name: c.name.clone(),
                 a_b,
                 b_p: vector(&c.anchor),
                 stiffness: c.stiffness.get(),
                 damping: c.damping.get(),
+                pulley,
             });
         }
         let mut loops: Vec<SpatialLoop> = Vec::new();
@@ -421,6 +446,36 @@ impl SpatialScene {
             .as_ref()
             .map(|i| Checker::new(&self.robot, i, self.mechanism.as_ref()))
     }
+}
+
+/// A cable's pulley entered at `entry_b`: the axis normalised, the reference made normal to it
+/// (`field`.axis must not be zero, `field`.reference not along the axis).
+fn pulley(field: &str, p: &PulleyFile, entry_b: Vector3<f64>) -> Result<Pulley<3>, SceneError> {
+    let Some(k) = Unit::try_new(vector(&p.axis), 1e-12) else {
+        return Err(SceneError::at(format!("{field}.axis"), "must not be zero"));
+    };
+    let normal = |v: Vector3<f64>| Unit::try_new(v - k.into_inner() * v.dot(&k), 1e-9);
+    let reference = match &p.reference {
+        Some(r) => normal(vector(r)).ok_or_else(|| {
+            SceneError::at(
+                format!("{field}.reference"),
+                "must not be along the axis (it sets the swivel angle's zero, normal to it)",
+            )
+        })?,
+        // Any normal: from whichever of x and z is further from the axis.
+        None => normal(if k.x.abs() < 0.9 {
+            Vector3::x()
+        } else {
+            Vector3::z()
+        })
+        .expect("a unit vector off the axis"),
+    };
+    Ok(Pulley {
+        entry_b,
+        axis_b: k.into_inner(),
+        radius: p.radius.get(),
+        reference_b: reference.into_inner(),
+    })
 }
 
 /// The mechanism's rules: one entry per loop, masses adding up to `platform.mass` and centres

@@ -34,7 +34,7 @@
 //! Angles φ (drum) and ψ (end-effector) relative to the support are read from the relative
 //! rotation about each axis and tracked unwrapped.
 
-use super::cable::{Cable3, End, Geometry3};
+use super::cable::{Cable3, End, Geometry3, Groove};
 use super::engine::Rapier;
 use crate::convert::dim3::{from_glam, mat_to_glam, pose, rot_from_glam, to_glam};
 use crate::model::spatial::{SpatialMechanism, SpatialPart, SpatialRobot};
@@ -228,6 +228,11 @@ impl SpatialWorld {
                     a_b: c.a_b,
                     b_p: c.b_p,
                     end,
+                    // The pulley's numbers from the scene; its geometry is this module's.
+                    pulley: c
+                        .pulley
+                        .as_ref()
+                        .map(|p| Groove::new(p.axis_b, p.reference_b, p.radius)),
                 }
             })
             .collect();

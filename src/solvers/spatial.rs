@@ -42,7 +42,8 @@ pub struct SpatialEquilibrium {
     pub rot_bp: Rotation3<f64>,
     /// Cable tensions in scene order [N].
     pub tensions: Vec<f64>,
-    /// Straight lengths |A_i − X_i| in scene order [m].
+    /// Lengths from the exit A_i to the pull point X_i in scene order [m]: |A_i − X_i|, or with
+    /// a pulley its wrapped arc and the free span from its tangent point.
     pub lengths: Vec<f64>,
     /// |W| at the solution [N, N·m].
     pub residual: f64,
@@ -393,7 +394,7 @@ pub fn solve_seeded(
         found.push(SpatialEquilibrium {
             rot_bp: rot,
             taut: tensions.iter().all(|t| *t > 0.0),
-            lengths: lines.iter().map(|l| l.free_length).collect(),
+            lengths: lines.iter().map(|l| l.pulley_arc + l.free_length).collect(),
             tensions,
             residual: res,
             stable,

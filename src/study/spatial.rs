@@ -98,6 +98,41 @@ pub fn solve_loaded(
         .collect()
 }
 
+/// Where a cable runs over its pulley at a pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OverPulley {
+    /// B, where it leaves the groove, frame b [m].
+    pub exit_b: Vector3<f64>,
+    /// β, the angle it wraps from the entry point to B [rad].
+    pub wrap: f64,
+    /// σ, the pulley's swivel angle from its reference direction [rad].
+    pub swivel: f64,
+}
+
+/// Each cable's pulley with P at `p_b` and the support at `rot_bp` under `contact` (`None`
+/// for a cable without one or without a line there); `None` when the robot has no pulley.
+pub fn over_pulleys(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    rot_bp: &Rotation3<f64>,
+) -> Option<Vec<Option<OverPulley>>> {
+    robot.cables.iter().any(|c| c.pulley.is_some()).then(|| {
+        (0..robot.cables.len())
+            .map(|i| {
+                let pulley = robot.cables[i].pulley.as_ref()?;
+                let line = robot.line(contact, i, p_b, rot_bp)?;
+                let w = robot.pulley_wrap(i, &line.at_b)?;
+                Some(OverPulley {
+                    exit_b: w.exit_b,
+                    wrap: w.wrap,
+                    swivel: pulley.swivel_angle(&w),
+                })
+            })
+            .collect()
+    })
+}
+
 /// One row of a spatial path study: a via point and a load.
 #[derive(Debug, Clone)]
 pub struct SpatialRow {

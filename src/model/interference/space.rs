@@ -90,6 +90,8 @@ pub fn segment_distance(
 pub struct Checker {
     names: Vec<String>,
     a_b: Vec<Vector3<f64>>,
+    /// Each cable's pulley at its exit, if any.
+    pulleys: Vec<Option<crate::model::pulley::Pulley<3>>>,
     b_p: Vec<Vector3<f64>>,
     clearance: f64,
     shapes: Vec<Local>,
@@ -147,6 +149,7 @@ impl Checker {
         Self {
             names: robot.cables.iter().map(|c| c.name.clone()).collect(),
             a_b: robot.cables.iter().map(|c| c.a_b).collect(),
+            pulleys: robot.cables.iter().map(|c| c.pulley).collect(),
             b_p: robot.cables.iter().map(|c| c.b_p).collect(),
             clearance: interference.clearance,
             shapes,
@@ -163,11 +166,20 @@ impl Checker {
         phi: &[f64],
         psi: &[f64],
     ) -> Vec<String> {
+        // Each cable from where it leaves the frame (its pulley's tangent point, with one) to
+        // its anchor.
         let ends: Vec<(Vector3<f64>, Vector3<f64>)> = self
             .a_b
             .iter()
             .zip(&self.b_p)
-            .map(|(a, b)| (*a, p_b + rot_bp * b))
+            .zip(&self.pulleys)
+            .map(|((a, b), pulley)| {
+                let to = p_b + rot_bp * b;
+                let from = pulley
+                    .and_then(|p| p.wrap_to(&to).ok())
+                    .map_or(*a, |w| w.exit_b);
+                (from, to)
+            })
             .collect();
         let placed: Vec<At> = self
             .shapes
