@@ -1368,3 +1368,36 @@ fn spatial_interference_in_solve_and_run() {
     let at: Vec<&str> = rows.iter().map(|r| r[col].as_str()).collect();
     assert_eq!((at[0], at[2]), ("none", "C1×C2"), "{rows:?}");
 }
+
+/// An anchor a pulley has no tangent line to is a per-pose condition, not an error: GRAB with
+/// C1's pulley grown to a 3 m groove (the MP inside its circle at P = (−0.25, 1.18, −0.6)).
+/// `solve` has no equilibrium there (exit 3, no NaN in the JSON, no `pulleys` numbers), and
+/// `--sim` says the pose did not settle because the cable has no tangent line over its pulley.
+#[test]
+fn a_pulley_with_no_tangent_line_is_a_per_pose_condition() {
+    let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33.toml");
+    let text = std::fs::read_to_string(grab).unwrap();
+    let from = "radius = 0.017042763371291";
+    assert!(text.contains(from));
+    let dir = tempfile::tempdir().unwrap();
+    let big = dir.path().join("big.toml");
+    std::fs::write(&big, text.replacen(from, "radius = 3.0", 1)).unwrap();
+    let big = big.to_str().unwrap();
+    let r = cableloop(&["solve", big, "--at=-0.25,1.18,-0.6", "--sim"]);
+    assert_eq!(
+        r.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let out = String::from_utf8_lossy(&r.stdout);
+    assert!(!out.contains("NaN") && !out.contains("null,null"), "{out}");
+    let v = &lines(&r)[0];
+    assert_eq!(v["statics"]["equilibria"], serde_json::json!([]), "{v}");
+    assert_eq!(v["sim"]["settled"], false);
+    let error = v["sim"]["error"].as_str().unwrap();
+    assert!(
+        error.contains("cable C1 has no tangent line over its pulley"),
+        "{error}"
+    );
+}

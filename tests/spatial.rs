@@ -366,6 +366,26 @@ fn spatial_scene_errors_name_the_field() {
             .contains("expected a number, or a list of one number per loop"),
         "{e}"
     );
+    // A pulley's axis, radius and reference are named; an anchor the pulley has no tangent
+    // line to is a per-pose condition (no equilibrium there), not a scene error.
+    let pulleys =
+        std::fs::read_to_string(format!("{dir}/scenes/cirp2018_3d_pulleys.toml")).unwrap();
+    let bad = |from: &str, to: &str| {
+        assert!(pulleys.contains(from), "{from}");
+        AnyScene::from_toml(&pulleys.replacen(from, to, 1), "x.toml").unwrap_err()
+    };
+    let e = bad("axis = [-1.0, 0.0, 0.0]", "axis = [0.0, 0.0, 0.0]");
+    assert_eq!(
+        (e.field.as_str(), e.problem.as_str()),
+        ("cables[0].pulley.axis", "must not be zero")
+    );
+    let e = bad("radius = 0.01", "radius = 0.0");
+    assert_eq!(e.field, "cables[0].pulley.radius", "{e}");
+    let e = bad(
+        "reference = [0.0, -1.0, 0.0]",
+        "reference = [2.0, 0.0, 0.0]",
+    );
+    assert_eq!(e.field, "cables[0].pulley.reference", "{e}");
 }
 
 /// `[study] delta_t` of GRAB with two loops mixes loads on every loop (`0.0`, `10.0`) with one

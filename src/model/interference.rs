@@ -14,6 +14,7 @@
 //! A loop's strands are never checked against a drum shape: they wind on it (the `fixed`
 //! contact idealises where they leave it).
 
+mod segment;
 pub mod space;
 
 use super::{Robot, rot_bp};
@@ -22,6 +23,11 @@ use nalgebra::{SVector, Vector2};
 use parry2d_f64::math::Pose;
 use parry2d_f64::query;
 use parry2d_f64::shape::{Ball, ConvexPolygon, Segment, Shape};
+use segment::At;
+pub use segment::segment_distance;
+
+/// The dimension of [`segment`]'s parry.
+const DIM: usize = 2;
 
 /// The body a shape moves with; read by its name in scene files (`support`, the default,
 /// `drum` or `end_effector`).
@@ -145,22 +151,6 @@ struct Local {
     exempt: Vec<usize>,
 }
 
-/// A parry2d shape at its pose in frame b.
-struct At<'a>(&'a dyn Shape, Pose);
-
-impl Placed<2> for At<'_> {
-    fn distance(&self, a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
-        let seg = Segment::new(to_glam(a), to_glam(b));
-        query::distance(&Pose::IDENTITY, &seg, &self.1, self.0)
-            .map_or(f64::INFINITY, |d| d.distance)
-    }
-    fn entered(&self, a: &Vector2<f64>, b: &Vector2<f64>) -> bool {
-        let seg = Segment::new(to_glam(a), to_glam(b));
-        query::intersection_test(&Pose::IDENTITY, &seg, &self.1, self.0)
-            .is_ok_and(|x| x.intersecting)
-    }
-}
-
 /// Checks poses of one robot for interference (shapes built once).
 pub struct Checker {
     robot: Robot,
@@ -260,19 +250,6 @@ impl Checker {
             segment_distance,
         )
     }
-}
-
-/// Distance between segments [a, b] and [c, d] (parry's segment–segment query).
-pub fn segment_distance(
-    a: &Vector2<f64>,
-    b: &Vector2<f64>,
-    c: &Vector2<f64>,
-    d: &Vector2<f64>,
-) -> f64 {
-    let s1 = Segment::new(to_glam(a), to_glam(b));
-    let s2 = Segment::new(to_glam(c), to_glam(d));
-    query::distance(&Pose::IDENTITY, &s1, &Pose::IDENTITY, &s2)
-        .map_or(f64::INFINITY, |d| d.distance)
 }
 
 /// Whether `points` are the vertices of a convex polygon with non-zero area (every point a

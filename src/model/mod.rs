@@ -10,7 +10,8 @@
 //! - the loops' [`Loads`] (one δt for every loop, or one per loop);
 //! - the robot, its path, the mechanism's parts, and [`interference`] with parry2d (parry3d
 //!   in [`interference::space`]);
-//! - a swivel [`pulley`] at an exit (both dimensions; not wired into the robots yet).
+//! - a swivel [`pulley`] at an exit (one geometry for both dimensions; the spatial robots take
+//!   it, the planar ones not yet).
 
 pub mod anchor;
 mod angle;

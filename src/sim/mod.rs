@@ -63,13 +63,29 @@ pub enum SimError {
     #[error("{what} did not settle{}", if slack.is_empty() { String::new() } else { format!(" (slack: {})", slack.join(", ")) })]
     Unsettled { what: String, slack: Vec<String> },
     /// A loop strand's exit came within its drum's radius of the drum's axis while the MP
-    /// moved (no tangent line from the exit to the drum): the pose (`what`) cannot be settled,
-    /// a per-pose condition like [`Self::Unsettled`].
+    /// moved (no tangent line from the exit to the drum), or a cable over a pulley has no
+    /// tangent line over it (`over_pulley`: its anchor on the pulley's swivel axis or inside its
+    /// groove's circle): the pose (`what`) cannot be settled, a per-pose condition like
+    /// [`Self::Unsettled`].
     #[error(
-        "{what} did not settle: strand {strand}'s exit came within its drum's radius (no \
-         tangent line from the exit to the drum)"
+        "{what} did not settle: {}",
+        if *over_pulley {
+            format!(
+                "cable {strand} has no tangent line over its pulley (its anchor on the pulley's \
+                 swivel axis or inside its groove, or no common tangent with its drum)"
+            )
+        } else {
+            format!(
+                "strand {strand}'s exit came within its drum's radius (no tangent line from the \
+                 exit to the drum)"
+            )
+        }
     )]
-    NoTangent { what: String, strand: String },
+    NoTangent {
+        what: String,
+        strand: String,
+        over_pulley: bool,
+    },
     #[error("the simulation diverged at t = {time} s (step {step}): a state became non-finite")]
     Diverged { time: f64, step: usize },
     /// The caller asked the work to stop ([`crate::Watch::cancelled`]).

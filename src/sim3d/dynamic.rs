@@ -91,8 +91,13 @@ pub fn run_dynamic3(
                     slack,
                 });
             }
-            Err(SimError::NoTangent { strand, .. }) => {
+            Err(SimError::NoTangent {
+                strand,
+                over_pulley,
+                ..
+            }) => {
                 return Err(SimError::NoTangent {
+                    over_pulley,
                     what: format!(
                         "the dynamic run's start table at s = {s:.3} (P = [{:.4}, {:.4}, {:.4}], \
                          δt = {delta_t} N)",

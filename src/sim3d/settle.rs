@@ -205,7 +205,12 @@ impl Settler3 {
         delta_t: &Loads,
     ) -> Result<Settled3, SimError> {
         self.settle_pose(p_b, delta_t).map_err(|e| match e {
-            SimError::NoTangent { strand, .. } => SimError::NoTangent {
+            SimError::NoTangent {
+                strand,
+                over_pulley,
+                ..
+            } => SimError::NoTangent {
+                over_pulley,
                 what: format!(
                     "P = ({:.4}, {:.4}, {:.4}) m, δt = {delta_t} N",
                     p_b.x, p_b.y, p_b.z

@@ -455,6 +455,7 @@ impl SpatialWorld {
                     .ok_or_else(|| SimError::NoTangent {
                         what: "a pose".into(),
                         strand: c.name.clone(),
+                        over_pulley: c.pulley.is_some(),
                     })
             })
             .collect()

@@ -15,6 +15,16 @@ use nalgebra::{Rotation3, Unit, Vector3};
 use parry3d_f64::math::Pose;
 use parry3d_f64::query;
 use parry3d_f64::shape::{Ball, ConvexPolyhedron, Segment, Shape};
+use segment::At;
+pub use segment::segment_distance;
+
+/// parry's segment queries: [`super::segment`]'s source, compiled with parry3d.
+#[allow(clippy::duplicate_mod)]
+#[path = "segment.rs"]
+mod segment;
+
+/// The dimension of [`segment`]'s parry.
+const DIM: usize = 3;
 
 /// A part's solid, frame p at the reference configuration [m].
 #[derive(Debug, Clone, PartialEq)]
@@ -55,35 +65,6 @@ struct Local {
     offset_p: Vector3<f64>,
     /// Cables not checked against this shape (a loop's strands on its own drum).
     exempt: Vec<usize>,
-}
-
-/// A parry3d shape at its pose in frame b.
-struct At<'a>(&'a dyn Shape, Pose);
-
-impl Placed<3> for At<'_> {
-    fn distance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
-        let seg = Segment::new(to_glam(a), to_glam(b));
-        query::distance(&Pose::IDENTITY, &seg, &self.1, self.0)
-            .map_or(f64::INFINITY, |d| d.distance)
-    }
-    fn entered(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
-        let seg = Segment::new(to_glam(a), to_glam(b));
-        query::intersection_test(&Pose::IDENTITY, &seg, &self.1, self.0)
-            .is_ok_and(|x| x.intersecting)
-    }
-}
-
-/// Distance between segments [a, b] and [c, d] in space (parry3d's segment–segment query).
-pub fn segment_distance(
-    a: &Vector3<f64>,
-    b: &Vector3<f64>,
-    c: &Vector3<f64>,
-    d: &Vector3<f64>,
-) -> f64 {
-    let s1 = Segment::new(to_glam(a), to_glam(b));
-    let s2 = Segment::new(to_glam(c), to_glam(d));
-    query::distance(&Pose::IDENTITY, &s1, &Pose::IDENTITY, &s2)
-        .map_or(f64::INFINITY, |d| d.distance)
 }
 
 /// Checks poses of one spatial robot for interference (shapes built once).
