@@ -219,7 +219,8 @@ fn the_lifted_robot_is_compensated_as_the_planar_one() {
 /// A robot that tilts about every axis: on `grab33_loop` (wrap contact, GRAB's scene loads)
 /// the statics' commands hold the end-effector to 1e-5° of the desired angle about its axis at
 /// every via point and 3 path samples while the naive ones, which take the support as level,
-/// miss by more than 0.1° (measured 0.34° at V5, up to 31° elsewhere); P within 1e-6 m.
+/// miss by more than 0.1° (measured over GRAB's pulleys: 0.67° at V5, up to 32.6° elsewhere);
+/// P within 1e-6 m.
 #[test]
 fn grab_with_a_loop_is_compensated_in_space() {
     let mut scene = common::spatial_scene("grab33_loop.toml");

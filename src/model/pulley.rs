@@ -102,9 +102,16 @@ impl<const D: usize> Pulley<D> {
                 radius: r,
             });
         }
-        let wrap = (a2.atan2(a1) - (r / rho).acos()).rem_euclid(std::f64::consts::TAU);
-        let exit_b = centre_b + (-u * wrap.cos() + k * wrap.sin()) * r;
-        let free_length = (rho * rho - r * r).sqrt();
+        // The groove's normal at B, (cos β, sin β) = (cos(α − θ₀), sin(α − θ₀)) with
+        // cos θ₀ = r/ρ, sin θ₀ = s/ρ (s the free span): expanded, no trigonometry but β's.
+        let rho2 = rho * rho;
+        let free_length = (rho2 - r * r).sqrt();
+        let (n1, n2) = (
+            (a1 * r + a2 * free_length) / rho2,
+            (a2 * r - a1 * free_length) / rho2,
+        );
+        let wrap = n2.atan2(n1).rem_euclid(std::f64::consts::TAU);
+        let exit_b = centre_b + (-u * n1 + k * n2) * r;
         Ok(Wrapped {
             centre_b,
             towards_b: u,

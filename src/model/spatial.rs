@@ -205,9 +205,10 @@ impl SpatialRobot {
     /// With a pulley the cable leaves the frame at the pulley's tangent point B towards the
     /// point X it pulls ([`Pulley::wrap_to`]). For a strand on the drum X is the drum's tangent
     /// point T, which depends on B: the common tangent of the groove and the drum is found by
-    /// alternating the two tangencies (T from B, then B from T) from B = A until B moves less
-    /// than 1e-14 m; each round shrinks the error by about (r_p + r)/|B − T| (≈ 0.03 on GRAB),
-    /// so a few rounds suffice, and 100 without converging give `None`.
+    /// alternating the two tangencies (T from B, then B from T) from B = A until the error left
+    /// (estimated from the contraction of the last two moves of B) is below 1e-15 m; each round
+    /// shrinks the error by about r r_p/|B − T|² (≈ 2e-4 on GRAB), so three or four rounds
+    /// suffice, and 100 without converging give `None`.
     pub fn line(
         &self,
         contact: ContactModel,
@@ -262,15 +263,21 @@ impl SpatialRobot {
         let mut t_rel = tangent(&exit_b)?;
         if cable.pulley.is_some() {
             let mut converged = false;
-            for _ in 0..100 {
+            let mut last = f64::INFINITY;
+            for round in 0..100 {
                 let (e, w, a) = leave(cable, &(c_b + t_rel))?;
                 let moved = (e - exit_b).norm();
                 (exit_b, pulley_wrap, pulley_arc) = (e, w, a);
                 t_rel = tangent(&exit_b)?;
-                if moved < 1e-14 {
+                // The error left is about the next move, moved × q, q = moved / last the
+                // contraction seen (geometric convergence): stop when that is below 1e-15 m.
+                // (From the third round: the first move, from A, says nothing of the contraction.)
+                let q = moved / last;
+                if moved < 1e-15 || (round >= 2 && q < 0.5 && moved * q / (1.0 - q) < 1e-15) {
                     converged = true;
                     break;
                 }
+                last = moved;
             }
             if !converged {
                 return None;

@@ -25,7 +25,8 @@
 //! leaving point at n = u cos ψ + k sin ψ; the cable leaves at B = D + r (u + n) after wrapping
 //! π − ψ, so ℓ gains r (π − ψ) and the cable pulls X towards B. A negative root's argument
 //! means X is inside the groove's circle: no tangent line. For a strand on the drum B and T
-//! depend on each other: alternated from B = D until B moves less than 1e-14 m.
+//! depend on each other: alternated from B = D until the next move of B, extrapolated from the
+//! last two, would be below 1e-15 m.
 
 use nalgebra::{Rotation3, Unit, Vector3};
 
@@ -186,19 +187,25 @@ impl Cable3 {
                 let (mut exit_b, mut wrapped) = (self.a_b, 0.0);
                 let mut tc = tangent(&exit_b)?;
                 if self.pulley.is_some() {
-                    let mut rounds = 0;
+                    let (mut rounds, mut before) = (0, f64::INFINITY);
                     loop {
                         let (e, w) = self.leave(&(c_b + tc))?;
                         let moved = (e - exit_b).norm();
                         (exit_b, wrapped) = (e, w);
                         tc = tangent(&exit_b)?;
                         rounds += 1;
-                        if moved < 1e-14 {
+                        // Done when the next move (this one times the ratio of the last two,
+                        // from the third round on) would be below 1e-15 m.
+                        let ratio = moved / before;
+                        if moved < 1e-15
+                            || (rounds > 2 && ratio < 0.5 && moved * ratio / (1.0 - ratio) < 1e-15)
+                        {
                             break;
                         }
                         if rounds == 100 {
                             return None;
                         }
+                        before = moved;
                     }
                 }
                 let t_b = c_b + tc;
