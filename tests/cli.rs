@@ -1401,3 +1401,17 @@ fn a_pulley_with_no_tangent_line_is_a_per_pose_condition() {
         "{error}"
     );
 }
+
+/// `compensate` on a spatial robot without a loop has no end-effector to orient: exit 2 naming
+/// why, no files.
+#[test]
+fn compensate_refuses_a_robot_without_a_loop() {
+    let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    assert_bad_input(
+        &["compensate", grab, "--out", out.to_str().unwrap()],
+        "compensate needs a cable loop",
+    );
+    assert!(!out.exists());
+}

@@ -365,6 +365,13 @@ impl Compensated<3> for SpatialScene {
     }
 
     fn settler(&self, contact: ContactModel) -> Result<Settler3, SimError> {
+        if self.robot.loops.is_empty() {
+            return Err(SimError::Architecture(
+                "compensate needs a cable loop: this robot has no end-effector to orient \
+                 (add [[loops]])"
+                    .into(),
+            ));
+        }
         let mech = self.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
         Settler3::new(&self.robot, mech, contact, &self.simulation, &self.via_b[0])
     }
