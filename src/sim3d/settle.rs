@@ -236,28 +236,47 @@ impl Settler3 {
         self.world.set_loads(loads);
         self.world.place(start);
         let (report, quiet) = self.run_until_settled()?;
-        let m = self.world.config();
-        let slack = report
+        let slack = self.slack(&report);
+        let settled = self.read_out(&start.p_b, loads, steps0, 0, &report, slack);
+        Ok((settled, quiet))
+    }
+
+    /// The cables without tension in `report`, by name.
+    fn slack(&self, report: &Report3) -> Vec<String> {
+        report
             .pulls
             .iter()
             .zip(&self.world.robot().cables)
             .filter(|(p, _)| p.tension <= 0.0)
             .map(|(_, c)| c.name.clone())
-            .collect();
-        let settled = Settled3 {
-            target_b: start.p_b,
+            .collect()
+    }
+
+    /// The settled state now, `report` its last step, for the target `target_b` under `loads`,
+    /// `steps0` the world's step count when the pose began.
+    fn read_out(
+        &self,
+        target_b: &Vector3<f64>,
+        loads: &Loads,
+        steps0: usize,
+        corrections: usize,
+        report: &Report3,
+        slack: Vec<String>,
+    ) -> Settled3 {
+        let config = self.world.config();
+        Settled3 {
+            target_b: *target_b,
             loads: loads.clone(),
             tensions: report.tensions(),
-            rest_lengths: rest.to_vec(),
+            rest_lengths: self.world.rest_lengths().to_vec(),
             steps: self.world.steps() - steps0,
-            corrections: 0,
+            corrections,
             kinetic_energy: report.kinetic_energy,
             residual: report.residual_max(),
-            position_error: (m.p_b - start.p_b).norm(),
+            position_error: (config.p_b - target_b).norm(),
             slack,
-            config: m,
-        };
-        Ok((settled, quiet))
+            config,
+        }
     }
 
     fn settle_pose(&mut self, p_b: &Vector3<f64>, delta_t: &Loads) -> Result<Settled3, SimError> {
@@ -298,13 +317,7 @@ impl Settler3 {
             let (report, quiet) = self.run_until_settled()?;
             let m = self.world.config();
             let error = (m.p_b - p_b).norm();
-            let slack: Vec<String> = report
-                .pulls
-                .iter()
-                .zip(&self.world.robot().cables)
-                .filter(|(p, _)| p.tension <= 0.0)
-                .map(|(_, c)| c.name.clone())
-                .collect();
+            let slack = self.slack(&report);
             let done = quiet && error < self.settings.position_tolerance.get();
             if done || corrections >= self.settings.max_corrections.get() || !quiet {
                 if !done {
@@ -317,20 +330,8 @@ impl Settler3 {
                         slack,
                     });
                 }
-                self.warm = Some((m.clone(), self.world.rest_lengths().to_vec()));
-                return Ok(Settled3 {
-                    target_b: *p_b,
-                    loads: delta_t.clone(),
-                    tensions: report.tensions(),
-                    rest_lengths: self.world.rest_lengths().to_vec(),
-                    steps: self.world.steps() - steps0,
-                    corrections,
-                    kinetic_energy: report.kinetic_energy,
-                    residual: report.residual_max(),
-                    position_error: error,
-                    slack,
-                    config: m,
-                });
+                self.warm = Some((m, self.world.rest_lengths().to_vec()));
+                return Ok(self.read_out(p_b, delta_t, steps0, corrections, &report, slack));
             }
             // Correct the winches from the measured error of P, and move the MP there.
             let at_target = Config3 {

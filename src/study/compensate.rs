@@ -190,6 +190,21 @@ pub trait Compensated<const D: usize>: Sync {
     ) -> Result<Measured, SimError>;
 }
 
+/// The winch lengths that hold cables of `lengths` at `tensions`: each cable's stretch
+/// t_i / k_i taken off [m].
+fn unstretched(
+    lengths: &[f64],
+    tensions: &[f64],
+    stiffness: impl Iterator<Item = f64>,
+) -> Vec<f64> {
+    lengths
+        .iter()
+        .zip(tensions)
+        .zip(stiffness)
+        .map(|((l, t), k)| l - t / k)
+        .collect()
+}
+
 /// Why a statics answer gives no command.
 fn no_command(slack: &[String]) -> String {
     if slack.is_empty() {
@@ -269,13 +284,8 @@ impl Compensated<2> for Scene {
                     phi: (psi - deflection) / n,
                     psi,
                 };
-                Ok(world
-                    .lengths(&at)
-                    .iter()
-                    .zip(&eq.tensions)
-                    .zip(&self.robot.cables)
-                    .map(|((l, t), c)| l - t / c.stiffness)
-                    .collect())
+                let stiffness = self.robot.cables.iter().map(|c| c.stiffness);
+                Ok(unstretched(&world.lengths(&at), &eq.tensions, stiffness))
             }
         }
     }
@@ -417,12 +427,8 @@ impl Compensated<3> for SpatialScene {
             })
             .collect();
         let at = self.aimed(p_b, eq.rot_bp, ee_desired, &deflection)?;
-        Ok(lengths(&at)?
-            .iter()
-            .zip(&eq.tensions)
-            .zip(&self.robot.cables)
-            .map(|((l, t), c)| l - t / c.stiffness)
-            .collect())
+        let stiffness = self.robot.cables.iter().map(|c| c.stiffness);
+        Ok(unstretched(&lengths(&at)?, &eq.tensions, stiffness))
     }
 
     fn hold(
