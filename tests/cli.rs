@@ -1415,3 +1415,73 @@ fn compensate_refuses_a_robot_without_a_loop() {
     );
     assert!(!out.exists());
 }
+
+/// `optimize` on a spatial scene (GRAB with its loop, over its pulleys): the five files, a
+/// table in the spatial statics' name, an optimized.toml that `run` accepts and that holds the
+/// design of optimize.csv's "after" column (its drum centre read back from the file), comments
+/// kept; the simulation's re-check agrees with the statics within 1e-4° (measured 4.2e-5°).
+#[test]
+fn optimize_on_a_spatial_scene() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let r = succeeds(&["optimize", scene, "--out", out.to_str().unwrap()]);
+    let table = String::from_utf8_lossy(&r.stdout);
+    assert!(
+        table.contains("worst |θp| (statics over SO(3) on the drum)"),
+        "{table}"
+    );
+    for f in [
+        "optimized.toml",
+        "optimize.csv",
+        "optimize_trace.csv",
+        "optimize_thetap.png",
+        "optimize_trace.png",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let (_, rows) = csv_rows(&std::fs::read_to_string(out.join("optimize.csv")).unwrap());
+    let value = |q: &str, col: usize| -> f64 {
+        rows.iter()
+            .find(|r| r[0] == q)
+            .unwrap_or_else(|| panic!("{q}"))[col]
+            .parse()
+            .unwrap()
+    };
+    let worst = "worst |θp| (statics over SO(3) on the drum)";
+    assert!(value(worst, 3) < value(worst, 2));
+    assert!(value("max |θp sim − θp1| at the via points", 3) < 1e-4);
+    let text = std::fs::read_to_string(out.join("optimized.toml")).unwrap();
+    assert!(text.contains("# the loop's first strand"));
+    let back = match cableloop::scene::AnyScene::from_toml(&text, "optimized.toml").unwrap() {
+        cableloop::scene::AnyScene::Spatial(s) => s,
+        _ => panic!("optimized.toml is not spatial"),
+    };
+    let c = back.robot.loops[0].c_p;
+    assert!((c.x - value("loops[0].drum_centre[0]", 3)).abs() < 1e-9);
+    assert!((c.y - value("loops[0].drum_centre[1]", 3)).abs() < 1e-9);
+    assert_eq!(c.z, 0.26, "a closed bound keeps its value");
+    // A planar bound on a spatial scene is bad input naming the field.
+    let short = dir.path().join("short.toml");
+    let text = std::fs::read_to_string(scene)
+        .unwrap()
+        .replace("lower = [-0.23, -0.32, 0.26]", "lower = [-0.23, -0.32]");
+    std::fs::write(&short, text).unwrap();
+    assert_bad_input(
+        &[
+            "optimize",
+            short.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "optimize.free[0].lower: `loops[0].drum_centre` needs 3 number(s), got 2",
+    );
+    succeeds(&[
+        "run",
+        out.join("optimized.toml").to_str().unwrap(),
+        "--no-sim",
+        "--no-rrd",
+        "--out",
+        dir.path().join("run").to_str().unwrap(),
+    ]);
+}

@@ -172,3 +172,257 @@ fn optimiser_with_the_drum_model_lowers_the_physical_thetap() {
     assert!(r.before.worst_thetap.unwrap() / objective >= 1.25);
     assert!(r.after.feasible());
 }
+
+/// The scene text and its file and validated spatial scene.
+fn spatial(
+    name: &str,
+) -> (
+    String,
+    cableloop::scene::SpatialSceneFile,
+    cableloop::scene::SpatialScene,
+) {
+    let path = format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (raw, scene) = cableloop::scene::SpatialScene::read(&text, &path).unwrap();
+    (text, raw, scene)
+}
+
+/// The spatial objective against the planar one on the robot seen in 3-D (`cirp2018_3d`, whose
+/// `[optimize]` is the planar scene's in z = 0). The two statics are independent (Approach 1's
+/// bracketing in θ against the search over SO(3)); they must give the same worst θp, mean θp,
+/// worst θn, smallest tension and infeasible count — except where the planar equilibrium is
+/// not stable in space: three coplanar cables hold the MP against turning out of its plane
+/// with only their tensions' geometric stiffness, and δt can take that away: with C3's anchor
+/// at (0, 0.5) and the drum at (0, 0.406) the smallest eigenvalue of the spatial Hessian is
+/// +0.031 at δt = 0 and −0.029 at 5 N, and the loaded MP turns 180° about the vertical (θp =
+/// 180° in space against 0.37° in the plane). So at the scene's design, two designs the swarm
+/// met where the costs part, and 150 drawn in the bounds (seeded), each design either costs
+/// the same to 1e-9 (relative) or has a (δt, sample) pair whose planar physical equilibrium —
+/// its θ and tensions put into the spatial robot — the spatial Hessian finds unstable; the two
+/// met must be of the second kind. Measured: 151 alike (all 150 random ones), 2 explained, 0
+/// unexplained. Then both searches from the same seed end within 1e-3° of each other (the
+/// swarm's paths part where the costs do: 0.23698° planar, 0.23707° spatial, both designs
+/// re-evaluated in the other dimension to 1e-12).
+#[test]
+fn the_lifted_robot_is_optimised_as_the_planar_one() {
+    use cableloop::model::ContactModel;
+    use cableloop::scene::design::{apply, bounds};
+    use cableloop::study::Models;
+    use cableloop::study::optimize::{Designed, objective_scene};
+    use nalgebra::{Rotation3, Vector3};
+    use rand_xoshiro::rand_core::{RngCore, SeedableRng};
+    let text2 = std::fs::read_to_string(SCENE).unwrap();
+    let raw2 = parse(&text2, SCENE).unwrap();
+    let plane = Scene::from_file(&raw2, SCENE).unwrap();
+    let (_, raw3, space) = spatial("cirp2018_3d.toml");
+    let opt2 = plane.optimize.clone().unwrap();
+    let opt3 = space.optimize.clone().unwrap();
+    let (lo, hi) = bounds(&opt2);
+    assert_eq!(
+        bounds(&opt3),
+        (lo.clone(), hi.clone()),
+        "the same free coordinates"
+    );
+    let alike = |a: &cableloop::study::optimize::DesignMetrics,
+                 b: &cableloop::study::optimize::DesignMetrics| {
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(1e-3);
+        close(a.cost(), b.cost())
+            && a.infeasible == b.infeasible
+            && close(a.worst_thetan.unwrap_or(0.0), b.worst_thetan.unwrap_or(0.0))
+            && close(a.min_tension.unwrap_or(0.0), b.min_tension.unwrap_or(0.0))
+    };
+    // Whether some pair's planar physical equilibrium is unstable in space.
+    let unstable_in_space = |s2: &Scene, s3: &cableloop::scene::SpatialScene| {
+        let study = run_path_study(
+            &objective_scene(s2, &opt2),
+            Models::approach1(ContactModel::Fixed),
+        )
+        .unwrap();
+        std::iter::once(&study.natural)
+            .chain(&study.loaded)
+            .flat_map(|t| &t.answers)
+            .any(|a| {
+                a.equilibrium().is_some_and(|e| {
+                    let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), e.theta);
+                    let p = Vector3::new(a.p_b.x, a.p_b.y, 0.0);
+                    s3.robot
+                        .classify(ContactModel::Fixed, &p, &rot, &e.tensions)
+                        .is_some_and(|(_, stable)| !stable)
+                })
+            })
+    };
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
+    let (mut same, mut explained) = (0, 0);
+    // The scene's design, two designs the swarm met where the two differ (C3's anchor at the
+    // bounds' x = 0), then random ones.
+    let met = [
+        vec![0.0, 0.5, 0.0, 0.40595796654036104],
+        vec![0.0, 0.12041089126571436, 0.0, 0.22405306827031035],
+    ];
+    for k in 0..153 {
+        let x: Vec<f64> = if k == 0 {
+            cableloop::scene::design::design_vector(&opt2, &raw2)
+        } else if k <= 2 {
+            met[k - 1].clone()
+        } else {
+            let mut unit = || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+            lo.iter()
+                .zip(&hi)
+                .map(|(l, h)| l + (h - l) * unit())
+                .collect()
+        };
+        let (Ok(s2), Ok(s3)) = (
+            Scene::from_file(&apply(&raw2, &opt2, &x), "d"),
+            cableloop::scene::SpatialScene::from_file(&apply(&raw3, &opt3, &x)),
+        ) else {
+            panic!("design {x:?} refused in one dimension only or both");
+        };
+        let m2 = s2.metrics(&opt2, ContactModel::Fixed, false).unwrap();
+        let m3 = s3.metrics(&opt3, ContactModel::Fixed, false).unwrap();
+        if alike(&m2, &m3) {
+            assert!(k == 0 || k > 2, "design {x:?} should differ");
+            same += 1;
+        } else {
+            assert!(
+                unstable_in_space(&s2, &s3),
+                "design {x:?}: planar cost {} against spatial {}, and no planar equilibrium \
+                 is unstable in space",
+                m2.cost(),
+                m3.cost()
+            );
+            explained += 1;
+        }
+    }
+    println!("{same} designs alike, {explained} explained by out-of-plane instability");
+    assert!(same >= 140, "{same} of 153 alike");
+    let a = run_optimize(&raw2, &plane, ContactModel::Fixed, &|| {}).unwrap();
+    let b = run_optimize(&raw3, &space, ContactModel::Fixed, &|| {}).unwrap();
+    let (ca, cb) = (a.after.cost(), b.after.cost());
+    println!("optimum: planar {ca}°, spatial {cb}°");
+    assert!(a.after.feasible() && b.after.feasible());
+    assert!((ca - cb).abs() < 1e-3, "planar {ca}°, spatial {cb}°");
+    // Each optimum costs the same in the other dimension.
+    let s3 = cableloop::scene::SpatialScene::from_file(&apply(&raw3, &opt3, &a.x_after)).unwrap();
+    let s2 = Scene::from_file(&apply(&raw2, &opt2, &b.x_after), "d").unwrap();
+    let c3 = s3
+        .metrics(&opt3, ContactModel::Fixed, false)
+        .unwrap()
+        .cost();
+    let c2 = s2
+        .metrics(&opt2, ContactModel::Fixed, false)
+        .unwrap()
+        .cost();
+    assert!(
+        (c3 - ca).abs() < 1e-12 && (c2 - cb).abs() < 1e-12,
+        "{c3} {ca} {c2} {cb}"
+    );
+}
+
+/// The spatial objective's continuation ([`cableloop::solvers::spatial::follow`]: Gauss–Newton
+/// from the previous sample's orientation) picks what the whole covering of SO(3) picks with
+/// the same reference: the physical equilibrium nearest it. Along the objective's samples of
+/// GRAB with its loop (both contact models, every study δt) and of the lifted paper robot,
+/// every sample's orientation within 1e-9 rad of the covering's.
+#[test]
+fn the_followed_branch_is_the_coverings_nearest() {
+    use cableloop::model::ContactModel;
+    use cableloop::solvers::spatial::{angle_between, physical, solve_loaded};
+    use cableloop::study::spatial::follow_path;
+    let mut checked = 0;
+    for name in ["grab33_loop.toml", "cirp2018_3d.toml"] {
+        let (_, _, scene) = spatial(name);
+        let opt = scene.optimize.clone().unwrap();
+        let samples = scene.path(opt.samples).sample();
+        for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+            let natural = follow_path(
+                &scene.robot,
+                contact,
+                &samples,
+                &cableloop::model::Loads::every(0.0),
+                None,
+            );
+            for loads in scene.study.delta_t.loads() {
+                let track = follow_path(&scene.robot, contact, &samples, loads, Some(&natural));
+                let mut reference = nalgebra::Rotation3::identity();
+                for (k, e) in track.iter().enumerate() {
+                    if (k == 0 || track[k - 1].is_none())
+                        && let Some(n) = &natural[k]
+                    {
+                        reference = n.rot_bp;
+                    }
+                    let all = solve_loaded(&scene.robot, contact, &samples[k].p_b, loads);
+                    let nearest = physical(&all, &reference);
+                    match (e, nearest) {
+                        (Some(e), Some(n)) => {
+                            let gap = angle_between(&e.rot_bp, &n.rot_bp);
+                            assert!(gap < 1e-9, "{name} {contact:?} {loads:?} sample {k}: {gap}");
+                            reference = e.rot_bp;
+                        }
+                        (None, None) => {}
+                        (e, n) => panic!(
+                            "{name} {contact:?} sample {k}: {:?} vs {:?}",
+                            e.is_some(),
+                            n.is_some()
+                        ),
+                    }
+                    checked += 1;
+                }
+            }
+        }
+    }
+    println!("{checked} (δt, sample) pairs checked");
+}
+
+/// The design rules in space, by hand on GRAB with its loop: moving the drum by d = (0.01,
+/// −0.02, 0.005) moves both strands' anchors, the end-effector's centre and the drum's and
+/// end-effector's shapes by d, leaves C3, C4 and the support's shape, and moves the support's
+/// CoM by −(m_drum + m_ee)/m_support · d = −(0.3 + 0.5)/7.2064 · d, so that the parts still
+/// add up to platform.com; optimized.toml's rewrite keeps the comments and reads back.
+#[test]
+fn a_spatial_design_moves_what_rides_on_the_drum() {
+    use cableloop::scene::DesignField;
+    use cableloop::scene::design::{rewrite, set_fields};
+    let (text, _, _) = spatial("grab33_loop.toml");
+    // Without [optimize], whose closed z bounds would refuse the drum's move in z.
+    let text = text
+        .split("\n# `cableloop optimize`")
+        .next()
+        .unwrap()
+        .to_string();
+    let (raw, before) = cableloop::scene::SpatialScene::read(&text, "grab").unwrap();
+    let d = [0.01, -0.02, 0.005];
+    let c = [-0.15, -0.24, 0.26];
+    let moved: Vec<f64> = c.iter().zip(d).map(|(c, d)| c + d).collect();
+    let after = set_fields(&raw, &[(DesignField::DrumCentre(0), moved)]);
+    let new = rewrite(&text, &raw, &after).unwrap();
+    let (_, back) = cableloop::scene::SpatialScene::read(&new, "moved").unwrap();
+    let shift = nalgebra::Vector3::from(d);
+    for i in 0..4 {
+        let expected = if i < 2 {
+            shift
+        } else {
+            nalgebra::Vector3::zeros()
+        };
+        let got = back.robot.cables[i].b_p - before.robot.cables[i].b_p;
+        assert!((got - expected).norm() < 1e-12, "cable {i}: {got:?}");
+    }
+    let (m0, m1) = (
+        before.mechanism.as_ref().unwrap(),
+        back.mechanism.as_ref().unwrap(),
+    );
+    let k = (0.3 + 0.5) / 7.2064;
+    let support = m1.support.com_p - m0.support.com_p;
+    assert!((support + k * shift).norm() < 1e-12, "{support:?}");
+    assert!(
+        new.contains("# the loop's first strand")
+            && new.contains("ee_centre = [-0.14, -0.26, 0.145]")
+    );
+    assert!(
+        new.contains("centre = [-0.14, -0.26, 0.265]"),
+        "the drum's shape moved"
+    );
+    assert!(
+        new.contains("hull = [[-0.1296, -0.2042, 0.17]"),
+        "the support's did not"
+    );
+}

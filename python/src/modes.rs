@@ -99,7 +99,7 @@ impl PyScene {
                 let names = cableloop::model::dynamics::COORDINATES.map(String::from);
                 (n, pts.len(), d, names.to_vec())
             }
-            Body::Spatial(scene) => {
+            Body::Spatial { scene, .. } => {
                 let mech = scene
                     .mechanism
                     .as_ref()

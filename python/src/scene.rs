@@ -1,8 +1,10 @@
 //! `cableloop.Scene`: a validated scene, its fields, and design changes that return a new one.
 
 use crate::error::{input, scene_error};
+use cableloop::scene::design::DesignFile;
 use cableloop::scene::{
-    self, DesignField, Scene, SceneError, SceneFile, Simulation, SpatialScene, Study, design,
+    self, DesignField, Scene, SceneError, SceneFile, Simulation, SpatialScene, SpatialSceneFile,
+    Study, design,
 };
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
@@ -31,13 +33,22 @@ pub enum Body {
         raw: Box<SceneFile>,
         scene: Box<Scene>,
     },
-    Spatial(Box<SpatialScene>),
+    Spatial {
+        raw: Box<SpatialSceneFile>,
+        scene: Box<SpatialScene>,
+    },
 }
 
 impl PyScene {
     pub fn new(text: String, file: String) -> Result<Self, SceneError> {
         let body = match scene::dimension(&text, &file)? {
-            3 => Body::Spatial(Box::new(SpatialScene::from_toml(&text, &file)?)),
+            3 => {
+                let (raw, scene) = SpatialScene::read(&text, &file)?;
+                Body::Spatial {
+                    raw: Box::new(raw),
+                    scene: Box::new(scene),
+                }
+            }
             _ => {
                 let raw = scene::parse(&text, &file)?;
                 let scene = Scene::from_file(&raw, &file)?;
@@ -54,9 +65,9 @@ impl PyScene {
     pub fn planar(&self, what: &str) -> PyResult<(&SceneFile, &Scene)> {
         match &self.body {
             Body::Planar { raw, scene } => Ok((raw, scene)),
-            Body::Spatial(_) => Err(input(format!(
-                "{what}: not built for spatial scenes yet (so far solve, modes, run, \
-                 simulate, map and compensate take them)"
+            Body::Spatial { .. } => Err(input(format!(
+                "{what}: not built for spatial scenes yet (solve, modes, run, simulate, map, \
+                 compensate, optimize, design and with_design take them)"
             ))),
         }
     }
@@ -65,7 +76,7 @@ impl PyScene {
     pub fn settings(&self) -> (&Study, &Simulation) {
         match &self.body {
             Body::Planar { scene, .. } => (&scene.study, &scene.simulation),
-            Body::Spatial(s) => (&s.study, &s.simulation),
+            Body::Spatial { scene: s, .. } => (&s.study, &s.simulation),
         }
     }
 
@@ -73,7 +84,7 @@ impl PyScene {
     pub fn dim(&self) -> usize {
         match self.body {
             Body::Planar { .. } => 2,
-            Body::Spatial(_) => 3,
+            Body::Spatial { .. } => 3,
         }
     }
 }
@@ -148,7 +159,7 @@ impl PyScene {
     fn name(&self) -> &str {
         match &self.body {
             Body::Planar { scene, .. } => &scene.robot.name,
-            Body::Spatial(s) => &s.robot.name,
+            Body::Spatial { scene: s, .. } => &s.robot.name,
         }
     }
 
@@ -159,7 +170,9 @@ impl PyScene {
             Body::Planar { scene, .. } => {
                 scene.robot.cables.iter().map(|c| c.name.clone()).collect()
             }
-            Body::Spatial(s) => s.robot.cables.iter().map(|c| c.name.clone()).collect(),
+            Body::Spatial { scene: s, .. } => {
+                s.robot.cables.iter().map(|c| c.name.clone()).collect()
+            }
         }
     }
 
@@ -168,7 +181,7 @@ impl PyScene {
     fn mass(&self) -> f64 {
         match &self.body {
             Body::Planar { scene, .. } => scene.robot.mass,
-            Body::Spatial(s) => s.robot.mass,
+            Body::Spatial { scene: s, .. } => s.robot.mass,
         }
     }
 
@@ -177,7 +190,7 @@ impl PyScene {
     fn gravity<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         match &self.body {
             Body::Planar { scene, .. } => PyTuple::new(py, scene.robot.g_b.iter()),
-            Body::Spatial(s) => PyTuple::new(py, s.robot.g_b.iter()),
+            Body::Spatial { scene: s, .. } => PyTuple::new(py, s.robot.g_b.iter()),
         }
     }
 
@@ -186,7 +199,7 @@ impl PyScene {
     fn com<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         match &self.body {
             Body::Planar { scene, .. } => PyTuple::new(py, scene.robot.h_p.iter()),
-            Body::Spatial(s) => PyTuple::new(py, s.robot.h_p.iter()),
+            Body::Spatial { scene: s, .. } => PyTuple::new(py, s.robot.h_p.iter()),
         }
     }
 
@@ -197,7 +210,7 @@ impl PyScene {
             Body::Planar { raw, .. } => {
                 rows(py, 2, raw.cables.iter().flat_map(|c| c.exit).collect())
             }
-            Body::Spatial(s) => rows(
+            Body::Spatial { scene: s, .. } => rows(
                 py,
                 3,
                 s.robot
@@ -217,7 +230,7 @@ impl PyScene {
             Body::Planar { raw, .. } => {
                 rows(py, 2, raw.cables.iter().flat_map(|c| c.anchor).collect())
             }
-            Body::Spatial(s) => rows(
+            Body::Spatial { scene: s, .. } => rows(
                 py,
                 3,
                 s.robot
@@ -245,7 +258,7 @@ impl PyScene {
                     Ok(d)
                 })
                 .collect(),
-            Body::Spatial(s) => s
+            Body::Spatial { scene: s, .. } => s
                 .robot
                 .loops
                 .iter()
@@ -272,7 +285,7 @@ impl PyScene {
                 2,
                 scene.path.via_b.iter().flat_map(|v| [v.x, v.y]).collect(),
             ),
-            Body::Spatial(s) => rows(
+            Body::Spatial { scene: s, .. } => rows(
                 py,
                 3,
                 s.via_b.iter().flat_map(|v| [v.x, v.y, v.z]).collect(),
@@ -285,7 +298,7 @@ impl PyScene {
     fn via_names(&self) -> Vec<String> {
         match &self.body {
             Body::Planar { scene, .. } => scene.path.via_names.clone(),
-            Body::Spatial(s) => s.via_names.clone(),
+            Body::Spatial { scene: s, .. } => s.via_names.clone(),
         }
     }
 
@@ -314,7 +327,7 @@ impl PyScene {
     fn has_mechanism(&self) -> bool {
         match &self.body {
             Body::Planar { scene, .. } => scene.mechanism.is_some(),
-            Body::Spatial(s) => s.mechanism.is_some(),
+            Body::Spatial { scene: s, .. } => s.mechanism.is_some(),
         }
     }
 
@@ -323,52 +336,25 @@ impl PyScene {
     /// `loops[j].drum_radius` [m]. The names `with_design` and `[optimize] free` take.
     #[getter]
     fn design<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let (raw, _) = self.planar("Scene.design")?;
-        let d = PyDict::new(py);
-        for name in design_names(raw) {
-            let field = scene::design_field(&name, raw).map_err(input)?;
-            let v = scene::design_value(raw, field);
-            match v.as_slice() {
-                [r] => d.set_item(name, *r)?,
-                v => d.set_item(name, v.to_vec())?,
-            }
+        match &self.body {
+            Body::Planar { raw, .. } => design_dict(py, &**raw),
+            Body::Spatial { raw, .. } => design_dict(py, &**raw),
         }
-        Ok(d)
     }
 
     /// A new scene with design fields changed, e.g.
     /// `scene.with_design({"cables[2].exit": [0.9, 1.6], "loops[0].drum_radius": 0.05})`.
     ///
-    /// Values in the frames of `design`. What is attached moves with a field (a drum's strands
-    /// and the end-effector with `drum_centre`, the strands' anchors with `drum_radius`, the
-    /// support's CoM with any mass), as in `cableloop optimize`. The new scene is validated:
-    /// `SceneError` names the field that broke; an unknown name raises `InputError`.
+    /// Values in the frames of `design` (three coordinates a point on a spatial scene). What is
+    /// attached moves with a field (a drum's strands and end-effector with `drum_centre`, the
+    /// strands' anchors with `drum_radius`, the support's CoM with any mass), as in `cableloop
+    /// optimize`. The new scene is validated: `SceneError` names the field that broke; an
+    /// unknown name raises `InputError`.
     fn with_design(&self, changes: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let (raw, _) = self.planar("Scene.with_design")?;
-        let mut parsed: Vec<(DesignField, Vec<f64>)> = Vec::new();
-        for (k, v) in changes.iter() {
-            let name: String = k
-                .extract()
-                .map_err(|_| input("with_design: names must be strings"))?;
-            let field = scene::design_field(name.trim(), raw)
-                .map_err(|e| input(format!("with_design: {e}")))?;
-            let value: Vec<f64> = match v.extract::<f64>() {
-                Ok(x) => vec![x],
-                Err(_) => v
-                    .extract()
-                    .map_err(|_| input(format!("with_design: `{name}` must be numbers")))?,
-            };
-            if value.len() != field.dim() || value.iter().any(|x| !x.is_finite()) {
-                return Err(input(format!(
-                    "with_design: `{name}` takes {} finite number(s), got {value:?}",
-                    field.dim()
-                )));
-            }
-            parsed.push((field, value));
-        }
-        let after = design::set_fields(raw, &parsed);
-        let text = design::rewrite(&self.text, raw, &after)
-            .map_err(|e| input(format!("with_design: {e}")))?;
+        let text = match &self.body {
+            Body::Planar { raw, .. } => redesigned(&self.text, &**raw, changes)?,
+            Body::Spatial { raw, .. } => redesigned(&self.text, &**raw, changes)?,
+        };
         Self::new(text, self.file.clone()).map_err(scene_error)
     }
 
@@ -379,7 +365,9 @@ impl PyScene {
                 scene.robot.loops.len(),
                 scene.path.via_b.len(),
             ),
-            Body::Spatial(s) => (s.robot.cables.len(), s.robot.loops.len(), s.via_b.len()),
+            Body::Spatial { scene: s, .. } => {
+                (s.robot.cables.len(), s.robot.loops.len(), s.via_b.len())
+            }
         };
         let kind = if self.dim() == 3 { "spatial, " } else { "" };
         format!(
@@ -390,17 +378,59 @@ impl PyScene {
 }
 
 /// The names of every design field of a scene, in the order of `design`.
-fn design_names(raw: &SceneFile) -> Vec<String> {
+fn design_names<F: DesignFile>(raw: &F) -> Vec<String> {
     let mut names = vec!["platform.com".to_string()];
-    for (i, c) in raw.cables.iter().enumerate() {
+    let strands = raw.strands();
+    for (i, c) in raw.cable_names().into_iter().enumerate() {
         names.push(format!("cables[{i}].exit"));
-        if !raw.loops.iter().any(|l| l.strands.contains(&c.name)) {
+        if !strands.iter().any(|l| l.contains(&c)) {
             names.push(format!("cables[{i}].anchor"));
         }
     }
-    for j in 0..raw.loops.len() {
+    for j in 0..strands.len() {
         names.push(format!("loops[{j}].drum_centre"));
         names.push(format!("loops[{j}].drum_radius"));
     }
     names
+}
+
+/// `Scene.design` of a scene file of either dimension.
+fn design_dict<'py, F: DesignFile>(py: Python<'py>, raw: &F) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for name in design_names(raw) {
+        let field = scene::design_field(&name, raw).map_err(input)?;
+        let v = scene::design_value(raw, field);
+        match v.as_slice() {
+            [r] => d.set_item(name, *r)?,
+            v => d.set_item(name, v.to_vec())?,
+        }
+    }
+    Ok(d)
+}
+
+/// The text of `text` (parsed as `raw`) with `Scene.with_design`'s changes.
+fn redesigned<F: DesignFile>(text: &str, raw: &F, changes: &Bound<'_, PyDict>) -> PyResult<String> {
+    let mut parsed: Vec<(DesignField, Vec<f64>)> = Vec::new();
+    for (k, v) in changes.iter() {
+        let name: String = k
+            .extract()
+            .map_err(|_| input("with_design: names must be strings"))?;
+        let field = scene::design_field(name.trim(), raw)
+            .map_err(|e| input(format!("with_design: {e}")))?;
+        let value: Vec<f64> = match v.extract::<f64>() {
+            Ok(x) => vec![x],
+            Err(_) => v
+                .extract()
+                .map_err(|_| input(format!("with_design: `{name}` must be numbers")))?,
+        };
+        let dim = field.dim(F::DIM);
+        if value.len() != dim || value.iter().any(|x| !x.is_finite()) {
+            return Err(input(format!(
+                "with_design: `{name}` takes {dim} finite number(s), got {value:?}"
+            )));
+        }
+        parsed.push((field, value));
+    }
+    let after = design::set_fields(raw, &parsed);
+    design::rewrite(text, raw, &after).map_err(|e| input(format!("with_design: {e}")))
 }

@@ -292,7 +292,7 @@ impl PyScene {
         let which = Which::parse(contact)?;
         let scene = match &self.body {
             crate::scene::Body::Planar { scene, .. } => scene,
-            crate::scene::Body::Spatial(s) => {
+            crate::scene::Body::Spatial { scene: s, .. } => {
                 return crate::spatial::solve(py, s, points, delta_t, which, progress);
             }
         };

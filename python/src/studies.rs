@@ -8,11 +8,13 @@ use crate::error::{IntoPy, input};
 use crate::input;
 use crate::scene::{Body, PyScene};
 use crate::watch::watched;
+use cableloop::job::compensate::Named;
 use cableloop::job::{self, Written};
 use cableloop::record::{Recording, Target};
 use cableloop::report;
 use cableloop::scene::values::Positive;
 use cableloop::scene::{DeltaTs, Grid, Region};
+use cableloop::study::optimize::Designed;
 use cableloop::study::{self, MapSpec};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -133,7 +135,7 @@ impl PyScene {
         let rec = input::recording(rrd, connect, spawn)?;
         let scene = match &self.body {
             Body::Planar { scene, .. } => scene,
-            Body::Spatial(s) => {
+            Body::Spatial { scene: s, .. } => {
                 return self.run_spatial(py, s, out, sim, contact, &rec, progress);
             }
         };
@@ -187,7 +189,7 @@ impl PyScene {
             .transpose()?;
         let mut scene = match &self.body {
             Body::Planar { scene, .. } => scene.as_ref().clone(),
-            Body::Spatial(s) => {
+            Body::Spatial { scene: s, .. } => {
                 let loads = crate::spatial::dynamic_loads(s, delta_t)?;
                 return self
                     .simulate_spatial(py, s, out, contact, duration, &loads, &rec, progress);
@@ -259,7 +261,7 @@ impl PyScene {
         let rec = input::recording(rrd, connect, spawn)?;
         let scene = match &self.body {
             Body::Planar { scene, .. } => scene,
-            Body::Spatial(s) => {
+            Body::Spatial { scene: s, .. } => {
                 if approach2_only {
                     return Err(input(
                         "approach2_only: Approach 2 is planar; a spatial scene has no ICR map",
@@ -364,7 +366,7 @@ impl PyScene {
         let contact = input::contact(self.settings().1, contact)?;
         match &self.body {
             Body::Planar { scene, .. } => compensate(py, &**scene, contact, out, progress),
-            Body::Spatial(s) => compensate(py, &**s, contact, out, progress),
+            Body::Spatial { scene: s, .. } => compensate(py, &**s, contact, out, progress),
         }
     }
 
@@ -385,28 +387,48 @@ impl PyScene {
         contact: Option<&str>,
         progress: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let (raw, scene) = self.planar("Scene.optimize")?;
-        let contact = input::contact(&scene.simulation, contact)?;
-        let evaluations = scene
-            .optimize
-            .as_ref()
-            .map(cableloop::study::optimize::evaluations);
-        let outcome = watched(py, progress, evaluations, "optimising", |w| {
-            job::run_optimize(&self.text, raw, scene, &self.file, contact, sim, w)
-        })?
-        .py_err()?;
-        let d = PyDict::new(py);
-        let optimised = PyScene::new(outcome.toml.clone(), self.file.clone())
-            .map_err(crate::error::scene_error)?;
-        d.set_item("scene", Py::new(py, optimised)?)?;
-        d.set_item("toml", outcome.toml.as_str())?;
-        d.set_item("optimize", columns(py, &outcome.csv)?)?;
-        d.set_item("trace", columns(py, &outcome.trace_csv)?)?;
-        d.set_item("table", outcome.table.as_str())?;
-        let write = |dir: &Path| py.detach(|| outcome.write(dir, scene));
-        write_files(&d, out.as_deref(), write, &outcome.notes)?;
-        Ok(d)
+        let contact = input::contact(self.settings().1, contact)?;
+        match &self.body {
+            Body::Planar { raw, scene } => {
+                optimize(py, self, &**raw, &**scene, contact, out, sim, progress)
+            }
+            Body::Spatial { raw, scene } => {
+                optimize(py, self, &**raw, &**scene, contact, out, sim, progress)
+            }
+        }
     }
+}
+
+/// `Scene.optimize` on a scene of either dimension.
+#[allow(clippy::too_many_arguments)]
+fn optimize<'py, S: Designed + Named>(
+    py: Python<'py>,
+    this: &PyScene,
+    raw: &S::File,
+    scene: &S,
+    contact: cableloop::model::ContactModel,
+    out: Option<PathBuf>,
+    sim: bool,
+    progress: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let evaluations = scene
+        .optimize()
+        .map(cableloop::study::optimize::evaluations);
+    let outcome = watched(py, progress, evaluations, "optimising", |w| {
+        job::run_optimize(&this.text, raw, scene, &this.file, contact, sim, w)
+    })?
+    .py_err()?;
+    let d = PyDict::new(py);
+    let optimised =
+        PyScene::new(outcome.toml.clone(), this.file.clone()).map_err(crate::error::scene_error)?;
+    d.set_item("scene", Py::new(py, optimised)?)?;
+    d.set_item("toml", outcome.toml.as_str())?;
+    d.set_item("optimize", columns(py, &outcome.csv)?)?;
+    d.set_item("trace", columns(py, &outcome.trace_csv)?)?;
+    d.set_item("table", outcome.table.as_str())?;
+    let write = |dir: &Path| py.detach(|| outcome.write(dir, scene));
+    write_files(&d, out.as_deref(), write, &outcome.notes)?;
+    Ok(d)
 }
 
 /// `Scene.compensate` on a scene of either dimension.

@@ -224,10 +224,30 @@ def test_compensate_on_a_spatial_scene_matches_the_cli(cli, tmp_path):
     assert np.all(np.abs(c["ee_error_deg"][statics]) < 1e-5)
 
 
+def test_optimize_on_a_spatial_scene_matches_the_cli(cli, tmp_path, grab):
+    cli("optimize", GRAB, "--out", tmp_path / "cli")
+    r = grab.optimize(out=tmp_path / "py", progress=False)
+    assert_columns(r["optimize"], tmp_path / "cli" / "optimize.csv")
+    assert_columns(r["trace"], tmp_path / "cli" / "optimize_trace.csv")
+    same_files(tmp_path / "cli", tmp_path / "py", ["optimized.toml", "optimize.csv", "optimize_trace.csv"])
+    best = r["scene"]
+    assert best.dimension == 3
+    # The design moved the drum (three coordinates, its height kept by the closed z bound).
+    before, after = grab.design["loops[0].drum_centre"], best.design["loops[0].drum_centre"]
+    assert len(after) == 3 and after != before and after[2] == before[2] == 0.26
+
+
+def test_with_design_on_a_spatial_scene_moves_what_rides_on_the_drum(grab):
+    moved = grab.with_design({"loops[0].drum_centre": [-0.16, -0.25, 0.26]})
+    d = np.array([-0.01, -0.01, 0.0])
+    for i in (0, 1):  # the strands' anchors moved with the drum
+        assert np.allclose(np.array(moved.anchors[i]) - np.array(grab.anchors[i]), d, atol=1e-12)
+    assert np.array_equal(moved.anchors[2], grab.anchors[2])
+    with pytest.raises(cableloop.InputError, match="takes 3 finite number"):
+        grab.with_design({"loops[0].drum_centre": [0.0, 0.0]})
+
+
 def test_what_spatial_scenes_do_not_take_yet_says_so(grab):
-    for call in (grab.optimize, lambda: grab.design):
-        with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):
-            call()
     with pytest.raises(cableloop.InputError, match=r"\(N, 3\) array .*the scene is spatial"):
         grab.solve([[0.0, 1.0]])
     with pytest.raises(cableloop.InputError, match="not built for spatial scenes yet"):

@@ -3,17 +3,18 @@
 //! optimize_trace.csv and two figures.
 
 use super::Written;
+use super::compensate::Named;
 use crate::model::ContactModel;
-use crate::scene::{Optimize, Scene, SceneError, SceneFile};
-use crate::study::optimize::{self, Optimized, SimCheck, check_read_back, sim_check};
+use crate::scene::{Optimize, Scene, SceneError};
+use crate::study::optimize::{self, Designed, Optimized, SimCheck, check_read_back};
 use crate::{Error, report};
 use std::path::Path;
 
 /// The optimisation with its files' text.
-pub struct OptimizeOutcome {
+pub struct OptimizeOutcome<S: Designed = Scene> {
     /// The scene's `[optimize]` section.
     pub optimize: Optimize,
-    pub result: Optimized,
+    pub result: Optimized<S>,
     /// The simulation's re-check of the design before and after, when it ran.
     pub checks: Option<(SimCheck, SimCheck)>,
     /// optimized.toml: the input scene's text with the design fields rewritten.
@@ -27,20 +28,20 @@ pub struct OptimizeOutcome {
     pub notes: Vec<String>,
 }
 
-/// Optimises the scene (`text` as read, `raw` parsed, `scene` validated; `source` names it)
-/// under `contact`; with `sim` the best design and the input are re-checked in the simulation
-/// (a note instead when the scene has no `[mechanism]`). `progress` is called once per
-/// evaluation (see [`optimize::evaluations`]).
-pub fn run_optimize(
+/// Optimises the scene, planar or spatial (`text` as read, `raw` parsed, `scene` validated;
+/// `source` names it) under `contact`; with `sim` the best design and the input are re-checked
+/// in the simulation (a note instead when the scene has no `[mechanism]`). `progress` is called
+/// once per evaluation (see [`optimize::evaluations`]).
+pub fn run_optimize<S: Designed>(
     text: &str,
-    raw: &SceneFile,
-    scene: &Scene,
+    raw: &S::File,
+    scene: &S,
     source: &str,
     contact: ContactModel,
     sim: bool,
     progress: crate::Progress,
-) -> Result<OptimizeOutcome, Error> {
-    let Some(opt) = scene.optimize.clone() else {
+) -> Result<OptimizeOutcome<S>, Error> {
+    let Some(opt) = scene.optimize().cloned() else {
         return Err(SceneError {
             file: source.into(),
             field: "optimize".into(),
@@ -50,9 +51,9 @@ pub fn run_optimize(
     };
     let result = optimize::run_optimize(raw, scene, contact, progress)?;
     let mut notes = Vec::new();
-    let checks = if sim && scene.mechanism.is_some() {
-        let before = sim_check(&result.before_scene, contact, opt.delta_t)?;
-        let after = sim_check(&result.after_scene, contact, opt.delta_t)?;
+    let checks = if sim && scene.has_mechanism() {
+        let before = result.before_scene.sim_check(contact, opt.delta_t)?;
+        let after = result.after_scene.sim_check(contact, opt.delta_t)?;
         Some((before, after))
     } else {
         if sim {
@@ -79,15 +80,15 @@ pub fn run_optimize(
     })
 }
 
-impl OptimizeOutcome {
+impl<S: Designed> OptimizeOutcome<S> {
     /// Writes optimized.toml, optimize.csv, optimize_trace.csv and the figures into `dir`,
     /// which must exist.
-    pub fn write(&self, dir: &Path, scene: &Scene) -> Result<Written, Error> {
+    pub fn write(&self, dir: &Path, scene: &impl Named) -> Result<Written, Error> {
         let mut w = Written::default();
         w.file(dir, "optimized.toml", self.toml.as_bytes())?;
         w.file(dir, "optimize.csv", &self.csv)?;
         w.file(dir, "optimize_trace.csv", &self.trace_csv)?;
-        let via = scene.path.via_labels();
+        let via = scene.via_labels();
         w.figures(&report::write_optimize_figures(
             dir,
             &self.optimize,

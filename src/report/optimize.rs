@@ -4,19 +4,19 @@
 use super::ReportError;
 use super::figures::{Drawn, FONT, PALETTE, legend, png, range, series};
 use super::num;
+use crate::scene::Optimize;
 use crate::scene::design::coordinates;
-use crate::scene::{Optimize, SceneFile};
-use crate::study::optimize::{DesignMetrics, Optimized, SimCheck};
+use crate::study::optimize::{DesignMetrics, Designed, Optimized, SimCheck};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// The optimised scene text: the input's text with the design fields rewritten (comments and
 /// layout kept), under a header that says where it came from.
-pub fn optimized_toml(
+pub fn optimized_toml<S: Designed>(
     text: &str,
     source: &str,
-    before: &SceneFile,
-    result: &Optimized,
+    before: &S::File,
+    result: &Optimized<S>,
 ) -> Result<String, ReportError> {
     let body = crate::scene::design::rewrite(text, before, &result.file_after)
         .map_err(|e| ReportError::new("optimized.toml", e))?;
@@ -29,7 +29,7 @@ pub fn optimized_toml(
          # the best design found (worst |θp| {} → {} at the design δt, {}).\n{body}",
         deg(&result.before),
         deg(&result.after),
-        result.contact.statics_name()
+        result.statics
     ))
 }
 
@@ -41,7 +41,11 @@ struct Line {
     after: Option<f64>,
 }
 
-fn lines(opt: &Optimize, r: &Optimized, sim: Option<(&SimCheck, &SimCheck)>) -> Vec<Line> {
+fn lines<S: Designed>(
+    opt: &Optimize,
+    r: &Optimized<S>,
+    sim: Option<(&SimCheck, &SimCheck)>,
+) -> Vec<Line> {
     let d = |v: Option<f64>| v.map(f64::to_degrees);
     let line = |q: &str, unit, before, after| Line {
         quantity: q.to_string(),
@@ -50,7 +54,7 @@ fn lines(opt: &Optimize, r: &Optimized, sim: Option<(&SimCheck, &SimCheck)>) -> 
         after,
     };
     let (b, a) = (&r.before, &r.after);
-    let model = r.contact.statics_name();
+    let model = r.statics;
     let mut out = vec![
         line(
             &format!("worst |θp| ({model})"),
@@ -108,7 +112,7 @@ fn lines(opt: &Optimize, r: &Optimized, sim: Option<(&SimCheck, &SimCheck)>) -> 
     for (k, c) in coordinates(opt).iter().enumerate() {
         let f = &opt.free[c.parameter];
         let unit = "m";
-        let name = if f.field.dim() == 1 {
+        let name = if f.lower.len() == 1 {
             f.name.clone()
         } else {
             format!("{}[{}]", f.name, c.axis)
@@ -120,17 +124,17 @@ fn lines(opt: &Optimize, r: &Optimized, sim: Option<(&SimCheck, &SimCheck)>) -> 
 
 /// `optimize.csv`: `quantity,unit,before,after`, the design δt's figures, then each free
 /// coordinate.
-pub fn optimize_csv(
+pub fn optimize_csv<S: Designed>(
     opt: &Optimize,
-    r: &Optimized,
+    r: &Optimized<S>,
     sim: Option<(&SimCheck, &SimCheck)>,
 ) -> Result<Vec<u8>, ReportError> {
     optimize_rows(opt, r, sim).map_err(|e| ReportError::new("optimize.csv", e))
 }
 
-fn optimize_rows(
+fn optimize_rows<S: Designed>(
     opt: &Optimize,
-    r: &Optimized,
+    r: &Optimized<S>,
     sim: Option<(&SimCheck, &SimCheck)>,
 ) -> Result<Vec<u8>, csv::Error> {
     let mut w = csv::Writer::from_writer(Vec::new());
@@ -142,9 +146,9 @@ fn optimize_rows(
 }
 
 /// The same as a Markdown table (for stdout and the README).
-pub fn optimize_table(
+pub fn optimize_table<S: Designed>(
     opt: &Optimize,
-    r: &Optimized,
+    r: &Optimized<S>,
     sim: Option<(&SimCheck, &SimCheck)>,
 ) -> String {
     let limit = opt.max_natural_inclination.map_or(String::new(), |l| {
@@ -174,11 +178,11 @@ pub fn optimize_table(
 
 /// `optimize_trace.csv`: `evaluation,stage,cost,best_cost` (stage `swarm` or `polish`; the
 /// first evaluation is the starting design).
-pub fn optimize_trace_csv(r: &Optimized) -> Result<Vec<u8>, ReportError> {
+pub fn optimize_trace_csv<S: Designed>(r: &Optimized<S>) -> Result<Vec<u8>, ReportError> {
     trace_rows(r).map_err(|e| ReportError::new("optimize_trace.csv", e))
 }
 
-fn trace_rows(r: &Optimized) -> Result<Vec<u8>, csv::Error> {
+fn trace_rows<S: Designed>(r: &Optimized<S>) -> Result<Vec<u8>, csv::Error> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(["evaluation", "stage", "cost", "best_cost"])?;
     for t in &r.trace {
@@ -194,10 +198,10 @@ fn trace_rows(r: &Optimized) -> Result<Vec<u8>, csv::Error> {
 
 /// Writes `optimize_thetap.png` (θp along the path, before and after) and
 /// `optimize_trace.png` (the objective per evaluation and the best so far).
-pub fn write_optimize_figures(
+pub fn write_optimize_figures<S: Designed>(
     dir: &Path,
     opt: &Optimize,
-    r: &Optimized,
+    r: &Optimized<S>,
     via: &[(String, f64)],
 ) -> Result<Vec<PathBuf>, ReportError> {
     let thetap = dir.join("optimize_thetap.png");
@@ -211,8 +215,7 @@ pub fn write_optimize_figures(
             .caption(
                 format!(
                     "Parasitic inclination θp along the path, δt = {} N ({})",
-                    opt.delta_t,
-                    r.contact.statics_name()
+                    opt.delta_t, r.statics
                 ),
                 (FONT, 20),
             )
@@ -246,7 +249,7 @@ pub fn write_optimize_figures(
     Ok(vec![thetap, trace])
 }
 
-fn trace_chart(root: &super::figures::Area, r: &Optimized) -> Drawn {
+fn trace_chart<S: Designed>(root: &super::figures::Area, r: &Optimized<S>) -> Drawn {
     let n = r.trace.len().max(2) as f64;
     let lo = r
         .trace

@@ -89,7 +89,7 @@ pub struct FreeFile {
     /// The scene field: `cables[i].exit`, `cables[i].anchor` (plain cables), `platform.com`,
     /// `loops[j].drum_centre` (the strands' anchors move with it) or `loops[j].drum_radius`.
     pub parameter: String,
-    /// Lower bound, one number per coordinate (2 for a point, 1 for a radius).
+    /// Lower bound, one number per coordinate (2 for a point, 3 in space, 1 for a radius).
     pub lower: Vec<f64>,
     /// Upper bound, as `lower`.
     pub upper: Vec<f64>,

@@ -248,9 +248,8 @@ pub fn parse(text: &str, file: &str) -> Result<SceneFile, SceneError> {
         return Err(SceneError {
             file: file.to_string(),
             field: "dimension".into(),
-            problem: "this is a spatial scene (dimension = 3); so far `cableloop solve`, `run`, \
-                      `simulate`, `modes`, `map` and `compensate` read spatial scenes \
-                      (`optimize` does not yet)"
+            problem: "this is a spatial scene (dimension = 3); a planar scene file (dimension 2) \
+                      is read here"
                 .into(),
         });
     }

@@ -3,7 +3,8 @@
 
 use super::SceneError;
 use super::check::{fail, finite, non_negative, positive};
-use super::file::{OptimizeFile, SceneFile};
+use super::design::{DesignFile, place};
+use super::file::OptimizeFile;
 
 /// A design parameter `cableloop optimize` may change.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,11 +22,11 @@ pub enum DesignField {
 }
 
 impl DesignField {
-    /// Scalars this field contributes to the design vector.
-    pub fn dim(&self) -> usize {
+    /// Scalars this field contributes to the design vector in a space of dimension `space`.
+    pub fn dim(&self, space: usize) -> usize {
         match self {
             Self::DrumRadius(_) => 1,
-            _ => 2,
+            _ => space,
         }
     }
 }
@@ -60,7 +61,7 @@ pub struct Optimize {
 
 /// Reads a design field's name as written in a scene (`cables[2].anchor`, `platform.com`,
 /// `loops[0].drum_radius`); the error says why another name is not one.
-pub fn design_field(name: &str, raw: &SceneFile) -> Result<DesignField, String> {
+pub fn design_field<F: DesignFile>(name: &str, raw: &F) -> Result<DesignField, String> {
     let indexed = |prefix: &str| -> Option<(usize, String)> {
         let rest = name.strip_prefix(prefix)?.strip_prefix('[')?;
         let (index, tail) = rest.split_once(']')?;
@@ -71,20 +72,15 @@ pub fn design_field(name: &str, raw: &SceneFile) -> Result<DesignField, String> 
     if name == "platform.com" {
         return Ok(DesignField::Com);
     }
+    let (cables, strands) = (raw.cable_names(), raw.strands());
     if let Some((i, tail)) = indexed("cables") {
-        if i >= raw.cables.len() {
-            return Err(format!(
-                "`{name}`: the scene has {} cables",
-                raw.cables.len()
-            ));
+        if i >= cables.len() {
+            return Err(format!("`{name}`: the scene has {} cables", cables.len()));
         }
         return match tail.as_str() {
             "exit" => Ok(DesignField::Exit(i)),
             "anchor" => {
-                let strand = raw
-                    .loops
-                    .iter()
-                    .position(|l| l.strands.iter().any(|s| s == &raw.cables[i].name));
+                let strand = strands.iter().position(|l| l.contains(&cables[i]));
                 match strand {
                     Some(j) => Err(format!(
                         "`{name}` is a strand of loops[{j}] and must stay on the drum's rim; \
@@ -97,8 +93,8 @@ pub fn design_field(name: &str, raw: &SceneFile) -> Result<DesignField, String> 
         };
     }
     if let Some((j, tail)) = indexed("loops") {
-        if j >= raw.loops.len() {
-            return Err(format!("`{name}`: the scene has {} loops", raw.loops.len()));
+        if j >= strands.len() {
+            return Err(format!("`{name}`: the scene has {} loops", strands.len()));
         }
         return match tail.as_str() {
             "drum_centre" => Ok(DesignField::DrumCentre(j)),
@@ -110,19 +106,14 @@ pub fn design_field(name: &str, raw: &SceneFile) -> Result<DesignField, String> 
 }
 
 /// The scene's current value of a design field.
-pub fn design_value(raw: &SceneFile, field: DesignField) -> Vec<f64> {
-    match field {
-        DesignField::Exit(i) => raw.cables[i].exit.to_vec(),
-        DesignField::Anchor(i) => raw.cables[i].anchor.to_vec(),
-        DesignField::Com => raw.platform.com.to_vec(),
-        DesignField::DrumCentre(j) => raw.loops[j].drum_centre.to_vec(),
-        DesignField::DrumRadius(j) => vec![raw.loops[j].drum_radius],
-    }
+pub fn design_value<F: DesignFile>(raw: &F, field: DesignField) -> Vec<f64> {
+    // A field [`design_field`] read names a value the file has.
+    raw.get(place(field)).unwrap_or_default()
 }
 
-pub(super) fn optimize(
+pub(super) fn optimize<F: DesignFile>(
     o: &OptimizeFile,
-    raw: &SceneFile,
+    raw: &F,
     study: &[f64],
 ) -> Result<Optimize, SceneError> {
     if o.free.is_empty() {
@@ -138,7 +129,7 @@ pub(super) fn optimize(
                 format!("`{}` is already optimize.free[{j}]", f.parameter),
             );
         }
-        let dim = field.dim();
+        let dim = field.dim(F::DIM);
         for (name, b) in [("lower", &f.lower), ("upper", &f.upper)] {
             if b.len() != dim {
                 return fail(

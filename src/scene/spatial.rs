@@ -5,7 +5,8 @@
 //! planar fields plus `drum_axis`, frame p), `[path]` (via points in frame b), `[study]` and
 //! `[simulation]` (its `contact` is the statics' contact model), `[dynamic]` (the planar
 //! section: its δt acts on every loop, its turns on every end-effector), `[interference]` (the
-//! plane's section with solids: `hull` or a ball, and each shape's `loop`). Each value is checked while it
+//! plane's section with solids: `hull` or a ball, and each shape's `loop`), `[optimize]` (the
+//! plane's section, points with three coordinates). Each value is checked while it
 //! is read ([`Finite`], [`Positive`]); the rules that span fields (names, strands on their
 //! drum's rim, the count of unknowns) are checked by [`SpatialScene::from_file`], each naming
 //! its field.
@@ -76,6 +77,10 @@ pub struct SpatialSceneFile {
     /// The model-based compensation of `cableloop compensate`.
     #[serde(default)]
     pub compensate: Compensate,
+    /// The design optimisation of `cableloop optimize` (the planar section; points have three
+    /// coordinates).
+    #[serde(default)]
+    pub optimize: Option<super::file::OptimizeFile>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -257,6 +262,8 @@ pub struct SpatialScene {
     /// `None` without an `[interference]` section (no checks then).
     pub interference: Option<Interference<Solid>>,
     pub compensate: Compensate,
+    /// `None` without an `[optimize]` section.
+    pub optimize: Option<super::Optimize>,
 }
 
 /// Tolerance of "the anchor lies on the drum's rim" [m].
@@ -265,8 +272,14 @@ const RIM_TOL: f64 = 1e-9;
 impl SpatialScene {
     /// Reads and validates a spatial scene's text; `file` names it in errors.
     pub fn from_toml(text: &str, file: &str) -> Result<Self, SceneError> {
+        Ok(Self::read(text, file)?.1)
+    }
+
+    /// Reads a spatial scene's text as written and validated; `file` names it in errors.
+    pub fn read(text: &str, file: &str) -> Result<(SpatialSceneFile, Self), SceneError> {
         let raw: SpatialSceneFile = super::deserialize(text, file)?;
-        Self::from_file(&raw).map_err(|e| e.in_file(file))
+        let scene = Self::from_file(&raw).map_err(|e| e.in_file(file))?;
+        Ok((raw, scene))
     }
 
     /// The rules that span fields.
@@ -410,6 +423,14 @@ impl SpatialScene {
             )?),
             None => None,
         };
+        let optimize = match &raw.optimize {
+            Some(o) => Some(super::optimize::optimize(
+                o,
+                raw,
+                &raw.study.delta_t.values(),
+            )?),
+            None => None,
+        };
         Ok(Self {
             robot,
             via_b,
@@ -420,6 +441,7 @@ impl SpatialScene {
             mechanism,
             interference,
             compensate: raw.compensate.clone(),
+            optimize,
         })
     }
 

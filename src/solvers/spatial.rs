@@ -380,29 +380,71 @@ pub fn solve_seeded(
         {
             continue;
         }
-        let Some((_, _, coef, lines)) = affine(robot, contact, &unknowns, p_b, &rot) else {
-            continue;
-        };
-        let tensions: Vec<f64> = coef
-            .iter()
-            .zip(&unknowns.column)
-            .map(|(&(alpha, beta), &k)| alpha * tau[k] + beta)
-            .collect();
-        let (hessian_min_eig, stable) = robot
-            .classify(contact, p_b, &rot, &tensions)
-            .unwrap_or((f64::NAN, false));
-        found.push(SpatialEquilibrium {
-            rot_bp: rot,
-            taut: tensions.iter().all(|t| *t > 0.0),
-            lengths: lines.iter().map(|l| l.pulley_arc + l.free_length).collect(),
-            tensions,
-            residual: res,
-            stable,
-            hessian_min_eig,
-        });
+        if let Some(e) = equilibrium(robot, contact, &unknowns, p_b, rot, &tau, res) {
+            found.push(e);
+        }
     }
     found.sort_by(|a, b| rotation_angle(&a.rot_bp).total_cmp(&rotation_angle(&b.rot_bp)));
     found
+}
+
+/// The equilibrium at a converged `(rot, tau)`: every tension, length and the stability.
+fn equilibrium(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    unknowns: &Unknowns,
+    p_b: &Vector3<f64>,
+    rot: Rotation3<f64>,
+    tau: &Vector3<f64>,
+    residual: f64,
+) -> Option<SpatialEquilibrium> {
+    let (_, _, coef, lines) = affine(robot, contact, unknowns, p_b, &rot)?;
+    let tensions: Vec<f64> = coef
+        .iter()
+        .zip(&unknowns.column)
+        .map(|(&(alpha, beta), &k)| alpha * tau[k] + beta)
+        .collect();
+    let (hessian_min_eig, stable) = robot
+        .classify(contact, p_b, &rot, &tensions)
+        .unwrap_or((f64::NAN, false));
+    Some(SpatialEquilibrium {
+        rot_bp: rot,
+        taut: tensions.iter().all(|t| *t > 0.0),
+        lengths: lines.iter().map(|l| l.pulley_arc + l.free_length).collect(),
+        tensions,
+        residual,
+        stable,
+        hessian_min_eig,
+    })
+}
+
+/// The physical equilibrium on the branch through `from` (a nearby pose's orientation, e.g. the
+/// previous sample's along a path): Gauss–Newton from `from` alone, which is kept when it
+/// converges to a physical equilibrium; otherwise (no convergence, or a slack or unstable
+/// one) the whole covering ([`solve_loaded`]) and the physical equilibrium nearest `from`
+/// ([`physical`]). Along a finely sampled path this is the continuation of the branch at a
+/// fraction of the covering's cost; where the local iterate reaches a physical equilibrium
+/// that is not the nearest one (the covering would pick another), the two differ — `tests/
+/// optimize.rs` compares this branch with the covering's along the paths of the scenes.
+pub fn follow(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    loads: &Loads,
+    from: &Rotation3<f64>,
+) -> Option<SpatialEquilibrium> {
+    let unknowns = Unknowns::new(robot, loads);
+    if unknowns.free.is_empty() || unknowns.free.len() > MAX_FREE {
+        return None;
+    }
+    let local = linear_part(robot, contact, &unknowns, p_b, from)
+        .and_then(|(a, b)| least_squares(&a, &(-b), unknowns.free.len()))
+        .and_then(|tau| polish(robot, contact, &unknowns, p_b, *from, tau, &[]))
+        .and_then(|(rot, tau, res)| equilibrium(robot, contact, &unknowns, p_b, rot, &tau, res));
+    match local {
+        Some(e) if e.physical() => Some(e),
+        _ => physical(&solve_loaded(robot, contact, p_b, loads), from).cloned(),
+    }
 }
 
 /// The physical equilibrium: taut and stable, the one nearest `reference` (the identity for the

@@ -14,17 +14,23 @@
 //! scene rules refuse (e.g. a loop whose strands would turn the drum the wrong way) costs
 //! [`REFUSED`].
 //!
+//! **In space** ([`SpatialScene`]) the same objective and constraints on the statics over SO(3)
+//! ([`crate::solvers::spatial`], the contact model asked for): θp is the angle of the
+//! parasitic rotation R_loaded R_naturalᵀ and θn the angle of R_natural (so both are ≥ 0; on a
+//! planar robot seen in 3-D they are |θp| and |θn| of the plane), the branch followed from
+//! sample to sample ([`spatial::follow`]); there is no loop capacity in space.
+//!
 //! **Search**: argmin's particle swarm over the bounds (seeded, so runs are reproducible), then
 //! argmin's Nelder–Mead from the swarm's best, on the cost of the design clamped to the bounds
 //! plus a penalty for leaving them.
 
 use super::path::run_path_study;
 use super::pose::{Models, parasitic};
-use crate::model::ContactModel;
-use crate::scene::design::{apply, bounds, design_vector};
-use crate::scene::{Optimize, Scene, SceneFile};
+use crate::model::{ContactModel, Loads};
+use crate::scene::design::{DesignFile, apply, bounds, design_vector};
+use crate::scene::{Optimize, Scene, SceneError, SceneFile, SpatialScene, SpatialSceneFile};
 use crate::sim::{Settler, SimError};
-use crate::solvers::capacity;
+use crate::solvers::{capacity, spatial};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use argmin::solver::particleswarm::ParticleSwarm;
@@ -92,6 +98,70 @@ pub fn objective_scene(scene: &Scene, opt: &Optimize) -> Scene {
     s
 }
 
+/// The physical answer of one (δt, sample) pair as the objective counts it: its smallest
+/// tension and whether a cable interferes; `None` where there is none.
+type Pair = Option<(f64, bool)>;
+
+/// The metrics from what a design does at each sample: `thetap` at the design δt, `thetan`,
+/// and every (δt, sample) pair, the natural track first (one order in both dimensions, so that
+/// the sums are the same).
+fn assemble(
+    opt: &Optimize,
+    s: Vec<f64>,
+    thetap: Vec<Option<f64>>,
+    thetan: &[Option<f64>],
+    pairs: impl Iterator<Item = Pair>,
+    min_capacity: Option<f64>,
+) -> DesignMetrics {
+    let worst_thetap = thetap
+        .iter()
+        .map(|t| t.map(f64::abs))
+        .collect::<Option<Vec<_>>>()
+        .map(|v| v.into_iter().fold(0.0, f64::max));
+    let mean_thetap = worst_thetap
+        .map(|_| thetap.iter().flatten().map(|t| t.abs()).sum::<f64>() / thetap.len() as f64);
+    let (mut violation, mut infeasible, mut min_tension) = (0.0, 0, f64::INFINITY);
+    let mut interfering = 0;
+    let worst_thetan = thetan.iter().flatten().map(|t| t.abs()).reduce(f64::max);
+    if let Some(limit) = opt.max_natural_inclination {
+        for t in thetan.iter().flatten() {
+            violation += (t.abs() - limit).max(0.0).to_degrees();
+        }
+    }
+    for pair in pairs {
+        match pair {
+            Some((t, interferes)) => {
+                min_tension = min_tension.min(t);
+                violation += (opt.tension_margin - t).max(0.0);
+                if interferes {
+                    interfering += 1;
+                    violation += INTERFERING;
+                }
+            }
+            None => {
+                infeasible += 1;
+                violation += opt.tension_margin + NO_EQUILIBRIUM;
+            }
+        }
+    }
+    DesignMetrics {
+        s,
+        thetap,
+        worst_thetap,
+        mean_thetap,
+        min_tension: min_tension.is_finite().then_some(min_tension),
+        min_capacity,
+        infeasible,
+        interfering,
+        worst_thetan,
+        violation,
+    }
+}
+
+fn smallest(tensions: &[f64]) -> f64 {
+    tensions.iter().copied().fold(f64::INFINITY, f64::min)
+}
+
 /// Evaluates a design (`scene` as [`objective_scene`] made it) with Approach 1 under `contact`;
 /// `with_capacity` adds the loop capacity along the path (for the report, not the objective).
 pub fn evaluate(
@@ -109,44 +179,18 @@ pub fn evaluate(
         .zip(&study.loaded[design].answers)
         .map(|(n, l)| parasitic(n, l).0)
         .collect();
-    let worst_thetap = thetap
-        .iter()
-        .map(|t| t.map(f64::abs))
-        .collect::<Option<Vec<_>>>()
-        .map(|v| v.into_iter().fold(0.0, f64::max));
-    let mean_thetap = worst_thetap
-        .map(|_| thetap.iter().flatten().map(|t| t.abs()).sum::<f64>() / thetap.len() as f64);
-    let (mut violation, mut infeasible, mut min_tension) = (0.0, 0, f64::INFINITY);
     let checker = scene.interference_checker();
-    let mut interfering = 0;
     let thetan: Vec<Option<f64>> = study.natural.answers.iter().map(|a| a.theta1()).collect();
-    let worst_thetan = thetan.iter().flatten().map(|t| t.abs()).reduce(f64::max);
-    if let Some(limit) = opt.max_natural_inclination {
-        for t in thetan.iter().flatten() {
-            violation += (t.abs() - limit).max(0.0).to_degrees();
-        }
-    }
-    for track in std::iter::once(&study.natural).chain(&study.loaded) {
-        for a in &track.answers {
-            match a.equilibrium() {
-                Some(e) => {
-                    let t = e.tensions.iter().copied().fold(f64::INFINITY, f64::min);
-                    min_tension = min_tension.min(t);
-                    violation += (opt.tension_margin - t).max(0.0);
-                    if let Some(k) = &checker
-                        && !k.check(&a.p_b, e.theta, 0.0, 0.0).is_empty()
-                    {
-                        interfering += 1;
-                        violation += INTERFERING;
-                    }
-                }
-                None => {
-                    infeasible += 1;
-                    violation += opt.tension_margin + NO_EQUILIBRIUM;
-                }
-            }
-        }
-    }
+    let pairs = std::iter::once(&study.natural)
+        .chain(&study.loaded)
+        .flat_map(|track| &track.answers)
+        .map(|a| {
+            let e = a.equilibrium()?;
+            let interferes = checker
+                .as_ref()
+                .is_some_and(|k| !k.check(&a.p_b, e.theta, 0.0, 0.0).is_empty());
+            Some((smallest(&e.tensions), interferes))
+        });
     let min_capacity = if with_capacity && capacity::check_architecture(&scene.robot).is_ok() {
         study
             .natural
@@ -161,18 +205,179 @@ pub fn evaluate(
     } else {
         None
     };
-    Some(DesignMetrics {
-        s: study.samples.iter().map(|s| s.s).collect(),
-        thetap,
-        worst_thetap,
-        mean_thetap,
-        min_tension: min_tension.is_finite().then_some(min_tension),
-        min_capacity,
-        infeasible,
-        interfering,
-        worst_thetan,
-        violation,
-    })
+    let s = study.samples.iter().map(|s| s.s).collect();
+    Some(assemble(opt, s, thetap, &thetan, pairs, min_capacity))
+}
+
+/// Evaluates a spatial design on `opt`'s samples under `contact`: every study load and the
+/// design δt (on every loop), each branch followed along the path ([`super::spatial::follow_path`]).
+pub fn evaluate_in_space(
+    scene: &SpatialScene,
+    opt: &Optimize,
+    contact: ContactModel,
+) -> Option<DesignMetrics> {
+    use rayon::prelude::*;
+    let samples = scene.path(opt.samples).sample();
+    let mut loads = scene.study.delta_t.loads().to_vec();
+    if !scene.study.delta_t.contains_every(opt.delta_t) {
+        loads.push(Loads::every(opt.delta_t));
+    }
+    let design = loads
+        .iter()
+        .position(|l| l.uniform() == Some(opt.delta_t))?;
+    let robot = &scene.robot;
+    let natural = super::spatial::follow_path(robot, contact, &samples, &Loads::every(0.0), None);
+    let loaded: Vec<_> = loads
+        .par_iter()
+        .map(|l| super::spatial::follow_path(robot, contact, &samples, l, Some(&natural)))
+        .collect();
+    let thetap = natural
+        .iter()
+        .zip(&loaded[design])
+        .map(|(n, l)| {
+            Some(spatial::angle_between(
+                &l.as_ref()?.rot_bp,
+                &n.as_ref()?.rot_bp,
+            ))
+        })
+        .collect();
+    let thetan: Vec<Option<f64>> = natural
+        .iter()
+        .map(|n| n.as_ref().map(|e| spatial::rotation_angle(&e.rot_bp)))
+        .collect();
+    let checker = scene.interference_checker();
+    let pairs = std::iter::once(&natural).chain(&loaded).flat_map(|track| {
+        track.iter().zip(&samples).map(|(e, at)| {
+            let e = e.as_ref()?;
+            let interferes = checker
+                .as_ref()
+                .is_some_and(|k| !k.check(&at.p_b, &e.rot_bp, &[], &[]).is_empty());
+            Some((smallest(&e.tensions), interferes))
+        })
+    });
+    let s = samples.iter().map(|s| s.s).collect();
+    Some(assemble(opt, s, thetap, &thetan, pairs, None))
+}
+
+/// A scene of either dimension as the optimisation sees it: its file, its `[optimize]`, the
+/// objective's metrics of its design and the simulation's re-check.
+pub trait Designed: Sized + Clone + Send + Sync {
+    /// The scene file as written, which the design vector is applied to.
+    type File: DesignFile + Send + Sync;
+    /// Validates a scene file; `source` names it in errors.
+    fn from_design(file: &Self::File, source: &str) -> Result<Self, SceneError>;
+    /// Parses and validates scene text.
+    fn from_text(text: &str, source: &str) -> Result<Self, SceneError>;
+    fn optimize(&self) -> Option<&Optimize>;
+    /// The metrics of this design on `opt`'s samples under `contact` (`with_capacity`: the loop
+    /// capacity too, where the dimension has one); `None` where it cannot be evaluated.
+    fn metrics(
+        &self,
+        opt: &Optimize,
+        contact: ContactModel,
+        with_capacity: bool,
+    ) -> Option<DesignMetrics>;
+    /// Whether `other` is the same robot.
+    fn same_robot(&self, other: &Self) -> bool;
+    fn has_mechanism(&self) -> bool;
+    /// The name reports give the statics under `contact`.
+    fn statics_name(contact: ContactModel) -> &'static str;
+    /// θp at the via points in the simulation against the statics (see [`sim_check`]).
+    fn sim_check(&self, contact: ContactModel, delta_t: f64) -> Result<SimCheck, SimError>;
+}
+
+impl Designed for Scene {
+    type File = SceneFile;
+    fn from_design(file: &SceneFile, source: &str) -> Result<Self, SceneError> {
+        Scene::from_file(file, source)
+    }
+    fn from_text(text: &str, source: &str) -> Result<Self, SceneError> {
+        Scene::from_toml(text, source)
+    }
+    fn optimize(&self) -> Option<&Optimize> {
+        self.optimize.as_ref()
+    }
+    fn metrics(
+        &self,
+        opt: &Optimize,
+        contact: ContactModel,
+        with_capacity: bool,
+    ) -> Option<DesignMetrics> {
+        evaluate(&objective_scene(self, opt), opt, contact, with_capacity)
+    }
+    fn same_robot(&self, other: &Self) -> bool {
+        self.robot == other.robot
+    }
+    fn has_mechanism(&self) -> bool {
+        self.mechanism.is_some()
+    }
+    fn statics_name(contact: ContactModel) -> &'static str {
+        contact.statics_name()
+    }
+    fn sim_check(&self, contact: ContactModel, delta_t: f64) -> Result<SimCheck, SimError> {
+        sim_check(self, contact, delta_t)
+    }
+}
+
+impl Designed for SpatialScene {
+    type File = SpatialSceneFile;
+    fn from_design(file: &SpatialSceneFile, source: &str) -> Result<Self, SceneError> {
+        SpatialScene::from_file(file).map_err(|e| e.in_file(source))
+    }
+    fn from_text(text: &str, source: &str) -> Result<Self, SceneError> {
+        SpatialScene::from_toml(text, source)
+    }
+    fn optimize(&self) -> Option<&Optimize> {
+        self.optimize.as_ref()
+    }
+    fn metrics(&self, opt: &Optimize, contact: ContactModel, _: bool) -> Option<DesignMetrics> {
+        evaluate_in_space(self, opt, contact)
+    }
+    fn same_robot(&self, other: &Self) -> bool {
+        self.robot == other.robot
+    }
+    fn has_mechanism(&self) -> bool {
+        self.mechanism.is_some()
+    }
+    fn statics_name(contact: ContactModel) -> &'static str {
+        match contact {
+            ContactModel::Fixed => "statics over SO(3)",
+            ContactModel::Wrap => "statics over SO(3) on the drum",
+        }
+    }
+    fn sim_check(&self, contact: ContactModel, delta_t: f64) -> Result<SimCheck, SimError> {
+        let mech = self.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
+        let settler = || {
+            crate::sim3d::Settler3::new(
+                &self.robot,
+                mech,
+                contact,
+                &self.simulation,
+                &self.via_b[0],
+            )
+        };
+        let (mut natural, mut loaded) = (settler()?, settler()?);
+        let settled = |r: Result<crate::sim3d::Settled3, SimError>| match r {
+            Ok(s) => Ok(Some(s)),
+            Err(e) if e.is_unsettled() => Ok(None),
+            Err(e) => Err(e),
+        };
+        let mut via = Vec::with_capacity(self.via_b.len());
+        for (p_b, name) in self.via_b.iter().zip(&self.via_names) {
+            let n = settled(natural.settle(p_b, 0.0))?;
+            let m = settled(loaded.settle(p_b, delta_t))?;
+            let sim = n
+                .zip(m)
+                .map(|(n, m)| spatial::angle_between(&m.config.rot_bp, &n.config.rot_bp));
+            let statics = super::spatial::solve_point(&self.robot, contact, p_b, &[delta_t]);
+            let a1 = statics
+                .first()
+                .and_then(|a| a.parasitic())
+                .map(|r| spatial::rotation_angle(&r));
+            via.push((name.clone(), sim, a1));
+        }
+        Ok(SimCheck { via })
+    }
 }
 
 /// About how many evaluations [`run_optimize`] makes: the start, the swarm's particles ×
@@ -209,17 +414,19 @@ pub struct TraceRow {
 
 /// Everything `cableloop optimize` reports.
 #[derive(Debug, Clone)]
-pub struct Optimized {
+pub struct Optimized<S: Designed = Scene> {
     /// The statics model the objective used.
     pub contact: ContactModel,
+    /// Its name in reports ([`Designed::statics_name`]).
+    pub statics: &'static str,
     /// The design vectors (free coordinates only, in `[optimize] free` order).
     pub x_before: Vec<f64>,
     pub x_after: Vec<f64>,
     /// The scene file with the best design applied.
-    pub file_after: SceneFile,
+    pub file_after: S::File,
     /// The scenes before and after (validated).
-    pub before_scene: Scene,
-    pub after_scene: Scene,
+    pub before_scene: S,
+    pub after_scene: S,
     /// Metrics on the objective's samples, with the loop capacity.
     pub before: DesignMetrics,
     pub after: DesignMetrics,
@@ -249,8 +456,8 @@ pub enum OptimizeError {
     Infeasible { infeasible: usize, violation: f64 },
 }
 
-struct Objective<'a> {
-    raw: &'a SceneFile,
+struct Objective<'a, S: Designed> {
+    raw: &'a S::File,
     opt: &'a Optimize,
     contact: ContactModel,
     lower: Vec<f64>,
@@ -260,20 +467,16 @@ struct Objective<'a> {
     progress: crate::Progress<'a>,
 }
 
-impl Objective<'_> {
+impl<S: Designed> Objective<'_, S> {
     /// Cost of the design `x` inside the bounds.
     fn inside(&self, x: &[f64]) -> f64 {
         let file = apply(self.raw, self.opt, x);
-        let Ok(scene) = Scene::from_file(&file, "(design)") else {
+        let Ok(scene) = S::from_design(&file, "(design)") else {
             return REFUSED;
         };
-        evaluate(
-            &objective_scene(&scene, self.opt),
-            self.opt,
-            self.contact,
-            false,
-        )
-        .map_or(REFUSED, |m| m.cost())
+        scene
+            .metrics(self.opt, self.contact, false)
+            .map_or(REFUSED, |m| m.cost())
     }
 
     fn record(&self, cost: f64) {
@@ -292,9 +495,9 @@ impl Objective<'_> {
 }
 
 /// The objective as argmin sees it (argmin takes its problem by value; the trace stays ours).
-struct Shared<'a, 'b>(&'a Objective<'b>);
+struct Shared<'a, 'b, S: Designed>(&'a Objective<'b, S>);
 
-impl CostFunction for Shared<'_, '_> {
+impl<S: Designed> CostFunction for Shared<'_, '_, S> {
     type Param = Vec<f64>;
     type Output = f64;
 
@@ -303,7 +506,7 @@ impl CostFunction for Shared<'_, '_> {
     }
 }
 
-impl Objective<'_> {
+impl<S: Designed> Objective<'_, S> {
     fn cost(&self, x: &[f64]) -> Result<f64, argmin::core::Error> {
         // A stop asked for ends the solver's run with an error ([`run_optimize`] says why).
         self.progress.go_on()?;
@@ -325,19 +528,19 @@ impl Objective<'_> {
     }
 }
 
-/// Runs the optimisation of the scene's `[optimize]` section with Approach 1 under `contact`.
-/// `raw` is the parsed scene file `scene` was validated from. `progress` is called once per
-/// evaluation of the objective (about [`evaluations`] of them).
-pub fn run_optimize(
-    raw: &SceneFile,
-    scene: &Scene,
+/// Runs the optimisation of the scene's `[optimize]` section with the statics under `contact`
+/// (Approach 1 in the plane). `raw` is the parsed scene file `scene` was validated from.
+/// `progress` is called once per evaluation of the objective (about [`evaluations`] of them).
+pub fn run_optimize<S: Designed>(
+    raw: &S::File,
+    scene: &S,
     contact: ContactModel,
     progress: crate::Progress,
-) -> Result<Optimized, OptimizeError> {
-    let opt = scene.optimize.as_ref().ok_or(OptimizeError::NoSection)?;
+) -> Result<Optimized<S>, OptimizeError> {
+    let opt = scene.optimize().ok_or(OptimizeError::NoSection)?;
     let (lower, upper) = bounds(opt);
     let x_before = design_vector(opt, raw);
-    let objective = Objective {
+    let objective = Objective::<S> {
         raw,
         opt,
         contact,
@@ -400,11 +603,13 @@ pub fn run_optimize(
         .map(|(v, (lo, hi))| v.clamp(*lo, *hi))
         .collect();
     let file_after = apply(raw, opt, &x_after);
-    let after_scene = Scene::from_file(&file_after, "(optimised design)")
+    let after_scene = S::from_design(&file_after, "(optimised design)")
         .map_err(|e| OptimizeError::Solver(format!("the best design is refused: {e}")))?;
-    let before =
-        evaluate(&objective_scene(scene, opt), opt, contact, true).ok_or(OptimizeError::Start)?;
-    let after = evaluate(&objective_scene(&after_scene, opt), opt, contact, true)
+    let before = scene
+        .metrics(opt, contact, true)
+        .ok_or(OptimizeError::Start)?;
+    let after = after_scene
+        .metrics(opt, contact, true)
         .ok_or(OptimizeError::Start)?;
     if !after.feasible() {
         return Err(OptimizeError::Infeasible {
@@ -418,6 +623,7 @@ pub fn run_optimize(
         .unwrap_or_else(|e| e.into_inner());
     Ok(Optimized {
         contact,
+        statics: S::statics_name(contact),
         x_before,
         x_after,
         file_after,
@@ -431,10 +637,10 @@ pub fn run_optimize(
 
 /// Checks that `toml`, the text of `optimized.toml`, is a scene `cableloop run` accepts and
 /// that it holds the optimised robot (`after`).
-pub fn check_read_back(toml: &str, after: &Scene) -> Result<(), OptimizeError> {
-    let reread = Scene::from_toml(toml, "optimized.toml")
+pub fn check_read_back<S: Designed>(toml: &str, after: &S) -> Result<(), OptimizeError> {
+    let reread = S::from_text(toml, "optimized.toml")
         .map_err(|e| OptimizeError::ReadBack(format!("optimized.toml does not read back: {e}")))?;
-    if reread.robot != after.robot {
+    if !reread.same_robot(after) {
         return Err(OptimizeError::ReadBack(
             "optimized.toml does not read back as the optimised robot".into(),
         ));
@@ -442,7 +648,8 @@ pub fn check_read_back(toml: &str, after: &Scene) -> Result<(), OptimizeError> {
     Ok(())
 }
 
-/// θp at the via points in the simulation, for the design δt.
+/// θp at the via points in the simulation, for the design δt (in space the angles of the
+/// parasitic rotations).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimCheck {
     /// Per via point: name, θp of the simulation and of Approach 1 [rad] (`None` if it did not

@@ -98,6 +98,36 @@ pub fn solve_loaded(
         .collect()
 }
 
+/// The physical equilibrium at each of `samples` under one load, each found from the previous
+/// sample's ([`spatial::follow`]): the branch followed along the path as Approach 1's is in the
+/// plane. The natural track (`natural` = `None`) starts from the identity; a loaded one from the
+/// natural orientation of its sample where it starts and after a stretch with none (the last
+/// orientation found where the natural one has none either).
+pub fn follow_path(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    samples: &[crate::model::PathSample<3>],
+    loads: &Loads,
+    natural: Option<&[Option<SpatialEquilibrium>]>,
+) -> Vec<Option<SpatialEquilibrium>> {
+    let mut reference = Rotation3::identity();
+    let mut out: Vec<Option<SpatialEquilibrium>> = Vec::with_capacity(samples.len());
+    for (k, at) in samples.iter().enumerate() {
+        if let Some(n) = natural
+            && out.last().is_none_or(|e| e.is_none())
+            && let Some(e) = &n[k]
+        {
+            reference = e.rot_bp;
+        }
+        let e = spatial::follow(robot, contact, &at.p_b, loads, &reference);
+        if let Some(e) = &e {
+            reference = e.rot_bp;
+        }
+        out.push(e);
+    }
+    out
+}
+
 /// Where a cable runs over its pulley at a pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OverPulley {
