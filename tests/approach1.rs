@@ -229,6 +229,7 @@ fn random_design() -> impl Strategy<Value = (Robot, Vector2<f64>, f64)> {
                 b_p: Vector2::new(b[0], b[1]),
                 stiffness: 1e5,
                 damping: 1e3,
+                pulley: None,
             };
             let robot = Robot {
                 name: "random".into(),

@@ -38,7 +38,7 @@ fn tangent_line_by_hand() {
             gamma_p: 0.0,
         };
         let line = anchor
-            .line(&a, &Vector2::zeros(), &Matrix2::identity())
+            .line(&a, None, &Vector2::zeros(), &Matrix2::identity())
             .unwrap();
         let t = Vector2::new(side * r * s / d, r * r / d);
         let u = Vector2::new(-side * r, s) / d;
@@ -72,7 +72,7 @@ proptest! {
         let c = p + rot * Vector2::new(cx, cy);
         prop_assume!((a - c).norm() > r * 1.01);
         let anchor = Anchor::Drum { c_p: Vector2::new(cx, cy), radius: r, sigma, gamma_p: 0.0 };
-        let line = anchor.line(&a, &p, &rot).unwrap();
+        let line = anchor.line(&a, None, &p, &rot).unwrap();
         let tc = line.at_b - c;
         prop_assert!((tc.norm() - r).abs() < 1e-12);
         prop_assert!(tc.dot(&line.u_b).abs() < 1e-12);
@@ -191,7 +191,7 @@ fn drum_hessian_matches_finite_differences_of_its_potential() {
                         .map(|(i, c)| {
                             let l = robot
                                 .anchor(WRAP, i)
-                                .effective_length(&c.a_b, &p_b, e.theta, 0.0)
+                                .effective_length(&c.a_b, c.pulley.as_ref(), &p_b, e.theta, 0.0)
                                 .unwrap();
                             l - e.tensions[i] / c.stiffness
                         })

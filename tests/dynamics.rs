@@ -82,7 +82,9 @@ fn stiffness_and_damping_against_finite_differences() {
                 .map(|(i, c)| {
                     // At φ = 0 a strand's drum term (±r φ) is zero under both models.
                     let anchor = robot.anchor(contact, i);
-                    let l = anchor.effective_length(&c.a_b, &p_b, e.theta, 0.0).unwrap();
+                    let l = anchor
+                        .effective_length(&c.a_b, c.pulley.as_ref(), &p_b, e.theta, 0.0)
+                        .unwrap();
                     l - e.tensions[i] / c.stiffness
                 })
                 .collect();
@@ -104,7 +106,9 @@ fn stiffness_and_damping_against_finite_differences() {
                 });
                 let len = |q: &SVector<f64, DOF>| {
                     let p = Vector2::new(q[0], q[1]);
-                    let l = anchor.effective_length(&cable.a_b, &p, q[2], q[3]).unwrap();
+                    let l = anchor
+                        .effective_length(&cable.a_b, cable.pulley.as_ref(), &p, q[2], q[3])
+                        .unwrap();
                     match anchor {
                         // A fixed strand's drum term is the stability model's ±r φ.
                         cableloop::model::Anchor::Point { .. } => l + sr * q[3],

@@ -145,3 +145,200 @@ fn an_anchor_without_a_tangent_line_is_named() {
     assert!(matches!(e, PulleyError::Inside { .. }), "{e}");
     assert!(e.to_string().contains("inside its radius 0.1 m"), "{e}");
 }
+
+mod common;
+
+use cableloop::model::ContactModel;
+use cableloop::scene::Scene;
+
+fn planar(name: &str) -> Scene {
+    Scene::load(format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+/// The physical equilibrium of Approach 1 under `contact` at `p_b`, δt (the `solve` query: the
+/// branch nearest θ = 0, then nearest θn).
+/// `None` where it has none (C1 slack at 40 N near V7, as on Table 1's robot).
+fn statics(
+    scene: &Scene,
+    contact: ContactModel,
+    p_b: &Vector2<f64>,
+    d: f64,
+) -> Option<cableloop::solvers::approach1::Equilibrium> {
+    let models = cableloop::study::Models::approach1(contact);
+    let q = cableloop::study::solve_query(&scene.robot, models, p_b, d).unwrap();
+    q.loaded.equilibrium().cloned()
+}
+
+/// Pulleys in the plane against the same robot in space (`cirp2018_pulleys` against
+/// `cirp2018_3d_pulleys`, 10 mm pulleys): Approach 1's bracketing in θ with its lines over
+/// the pulleys against the search over SO(3), at every via point and study δt under both
+/// contact models — the same equilibrium (rotation about z within 1e-10 rad), tensions within
+/// 1e-7 N, lengths from D over the pulley within 1e-10 m, and each pulley's tangent point B and
+/// wrap angle within 1e-10. Measured: 5e-16 rad, 1.4e-13 N, 9e-16 m. The pulleys' own effect
+/// (against `cirp2018`, no pulleys): every cable ≥ 9 mm longer, θ moved by up to 0.088° (0 at
+/// V4, δt = 0, where the three pulleys' shifts balance), so a line from A instead of B fails
+/// the lengths by seven orders of magnitude.
+#[test]
+fn planar_pulleys_match_the_lifted_robot() {
+    let plane = planar("cirp2018_pulleys.toml");
+    let bare = planar("cirp2018.toml");
+    let space = common::spatial_scene("cirp2018_3d_pulleys.toml");
+    let (mut worst_rot, mut worst_t, mut worst_l) = (0.0_f64, 0.0_f64, 0.0_f64);
+    let (mut effect, mut turn, mut skipped) = (f64::INFINITY, 0.0_f64, 0);
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        for p in &plane.path.via_b {
+            for &d in &plane.study.delta_t.values() {
+                let p3 = Vector3::new(p.x, p.y, 0.0);
+                let a = cableloop::study::spatial::solve_point(&space.robot, contact, &p3, &[d]);
+                let Some(e) = statics(&plane, contact, p, d) else {
+                    assert!(
+                        a[0].physical().is_none(),
+                        "{p:?} {d}: a physical one in space only"
+                    );
+                    skipped += 1;
+                    continue;
+                };
+                let s = a[0].physical().unwrap();
+                let rot = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), e.theta);
+                worst_rot =
+                    worst_rot.max(cableloop::solvers::spatial::angle_between(&rot, &s.rot_bp));
+                for i in 0..3 {
+                    worst_t = worst_t.max((e.tensions[i] - s.tensions[i]).abs());
+                    worst_l = worst_l.max((e.lengths[i] - s.lengths[i]).abs());
+                }
+                let over =
+                    cableloop::study::spatial::over_pulleys(&space.robot, contact, &p3, &s.rot_bp)
+                        .unwrap();
+                for (mine, theirs) in e.pulleys.iter().zip(&over) {
+                    let ((b, wrap), o) = (mine.unwrap(), theirs.unwrap());
+                    assert!((Vector3::new(b.x, b.y, 0.0) - o.exit_b).norm() < 1e-10);
+                    assert!((wrap - o.wrap).abs() < 1e-10);
+                }
+                if let Some(b) = statics(&bare, contact, p, d) {
+                    turn = turn.max((e.theta - b.theta).abs());
+                    let longer = (0..3).map(|i| (e.lengths[i] - b.lengths[i]).abs());
+                    effect = effect.min(longer.fold(f64::INFINITY, f64::min));
+                }
+            }
+        }
+    }
+    println!(
+        "rotation {worst_rot:e} rad, tensions {worst_t:e} N, lengths {worst_l:e} m; the pulleys \
+         lengthen every cable by ≥ {effect:.4} m and turn the MP by up to {:.4}°; {skipped} \
+         pairs without a physical equilibrium in both",
+        turn.to_degrees()
+    );
+    assert!(worst_rot < 1e-10 && worst_t < 1e-7 && worst_l < 1e-10);
+    assert!(
+        effect > 5e-3,
+        "the pulleys lengthen a cable by {effect} m only"
+    );
+}
+
+/// The planar simulation over its pulleys (its own tangent construction, `sim3d`'s groove in
+/// the plane, from the bodies' transforms) settles on Approach 1 with pulleys at every via
+/// point and study δt under both contact models: θ within 1e-4° (measured ≤ 1.2e-5°, as the
+/// pulley-free simulation), and the plain cable's length (rest length + stretch) within 1e-6
+/// m of the statics' arc + span — a simulation without the wrapped arc misses by r β ≈ 25 mm.
+#[test]
+fn the_planar_simulation_settles_over_its_pulleys() {
+    let scene = planar("cirp2018_pulleys.toml");
+    let mech = scene.mechanism.as_ref().unwrap();
+    let (mut worst, mut worst_l) = (0.0_f64, 0.0_f64);
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        let mut settler =
+            cableloop::sim::Settler::new(&scene.robot, mech, &scene.simulation, contact).unwrap();
+        for p in &scene.path.via_b {
+            for &d in &scene.study.delta_t.values() {
+                let s = settler.settle(p, d).unwrap();
+                let Some(e) = statics(&scene, contact, p, d) else {
+                    assert!(
+                        !s.ok(),
+                        "{p:?} {d}: settled where the statics has no equilibrium"
+                    );
+                    continue;
+                };
+                assert!(s.ok(), "{p:?} {d}: the simulation did not settle");
+                worst = worst.max(cableloop::model::angle_diff(s.config.theta, e.theta).abs());
+                // The plain cable (a strand's simulated length also holds the drum's ±r φ).
+                for i in scene.robot.plain_cables() {
+                    let c = &scene.robot.cables[i];
+                    let l = s.rest_lengths[i] + s.tensions[i] / c.stiffness;
+                    worst_l = worst_l.max((l - e.lengths[i]).abs());
+                }
+            }
+        }
+    }
+    println!(
+        "θ within {:.2e}°, lengths within {worst_l:.2e} m",
+        worst.to_degrees()
+    );
+    assert!(worst < 1e-4_f64.to_radians(), "{}°", worst.to_degrees());
+    assert!(worst_l < 1e-6, "{worst_l} m");
+}
+
+/// The potential's Hessian with pulleys in the lengths ([`cableloop::model::stability`]) is
+/// its finite differences', and every equilibrium over the pulleys is a stationary point of
+/// the potential whose lengths include the wrapped arcs — on 0.3 m pulleys, where the pulley
+/// changes the Hessian by more than the check's tolerance (asserted: some entry moves by more
+/// than 1 against the same pose without pulleys), both contact models, two via points, δt 0
+/// and 7 N.
+#[test]
+fn the_planar_hessian_over_pulleys_is_its_potentials() {
+    use cableloop::model::stability;
+    use nalgebra::DVector;
+    let text = std::fs::read_to_string(format!(
+        "{}/scenes/cirp2018_pulleys.toml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap()
+    .replace("radius = 0.01", "radius = 0.3");
+    let scene = Scene::from_toml(&text, "big").unwrap();
+    let robot = &scene.robot;
+    let mut bare = robot.clone();
+    bare.cables.iter_mut().for_each(|c| c.pulley = None);
+    let mut moved = 0.0_f64;
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        for p_b in [scene.path.via_b[0], scene.path.via_b[3]] {
+            for d in [0.0, 7.0] {
+                for e in cableloop::solvers::approach1::solve_with(robot, contact, &p_b, d).unwrap()
+                {
+                    let n = stability::dof(robot);
+                    let mut q = DVector::zeros(n);
+                    q[0] = p_b.x;
+                    q[1] = p_b.y;
+                    q[2] = e.theta;
+                    let rest: Vec<f64> = robot
+                        .cables
+                        .iter()
+                        .enumerate()
+                        .map(|(i, c)| {
+                            let l = robot
+                                .anchor(contact, i)
+                                .effective_length(&c.a_b, c.pulley.as_ref(), &p_b, e.theta, 0.0)
+                                .unwrap();
+                            l - e.tensions[i] / c.stiffness
+                        })
+                        .collect();
+                    let m_fr: Vec<f64> = robot.loops.iter().map(|l| -l.radius * d).collect();
+                    let v = |q: &DVector<f64>| {
+                        stability::potential(robot, contact, q, &rest, &m_fr).unwrap()
+                    };
+                    let h = stability::hessian(robot, contact, &p_b, e.theta, &e.tensions).unwrap();
+                    common::assert_stationary_with_hessian(
+                        v,
+                        &q,
+                        &h,
+                        &format!("{contact:?} θ = {}", e.theta),
+                    );
+                    if let Some(h0) = stability::hessian(&bare, contact, &p_b, e.theta, &e.tensions)
+                    {
+                        moved = moved.max((h - h0).amax());
+                    }
+                }
+            }
+        }
+    }
+    println!("the pulleys move the Hessian by up to {moved:.3}");
+    assert!(moved > 1.0, "{moved}");
+}

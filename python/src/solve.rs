@@ -101,6 +101,9 @@ struct Columns {
     slack: Vec<bool>,
     equilibria: Vec<i64>,
     no_tangent: Vec<bool>,
+    /// With pulleys: B (2 per cable) and β per cable [m, deg], NaN for a cable without one.
+    pulley_exit: Vec<f64>,
+    pulley_wrap: Vec<f64>,
 }
 
 const NAN: f64 = f64::NAN;
@@ -128,6 +131,8 @@ impl Columns {
             slack: Vec::with_capacity(n * d * m),
             equilibria: Vec::with_capacity(n * d),
             no_tangent: Vec::with_capacity(n * m),
+            pulley_exit: Vec::new(),
+            pulley_wrap: Vec::new(),
         }
     }
 
@@ -155,6 +160,15 @@ impl Columns {
                     self.lengths.extend(std::iter::repeat_n(NAN, m));
                     self.residual.push(NAN);
                     self.hessian_min_eig.push(NAN);
+                }
+            }
+            if robot.cables.iter().any(|c| c.pulley.is_some()) {
+                for k in 0..m {
+                    let p = e.and_then(|e| e.pulleys.get(k).copied().flatten());
+                    self.pulley_exit
+                        .extend(p.map_or([NAN; 2], |(b, _)| [b.x, b.y]));
+                    self.pulley_wrap
+                        .push(p.map_or(NAN, |(_, w)| w.to_degrees()));
                 }
             }
             self.taut.push(e.is_some());
@@ -186,6 +200,12 @@ impl Columns {
         put(py, out, &format!("equilibria{w}"), self.equilibria, &[n, d])?;
         if !w.is_empty() {
             put(py, out, &format!("no_tangent{w}"), self.no_tangent, &[n, m])?;
+        }
+        if !self.pulley_wrap.is_empty() {
+            let exit = format!("pulley_exit{w}");
+            put(py, out, &exit, self.pulley_exit, &[n, d, m, 2])?;
+            let wrap = format!("pulley_wrap_deg{w}");
+            put(py, out, &wrap, self.pulley_wrap, &[n, d, m])?;
         }
         Ok(())
     }
@@ -261,6 +281,10 @@ impl PyScene {
     ///   need in compression where no equilibrium is physical; `equilibria` (N, D) how many;
     /// - the drum model: the same Approach 1 keys with `_wrap` (`theta1_wrap_deg`, …) and
     ///   `no_tangent_wrap` (N, m) the strands with no tangent line at some orientation;
+    /// - with pulleys (the JSON's `pulleys`): `pulley_exit` (N, D, m, 2) where each cable
+    ///   leaves its pulley (frame b, m) and `pulley_wrap_deg` (N, D, m), NaN for a cable
+    ///   without one (`pulley_exit_wrap`, `pulley_wrap_deg_wrap` for the drum model, as in
+    ///   space);
     /// - with the scene's `[interference]`, `interference`: N × D nested lists of the pairs
     ///   at Approach 1's θ (`["C1×C2"]`, the CLI's `interference`), None without a physical
     ///   equilibrium.

@@ -157,3 +157,28 @@ def test_the_gil_is_released_during_a_long_solve(scene):
     # With the GIL held, the thread would not run at all until the solve returned; released,
     # it ticks about every millisecond. Ask for a tick in at least a tenth of the solve's ms.
     assert len(during) > 0.1 * (ended - started) * 1000, (len(during), ended - started)
+
+
+def test_planar_pulleys_match_the_cli(cli):
+    """The paper's robot with 10 mm pulleys: `pulley_exit` (N, D, m, 2) and `pulley_wrap_deg`
+    (N, D, m) as the JSON's `pulleys` of the physical equilibrium, lengths from D over the
+    pulley, both contact models; Approach 2 (fixed exits) stays NaN."""
+    path = SCENE.parent / "cirp2018_pulleys.toml"
+    scene = cableloop.Scene.load(path)
+    pts = scene.via_points
+    r = scene.solve(pts, delta_t=[0.0, 20.0])
+    for k, p in enumerate(pts):
+        for j, d in enumerate([0.0, 20.0]):
+            (line,) = [json.loads(x) for x in cli(
+                "solve", path, f"--at={float(p[0])!r},{float(p[1])!r}", f"--delta-t={d}"
+            ).stdout.splitlines()]
+            for suffix, key in (("", "approach1"), ("_wrap", "approach1_wrap")):
+                a = line[key]
+                if a["theta_deg"] is None:
+                    assert np.all(np.isnan(r[f"pulley_wrap_deg{suffix}"][k, j]))
+                    continue
+                same(r[f"lengths{suffix}"][k, j], a["lengths"])
+                for i, q in enumerate(a["pulleys"]):
+                    same(r[f"pulley_exit{suffix}"][k, j, i], q["exit"])
+                    same(r[f"pulley_wrap_deg{suffix}"][k, j, i], q["wrap_deg"])
+    assert np.all(np.isnan(r["theta2_deg"]))

@@ -23,24 +23,24 @@ pub fn run_map(
     spec: MapSpec,
     progress: crate::Progress,
 ) -> Result<MapOutcome, Error> {
-    if spec.approach1 {
-        capacity::check_architecture(&scene.robot)?;
-    }
-    approach2::check_architecture(&scene.robot)?;
+    check(scene, &spec)?;
     let check = scene.interference_checker();
     let cells = study::run_map(&scene.robot, &spec, check.as_ref(), progress)?;
     Ok(MapOutcome { spec, cells })
 }
 
-/// Whether the map can be made of this robot: Approach 2 always, Approach 1's loop capacity
-/// when `spec.approach1`; the error names what they cannot handle. [`run_map`] and
+/// Whether the map can be made of this robot: Approach 2 (but for a robot with pulleys, which
+/// Approach 1 maps alone, Approach 2's columns empty), Approach 1's loop capacity when
+/// `spec.approach1`; the error names what they cannot handle. [`run_map`] and
 /// [`run_map_into`] check it first; a caller can check before it creates the output directory.
 pub fn check(scene: &Scene, spec: &MapSpec) -> Result<(), Error> {
     if spec.approach1 {
         capacity::check_architecture(&scene.robot)?;
     }
-    approach2::check_architecture(&scene.robot)?;
-    Ok(())
+    match approach2::check_architecture(&scene.robot) {
+        Err(_) if spec.approach1 && scene.robot.cables.iter().any(|c| c.pulley.is_some()) => Ok(()),
+        r => Ok(r?),
+    }
 }
 
 /// [`run_map`] writing `dir/map.csv` while it maps (each batch of rows formatted on the

@@ -27,7 +27,15 @@
 //! t [(R c) × u − σ r], the moment above: the potential and the statics agree. Its second
 //! derivative in C is (I − u uᵀ)/s, the point anchor's (I − u uᵀ)/l with the free length:
 //! [`crate::model::stability`] uses both through [`LineOfAction`].
+//!
+//! **Pulleys** ([`crate::model::pulley`], the plane's: the groove in the robot's plane): the
+//! cable leaves the frame at the groove's tangent point B instead of A_i, and its length gains
+//! the wrapped arc r_p β. The envelope property holds again (the length is stationary in the
+//! tangent points' positions), so the force is still t u along the free span and its second
+//! derivative (I − u uᵀ)/s with s the span between the tangent points: rotating the span by
+//! dα moves the distance from each circle's centre to the line by s dα.
 
+use super::pulley::Pulley;
 use super::{ContactModel, Robot, cross, perp, rot_bp};
 use nalgebra::{Matrix2, Vector2};
 
@@ -66,6 +74,13 @@ pub struct LineOfAction {
     pub free_length: f64,
     /// Moment about the pivot of a unit tension: 0, or −σ r for a drum strand [m].
     pub couple: f64,
+    /// Where the cable leaves the frame: A_i, or the tangent point B on its pulley, frame b
+    /// [m]; `u_b` points at it.
+    pub exit_b: Vector2<f64>,
+    /// β, the angle it wraps on its pulley (0 without one) [rad].
+    pub pulley_wrap: f64,
+    /// r_pulley β [m]: the wrapped arc, part of the cable's length.
+    pub pulley_arc: f64,
 }
 
 impl LineOfAction {
@@ -76,14 +91,35 @@ impl LineOfAction {
     }
 }
 
+/// Where a cable coming from `a_b` (over `pulley`, if it has one) leaves the frame towards
+/// `x_b`: the point, the wrap angle and the wrapped arc; `None` where the pulley has no tangent
+/// line to `x_b`.
+fn leave(
+    a_b: &Vector2<f64>,
+    pulley: Option<&Pulley<2>>,
+    x_b: &Vector2<f64>,
+) -> Option<(Vector2<f64>, f64, f64)> {
+    match pulley {
+        None => Some((*a_b, 0.0, 0.0)),
+        Some(p) => {
+            let w = p.wrap_to(x_b).ok()?;
+            Some((w.exit_b, w.wrap, p.radius * w.wrap))
+        }
+    }
+}
+
 impl Anchor {
     /// The line of action with P at `p_b` and the support turned by `rot` (^bR_p), for a cable
-    /// leaving the frame at `a_b`. `None` when it has none: a point anchor on its exit, or a
-    /// drum strand whose exit is within the drum radius of the drum centre (no tangent line).
+    /// leaving the frame at `a_b`, over `pulley` when it has one (its tangent point B is then
+    /// where it leaves: from the point anchor, [`Pulley::wrap_to`]; for a drum strand, the
+    /// groove–drum common tangent, [`crate::model::pulley::alternate`]). `None` when it has
+    /// none: a point anchor on its exit, a drum strand whose exit is within the drum radius of
+    /// the drum centre (no tangent line), an anchor with no tangent line to the pulley.
     #[inline]
     pub fn line(
         &self,
         a_b: &Vector2<f64>,
+        pulley: Option<&Pulley<2>>,
         p_b: &Vector2<f64>,
         rot: &Matrix2<f64>,
     ) -> Option<LineOfAction> {
@@ -91,7 +127,11 @@ impl Anchor {
             Anchor::Point { b_p } => {
                 let pivot_b = rot * b_p;
                 let at_b = p_b + pivot_b;
-                let d = a_b - at_b;
+                let (exit_b, pulley_wrap, pulley_arc) = match pulley {
+                    None => (*a_b, 0.0, 0.0),
+                    Some(_) => leave(a_b, pulley, &at_b)?,
+                };
+                let d = exit_b - at_b;
                 let l = d.norm();
                 (l > 0.0).then(|| LineOfAction {
                     pivot_b,
@@ -99,6 +139,9 @@ impl Anchor {
                     u_b: d / l,
                     free_length: l,
                     couple: 0.0,
+                    exit_b,
+                    pulley_wrap,
+                    pulley_arc,
                 })
             }
             Anchor::Drum {
@@ -106,22 +149,55 @@ impl Anchor {
             } => {
                 let pivot_b = rot * c_p;
                 let c_b = p_b + pivot_b;
-                let v = a_b - c_b;
-                let d2 = v.norm_squared();
-                let s2 = d2 - radius * radius;
-                // Also refuses NaN: no tangent line unless the exit is strictly outside.
-                if s2.is_nan() || s2 <= 0.0 {
-                    return None;
+                // T − C for a strand from `e_b`.
+                let tangent = |e_b: &Vector2<f64>| {
+                    let v = e_b - c_b;
+                    let d2 = v.norm_squared();
+                    let s2 = d2 - radius * radius;
+                    // Also refuses NaN: no tangent line unless the exit is strictly outside.
+                    if s2.is_nan() || s2 <= 0.0 {
+                        return None;
+                    }
+                    let (d, s) = (d2.sqrt(), s2.sqrt());
+                    let n = v / d;
+                    Some((n * radius + perp(&n) * (sigma * s)) * (radius / d))
+                };
+                if pulley.is_none() {
+                    // The tangent line from A, written out (the shape of the paper's model).
+                    let v = a_b - c_b;
+                    let d2 = v.norm_squared();
+                    let s2 = d2 - radius * radius;
+                    if s2.is_nan() || s2 <= 0.0 {
+                        return None;
+                    }
+                    let (d, s) = (d2.sqrt(), s2.sqrt());
+                    let n = v / d;
+                    let en = perp(&n);
+                    return Some(LineOfAction {
+                        pivot_b,
+                        at_b: c_b + (n * radius + en * (sigma * s)) * (radius / d),
+                        u_b: (n * s - en * (sigma * radius)) / d,
+                        free_length: s,
+                        couple: -sigma * radius,
+                        exit_b: *a_b,
+                        pulley_wrap: 0.0,
+                        pulley_arc: 0.0,
+                    });
                 }
-                let (d, s) = (d2.sqrt(), s2.sqrt());
-                let n = v / d;
-                let en = perp(&n);
+                let ((exit_b, pulley_wrap, pulley_arc), t_rel) =
+                    super::pulley::alternate(a_b, &c_b, |x| leave(a_b, pulley, x), tangent)?;
+                let at_b = c_b + t_rel;
+                let free = exit_b - at_b;
+                let s = free.norm();
                 Some(LineOfAction {
                     pivot_b,
-                    at_b: c_b + (n * radius + en * (sigma * s)) * (radius / d),
-                    u_b: (n * s - en * (sigma * radius)) / d,
+                    at_b,
+                    u_b: free / s,
                     free_length: s,
                     couple: -sigma * radius,
+                    exit_b,
+                    pulley_wrap,
+                    pulley_arc,
                 })
             }
         }
@@ -129,18 +205,19 @@ impl Anchor {
 
     /// The cable's effective length at P = `p_b`, orientation θ and drum rotation φ [m], the
     /// length the potential's spring stretches: l (point anchor; a `fixed` strand adds its
-    /// ±r φ in [`crate::model::stability`]) or s − σ r Δγ + σ r φ (drum strand). `None` where
-    /// [`Self::line`] is.
+    /// ±r φ in [`crate::model::stability`]) or s − σ r Δγ + σ r φ (drum strand), each with its
+    /// pulley's wrapped arc. `None` where [`Self::line`] is.
     pub fn effective_length(
         &self,
         a_b: &Vector2<f64>,
+        pulley: Option<&Pulley<2>>,
         p_b: &Vector2<f64>,
         theta: f64,
         phi: f64,
     ) -> Option<f64> {
-        let line = self.line(a_b, p_b, &rot_bp(theta))?;
+        let line = self.line(a_b, pulley, p_b, &rot_bp(theta))?;
         match *self {
-            Anchor::Point { .. } => Some(line.free_length),
+            Anchor::Point { .. } => Some(line.pulley_arc + line.free_length),
             Anchor::Drum {
                 radius,
                 sigma,
@@ -151,13 +228,30 @@ impl Anchor {
                 let (s, c) = (theta + gamma_p).sin_cos();
                 let bc = Vector2::new(c, s);
                 let d_gamma = cross(&bc, &tc).atan2(bc.dot(&tc));
-                Some(line.free_length - sigma * radius * d_gamma + sigma * radius * phi)
+                Some(
+                    line.pulley_arc + line.free_length - sigma * radius * d_gamma
+                        + sigma * radius * phi,
+                )
             }
         }
     }
 }
 
 impl Robot {
+    /// Cable `i`'s line of action under `contact` with P at `p_b` and the support turned by
+    /// `rot` ([`Anchor::line`] with its exit and pulley).
+    pub fn line(
+        &self,
+        contact: ContactModel,
+        i: usize,
+        p_b: &Vector2<f64>,
+        rot: &Matrix2<f64>,
+    ) -> Option<LineOfAction> {
+        let c = &self.cables[i];
+        self.anchor(contact, i)
+            .line(&c.a_b, c.pulley.as_ref(), p_b, rot)
+    }
+
     /// Each cable's [`Anchor`] under the contact model `contact`, in scene order.
     pub fn anchors(&self, contact: ContactModel) -> Vec<Anchor> {
         (0..self.cables.len())

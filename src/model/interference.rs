@@ -221,8 +221,15 @@ impl Checker {
     pub fn check(&self, p_b: &Vector2<f64>, theta: f64, phi: f64, psi: f64) -> Vec<String> {
         let rot = rot_bp(theta);
         let cables = &self.robot.cables;
-        let ends: Vec<(Vector2<f64>, Vector2<f64>)> =
-            cables.iter().map(|c| (c.a_b, p_b + rot * c.b_p)).collect();
+        // From where each cable leaves the frame: its exit, or its pulley's tangent point.
+        let ends: Vec<(Vector2<f64>, Vector2<f64>)> = cables
+            .iter()
+            .map(|c| {
+                let to = p_b + rot * c.b_p;
+                let from = c.pulley.as_ref().and_then(|p| p.wrap_to(&to).ok());
+                (from.map_or(c.a_b, |w| w.exit_b), to)
+            })
+            .collect();
         let placed: Vec<At> = self
             .shapes
             .iter()

@@ -123,6 +123,44 @@ impl<const D: usize> Pulley<D> {
     }
 }
 
+/// Where a cable leaves its pulley: the tangent point B, frame b [m], the wrap angle β [rad]
+/// and the wrapped arc r β [m].
+pub type Leaving<const D: usize> = (SVector<f64, D>, f64, f64);
+
+/// A drum strand over a pulley: the common tangent of the groove and the drum, found by
+/// alternating the two tangencies from the exit `a_b`. `tangent(e)` is the drum's tangent
+/// point for a strand from `e`, relative to the drum's centre `centre_b`; `leave(x)` where the
+/// cable leaves the groove towards `x` (its point, wrap angle and wrapped arc). Each round
+/// shrinks the error by about r r_p/|B − T|² (≈ 2e-4 on GRAB); the rounds stop when the error
+/// left (the next move, extrapolated from the contraction of the last two, from the third
+/// round) is below 1e-15 m, and 100 rounds without converging give `None`. Returns the exit
+/// `(B, β, r β)` and T − C.
+pub fn alternate<const D: usize>(
+    a_b: &SVector<f64, D>,
+    centre_b: &SVector<f64, D>,
+    leave: impl Fn(&SVector<f64, D>) -> Option<Leaving<D>>,
+    tangent: impl Fn(&SVector<f64, D>) -> Option<SVector<f64, D>>,
+) -> Option<(Leaving<D>, SVector<f64, D>)> {
+    let mut exit = (*a_b, 0.0, 0.0);
+    let mut t_rel = tangent(a_b)?;
+    let mut last = f64::INFINITY;
+    for round in 0..100 {
+        let e = leave(&(centre_b + t_rel))?;
+        let moved = (e.0 - exit.0).norm();
+        exit = e;
+        t_rel = tangent(&exit.0)?;
+        // The error left is about the next move, moved × q, q = moved / last the contraction
+        // seen (geometric convergence). (From the third round: the first move, from A, says
+        // nothing of the contraction.)
+        let q = moved / last;
+        if moved < 1e-15 || (round >= 2 && q < 0.5 && moved * q / (1.0 - q) < 1e-15) {
+            return Some((exit, t_rel));
+        }
+        last = moved;
+    }
+    None
+}
+
 impl Pulley<3> {
     /// σ, the swivel angle: the angle about k from `reference_b` to u, right-handed [rad], in
     /// (−π, π] (cdpr_matlab's: u = i cos σ + j sin σ with i the reference and j = k × i).

@@ -14,6 +14,8 @@ pub struct Cable {
     pub stiffness: f64,
     /// Axial damping of the whole cable [N·s/m]; used by the simulation only.
     pub damping: f64,
+    /// A pulley entered at A_i, in the robot's plane (none: the cable leaves from A_i).
+    pub pulley: Option<crate::model::pulley::Pulley<2>>,
 }
 
 /// A cable loop: two strands (cables) wound round one drum, driven by two motors.

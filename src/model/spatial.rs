@@ -204,11 +204,8 @@ impl SpatialRobot {
     ///
     /// With a pulley the cable leaves the frame at the pulley's tangent point B towards the
     /// point X it pulls ([`Pulley::wrap_to`]). For a strand on the drum X is the drum's tangent
-    /// point T, which depends on B: the common tangent of the groove and the drum is found by
-    /// alternating the two tangencies (T from B, then B from T) from B = A until the error left
-    /// (estimated from the contraction of the last two moves of B) is below 1e-15 m; each round
-    /// shrinks the error by about r r_p/|B − T|² (≈ 2e-4 on GRAB), so three or four rounds
-    /// suffice, and 100 without converging give `None`.
+    /// point T, which depends on B: the common tangent of the groove and the drum
+    /// ([`super::pulley::alternate`]).
     pub fn line(
         &self,
         contact: ContactModel,
@@ -259,30 +256,10 @@ impl SpatialRobot {
             let n = v_perp / d;
             Some((n * r + k_b.cross(&n) * (sigma * s)) * (r / d))
         };
-        let (mut exit_b, mut pulley_wrap, mut pulley_arc) = (cable.a_b, 0.0, 0.0);
-        let mut t_rel = tangent(&exit_b)?;
-        if cable.pulley.is_some() {
-            let mut converged = false;
-            let mut last = f64::INFINITY;
-            for round in 0..100 {
-                let (e, w, a) = leave(cable, &(c_b + t_rel))?;
-                let moved = (e - exit_b).norm();
-                (exit_b, pulley_wrap, pulley_arc) = (e, w, a);
-                t_rel = tangent(&exit_b)?;
-                // The error left is about the next move, moved × q, q = moved / last the
-                // contraction seen (geometric convergence): stop when that is below 1e-15 m.
-                // (From the third round: the first move, from A, says nothing of the contraction.)
-                let q = moved / last;
-                if moved < 1e-15 || (round >= 2 && q < 0.5 && moved * q / (1.0 - q) < 1e-15) {
-                    converged = true;
-                    break;
-                }
-                last = moved;
-            }
-            if !converged {
-                return None;
-            }
-        }
+        let ((exit_b, pulley_wrap, pulley_arc), t_rel) = match cable.pulley {
+            None => ((cable.a_b, 0.0, 0.0), tangent(&cable.a_b)?),
+            Some(_) => super::pulley::alternate(&cable.a_b, &c_b, |x| leave(cable, x), tangent)?,
+        };
         let at_b = c_b + t_rel;
         let free = exit_b - at_b;
         let l = free.norm();

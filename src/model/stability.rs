@@ -53,7 +53,7 @@ pub fn potential(
         let drum = drum_coupling(robot, i);
         let phi = drum.map_or(0.0, |(k, _)| q[k]);
         let anchor = robot.anchor(contact, i);
-        let mut len = anchor.effective_length(&c.a_b, &p_b, q[2], phi)?;
+        let mut len = anchor.effective_length(&c.a_b, c.pulley.as_ref(), &p_b, q[2], phi)?;
         if let (super::Anchor::Point { .. }, Some((k, sr))) = (anchor, drum) {
             len += sr * q[k];
         }
@@ -100,7 +100,9 @@ where
     let mut h = OMatrix::<f64, D, D>::zeros_generic(n, n);
     h[(2, 2)] = robot.mass * robot.g_b.dot(&(rot * robot.h_p));
     for (i, c) in robot.cables.iter().enumerate() {
-        let line = robot.anchor(contact, i).line(&c.a_b, p_b, &rot)?;
+        let line = robot
+            .anchor(contact, i)
+            .line(&c.a_b, c.pulley.as_ref(), p_b, &rot)?;
         let (u, rho, l) = (line.u_b, line.pivot_b, line.free_length);
         let grad = gradient(robot, i, &line, n);
         // J_d columns for p_x, p_y, θ.
@@ -154,7 +156,9 @@ pub fn length_gradients(
         .iter()
         .enumerate()
         .map(|(i, c)| {
-            let line = robot.anchor(contact, i).line(&c.a_b, p_b, &rot)?;
+            let line = robot
+                .anchor(contact, i)
+                .line(&c.a_b, c.pulley.as_ref(), p_b, &rot)?;
             Some(gradient(robot, i, &line, n))
         })
         .collect()

@@ -25,7 +25,9 @@ pub fn wrench_matrix(
     let n = robot.cables.len();
     let mut w = DMatrix::zeros(3 + robot.loops.len(), n);
     for (i, c) in robot.cables.iter().enumerate() {
-        let line = robot.anchor(contact, i).line(&c.a_b, p_b, &rot)?;
+        let line = robot
+            .anchor(contact, i)
+            .line(&c.a_b, c.pulley.as_ref(), p_b, &rot)?;
         w[(0, i)] = line.u_b.x;
         w[(1, i)] = line.u_b.y;
         w[(2, i)] = line.arm();

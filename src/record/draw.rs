@@ -204,7 +204,7 @@ impl MpDrawing {
             .cables
             .iter()
             .zip(pull_points_b)
-            .map(|(c, to)| (c.a_b, *to))
+            .map(|(c, to)| cable_polyline(c, to))
             .collect();
         let tensions: Vec<_> = tensions.iter().map(|&x| Some(x)).collect();
         push_cables(cols, robot, t, &lines, &tensions, t_max);
@@ -291,11 +291,34 @@ fn tension_text(name: &str, tension: Option<f64>) -> String {
 /// coloured by its tension. Each is labelled with its tension, but a loop's two strands,
 /// which run side by side, carry one label on the first for both (`C1 29.3 N, C2 49.3 N`):
 /// two labels at their midpoints printed over each other.
+/// A cable drawn from its exit to the point it pulls, `to_b`: straight, or first round its
+/// pulley's groove from the entry point D to the tangent point B (the wrapped arc, in steps of
+/// at most 10°).
+pub(crate) fn cable_polyline(c: &crate::model::Cable, to_b: &Vector2<f64>) -> Vec<Vector2<f64>> {
+    let Some(w) = c
+        .pulley
+        .as_ref()
+        .and_then(|p| Some((p, p.wrap_to(to_b).ok()?)))
+    else {
+        return vec![c.a_b, *to_b];
+    };
+    let (p, w) = w;
+    let steps = (w.wrap.to_degrees() / 10.0).ceil().max(1.0) as usize;
+    let mut out: Vec<Vector2<f64>> = (0..=steps)
+        .map(|k| {
+            let phi = w.wrap * k as f64 / steps as f64;
+            w.centre_b + (-w.towards_b * phi.cos() + p.axis_b * phi.sin()) * p.radius
+        })
+        .collect();
+    out.push(*to_b);
+    out
+}
+
 pub(crate) fn push_cables(
     cols: &mut Columns,
     robot: &crate::model::Robot,
     t: f64,
-    lines: &[(Vector2<f64>, Vector2<f64>)],
+    lines: &[Vec<Vector2<f64>>],
     tensions: &[Option<f64>],
     t_max: f64,
 ) {
@@ -317,8 +340,8 @@ pub(crate) fn push_cables(
             Some(x) if x > 0.0 => tension_color(x, t_max),
             _ => Color::from(SLACK),
         };
-        let (a_b, to_b) = &lines[i];
-        cols.labelled_strip(&cable_path(c), t, vec![xy(a_b), xy(to_b)], color, label);
+        let strip = lines[i].iter().map(xy).collect();
+        cols.labelled_strip(&cable_path(c), t, strip, color, label);
     }
 }
 
@@ -351,7 +374,8 @@ pub(crate) fn view_bounds(robot: &crate::model::Robot, path: &crate::model::Path
     [x0 - margin, x1 + margin, -(y1 + 0.35), -(y0 - reach)]
 }
 
-/// Logs the static scene: the flip of `world`, the frame with its exit points, the path.
+/// Logs the static scene: the flip of `world`, the frame with its exit points and pulleys, the
+/// path.
 pub(crate) fn log_static_scene(
     rec: &RecordingStream,
     robot: &crate::model::Robot,
@@ -401,6 +425,26 @@ pub(crate) fn log_static_scene(
         .with_colors([EXIT])
         .with_radii([0.002]),
     )?;
+    // Each pulley's groove, on the side of the path's first via point (where its plane puts
+    // the centre for the MP there).
+    for c in &robot.cables {
+        let Some(p) = &c.pulley else { continue };
+        let Some(w) = path.via_b.first().and_then(|v| p.wrap_to(v).ok()) else {
+            continue;
+        };
+        let circle: Vec<[f32; 2]> = (0..=48)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / 48.0;
+                xy(&(w.centre_b + Vector2::new(a.cos(), a.sin()) * p.radius))
+            })
+            .collect();
+        rec.log_static(
+            format!("world/frame/pulleys/{}", c.name),
+            &LineStrips2D::new([circle])
+                .with_colors([Color::from_rgb(150, 150, 150)])
+                .with_radii([0.003]),
+        )?;
+    }
     rec.log_static(
         "world/path",
         &LineStrips2D::new([strip(&path.via_b)])

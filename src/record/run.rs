@@ -251,9 +251,9 @@ pub fn write_run_recording(
                         };
                         let to = robot
                             .anchor(contact, i)
-                            .line(&c.a_b, &p, &rot)
+                            .line(&c.a_b, c.pulley.as_ref(), &p, &rot)
                             .map_or_else(|| p + rot * c.b_p, |l| l.at_b);
-                        ((c.a_b, to), tension)
+                        (draw::cable_polyline(c, &to), tension)
                     })
                     .unzip();
                 draw::push_cables(&mut cols, robot, tk, &lines, &tensions, t_max);

@@ -18,6 +18,31 @@ struct EquilibriumJson<'a> {
     taut: bool,
     stable: bool,
     hessian_min_eig: f64,
+    /// With pulleys: per cable (`null` for one without) where it leaves its pulley.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pulleys: Option<Vec<Option<PulleyJson>>>,
+}
+
+/// Where a cable leaves its pulley: the tangent point B (frame b) and the angle wrapped.
+#[derive(Serialize)]
+struct PulleyJson {
+    exit: [f64; 2],
+    wrap_deg: f64,
+}
+
+/// The equilibrium's `pulleys` (`None` for a robot without).
+fn pulleys(e: &Equilibrium) -> Option<Vec<Option<PulleyJson>>> {
+    (!e.pulleys.is_empty()).then(|| {
+        e.pulleys
+            .iter()
+            .map(|p| {
+                p.map(|(b, wrap)| PulleyJson {
+                    exit: [b.x, b.y],
+                    wrap_deg: wrap.to_degrees(),
+                })
+            })
+            .collect()
+    })
 }
 
 impl<'a> From<&'a Equilibrium> for EquilibriumJson<'a> {
@@ -30,6 +55,7 @@ impl<'a> From<&'a Equilibrium> for EquilibriumJson<'a> {
             taut: e.taut,
             stable: e.stable,
             hessian_min_eig: e.hessian_min_eig,
+            pulleys: pulleys(e),
         }
     }
 }
@@ -43,6 +69,9 @@ struct Approach1Json<'a> {
     taut: bool,
     stable: bool,
     slack: &'a [String],
+    /// The physical equilibrium's (see [`EquilibriumJson`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pulleys: Option<Vec<Option<PulleyJson>>>,
     equilibria: Vec<EquilibriumJson<'a>>,
     cables: Vec<&'a str>,
     /// Drum model: strands with no tangent line for some orientation at this P.
@@ -97,6 +126,7 @@ fn approach1_json<'a>(robot: &'a Robot, a: &'a PoseAnswer) -> Approach1Json<'a> 
         taut: e.is_some(),
         stable: e.is_some_and(|e| e.stable),
         slack: &a.slack,
+        pulleys: e.and_then(pulleys),
         equilibria: a.equilibria.iter().map(EquilibriumJson::from).collect(),
         cables: robot.cables.iter().map(|c| c.name.as_str()).collect(),
         no_tangent: &a.no_tangent,

@@ -169,6 +169,22 @@ pub struct CableFile {
     /// Axial damping of the whole cable (simulation only) [N·s/m]; default 1000.
     #[serde(default = "default_damping")]
     pub damping: f64,
+    /// A pulley entered at `exit`, in the robot's plane (none: the cable leaves from `exit`).
+    #[serde(default)]
+    pub pulley: Option<PulleyFile>,
+}
+
+/// A pulley at a cable's exit in the plane ([`crate::model::pulley`]): the spatial scene's
+/// swivel pulley with its plane the robot's (its swivel locked by symmetry).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PulleyFile {
+    /// k, frame b, any length > 0: the cable's direction of travel where it enters the groove
+    /// at the exit.
+    #[serde(deserialize_with = "exact::point")]
+    pub axis: [f64; 2],
+    /// The groove's radius r > 0 [m].
+    pub radius: f64,
 }
 
 /// A cable loop wound round a drum on the MP.

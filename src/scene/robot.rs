@@ -4,6 +4,7 @@
 use super::SceneError;
 use super::check::{GEOMETRY_TOL, fail, non_negative, point, positive};
 use super::file::SceneFile;
+use crate::model::pulley::Pulley;
 use crate::model::{Cable, CableLoop, Robot};
 use nalgebra::Vector2;
 
@@ -42,12 +43,30 @@ pub(super) fn robot(raw: &SceneFile) -> Result<Robot, SceneError> {
                 format!("exit point {:?} coincides with cables[{j}].exit", c.exit),
             );
         }
+        let pulley = match &c.pulley {
+            Some(p) => {
+                let axis = point(&f("pulley.axis"), p.axis)?;
+                if axis.norm() <= 1e-12 {
+                    return fail(f("pulley.axis"), "must not be zero");
+                }
+                let k = axis.normalize();
+                Some(Pulley {
+                    entry_b: a_b,
+                    axis_b: k,
+                    radius: positive(&f("pulley.radius"), p.radius)?,
+                    // The plane has no swivel: the reference is k turned by +90°.
+                    reference_b: Vector2::new(-k.y, k.x),
+                })
+            }
+            None => None,
+        };
         cables.push(Cable {
             name: c.name.clone(),
             a_b,
             b_p: point(&f("anchor"), c.anchor)?,
             stiffness: positive(&f("stiffness"), c.stiffness)?,
             damping: non_negative(&f("damping"), c.damping)?,
+            pulley,
         });
     }
 

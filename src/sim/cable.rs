@@ -19,6 +19,7 @@
 
 use crate::model::{cross, perp, rot_bp};
 use crate::scene::ContactModel;
+use crate::sim3d::cable::Groove;
 use nalgebra::Vector2;
 
 /// The winch: the cable's unstretched length and its rate of change.
@@ -89,6 +90,9 @@ pub struct CableElement {
     /// c_i [N·s/m].
     pub damping: f64,
     pub winch: Winch,
+    /// The pulley at the exit, in the plane z = 0 of the spatial simulation's groove (its own
+    /// tangent construction, cdpr_matlab's, not the statics'); `None`: the cable leaves at A_i.
+    pub pulley: Option<Groove>,
 }
 
 /// The tendon law, in both dimensions: t = max(0, k s + c ṡ) for a stretch s = ℓ − L > 0
@@ -117,9 +121,10 @@ impl CableElement {
         let b_b = p_b + rot * self.b_p;
         match self.attachment {
             Attachment::Support => {
-                let (length, u_b) = unit(self.a_b - b_b);
+                let (exit_b, arc) = self.leave(&b_b);
+                let (free, u_b) = unit(exit_b - b_b);
                 CableGeometry {
-                    length,
+                    length: arc + free,
                     point_b: b_b,
                     u_b,
                 }
@@ -130,9 +135,10 @@ impl CableElement {
                 contact: ContactModel::Fixed,
                 ..
             } => {
-                let (free, u_b) = unit(self.a_b - b_b);
+                let (exit_b, arc) = self.leave(&b_b);
+                let (free, u_b) = unit(exit_b - b_b);
                 CableGeometry {
-                    length: free + sigma * radius * phi,
+                    length: arc + free + sigma * radius * phi,
                     point_b: b_b,
                     u_b,
                 }
@@ -144,23 +150,52 @@ impl CableElement {
                 contact: ContactModel::Wrap,
             } => {
                 let c_b = p_b + rot * c_p;
-                let (dist, n) = unit(self.a_b - c_b);
-                // T − C = r (cos β n + σ sin β E n), cos β = r / |A − C|: the tangent point on
-                // the side where the pull turns the drum by −σ (clockwise for the first strand).
-                let cos_b = (radius / dist.max(radius)).min(1.0);
-                let sin_b = (1.0 - cos_b * cos_b).sqrt();
-                let tc = (n * cos_b + perp(&n) * (sigma * sin_b)) * radius;
+                // T − C = r (cos β n + σ sin β E n), cos β = r / |E − C| for a strand from E:
+                // the tangent point on the side where the pull turns the drum by −σ
+                // (clockwise for the first strand).
+                let tangent = |e_b: &Vector2<f64>| {
+                    let (dist, n) = unit(e_b - c_b);
+                    let cos_b = (radius / dist.max(radius)).min(1.0);
+                    let sin_b = (1.0 - cos_b * cos_b).sqrt();
+                    (n * cos_b + perp(&n) * (sigma * sin_b)) * radius
+                };
+                // Over a pulley, E is where the strand leaves the groove for T, and T depends
+                // on E: each in turn from the other until E moves less than 1e-14 m.
+                let (mut exit_b, mut arc) = (self.a_b, 0.0);
+                let mut tc = tangent(&exit_b);
+                if self.pulley.is_some() {
+                    for _ in 0..50 {
+                        let (e, a) = self.leave(&(c_b + tc));
+                        let moved = (e - exit_b).norm();
+                        (exit_b, arc) = (e, a);
+                        tc = tangent(&exit_b);
+                        if moved < 1e-14 {
+                            break;
+                        }
+                    }
+                }
                 let t_b = c_b + tc;
                 let bc = b_b - c_b;
                 let d_gamma = cross(&bc, &tc).atan2(bc.dot(&tc));
-                let (free, u_b) = unit(self.a_b - t_b);
+                let (free, u_b) = unit(exit_b - t_b);
                 CableGeometry {
-                    length: free - sigma * radius * d_gamma + sigma * radius * phi,
+                    length: arc + free - sigma * radius * d_gamma + sigma * radius * phi,
                     point_b: t_b,
                     u_b,
                 }
             }
         }
+    }
+
+    /// Where the cable leaves the frame towards `x_b` and the length it wraps on its pulley:
+    /// A_i and 0 without one, and also where the groove has no tangent line to `x_b` (an
+    /// anchor inside the groove or on its axis, which the statics reports as no equilibrium).
+    fn leave(&self, x_b: &Vector2<f64>) -> (Vector2<f64>, f64) {
+        let lift = |v: &Vector2<f64>| nalgebra::Vector3::new(v.x, v.y, 0.0);
+        self.pulley
+            .as_ref()
+            .and_then(|g| g.leave(&lift(&self.a_b), &lift(x_b)))
+            .map_or((self.a_b, 0.0), |(e, arc)| (Vector2::new(e.x, e.y), arc))
     }
 
     /// The cable's pull for the support and drum in the given states; `theta` and `phi` are the

@@ -23,6 +23,7 @@ use crate::convert::{pose, to_glam};
 use crate::model::wrap_angle;
 use crate::model::{Mechanism, Robot, cross, rot_bp};
 use crate::scene::{ContactModel, Simulation};
+use crate::sim3d::cable::Groove;
 use nalgebra::Vector2;
 use rapier2d_f64::prelude::{
     ColliderSet, ImpulseJointSet, IntegrationParameters, MassProperties, RevoluteJointBuilder,
@@ -326,6 +327,10 @@ impl SimWorld {
                     rest_length: 0.0,
                     rate: 0.0,
                 },
+                pulley: c.pulley.as_ref().map(|p| {
+                    let lift = |v: Vector2<f64>| nalgebra::Vector3::new(v.x, v.y, 0.0);
+                    Groove::new(lift(p.axis_b), lift(p.reference_b), p.radius)
+                }),
             })
             .collect();
         let mut bodies = RigidBodySet::new();

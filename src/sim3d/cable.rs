@@ -61,7 +61,7 @@ pub(super) struct Cable3 {
 
 /// A swivel pulley: its frame (i, j, k) in frame b (k the swivel axis) and radius [m].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct Groove {
+pub struct Groove {
     pub i_b: Vector3<f64>,
     pub j_b: Vector3<f64>,
     pub k_b: Vector3<f64>,
@@ -84,7 +84,11 @@ impl Groove {
 
     /// Entered at `d_b`, towards `x_b`: where the cable leaves the groove and the length it
     /// wraps [m] (see the module doc); `None` without a tangent line.
-    fn leave(&self, d_b: &Vector3<f64>, x_b: &Vector3<f64>) -> Option<(Vector3<f64>, f64)> {
+    pub(crate) fn leave(
+        &self,
+        d_b: &Vector3<f64>,
+        x_b: &Vector3<f64>,
+    ) -> Option<(Vector3<f64>, f64)> {
         let v = x_b - d_b;
         let swivel = self.j_b.dot(&v).atan2(self.i_b.dot(&v));
         let u = self.i_b * swivel.cos() + self.j_b * swivel.sin();

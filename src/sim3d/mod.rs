@@ -11,7 +11,7 @@
 //! The ring-down (`simulate --release-from`) releases this world from a mode through the one
 //! release loop of [`crate::study::modes`], as it does the planar world.
 
-mod cable;
+pub(crate) mod cable;
 pub mod dynamic;
 /// rapier's sets and step: [`crate::sim::engine`]'s source, compiled with rapier3d (loading
 /// one file as two modules is the point: one source, two dimensions).

@@ -38,11 +38,15 @@ pub struct Equilibrium {
     /// Cable tensions t_i in scene order [N].
     pub tensions: Vec<f64>,
     /// Straight cable lengths in scene order [m]: l_i = ‖A_i − B_i‖ with fixed anchors, the
-    /// free tangent segment ‖A_i − T_i‖ for a strand on the drum.
+    /// free tangent segment ‖A_i − T_i‖ for a strand on the drum; over a pulley, its wrapped
+    /// arc plus the free span from its tangent point.
     pub lengths: Vec<f64>,
     /// Where each cable pulls on the MP, frame b [m]: B_i, or the tangent point T_i of a strand
     /// on the drum.
     pub pull_points_b: Vec<Vector2<f64>>,
+    /// With pulleys, per cable (`None` for one without): where it leaves its pulley's groove,
+    /// frame b [m], and the angle it wraps there [rad]; empty for a robot without pulleys.
+    pub pulleys: Vec<Option<(Vector2<f64>, f64)>>,
     /// ‖W t + w_e‖ of Eq. (11) [N, N·m].
     pub residual: f64,
     /// Every tension positive (Eq. 18).
@@ -126,7 +130,10 @@ struct Points3 {
 
 impl Points3 {
     fn new(robot: &Robot, anchors: &[Anchor], p_b: &Vector2<f64>) -> Option<Self> {
-        if robot.cables.len() != 3 || robot.loops.len() != 1 {
+        if robot.cables.len() != 3
+            || robot.loops.len() != 1
+            || robot.cables.iter().any(|c| c.pulley.is_some())
+        {
             return None;
         }
         let mut b_p = [Vector2::zeros(); 3];
@@ -315,7 +322,7 @@ impl Kernel<'_> {
         let mut a = SMatrix::<f64, N, N>::zeros();
         let mut arm = SVector::<f64, N>::zeros();
         for (i, (c, anchor)) in robot.cables.iter().zip(&self.anchors).enumerate() {
-            let line = anchor.line(&c.a_b, &self.p_b, &rot)?;
+            let line = anchor.line(&c.a_b, c.pulley.as_ref(), &self.p_b, &rot)?;
             a[(0, i)] = line.u_b.x;
             a[(1, i)] = line.u_b.y;
             arm[i] = line.arm();
@@ -645,15 +652,29 @@ fn equilibrium_at(
         .cables
         .iter()
         .enumerate()
-        .map(|(i, c)| robot.anchor(contact, i).line(&c.a_b, p_b, &rot))
+        .map(|(i, c)| {
+            robot
+                .anchor(contact, i)
+                .line(&c.a_b, c.pulley.as_ref(), p_b, &rot)
+        })
         .collect::<Option<Vec<_>>>()?;
     let taut = tensions.iter().all(|t| *t > 0.0);
     let (hessian_min_eig, stable) = stability::classify(robot, contact, p_b, theta, &tensions)?;
     Some(Equilibrium {
         theta,
         tensions,
-        lengths: lines.iter().map(|l| l.free_length).collect(),
+        lengths: lines.iter().map(|l| l.pulley_arc + l.free_length).collect(),
         pull_points_b: lines.iter().map(|l| l.at_b).collect(),
+        pulleys: if robot.cables.iter().any(|c| c.pulley.is_some()) {
+            robot
+                .cables
+                .iter()
+                .zip(&lines)
+                .map(|(c, l)| c.pulley.map(|_| (l.exit_b, l.pulley_wrap)))
+                .collect()
+        } else {
+            Vec::new()
+        },
         residual,
         taut,
         stable,

@@ -37,6 +37,16 @@ pub fn check_architecture(robot: &Robot) -> Result<(), ArchitectureError> {
 fn layout(robot: &Robot) -> Result<Layout, ArchitectureError> {
     // The plain cable found without collecting the plain cables: a map asks for the layout
     // twice per cell ([`angles`]).
+    if let Some(c) = robot.cables.iter().find(|c| c.pulley.is_some()) {
+        return Err(ArchitectureError {
+            approach: "Approach 2",
+            reason: format!(
+                "the paper's ICR construction takes each cable from a fixed exit point; {} runs \
+                 over a pulley (Approach 1 takes pulleys)",
+                c.name
+            ),
+        });
+    }
     let mut plain = (0..robot.cables.len()).filter(|&i| robot.loop_of(i).is_none());
     match (robot.loops.as_slice(), plain.next(), plain.next()) {
         ([l], Some(plain), None) => Ok(Layout {
