@@ -93,7 +93,10 @@ impl LineOfAction {
 
 /// Where a cable coming from `a_b` (over `pulley`, if it has one) leaves the frame towards
 /// `x_b`: the point, the wrap angle and the wrapped arc; `None` where the pulley has no tangent
-/// line to `x_b`.
+/// line to `x_b`. Out of line: the pulley-free statics (Approach 1's map) stays as tight as
+/// before pulleys.
+#[cold]
+#[inline(never)]
 fn leave(
     a_b: &Vector2<f64>,
     pulley: Option<&Pulley<2>>,
@@ -149,24 +152,12 @@ impl Anchor {
             } => {
                 let pivot_b = rot * c_p;
                 let c_b = p_b + pivot_b;
-                // T − C for a strand from `e_b`.
-                let tangent = |e_b: &Vector2<f64>| {
-                    let v = e_b - c_b;
-                    let d2 = v.norm_squared();
-                    let s2 = d2 - radius * radius;
-                    // Also refuses NaN: no tangent line unless the exit is strictly outside.
-                    if s2.is_nan() || s2 <= 0.0 {
-                        return None;
-                    }
-                    let (d, s) = (d2.sqrt(), s2.sqrt());
-                    let n = v / d;
-                    Some((n * radius + perp(&n) * (sigma * s)) * (radius / d))
-                };
-                if pulley.is_none() {
-                    // The tangent line from A, written out (the shape of the paper's model).
+                let Some(pulley) = pulley else {
+                    // The tangent line from A, written out.
                     let v = a_b - c_b;
                     let d2 = v.norm_squared();
                     let s2 = d2 - radius * radius;
+                    // Also refuses NaN: no tangent line unless the exit is strictly outside.
                     if s2.is_nan() || s2 <= 0.0 {
                         return None;
                     }
@@ -183,22 +174,8 @@ impl Anchor {
                         pulley_wrap: 0.0,
                         pulley_arc: 0.0,
                     });
-                }
-                let ((exit_b, pulley_wrap, pulley_arc), t_rel) =
-                    super::pulley::alternate(a_b, &c_b, |x| leave(a_b, pulley, x), tangent)?;
-                let at_b = c_b + t_rel;
-                let free = exit_b - at_b;
-                let s = free.norm();
-                Some(LineOfAction {
-                    pivot_b,
-                    at_b,
-                    u_b: free / s,
-                    free_length: s,
-                    couple: -sigma * radius,
-                    exit_b,
-                    pulley_wrap,
-                    pulley_arc,
-                })
+                };
+                drum_over_pulley(a_b, pulley, pivot_b, c_b, radius, sigma)
             }
         }
     }
@@ -235,6 +212,47 @@ impl Anchor {
             }
         }
     }
+}
+
+/// A drum strand's line over its pulley: the groove–drum common tangent (out of line, as
+/// [`leave`]).
+#[cold]
+#[inline(never)]
+fn drum_over_pulley(
+    a_b: &Vector2<f64>,
+    pulley: &Pulley<2>,
+    pivot_b: Vector2<f64>,
+    c_b: Vector2<f64>,
+    radius: f64,
+    sigma: f64,
+) -> Option<LineOfAction> {
+    // T − C for a strand from `e_b`.
+    let tangent = |e_b: &Vector2<f64>| {
+        let v = e_b - c_b;
+        let d2 = v.norm_squared();
+        let s2 = d2 - radius * radius;
+        if s2.is_nan() || s2 <= 0.0 {
+            return None;
+        }
+        let (d, s) = (d2.sqrt(), s2.sqrt());
+        let n = v / d;
+        Some((n * radius + perp(&n) * (sigma * s)) * (radius / d))
+    };
+    let ((exit_b, pulley_wrap, pulley_arc), t_rel) =
+        super::pulley::alternate(a_b, &c_b, |x| leave(a_b, Some(pulley), x), tangent)?;
+    let at_b = c_b + t_rel;
+    let free = exit_b - at_b;
+    let s = free.norm();
+    Some(LineOfAction {
+        pivot_b,
+        at_b,
+        u_b: free / s,
+        free_length: s,
+        couple: -sigma * radius,
+        exit_b,
+        pulley_wrap,
+        pulley_arc,
+    })
 }
 
 impl Robot {
