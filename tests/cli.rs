@@ -613,6 +613,15 @@ fn compensate_writes_csv_and_figure() {
     );
 }
 
+/// What `optimize` writes.
+const OPTIMIZE_FILES: [&str; 5] = [
+    "optimized.toml",
+    "optimize.csv",
+    "optimize_trace.csv",
+    "optimize_thetap.png",
+    "optimize_trace.png",
+];
+
 #[test]
 fn optimize_writes_a_scene_that_run_accepts() {
     let dir = tempfile::tempdir().unwrap();
@@ -629,13 +638,7 @@ fn optimize_writes_a_scene_that_run_accepts() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    for f in [
-        "optimized.toml",
-        "optimize.csv",
-        "optimize_trace.csv",
-        "optimize_thetap.png",
-        "optimize_trace.png",
-    ] {
+    for f in OPTIMIZE_FILES {
         assert!(out.join(f).exists(), "{f}");
     }
     let summary = std::fs::read_to_string(out.join("optimize.csv")).unwrap();
@@ -1431,13 +1434,7 @@ fn optimize_on_a_spatial_scene() {
         table.contains("worst |θp| (statics over SO(3) on the drum)"),
         "{table}"
     );
-    for f in [
-        "optimized.toml",
-        "optimize.csv",
-        "optimize_trace.csv",
-        "optimize_thetap.png",
-        "optimize_trace.png",
-    ] {
+    for f in OPTIMIZE_FILES {
         assert!(out.join(f).exists(), "{f}");
     }
     let (_, rows) = csv_rows(&std::fs::read_to_string(out.join("optimize.csv")).unwrap());

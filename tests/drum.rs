@@ -6,12 +6,12 @@
 mod common;
 
 use cableloop::model::angle_diff;
-use cableloop::model::{Anchor, ContactModel, Robot, cross, rot_bp, stability};
+use cableloop::model::{Anchor, ContactModel, Robot, cross, rot_bp};
 use cableloop::scene::Scene;
 use cableloop::sim::Settler;
 use cableloop::solvers::approach1;
 use cableloop::study::{Models, solve_query};
-use nalgebra::{DVector, Matrix2, Vector2};
+use nalgebra::{Matrix2, Vector2};
 use proptest::prelude::*;
 
 const WRAP: ContactModel = ContactModel::Wrap;
@@ -178,30 +178,7 @@ fn drum_hessian_matches_finite_differences_of_its_potential() {
                 let eqs = approach1::solve_with(robot, WRAP, &p_b, d).unwrap();
                 assert!(eqs.len() >= 2, "{eqs:?}");
                 for e in eqs {
-                    let n = stability::dof(robot);
-                    let mut q = DVector::zeros(n);
-                    q[0] = p_b.x;
-                    q[1] = p_b.y;
-                    q[2] = e.theta;
-                    // Unstretched lengths that put the tensions of e in the springs at q.
-                    let rest: Vec<f64> = robot
-                        .cables
-                        .iter()
-                        .enumerate()
-                        .map(|(i, c)| {
-                            let l = robot
-                                .anchor(WRAP, i)
-                                .effective_length(&c.a_b, c.pulley.as_ref(), &p_b, e.theta, 0.0)
-                                .unwrap();
-                            l - e.tensions[i] / c.stiffness
-                        })
-                        .collect();
-                    let m_fr: Vec<f64> = robot.loops.iter().map(|l| -l.radius * d).collect();
-                    let v = |q: &DVector<f64>| {
-                        stability::potential(robot, WRAP, q, &rest, &m_fr).unwrap()
-                    };
-                    let h = stability::hessian(robot, WRAP, &p_b, e.theta, &e.tensions).unwrap();
-                    common::assert_stationary_with_hessian(v, &q, &h, &format!("θ = {}", e.theta));
+                    common::assert_equilibrium_of_the_potential(robot, WRAP, &p_b, d, &e, "drum");
                 }
             }
         }

@@ -286,7 +286,6 @@ fn the_planar_simulation_settles_over_its_pulleys() {
 #[test]
 fn the_planar_hessian_over_pulleys_is_its_potentials() {
     use cableloop::model::stability;
-    use nalgebra::DVector;
     let text = std::fs::read_to_string(format!(
         "{}/scenes/cirp2018_pulleys.toml",
         env!("CARGO_MANIFEST_DIR")
@@ -301,35 +300,12 @@ fn the_planar_hessian_over_pulleys_is_its_potentials() {
     for contact in [ContactModel::Fixed, ContactModel::Wrap] {
         for p_b in [scene.path.via_b[0], scene.path.via_b[3]] {
             for d in [0.0, 7.0] {
-                for e in cableloop::solvers::approach1::solve_with(robot, contact, &p_b, d).unwrap()
-                {
-                    let n = stability::dof(robot);
-                    let mut q = DVector::zeros(n);
-                    q[0] = p_b.x;
-                    q[1] = p_b.y;
-                    q[2] = e.theta;
-                    let rest: Vec<f64> = robot
-                        .cables
-                        .iter()
-                        .enumerate()
-                        .map(|(i, c)| {
-                            let l = robot
-                                .anchor(contact, i)
-                                .effective_length(&c.a_b, c.pulley.as_ref(), &p_b, e.theta, 0.0)
-                                .unwrap();
-                            l - e.tensions[i] / c.stiffness
-                        })
-                        .collect();
-                    let m_fr: Vec<f64> = robot.loops.iter().map(|l| -l.radius * d).collect();
-                    let v = |q: &DVector<f64>| {
-                        stability::potential(robot, contact, q, &rest, &m_fr).unwrap()
-                    };
-                    let h = stability::hessian(robot, contact, &p_b, e.theta, &e.tensions).unwrap();
-                    common::assert_stationary_with_hessian(
-                        v,
-                        &q,
-                        &h,
-                        &format!("{contact:?} θ = {}", e.theta),
+                let eqs =
+                    cableloop::solvers::approach1::solve_with(robot, contact, &p_b, d).unwrap();
+                for e in eqs {
+                    let what = format!("{contact:?}");
+                    let h = common::assert_equilibrium_of_the_potential(
+                        robot, contact, &p_b, d, &e, &what,
                     );
                     if let Some(h0) = stability::hessian(&bare, contact, &p_b, e.theta, &e.tensions)
                     {

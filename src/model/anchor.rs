@@ -154,15 +154,7 @@ impl Anchor {
                 let c_b = p_b + pivot_b;
                 let Some(pulley) = pulley else {
                     // The tangent line from A, written out.
-                    let v = a_b - c_b;
-                    let d2 = v.norm_squared();
-                    let s2 = d2 - radius * radius;
-                    // Also refuses NaN: no tangent line unless the exit is strictly outside.
-                    if s2.is_nan() || s2 <= 0.0 {
-                        return None;
-                    }
-                    let (d, s) = (d2.sqrt(), s2.sqrt());
-                    let n = v / d;
+                    let (n, d, s) = towards(a_b, &c_b, radius)?;
                     let en = perp(&n);
                     return Some(LineOfAction {
                         pivot_b,
@@ -214,6 +206,25 @@ impl Anchor {
     }
 }
 
+/// From the drum centre `c_b` towards a strand's exit `e_b`: the unit vector n, the distance
+/// d and the free length s = √(d² − r²); `None` unless the exit is strictly outside the drum
+/// (also for NaN).
+#[inline]
+fn towards(
+    e_b: &Vector2<f64>,
+    c_b: &Vector2<f64>,
+    radius: f64,
+) -> Option<(Vector2<f64>, f64, f64)> {
+    let v = e_b - c_b;
+    let d2 = v.norm_squared();
+    let s2 = d2 - radius * radius;
+    if s2.is_nan() || s2 <= 0.0 {
+        return None;
+    }
+    let d = d2.sqrt();
+    Some((v / d, d, s2.sqrt()))
+}
+
 /// A drum strand's line over its pulley: the groove–drum common tangent (out of line, as
 /// [`leave`]).
 #[cold]
@@ -228,14 +239,7 @@ fn drum_over_pulley(
 ) -> Option<LineOfAction> {
     // T − C for a strand from `e_b`.
     let tangent = |e_b: &Vector2<f64>| {
-        let v = e_b - c_b;
-        let d2 = v.norm_squared();
-        let s2 = d2 - radius * radius;
-        if s2.is_nan() || s2 <= 0.0 {
-            return None;
-        }
-        let (d, s) = (d2.sqrt(), s2.sqrt());
-        let n = v / d;
+        let (n, d, s) = towards(e_b, &c_b, radius)?;
         Some((n * radius + perp(&n) * (sigma * s)) * (radius / d))
     };
     let ((exit_b, pulley_wrap, pulley_arc), t_rel) =

@@ -10,6 +10,7 @@
 
 use super::exact;
 use super::settings::{Compensate, Dynamic, Map, Simulation, Study};
+use super::values::{Finite, Positive};
 use crate::model::interference::Body;
 use serde::Deserialize;
 
@@ -174,17 +175,22 @@ pub struct CableFile {
     pub pulley: Option<PulleyFile>,
 }
 
-/// A pulley at a cable's exit in the plane ([`crate::model::pulley`]): the spatial scene's
-/// swivel pulley with its plane the robot's (its swivel locked by symmetry).
+/// A pulley at a cable's exit ([`crate::model::pulley`]), in a scene of dimension `N`: in space
+/// a swivel pulley, in the plane the same with its groove in the robot's plane (its swivel
+/// locked by symmetry, so no `reference`).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct PulleyFile {
-    /// k, frame b, any length > 0: the cable's direction of travel where it enters the groove
-    /// at the exit.
+pub struct PulleyFile<const N: usize = 2> {
+    /// The axis k, frame b, any length > 0: the cable's direction of travel where it enters
+    /// the groove at the exit.
     #[serde(deserialize_with = "exact::point")]
-    pub axis: [f64; 2],
+    pub axis: [Finite; N],
     /// The groove's radius r > 0 [m].
-    pub radius: f64,
+    pub radius: Positive,
+    /// In space, the direction the swivel angle is measured from, frame b (its part normal to
+    /// `axis`); default: any direction normal to `axis`. Not read in the plane.
+    #[serde(default, deserialize_with = "exact::optional_point")]
+    pub reference: Option<[Finite; N]>,
 }
 
 /// A cable loop wound round a drum on the MP.

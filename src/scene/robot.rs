@@ -45,7 +45,13 @@ pub(super) fn robot(raw: &SceneFile) -> Result<Robot, SceneError> {
         }
         let pulley = match &c.pulley {
             Some(p) => {
-                let axis = point(&f("pulley.axis"), p.axis)?;
+                if p.reference.is_some() {
+                    return fail(
+                        f("pulley.reference"),
+                        "a planar pulley has no swivel (its groove is in the robot's plane)",
+                    );
+                }
+                let axis = Vector2::new(p.axis[0].get(), p.axis[1].get());
                 if axis.norm() <= 1e-12 {
                     return fail(f("pulley.axis"), "must not be zero");
                 }
@@ -53,7 +59,7 @@ pub(super) fn robot(raw: &SceneFile) -> Result<Robot, SceneError> {
                 Some(Pulley {
                     entry_b: a_b,
                     axis_b: k,
-                    radius: positive(&f("pulley.radius"), p.radius)?,
+                    radius: p.radius.get(),
                     // The plane has no swivel: the reference is k turned by +90°.
                     reference_b: Vector2::new(-k.y, k.x),
                 })

@@ -117,21 +117,8 @@ pub struct SpatialCableFile {
     pub pulley: Option<PulleyFile>,
 }
 
-/// A swivel pulley at a cable's exit ([`crate::model::pulley`]).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PulleyFile {
-    /// The swivel axis k, frame b, any length > 0: the cable's direction of travel where it
-    /// enters the groove at the exit.
-    #[serde(deserialize_with = "exact::point")]
-    pub axis: Point3,
-    /// The groove's radius r > 0 [m].
-    pub radius: Positive,
-    /// The direction the swivel angle is measured from, frame b (its part normal to `axis`);
-    /// default: any direction normal to `axis`.
-    #[serde(default, deserialize_with = "exact::optional_point")]
-    pub reference: Option<Point3>,
-}
+/// A swivel pulley at a cable's exit.
+pub type PulleyFile = super::file::PulleyFile<3>;
 
 fn default_stiffness() -> Positive {
     Positive::new(1e5).expect("1e5 > 0")

@@ -90,6 +90,44 @@ pub fn assert_stationary_with_hessian(
     }
 }
 
+/// Checks that Approach 1's equilibrium `e` at `p_b` under δt = `d` is a stationary point of
+/// the potential of `contact` (springs whose unstretched lengths put `e`'s tensions in them
+/// there, pulleys' arcs included) and that the library's Hessian is its second differences
+/// ([`assert_stationary_with_hessian`]); returns that Hessian.
+pub fn assert_equilibrium_of_the_potential(
+    robot: &cableloop::model::Robot,
+    contact: cableloop::model::ContactModel,
+    p_b: &nalgebra::Vector2<f64>,
+    d: f64,
+    e: &cableloop::solvers::approach1::Equilibrium,
+    what: &str,
+) -> nalgebra::DMatrix<f64> {
+    use cableloop::model::stability;
+    let mut q = nalgebra::DVector::zeros(stability::dof(robot));
+    q[0] = p_b.x;
+    q[1] = p_b.y;
+    q[2] = e.theta;
+    // Unstretched lengths that put the tensions of e in the springs at q.
+    let rest: Vec<f64> = robot
+        .cables
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let l = robot
+                .anchor(contact, i)
+                .effective_length(&c.a_b, c.pulley.as_ref(), p_b, e.theta, 0.0)
+                .unwrap();
+            l - e.tensions[i] / c.stiffness
+        })
+        .collect();
+    let m_fr: Vec<f64> = robot.loops.iter().map(|l| -l.radius * d).collect();
+    let v =
+        |q: &nalgebra::DVector<f64>| stability::potential(robot, contact, q, &rest, &m_fr).unwrap();
+    let h = stability::hessian(robot, contact, p_b, e.theta, &e.tensions).unwrap();
+    assert_stationary_with_hessian(v, &q, &h, &format!("{what}: θ = {}", e.theta));
+    h
+}
+
 /// Scans `g` on `n` points over (−π, π] (cell midpoints) and returns the middle of the first
 /// sign change that no θ of `found` lies within 1e-3 rad of; `None` when every root was found.
 /// Where `g` is undefined (`None`) the scan restarts.
