@@ -377,7 +377,8 @@ fn the_followed_branch_is_the_coverings_nearest() {
 /// −0.02, 0.005) moves both strands' anchors, the end-effector's centre and the drum's and
 /// end-effector's shapes by d, leaves C3, C4 and the support's shape, and moves the support's
 /// CoM by −(m_drum + m_ee)/m_support · d = −(0.3 + 0.5)/7.2064 · d, so that the parts still
-/// add up to platform.com; optimized.toml's rewrite keeps the comments and reads back.
+/// add up to platform.com; optimized.toml's rewrite keeps the comments and reads back. A wider
+/// drum moves the strands' anchors out along their radii.
 #[test]
 fn a_spatial_design_moves_what_rides_on_the_drum() {
     use cableloop::scene::DesignField;
@@ -425,4 +426,14 @@ fn a_spatial_design_moves_what_rides_on_the_drum() {
         new.contains("hull = [[-0.1296, -0.2042, 0.17]"),
         "the support's did not"
     );
+    // The drum's radius 0.03 → 0.045: each strand's anchor 1.5 times as far from the centre,
+    // on the same side (the scene's rim rule then holds: it reads back).
+    let wider = set_fields(&raw, &[(DesignField::DrumRadius(0), vec![0.045])]);
+    let wide_text = rewrite(&text, &raw, &wider).unwrap();
+    let (_, wide) = cableloop::scene::SpatialScene::read(&wide_text, "w").unwrap();
+    let c = before.robot.loops[0].c_p;
+    for i in 0..2 {
+        let (b0, b1) = (before.robot.cables[i].b_p - c, wide.robot.cables[i].b_p - c);
+        assert!((b1 - b0 * 1.5).norm() < 1e-12, "strand {i}: {b1:?}");
+    }
 }
