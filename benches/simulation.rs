@@ -150,13 +150,10 @@ fn spatial_settle(c: &mut Criterion) {
     g.bench_function("table and 10 s, grab33_loop.toml", |b| {
         b.iter(|| {
             black_box(
-                cableloop::sim3d::run_dynamic3(
-                    &s.robot,
-                    &m,
-                    &s.simulation,
+                cableloop::sim::run_dynamic(
+                    cableloop::study::Simulated::dynamic_settler(&s, ContactModel::Wrap).unwrap(),
                     &dynamic,
                     &s.via_b,
-                    ContactModel::Wrap,
                     &cableloop::model::Loads::every(dynamic.delta_t.get()),
                     &|| {},
                 )

@@ -5,7 +5,7 @@
 mod common;
 
 use cableloop::model::dynamics::{self, DOF};
-use cableloop::model::{ContactModel, Robot, angle_diff, stability};
+use cableloop::model::{ContactModel, Loads, Robot, angle_diff, stability};
 use cableloop::scene::Scene;
 use cableloop::sim::{Config, SimWorld};
 use cableloop::study::modes::{Release, modes_at, ring_down};
@@ -189,7 +189,7 @@ fn free_vibration_matches_the_linearised_frequencies() {
                 d,
             )
             .unwrap();
-            let mut r = ring_down(&scene, modes, &v, d, &release, &|| {}).unwrap();
+            let mut r = ring_down(&scene, modes, &v, &Loads::every(d), &release, &|| {}).unwrap();
             // 10 periods suffice.
             let periods = 10.0 / (r.linearised_hz() * r.timestep);
             r.eta.truncate(periods as usize + 1);
@@ -259,7 +259,7 @@ fn energy_stays_within_the_integrators_bound_without_drift() {
         20.0,
     )
     .unwrap();
-    let r = ring_down(&scene, modes, &v1, 20.0, &release, &|| {}).unwrap();
+    let r = ring_down(&scene, modes, &v1, &Loads::every(20.0), &release, &|| {}).unwrap();
     let energy: Vec<f64> = r.samples.iter().map(|s| s.energy.total()).collect();
     let e0 = energy[0];
     // The mode's energy: ½ ω² η₀² with mass-normalised shapes (η₀ the released amplitude's).
@@ -399,7 +399,8 @@ fn the_dynamic_run_rests_on_the_quasi_static_answer() {
         scene.dynamic.duration = cableloop::scene::values::Positive::new(14.0).unwrap();
         scene.dynamic.dwell = cableloop::scene::values::NonNegative::new(6.0).unwrap();
         scene.dynamic.body_damping = cableloop::scene::values::NonNegative::new(2.0).unwrap();
-        let run = cableloop::study::run_dynamic_study(&scene, contact, &|| {}).unwrap();
+        let loads = cableloop::model::Loads::every(scene.dynamic.delta_t.get());
+        let run = cableloop::study::run_dynamic_study(&scene, contact, &loads, &|| {}).unwrap();
         let models = Models::approach1(contact);
         let mut checked = 0;
         for (k, s) in run.samples.iter().enumerate() {

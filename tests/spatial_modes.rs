@@ -8,7 +8,7 @@ mod common;
 
 use cableloop::model::{ContactModel, Loads};
 use cableloop::scene::{AnyScene, SpatialScene};
-use cableloop::study::modes::{Release, modes_at, modes_at_spatial, ring_down_spatial};
+use cableloop::study::modes::{Release, modes_at, modes_at_spatial, ring_down};
 use nalgebra::Vector3;
 use rayon::prelude::*;
 
@@ -137,7 +137,7 @@ fn free_vibration(name: &str) {
                 &v,
                 &load,
             );
-            let mut r = ring_down_spatial(&scene, modes, &v, &load, &release, &|| {}).unwrap();
+            let mut r = ring_down(&scene, modes, &v, &load, &release, &|| {}).unwrap();
             let periods = 10.0 / (r.linearised_hz() * r.timestep);
             r.eta.truncate(periods as usize + 1);
             let lin = r.linearised_hz();

@@ -289,13 +289,11 @@ fn the_spatial_end_effector_follows_its_command() {
     let mech = s.mechanism.as_ref().unwrap();
     let mut dynamic = s.dynamic;
     dynamic.duration = cableloop::scene::values::Positive::new(12.0).unwrap();
-    let (rows, start) = cableloop::sim3d::run_dynamic3(
-        &s.robot,
-        mech,
-        &s.simulation,
+    let settler = cableloop::study::Simulated::dynamic_settler(&s, ContactModel::Wrap).unwrap();
+    let (rows, start) = cableloop::sim::run_dynamic(
+        settler,
         &dynamic,
         &s.via_b,
-        ContactModel::Wrap,
         &Loads::every(dynamic.delta_t.get()),
         &|| {},
     )

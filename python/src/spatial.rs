@@ -13,7 +13,6 @@ use cableloop::model::{ContactModel, Loads};
 use cableloop::record::{self, Recording};
 use cableloop::report;
 use cableloop::scene::SpatialScene;
-use cableloop::scene::values::Positive;
 use cableloop::solvers::spatial::{quaternion_wxyz, rotation_angle, rotation_vector, rpy};
 use cableloop::study::spatial::{
     SpatialAnswer, SpatialMapSpec, answer_interference, over_pulleys, solve_loaded,
@@ -330,47 +329,6 @@ impl PyScene {
             |to| {
                 py.detach(|| record::write_spatial_recording(to, scene, &outcome.rows, outcome.sim))
             },
-            &outcome.notes,
-        )?;
-        Ok(d)
-    }
-
-    /// `Scene.simulate` on a spatial scene: the dynamic run in rapier3d, as `cableloop
-    /// simulate`.
-    #[allow(clippy::too_many_arguments)]
-    pub fn simulate_spatial<'py>(
-        &self,
-        py: Python<'py>,
-        scene: &SpatialScene,
-        out: Option<PathBuf>,
-        contact: Option<&str>,
-        duration: Option<Positive>,
-        loads: &Loads,
-        rec: &Recording,
-        progress: bool,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        let mut scene = scene.clone();
-        if let Some(d) = duration {
-            scene.dynamic.duration = d;
-        }
-        let contact = crate::input::contact(&scene.simulation, contact)?;
-        let units = cableloop::sim::dynamic::progress_units(
-            &scene.dynamic,
-            scene.via_b.len(),
-            scene.simulation.timestep.get(),
-        );
-        let outcome = watched(py, progress, Some(units), "dynamic run", |w| {
-            job::spatial::run_spatial_dynamic(&scene, contact, loads, w)
-        })?
-        .py_err()?;
-        let d = PyDict::new(py);
-        d.set_item("dynamic", columns(py, &outcome.csv)?)?;
-        write_into(
-            &d,
-            out.as_deref(),
-            rec,
-            |dir| py.detach(|| outcome.write(dir, &scene, rec)),
-            |to| py.detach(|| record::write_spatial_dynamic_recording(to, &scene, &outcome.study)),
             &outcome.notes,
         )?;
         Ok(d)

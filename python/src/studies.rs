@@ -191,13 +191,10 @@ impl PyScene {
             Body::Planar { scene, .. } => scene.as_ref().clone(),
             Body::Spatial { scene: s, .. } => {
                 let loads = crate::spatial::dynamic_loads(s, delta_t)?;
-                return self
-                    .simulate_spatial(py, s, out, contact, duration, &loads, &rec, progress);
+                let s = s.as_ref().clone();
+                return simulate(py, s, out, contact, duration, &loads, &rec, progress);
             }
         };
-        if let Some(d) = duration {
-            scene.dynamic.duration = d;
-        }
         if let Some(d) = delta_t.filter(|d| !d.is_none()) {
             let v: f64 = d
                 .extract()
@@ -205,27 +202,8 @@ impl PyScene {
             scene.dynamic.delta_t = cableloop::scene::values::Finite::new(v)
                 .map_err(|b| input(format!("delta_t: {}", b.0)))?;
         }
-        let contact = input::contact(&scene.simulation, contact)?;
-        let units = cableloop::sim::dynamic::progress_units(
-            &scene.dynamic,
-            scene.path.via_b.len(),
-            scene.simulation.timestep.get(),
-        );
-        let outcome = watched(py, progress, Some(units), "dynamic run", |w| {
-            job::run_dynamic(&scene, contact, w)
-        })?
-        .py_err()?;
-        let d = PyDict::new(py);
-        d.set_item("dynamic", columns(py, &outcome.csv)?)?;
-        write_into(
-            &d,
-            out.as_deref(),
-            &rec,
-            |dir| py.detach(|| outcome.write(dir, &scene, &rec)),
-            |to| py.detach(|| outcome.record(&scene, to)),
-            &outcome.notes,
-        )?;
-        Ok(d)
+        let loads = cableloop::model::Loads::every(scene.dynamic.delta_t.get());
+        simulate(py, scene, out, contact, duration, &loads, &rec, progress)
     }
 
     /// A workspace map, like `cableloop map`: θn, θm, θp, taut/stable, equilibria, Approach 2's
@@ -452,5 +430,40 @@ where
     d.set_item("table", outcome.table.as_str())?;
     let write = |dir: &Path| py.detach(|| outcome.write(dir, scene));
     write_files(&d, out.as_deref(), write, &outcome.notes)?;
+    Ok(d)
+}
+
+/// `Scene.simulate` on a scene of either dimension: the dynamic run under the loops' `loads`,
+/// as `cableloop simulate`.
+#[allow(clippy::too_many_arguments)]
+fn simulate<'py, const N: usize, S: job::dynamic::Published<N>>(
+    py: Python<'py>,
+    mut scene: S,
+    out: Option<PathBuf>,
+    contact: Option<&str>,
+    duration: Option<Positive>,
+    loads: &cableloop::model::Loads,
+    rec: &Recording,
+    progress: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    if let Some(d) = duration {
+        scene.dynamic_mut().duration = d;
+    }
+    let contact = input::contact(scene.simulation(), contact)?;
+    let units = scene.dynamic_units();
+    let outcome = watched(py, progress, Some(units), "dynamic run", |w| {
+        job::run_dynamic(&scene, contact, loads, w)
+    })?
+    .py_err()?;
+    let d = PyDict::new(py);
+    d.set_item("dynamic", columns(py, &outcome.csv)?)?;
+    write_into(
+        &d,
+        out.as_deref(),
+        rec,
+        |dir| py.detach(|| outcome.write(dir, &scene, rec)),
+        |to| py.detach(|| outcome.record(&scene, to)),
+        &outcome.notes,
+    )?;
     Ok(d)
 }

@@ -8,11 +8,10 @@ use super::progress::Progress;
 use super::{note, wrote};
 use cableloop::model::Loads;
 use cableloop::scene::values::{Finite, Positive};
-use cableloop::scene::{AnyScene, Dynamic, Scene, SpatialScene};
+use cableloop::scene::{AnyScene, Scene, SpatialScene};
 use cableloop::solvers::modes::Modes;
-use cableloop::study::modes::{
-    ModesError, Release, modes_at, modes_at_spatial, ring_down, ring_down_spatial,
-};
+use cableloop::study::Simulated;
+use cableloop::study::modes::{ModesError, Release, RingOf, ring_down, written};
 use cableloop::{Error, job, record, report};
 use clap::Args;
 use std::process::ExitCode;
@@ -55,85 +54,62 @@ pub struct SimulateArgs {
 
 impl SimulateArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
-        let mut scene = match AnyScene::load(&self.scene.scene)? {
-            AnyScene::Planar(s) => self.scene.checked(*s)?,
-            AnyScene::Spatial(s) => return self.run_spatial(*s),
-        };
-        let rec = self.record.recording()?;
-        if let Some(k) = self.release_from {
-            return self.release(k, scene, &rec);
+        match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) => {
+                let mut scene = self.scene.checked(*s)?;
+                let rec = self.record.recording()?;
+                if let Some(k) = self.release_from {
+                    return self.release_planar(k, scene, &rec);
+                }
+                if let Some(l) = &self.delta_t {
+                    let d = planar_loads(std::slice::from_ref(l))?[0];
+                    scene.dynamic.delta_t = Finite::new(d).map_err(|b| Error::Arguments(b.0))?;
+                }
+                let loads = Loads::every(scene.dynamic.delta_t.get());
+                self.dynamic(scene, &loads, &rec)
+            }
+            AnyScene::Spatial(s) => {
+                let rec = self.record.recording()?;
+                if let Some(k) = self.release_from {
+                    return self.release_spatial(k, *s, &rec);
+                }
+                let loads = self.spatial_loads(&s)?;
+                self.dynamic(*s, &loads, &rec)
+            }
         }
-        self.set_duration(&mut scene.dynamic)?;
-        if let Some(l) = &self.delta_t {
-            let d = planar_loads(std::slice::from_ref(l))?[0];
-            scene.dynamic.delta_t = Finite::new(d).map_err(|b| Error::Arguments(b.0))?;
+    }
+
+    /// The dynamic run (dynamic.csv and dynamic.rrd) of a scene of either dimension under the
+    /// loops' `loads`.
+    fn dynamic<S: job::dynamic::Published<N>, const N: usize>(
+        &self,
+        mut scene: S,
+        loads: &Loads,
+        rec: &record::Recording,
+    ) -> Result<ExitCode, Error> {
+        if let Some(d) = self.duration {
+            scene.dynamic_mut().duration = Positive::new(d).map_err(|b| Error::Arguments(b.0))?;
         }
-        let timestep = scene.simulation.timestep.get();
-        let units = cableloop::sim::dynamic::progress_units(
-            &scene.dynamic,
-            scene.path.via_b.len(),
-            timestep,
-        );
-        let progress = Progress::new(units, "dynamic run");
-        let outcome = job::run_dynamic(&scene, self.contact.model(&scene.simulation), &|| {
-            progress.inc()
-        })?;
+        let contact = self.contact.model(scene.simulation());
+        let progress = Progress::new(scene.dynamic_units(), "dynamic run");
+        let outcome = job::run_dynamic(&scene, contact, loads, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
-        let written = outcome.write(&dir, &scene, &rec)?;
-        tell(&dir, &outcome.notes, &written, outcome.study.samples.len());
+        let written = outcome.write(&dir, &scene, rec)?;
+        outcome.notes.iter().chain(&written.notes).for_each(note);
+        if written.files.iter().any(|f| f == "dynamic.rrd") {
+            wrote(dir.join("dynamic.rrd").display());
+        }
+        let rows = outcome.study.samples.len();
+        wrote(format!(
+            "{} ({rows} rows)",
+            dir.join("dynamic.csv").display()
+        ));
         Ok(ExitCode::SUCCESS)
     }
-}
-
-/// What a dynamic run wrote into `dir`: its notes, the recording, dynamic.csv with its rows.
-fn tell(dir: &std::path::Path, notes: &[String], written: &job::Written, rows: usize) {
-    for n in notes.iter().chain(&written.notes) {
-        note(n);
-    }
-    if written.files.iter().any(|f| f == "dynamic.rrd") {
-        wrote(dir.join("dynamic.rrd").display());
-    }
-    wrote(format!(
-        "{} ({rows} rows)",
-        dir.join("dynamic.csv").display()
-    ));
 }
 
 impl SimulateArgs {
-    /// `--duration` into the scene's `[dynamic]`.
-    fn set_duration(&self, dynamic: &mut Dynamic) -> Result<(), Error> {
-        if let Some(d) = self.duration {
-            dynamic.duration = Positive::new(d).map_err(|b| Error::Arguments(b.0))?;
-        }
-        Ok(())
-    }
-
-    /// The dynamic run of a spatial scene (dynamic.csv and dynamic.rrd), or its release from
-    /// a mode.
-    fn run_spatial(&self, mut scene: SpatialScene) -> Result<ExitCode, Error> {
-        let rec = self.record.recording()?;
-        if let Some(k) = self.release_from {
-            return self.release_spatial(k, scene, &rec);
-        }
-        self.set_duration(&mut scene.dynamic)?;
-        let loads = self.spatial_loads(&scene)?;
-        let contact = self.contact.model(&scene.simulation);
-        let units = cableloop::sim::dynamic::progress_units(
-            &scene.dynamic,
-            scene.via_b.len(),
-            scene.simulation.timestep.get(),
-        );
-        let progress = Progress::new(units, "dynamic run");
-        let outcome =
-            job::spatial::run_spatial_dynamic(&scene, contact, &loads, &|| progress.inc())?;
-        progress.finish();
-        let dir = self.out.make(&self.scene.scene)?;
-        let written = outcome.write(&dir, &scene, &rec)?;
-        tell(&dir, &outcome.notes, &written, outcome.study.samples.len());
-        Ok(ExitCode::SUCCESS)
-    }
-
     /// The release of mode `k` (1-based) of frequency ω: 40 kept instants per period, the
     /// time step resolving the mode; with the number of instants to be kept.
     fn release_settings(
@@ -169,38 +145,29 @@ impl SimulateArgs {
     }
 
     /// `--release-from K` on a planar scene.
-    fn release(&self, k: usize, scene: Scene, rec: &record::Recording) -> Result<ExitCode, Error> {
+    fn release_planar(
+        &self,
+        k: usize,
+        scene: Scene,
+        rec: &record::Recording,
+    ) -> Result<ExitCode, Error> {
         let p_b = match self.at.as_deref() {
             None => scene.path.via_b[0],
             Some(&[x, y]) => nalgebra::Vector2::new(x, y),
             Some(p) => return Err(super::args::wrong_at(p.len(), 2)),
         };
-        let delta_t = match &self.delta_t {
-            Some(l) => planar_loads(std::slice::from_ref(l))?[0],
-            None => scene.dynamic.delta_t.get(),
+        let loads = match &self.delta_t {
+            Some(l) => Loads::every(planar_loads(std::slice::from_ref(l))?[0]),
+            None => Loads::every(scene.dynamic.delta_t.get()),
         };
-        let contact = self.contact.model(&scene.simulation);
-        let mech = scene.mechanism.ok_or(ModesError::NoMechanism)?;
-        let probe = modes_at(&scene.robot, &mech, contact, &p_b, delta_t)?;
-        let at = format!("({}, {})", p_b.x, p_b.y);
-        let (release, kept) = self.release_settings(
+        self.release(
             k,
-            probe.modes.as_ref(),
-            scene.simulation.timestep.get(),
-            (at.clone(), delta_t.to_string()),
-        )?;
-        let progress = Progress::new(kept + 1, "ring-down");
-        let ring = ring_down(&scene, probe, &p_b, delta_t, &release, &|| progress.inc())?;
-        progress.finish();
-        let title = ring_title(k, &ring, &at, &delta_t, contact)?;
-        let csv = report::ringdown_csv(&scene.robot, &ring)?;
-        self.publish(
-            &csv,
+            &scene,
+            &p_b,
+            &loads,
             rec,
-            &title,
-            ring.measured_hz(),
-            ring.samples.len(),
-            |to| record::write_ringdown_recording(to, &scene, &ring, &title),
+            |ring| report::ringdown_csv(&scene.robot, ring),
+            |to, ring, title| record::write_ringdown_recording(to, &scene, ring, title),
         )
     }
 
@@ -226,28 +193,51 @@ impl SimulateArgs {
             Some(p) => return Err(super::args::wrong_at(p.len(), 3)),
         };
         let loads = self.spatial_loads(&scene)?;
-        let contact = self.contact.model(&scene.simulation);
-        let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
-        let probe = modes_at_spatial(&scene.robot, mech, contact, &p_b, &loads);
-        let at = format!("({}, {}, {})", p_b.x, p_b.y, p_b.z);
+        self.release(
+            k,
+            &scene,
+            &p_b,
+            &loads,
+            rec,
+            |ring| report::spatial_ringdown_csv(&scene.robot, ring),
+            |to, ring, title| record::write_spatial_ringdown_recording(to, &scene, ring, title),
+        )
+    }
+
+    /// The release of mode `k` at (`p_b`, `loads`) on a scene of either dimension, ringdown.csv
+    /// by `csv` and ringdown.rrd by `recording`.
+    #[allow(clippy::too_many_arguments)]
+    fn release<S: Simulated<N>, const N: usize>(
+        &self,
+        k: usize,
+        scene: &S,
+        p_b: &nalgebra::SVector<f64, N>,
+        loads: &Loads,
+        rec: &record::Recording,
+        csv: impl FnOnce(&RingOf<S, N>) -> Result<Vec<u8>, report::ReportError>,
+        recording: impl FnOnce(&record::Target, &RingOf<S, N>, &str) -> Result<(), record::RecordError>,
+    ) -> Result<ExitCode, Error> {
+        let contact = self.contact.model(scene.simulation());
+        let probe = scene.modes(contact, p_b, loads)?;
+        let at = written(p_b);
         let (release, kept) = self.release_settings(
             k,
             probe.modes.as_ref(),
-            scene.simulation.timestep.get(),
+            scene.simulation().timestep.get(),
             (at.clone(), loads.to_string()),
         )?;
         let progress = Progress::new(kept + 1, "ring-down");
-        let ring = ring_down_spatial(&scene, probe, &p_b, &loads, &release, &|| progress.inc())?;
+        let ring = ring_down(scene, probe, p_b, loads, &release, &|| progress.inc())?;
         progress.finish();
-        let title = ring_title(k, &ring, &at, &loads, contact)?;
-        let csv = report::spatial_ringdown_csv(&scene.robot, &ring)?;
+        let title = ring_title(k, &ring, &at, loads, contact)?;
+        let csv = csv(&ring)?;
         self.publish(
             &csv,
             rec,
             &title,
             ring.measured_hz(),
             ring.samples.len(),
-            |to| record::write_spatial_ringdown_recording(to, &scene, &ring, &title),
+            |to| recording(to, &ring, &title),
         )
     }
 

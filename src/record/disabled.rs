@@ -85,7 +85,7 @@ pub fn write_spatial_map_recording(
 pub fn write_spatial_dynamic_recording(
     _to: &Target,
     _scene: &crate::scene::SpatialScene,
-    _study: &crate::study::spatial_dynamic::SpatialDynamicStudy,
+    _study: &crate::study::DynamicStudy3,
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)
 }

@@ -43,13 +43,13 @@ pub fn write_dynamic_recording(
             "plots/theta/approach1_quasi_static",
             format!("θm1 at the measured P ({model}) [°]"),
             model_color(statics),
-            times(&|d| deg(d.thetam1)),
+            times(&|d| deg(d.loaded)),
         ))
         .with(Series::new(
             "plots/theta/approach1_natural",
             format!("θn1 at the measured P ({model}) [°]"),
             GREY,
-            times(&|d| deg(d.thetan1)),
+            times(&|d| deg(d.natural)),
         ));
     let tensions = super::plot::tensions(robot.cables.iter().enumerate().map(|(i, c)| {
         (
@@ -62,7 +62,7 @@ pub fn write_dynamic_recording(
         "plots/tension/delta_t",
         "δt measured [N]",
         model_color(Model::Sim),
-        times(&|d| Some(d.row.delta_t_measured)),
+        times(&|d| Some(d.row.delta_t_measured[0])),
     ));
     let ee = Plot::new("end-effector ψ [°]", "/plots/ee")
         .with(Series::new(
@@ -75,7 +75,7 @@ pub fn write_dynamic_recording(
             "plots/ee/psi_cmd",
             "ψ commanded [°]",
             model_color(Model::Approach2),
-            times(&|d| Some(d.row.psi_cmd.to_degrees())),
+            times(&|d| Some(d.row.psi_cmd[0].to_degrees())),
         ));
     let plots = [theta, tensions, ee];
     let bounds = draw::view_bounds(robot, &scene.path);

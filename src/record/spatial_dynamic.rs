@@ -19,7 +19,7 @@ use super::spatial::{log_cables, log_config, log_static_scene, p3, robot_beside,
 use super::{RecordError, Target, save};
 use crate::scene::SpatialScene;
 use crate::solvers::spatial;
-use crate::study::spatial_dynamic::SpatialDynamicStudy;
+use crate::study::{DynamicSample, DynamicStudy3};
 use re_sdk_types::archetypes::{LineStrips3D, Points3D};
 use re_sdk_types::components::Color;
 
@@ -27,7 +27,7 @@ use re_sdk_types::components::Color;
 pub fn write_spatial_dynamic_recording(
     to: &Target,
     scene: &SpatialScene,
-    study: &SpatialDynamicStudy,
+    study: &DynamicStudy3,
 ) -> Result<(), RecordError> {
     let robot = &scene.robot;
     let model = match study.contact {
@@ -40,14 +40,12 @@ pub fn write_spatial_dynamic_recording(
         .flat_map(|s| s.row.tensions.iter().copied())
         .fold(1.0, f64::max);
     let loops = !robot.loops.is_empty();
-    let times = |f: &dyn Fn(
-        &crate::study::spatial_dynamic::SpatialDynamicSample,
-    ) -> Option<f64>|
-     -> Vec<(f64, Option<f64>)> {
+    type Sample =
+        DynamicSample<nalgebra::Rotation3<f64>, crate::sim3d::Config3, nalgebra::Vector3<f64>>;
+    let times = |f: &dyn Fn(&Sample) -> Option<f64>| -> Vec<(f64, Option<f64>)> {
         samples.iter().map(|d| (d.row.time, f(d))).collect()
     };
-    let angle = |d: &crate::study::spatial_dynamic::SpatialDynamicSample,
-                 o: Option<nalgebra::Rotation3<f64>>| {
+    let angle = |d: &Sample, o: Option<nalgebra::Rotation3<f64>>| {
         o.map(|o| spatial::angle_between(&d.row.config.rot_bp, &o).to_degrees())
     };
     let statics = match study.contact {

@@ -69,17 +69,17 @@ fn rows(
             num(Some(c.p_b.x)),
             num(Some(c.p_b.y)),
             num(Some(c.theta.to_degrees())),
-            num(deg(d.thetan1)),
-            num(deg(d.thetam1)),
-            num(deg(d.thetan1.map(|t| angle_diff(c.theta, t)))),
+            num(deg(d.natural)),
+            num(deg(d.loaded)),
+            num(deg(d.natural.map(|t| angle_diff(c.theta, t)))),
             num(Some((c.theta + c.psi).to_degrees())),
             num(Some(c.psi.to_degrees())),
-            num(Some(r.psi_cmd.to_degrees())),
+            num(Some(r.psi_cmd[0].to_degrees())),
             num(Some(c.phi.to_degrees())),
-            num(Some(r.gear_error.to_degrees())),
+            num(Some(r.gear_error[0].to_degrees())),
         ];
         row.extend(r.tensions.iter().map(|t| num(Some(*t))));
-        row.push(num(Some(r.delta_t_measured)));
+        row.push(num(Some(r.delta_t_measured[0])));
         row.push(num(Some(r.kinetic_energy)));
         row.push(super::slack_cell(
             &r.tensions,

@@ -16,12 +16,12 @@
 use super::{ReportError, num};
 use crate::model::spatial::SpatialRobot;
 use crate::solvers::spatial;
-use crate::study::spatial_dynamic::SpatialDynamicStudy;
+use crate::study::DynamicStudy3;
 
 /// The text of `dynamic.csv` for a spatial dynamic study.
 pub fn spatial_dynamic_csv(
     robot: &SpatialRobot,
-    study: &SpatialDynamicStudy,
+    study: &DynamicStudy3,
     interference: Option<&[Vec<String>]>,
 ) -> Result<Vec<u8>, ReportError> {
     rows(robot, study, interference).map_err(|e| ReportError::new("dynamic.csv", e))
@@ -29,7 +29,7 @@ pub fn spatial_dynamic_csv(
 
 fn rows(
     robot: &SpatialRobot,
-    study: &SpatialDynamicStudy,
+    study: &DynamicStudy3,
     interference: Option<&[Vec<String>]>,
 ) -> Result<Vec<u8>, csv::Error> {
     let w = study.contact.suffix();

@@ -20,18 +20,20 @@
 
 use super::SimError;
 use super::settle::Settler;
-use super::world::Config;
-use crate::model::{Mechanism, Path, Robot};
-use crate::scene::{ContactModel, Dynamic, Simulation};
-use nalgebra::Vector2;
+use super::world::{Config, SimWorld};
+use crate::model::{Loads, path};
+use crate::scene::Dynamic;
+use nalgebra::{SVector, Vector2};
 use std::f64::consts::TAU;
 
 /// Number of settled poses in the feed-forward table.
 pub const FEEDFORWARD_POINTS: usize = 61;
 
-/// One row of the dynamic run.
+/// One row of the dynamic run, planar (`C` = [`Config`], `V` = [`Vector2`]) or spatial
+/// ([`crate::sim3d::Config3`], [`nalgebra::Vector3`]); the per-loop columns hold one value per
+/// loop (one on the planar robot).
 #[derive(Debug, Clone, PartialEq)]
-pub struct DynamicRow {
+pub struct DynamicRow<C = Config, V = Vector2<f64>> {
     /// Simulated time [s].
     pub time: f64,
     /// Commanded normalised arc length.
@@ -39,24 +41,24 @@ pub struct DynamicRow {
     /// P is resting at a via point (see [`run_phase`]).
     pub resting: bool,
     /// Commanded P, frame b [m].
-    pub p_cmd_b: Vector2<f64>,
-    /// Commanded end-effector rotation relative to the support, ψ, counted from the settled
-    /// start's ψ [rad].
-    pub psi_cmd: f64,
-    /// Measured configuration (P, θ, φ, ψ).
-    pub config: Config,
+    pub p_cmd_b: V,
+    /// Each end-effector's commanded rotation relative to the support, counted like the
+    /// measured ψ (from the settled start's) [rad].
+    pub psi_cmd: Vec<f64>,
+    /// Measured configuration (P, the support's orientation, φ, ψ).
+    pub config: C,
     /// Tensions [N].
     pub tensions: Vec<f64>,
-    /// Measured t_second − t_first [N].
-    pub delta_t_measured: f64,
-    /// Gear error ψ − n φ [rad].
-    pub gear_error: f64,
+    /// Each loop's measured t_second − t_first [N].
+    pub delta_t_measured: Vec<f64>,
+    /// Each loop's gear error ψ − n φ [rad].
+    pub gear_error: Vec<f64>,
     /// Kinetic energy [J].
     pub kinetic_energy: f64,
     /// Unstretched winch lengths [m].
     pub rest_lengths: Vec<f64>,
-    /// Where each cable pulls on the MP (B_i, or the tangent point for `wrap`), frame b [m].
-    pub pull_points_b: Vec<Vector2<f64>>,
+    /// Where each cable pulls on the MP (B_i, the tangent point on a drum), frame b [m].
+    pub pull_points_b: Vec<V>,
 }
 
 /// The cycloidal rest-to-rest law f(u) = u − sin(2πu)/(2π) on u ∈ [0, 1].
@@ -309,26 +311,168 @@ pub fn progress_units(dynamic: &Dynamic, via_points: usize, dt: f64) -> usize {
     FEEDFORWARD_POINTS + Clock::new(dynamic, via_points, dt).rows()
 }
 
-/// Runs the dynamic mode; `progress` is called once per feed-forward pose and once per
-/// recorded instant ([`progress_units`]).
-#[allow(clippy::too_many_arguments)]
-pub fn run_dynamic(
-    robot: &Robot,
-    mechanism: &Mechanism,
-    settings: &Simulation,
+/// What the dynamic run needs of a dimension's settler: the feed-forward table's poses settled
+/// one after the other, then the world it leaves, set for the run.
+pub trait Drive {
+    type Config: Clone;
+    type Settled;
+    type World: Driven<Config = Self::Config>;
+    /// Settles P = `p_b`, the table's pose at `s`, under `loads`; its table entry. A pose that
+    /// does not settle is an error naming the table, `s` and P.
+    fn table_entry<const N: usize>(
+        &mut self,
+        s: f64,
+        p_b: &SVector<f64, N>,
+        loads: &Loads,
+    ) -> Result<(Entry, Self::Settled), SimError>;
+    /// Settles P = `p_b` under `loads` with every cable taut, its configuration; a pose that
+    /// does not settle, or a slack cable, is [`SimError::Unsettled`] naming `what`.
+    fn settle_taut<const N: usize>(
+        &mut self,
+        p_b: &SVector<f64, N>,
+        loads: &Loads,
+        what: String,
+    ) -> Result<Self::Config, SimError>;
+    /// The settled start's end-effector angles ψ_l relative to the support [rad].
+    fn start_psi(start: &Self::Settled) -> Vec<f64>;
+    /// The world the settler leaves at the settled pose, as it settled there.
+    fn into_settled(self) -> Self::World;
+    /// That world set for the run, its bodies damped by `body_damping`.
+    fn into_run(self, body_damping: f64) -> Self::World;
+}
+
+/// What the dynamic run needs of a dimension's world while it runs.
+pub trait Driven {
+    type Config;
+    type Point;
+    fn timestep(&self) -> f64;
+    /// What drives the end-effectors.
+    fn drives(&self) -> Drives;
+    fn set_winches(&mut self, rest: &[f64], rate: &[f64]);
+    /// The instant the world is at, under the winches just set: with `record`, what a row
+    /// reads; then one step, unless it is the `last` instant.
+    fn instant(&mut self, record: bool, last: bool) -> Result<Option<Instant<Self>>, SimError>;
+    /// Each loop's gear error ψ_l − n_l φ_l at `config` [rad].
+    fn gear_errors(&self, config: &Self::Config) -> Vec<f64>;
+}
+
+/// What a row of the run reads of the world `W` at an instant.
+pub struct Instant<W: Driven + ?Sized> {
+    pub config: W::Config,
+    pub tensions: Vec<f64>,
+    pub kinetic_energy: f64,
+    pub pull_points_b: Vec<W::Point>,
+}
+
+/// What drives a robot's end-effectors, from the world's own description of it.
+pub struct Drives {
+    /// Per cable, `Some((l, σ_i r_l))` for a strand of loop l, `None` for a plain cable.
+    pub strands: Vec<Option<(usize, f64)>>,
+    /// Per loop, its gear ratio n_l.
+    pub gear_ratio: Vec<f64>,
+    /// Per loop, its strands [first, second].
+    pub loops: Vec<[usize; 2]>,
+}
+
+/// The rows of a dynamic run with its settled start.
+pub type Run<D, const N: usize> = (
+    Vec<DynamicRow<<D as Drive>::Config, SVector<f64, N>>>,
+    <D as Drive>::Settled,
+);
+
+/// Runs the dynamic mode along the polyline `via_b` (at least 2 via points) under the loops'
+/// `loads`, from the `settler` of either dimension; `progress` is called once per
+/// feed-forward pose and once per recorded instant ([`progress_units`]). Returns the rows and
+/// the settled start.
+pub fn run_dynamic<D: Drive, const N: usize>(
+    mut settler: D,
     dynamic: &Dynamic,
-    path: &Path,
-    contact: ContactModel,
+    via_b: &[SVector<f64, N>],
+    loads: &Loads,
     progress: crate::Progress,
-) -> Result<(Vec<DynamicRow>, super::Settled), SimError> {
+) -> Result<Run<D, N>, SimError>
+where
+    D::World: Driven<Point = SVector<f64, N>>,
+{
+    if via_b.len() < 2 {
+        return Err(SimError::Architecture(
+            "path.via: the dynamic run needs at least 2 via points".into(),
+        ));
+    }
+    let acc = path::cumulative(via_b);
+    let point_at = |s: f64| path::point_on(via_b, &acc, s);
     // The feed-forward table, settled from the end back to the start so that the settler is
     // left at the start pose.
-    let mut settler = Settler::new(robot, mechanism, settings, contact)?;
     let mut entries = Vec::with_capacity(FEEDFORWARD_POINTS);
     let mut start = None;
     for j in (0..FEEDFORWARD_POINTS).rev() {
         let s = j as f64 / (FEEDFORWARD_POINTS - 1) as f64;
-        let settled = settler.settle(&path.point_at(s), dynamic.delta_t.get())?;
+        let (entry, settled) = settler.table_entry(s, &point_at(s), loads)?;
+        entries.push(entry);
+        progress.tick();
+        progress.go_on()?;
+        start = Some(settled);
+    }
+    entries.reverse();
+    let start = start.expect("FEEDFORWARD_POINTS > 0");
+    let start_phi = entries[0].drum_angles.clone();
+    let start_psi = D::start_psi(&start);
+    let mut world = settler.into_run(dynamic.body_damping.get());
+    let dt = world.timestep();
+    let Drives {
+        strands,
+        gear_ratio,
+        loops,
+    } = world.drives();
+    let mut feed = FeedForward::new(entries, &strands, &start_phi, &gear_ratio, dt);
+    let clock = Clock::new(dynamic, via_b.len(), dt);
+    let via_s = path::normalised(via_b);
+    let mut rows = Vec::with_capacity(clock.rows());
+    for k in 0..=clock.steps {
+        let time = clock.time(k);
+        let phase = run_phase(time, dynamic.duration.get(), dynamic.dwell.get(), &via_s);
+        let psi = ee_law(phase.tau, dynamic.ee_turns.get());
+        let (rest, rate) = feed.winches(phase.s, psi);
+        world.set_winches(&rest, &rate);
+        // A row is the state an instant starts from, under the winches commanded for the step.
+        let Some(at) = world.instant(clock.recorded(k), k == clock.steps)? else {
+            continue;
+        };
+        rows.push(DynamicRow {
+            time,
+            s: phase.s,
+            resting: phase.resting,
+            p_cmd_b: point_at(phase.s),
+            psi_cmd: start_psi.iter().map(|p0| p0 + psi).collect(),
+            delta_t_measured: loops
+                .iter()
+                .map(|[first, second]| at.tensions[*second] - at.tensions[*first])
+                .collect(),
+            gear_error: world.gear_errors(&at.config),
+            kinetic_energy: at.kinetic_energy,
+            pull_points_b: at.pull_points_b,
+            tensions: at.tensions,
+            rest_lengths: rest,
+            config: at.config,
+        });
+        progress.tick();
+        progress.go_on()?;
+    }
+    Ok((rows, start))
+}
+
+/// The planar settler's table: each pose settled and every cable taut, or an error naming it.
+impl Drive for Settler {
+    type Config = Config;
+    type Settled = super::Settled;
+    type World = SimWorld;
+    fn table_entry<const N: usize>(
+        &mut self,
+        s: f64,
+        p_b: &SVector<f64, N>,
+        loads: &Loads,
+    ) -> Result<(Entry, super::Settled), SimError> {
+        let settled = self.settle(&Vector2::new(p_b[0], p_b[1]), loads.of(0))?;
         if !settled.ok() {
             return Err(SimError::Unsettled {
                 what: format!(
@@ -338,72 +482,88 @@ pub fn run_dynamic(
                 slack: settled.slack.clone(),
             });
         }
-        entries.push(Entry {
+        let entry = Entry {
             rest_lengths: settled.rest_lengths.clone(),
             drum_angles: vec![settled.config.phi],
-        });
-        progress.tick();
-        progress.go_on()?;
-        start = Some(settled);
+        };
+        Ok((entry, settled))
     }
-    entries.reverse();
-    let start = start.expect("FEEDFORWARD_POINTS > 0");
-    let mut world = settler.into_world();
-    world.set_body_damping(dynamic.body_damping.get());
-    let dt = world.timestep();
-    let strands: Vec<Option<(usize, f64)>> = world
-        .cables
-        .iter()
-        .map(|c| match c.attachment {
-            super::Attachment::Strand { sigma, radius, .. } => Some((0, sigma * radius)),
-            super::Attachment::Support => None,
-        })
-        .collect();
-    let mut feed = FeedForward::new(
-        entries,
-        &strands,
-        &[start.config.phi],
-        &[mechanism.gear_ratio],
-        dt,
-    );
-    let clock = Clock::new(dynamic, path.via_b.len(), dt);
-    let [s1, s2] = robot.loops[0].strands;
-    let via_s = path.via_s();
-    let mut rows = Vec::with_capacity(clock.rows());
-    for k in 0..=clock.steps {
-        let time = clock.time(k);
-        let phase = run_phase(time, dynamic.duration.get(), dynamic.dwell.get(), &via_s);
-        let (s, resting) = (phase.s, phase.resting);
-        let psi_cmd = ee_law(phase.tau, dynamic.ee_turns.get());
-        let state = world.state();
-        let (rest, rate) = feed.winches(s, psi_cmd);
-        for ((c, l), r) in world.cables.iter_mut().zip(&rest).zip(&rate) {
+    fn settle_taut<const N: usize>(
+        &mut self,
+        p_b: &SVector<f64, N>,
+        loads: &Loads,
+        what: String,
+    ) -> Result<Config, SimError> {
+        let settled = self.settle(&Vector2::new(p_b[0], p_b[1]), loads.of(0))?;
+        if !settled.ok() {
+            let slack = settled.slack;
+            return Err(SimError::Unsettled { what, slack });
+        }
+        Ok(settled.config)
+    }
+    fn start_psi(start: &super::Settled) -> Vec<f64> {
+        vec![start.config.psi]
+    }
+    fn into_settled(self) -> SimWorld {
+        self.into_world()
+    }
+    fn into_run(self, body_damping: f64) -> SimWorld {
+        let mut world = self.into_world();
+        world.set_body_damping(body_damping);
+        world
+    }
+}
+
+impl Driven for SimWorld {
+    type Config = Config;
+    type Point = Vector2<f64>;
+    fn timestep(&self) -> f64 {
+        SimWorld::timestep(self)
+    }
+    fn drives(&self) -> Drives {
+        let strands: Vec<Option<(usize, f64)>> = self
+            .cables
+            .iter()
+            .map(|c| match c.attachment {
+                super::Attachment::Strand { sigma, radius, .. } => Some((0, sigma * radius)),
+                super::Attachment::Support => None,
+            })
+            .collect();
+        let first = |sigma: f64| {
+            self.cables.iter().position(|c| {
+                matches!(c.attachment, super::Attachment::Strand { sigma: s, .. } if s == sigma)
+            })
+        };
+        let pair = first(1.0).zip(first(-1.0)).map(|(a, b)| [a, b]);
+        Drives {
+            strands,
+            gear_ratio: vec![self.gear.ratio],
+            loops: pair.into_iter().collect(),
+        }
+    }
+    fn set_winches(&mut self, rest: &[f64], rate: &[f64]) {
+        for ((c, l), r) in self.cables.iter_mut().zip(rest).zip(rate) {
             c.winch.rest_length = *l;
             c.winch.rate = *r;
         }
-        if clock.recorded(k) {
-            let report = world.evaluate(&state);
-            let tensions = report.tensions();
-            rows.push(DynamicRow {
-                time,
-                s,
-                resting,
-                p_cmd_b: path.point_at(s),
-                psi_cmd: start.config.psi + psi_cmd,
+    }
+    fn instant(&mut self, record: bool, last: bool) -> Result<Option<Instant<Self>>, SimError> {
+        let state = self.state();
+        let at = record.then(|| {
+            let report = self.evaluate(&state);
+            Instant {
                 config: state.config,
-                delta_t_measured: tensions[s2] - tensions[s1],
-                tensions,
-                gear_error: world.gear.error(state.config.psi, state.config.phi),
+                tensions: report.tensions(),
                 kinetic_energy: report.kinetic_energy,
                 pull_points_b: report.pulls.iter().map(|p| p.geometry.point_b).collect(),
-                rest_lengths: rest,
-            });
-            progress.tick();
-            progress.go_on()?;
+            }
+        });
+        if !last {
+            self.step()?;
         }
-        if k < clock.steps {
-            world.step()?;
-        }
+        Ok(at)
     }
-    Ok((rows, start))
+    fn gear_errors(&self, config: &Config) -> Vec<f64> {
+        vec![self.gear.error(config.psi, config.phi)]
+    }
 }

@@ -24,6 +24,5 @@ pub mod world;
 /// The dimension of [`engine`]'s rapier.
 use rapier3d_f64 as rapier;
 
-pub use dynamic::{DynamicRow3, run_dynamic3};
 pub use settle::{Settled3, Settler3};
 pub use world::{Config3, Pull3, Report3, SpatialWorld};

@@ -399,6 +399,11 @@ impl SpatialWorld {
             .collect()
     }
 
+    /// Each loop's gear ratio n_j.
+    pub fn gear_ratios(&self) -> Vec<f64> {
+        self.mechanism.loops.iter().map(|l| l.gear_ratio).collect()
+    }
+
     pub fn rest_lengths(&self) -> &[f64] {
         &self.rest
     }

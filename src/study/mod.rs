@@ -3,8 +3,7 @@
 //! - [`pose`]: one pose with its physical branch, for a statics model ([`Models`]);
 //! - [`points`]: many poses at once (`cableloop solve`), and the simulation settling them;
 //! - [`path`]: the scene's path study over every δt; [`sim_path`]: the same in the simulation;
-//! - [`dynamic`]: the dynamic run with the matching statics beside it; [`spatial_dynamic`]:
-//!   the same for a spatial scene;
+//! - [`dynamic`]: the dynamic run with the matching statics beside it, in either dimension;
 //! - [`interference`]: the interference of a run or a dynamic run, checked once;
 //! - [`modes`]: the MP's natural frequencies at a pose, and the simulation released from a
 //!   mode;
@@ -22,13 +21,12 @@ pub mod points;
 pub mod pose;
 pub mod sim_path;
 pub mod spatial;
-pub mod spatial_dynamic;
 
 pub use compensate::{
     Compensated, Compensation, CompensationRow, Method, Status, compensation_rows,
     run_compensation, run_compensation_with,
 };
-pub use dynamic::{DynamicSample, DynamicStudy, run_dynamic_study};
+pub use dynamic::{DynamicSample, DynamicStudy, DynamicStudy3, Simulated, run_dynamic_study};
 pub use interference::{PathInterference, dynamic_interference, path_interference};
 pub use map::{MapCell, MapSpec, run_map, run_map_batches};
 pub use path::{PathStudy, Track, ViaResult, run_path_study};

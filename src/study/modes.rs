@@ -12,18 +12,19 @@
 //! mode shape as an initial condition only: what it does next is rapier's integration of the
 //! bodies, joints and force elements, an independent code from the eigenproblem.
 
+use super::dynamic::Simulated;
 use super::pose::{Models, PoseAnswer, solve_query};
 use super::spatial::{SpatialAnswer, solve_loaded};
 use crate::model::dynamics::{self, COORDINATES, DOF};
 use crate::model::spatial::{SpatialMechanism, SpatialRobot};
 use crate::model::{ContactModel, Loads, Mechanism, Robot};
-use crate::scene::{Scene, SpatialScene};
-use crate::sim::{Config, Energy, Settler, SimError, SimWorld};
-use crate::sim3d::{Config3, Settler3, SpatialWorld};
+use crate::sim::dynamic::Drive;
+use crate::sim::{Config, Energy, SimError, SimWorld};
+use crate::sim3d::{Config3, SpatialWorld};
 use crate::solvers::ArchitectureError;
 use crate::solvers::modes::{Modes, modes};
 use crate::solvers::spatial::rotation_vector;
-use nalgebra::{DMatrix, DVector, Rotation3, Vector2, Vector3};
+use nalgebra::{DMatrix, DVector, Rotation3, SVector, Vector2, Vector3};
 
 /// Why there are no modes to compute or release.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -245,7 +246,7 @@ impl<P, C, V> RingDown<P, C, V> {
 }
 
 /// What a release records at a kept instant besides the configuration.
-struct Measured<V> {
+pub struct Measured<V> {
     energy: Energy,
     tensions: Vec<f64>,
     pull_points_b: Vec<V>,
@@ -253,7 +254,7 @@ struct Measured<V> {
 
 /// A simulated MP that can be released from a mode: what the ring-down needs of the planar
 /// and the spatial world, in the modes' coordinates.
-trait Ringing {
+pub trait Ringing {
     type Config: Clone;
     type Point;
     /// q(`at`) − q(`rest`) in the modes' coordinates.
@@ -265,6 +266,7 @@ trait Ringing {
     fn put(&mut self, at: &Self::Config);
     fn now(&self) -> Self::Config;
     /// The energy, tensions and pull points of the current state.
+    #[doc(hidden)]
     fn measure(&self) -> Result<Measured<Self::Point>, SimError>;
     fn advance(&mut self) -> Result<(), SimError>;
 }
@@ -459,81 +461,43 @@ fn ring<W: Ringing, P>(
     })
 }
 
-/// Settles the planar pose (`p_b`, `delta_t`) in the simulation under `answer`'s contact model
-/// and releases it from one of `answer`'s modes (see [`Release`]); `answer` is [`modes_at`]
-/// there (the caller has it already: the release's time step comes from its frequencies).
-/// `progress` is called once per kept instant.
-pub fn ring_down(
-    scene: &Scene,
-    answer: ModeAnswer,
-    p_b: &Vector2<f64>,
-    delta_t: f64,
-    release: &Release,
-    progress: crate::Progress,
-) -> Result<RingDown, ModesError> {
-    let contact = answer.contact;
-    let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
-    if release.mode >= DOF {
-        return Err(ModesError::NoSuchMode {
-            asked: release.mode + 1,
-            count: DOF,
-        });
-    }
-    let at = format!("({}, {})", p_b.x, p_b.y);
-    let plan = released_mode(
-        &answer,
-        release,
-        scene.simulation.timestep.get(),
-        at,
-        delta_t.to_string(),
-    )?;
-    let mut settler = Settler::new(&scene.robot, mech, &scene.simulation, contact)?;
-    let settled = settler.settle(p_b, delta_t)?;
-    if !settled.ok() {
-        return Err(SimError::Unsettled {
-            what: format!("the pose P = ({}, {}) at δt = {delta_t} N", p_b.x, p_b.y),
-            slack: settled.slack,
-        }
-        .into());
-    }
-    let rest = settled.config;
-    ring(settler.into_world(), answer, rest, release, plan, progress)
+/// The ring-down of a scene in `N` dimensions.
+pub type RingOf<S, const N: usize> =
+    RingDown<<S as Simulated<N>>::Pose, <S as Simulated<N>>::Config, SVector<f64, N>>;
+
+/// P as the scene's dimension writes it in messages: `(x, y)` or `(x, y, z)`.
+pub fn written<const N: usize>(p_b: &SVector<f64, N>) -> String {
+    let v: Vec<String> = p_b.iter().map(f64::to_string).collect();
+    format!("({})", v.join(", "))
 }
 
-/// The spatial ring-down: settles (`p_b`, `loads`) in rapier3d under `answer`'s contact model
-/// and releases it from one of `answer`'s modes ([`modes_at_spatial`] there), as
-/// [`ring_down`] does in the plane.
-pub fn ring_down_spatial(
-    scene: &SpatialScene,
-    answer: ModeAnswer<SpatialAnswer, Config3>,
-    p_b: &Vector3<f64>,
+/// Settles the pose (`p_b`, `loads`) in the scene's own simulation under `answer`'s contact
+/// model and releases it from one of `answer`'s modes (see [`Release`]); `answer` is
+/// [`Simulated::modes`] there (the caller has it already: the release's time step comes from
+/// its frequencies). `progress` is called once per kept instant.
+pub fn ring_down<S: Simulated<N>, const N: usize>(
+    scene: &S,
+    answer: ModeAnswer<S::Pose, S::Config>,
+    p_b: &SVector<f64, N>,
     loads: &Loads,
     release: &Release,
     progress: crate::Progress,
-) -> Result<RingDown<SpatialAnswer, Config3, Vector3<f64>>, ModesError> {
-    let mech = scene.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
-    let contact = answer.contact;
-    let at = format!("({}, {}, {})", p_b.x, p_b.y, p_b.z);
+) -> Result<RingOf<S, N>, ModesError> {
+    let at = written(p_b);
     let plan = released_mode(
         &answer,
         release,
-        scene.simulation.timestep.get(),
+        scene.simulation().timestep.get(),
         at.clone(),
         loads.to_string(),
     )?;
-    let mut settler = Settler3::new(&scene.robot, mech, contact, &scene.simulation, p_b)?;
-    let settled = settler.settle_loaded(p_b, loads)?;
-    if !settled.slack.is_empty() {
-        return Err(SimError::Unsettled {
-            what: format!("the pose P = {at} at δt = {loads} N"),
-            slack: settled.slack,
-        }
-        .into());
-    }
+    let what = format!("the pose P = {at} at δt = {loads} N");
+    let mut settler = scene.settler(answer.contact, p_b)?;
+    let rest = settler.settle_taut(p_b, loads, what)?;
     ring(
-        settler.into_world(),
+        settler.into_settled(),
         answer,
-        settled.config,
+        rest,
         release,
         plan,
         progress,

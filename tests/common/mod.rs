@@ -178,26 +178,23 @@ pub fn both_dynamic_runs(
     contact: cableloop::model::ContactModel,
 ) -> (
     Vec<cableloop::sim::DynamicRow>,
-    Vec<cableloop::sim3d::DynamicRow3>,
+    Vec<cableloop::sim::DynamicRow<cableloop::sim3d::Config3, nalgebra::Vector3<f64>>>,
 ) {
+    use cableloop::model::Loads;
+    use cableloop::study::Simulated;
     let (rows2, _) = cableloop::sim::run_dynamic(
-        &plane.robot,
-        plane.mechanism.as_ref().unwrap(),
-        &plane.simulation,
+        plane.dynamic_settler(contact).unwrap(),
         &plane.dynamic,
-        &plane.path,
-        contact,
+        &plane.path.via_b,
+        &Loads::every(plane.dynamic.delta_t.get()),
         &|| {},
     )
     .unwrap();
-    let (rows3, _) = cableloop::sim3d::run_dynamic3(
-        &space.robot,
-        space.mechanism.as_ref().unwrap(),
-        &space.simulation,
+    let (rows3, _) = cableloop::sim::run_dynamic(
+        space.dynamic_settler(contact).unwrap(),
         &space.dynamic,
         &space.via_b,
-        contact,
-        &cableloop::model::Loads::every(space.dynamic.delta_t.get()),
+        &Loads::every(space.dynamic.delta_t.get()),
         &|| {},
     )
     .unwrap();
