@@ -891,6 +891,32 @@ fn solve_on_a_spatial_scene() {
             .contains("did not settle")
     );
     assert_bad_input(&["solve", grab, "--at=-0.25,1.18"], "X,Y,Z");
+    // --points reads x,y,z rows (header optional): the same lines as the same points by --at,
+    // after them; a row of two numbers is refused, naming its line.
+    let dir = tempfile::tempdir().unwrap();
+    let pts = dir.path().join("p.csv");
+    std::fs::write(&pts, "x,y,z\n-0.25,1.18,-0.6\n\n0.1, 1.0, -0.5\n").unwrap();
+    let by_file = succeeds(&[
+        "solve",
+        grab,
+        "--at=0,1.1,-0.7",
+        "--points",
+        pts.to_str().unwrap(),
+    ]);
+    let by_at = succeeds(&[
+        "solve",
+        grab,
+        "--at=0,1.1,-0.7",
+        "--at=-0.25,1.18,-0.6",
+        "--at=0.1,1.0,-0.5",
+    ]);
+    assert_eq!(lines(&by_file).len(), 3);
+    assert_eq!(by_file.stdout, by_at.stdout);
+    std::fs::write(&pts, "-0.25,1.18,-0.6\n0.1,1.0\n").unwrap();
+    assert_bad_input(
+        &["solve", grab, "--points", pts.to_str().unwrap()],
+        "line 2: expected X,Y,Z, got `0.1,1.0`",
+    );
     assert_bad_input(
         &["simulate", grab, "--release-from", "7"],
         "--release-from: the MP has 6 modes, numbered 1 to 6; got 7",

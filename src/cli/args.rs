@@ -168,19 +168,22 @@ pub fn render(e: clap::Error) -> ExitCode {
     ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(EXIT_BAD_INPUT))
 }
 
-/// `X,Y` [m], both finite.
-pub fn parse_point(s: &str) -> Result<[f64; 2], String> {
+/// `X,Y` (N = 2) or `X,Y,Z` (N = 3) [m], each finite.
+pub fn parse_point<const N: usize>(s: &str) -> Result<[f64; N], String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    let [x, y] = parts.as_slice() else {
-        return Err(format!("expected X,Y, got `{s}`"));
-    };
-    let num = |v: &str| -> Result<f64, String> {
-        v.parse::<f64>()
+    if parts.len() != N {
+        let form = ["X", "Y", "Z"][..N.min(3)].join(",");
+        return Err(format!("expected {form}, got `{s}`"));
+    }
+    let mut point = [0.0; N];
+    for (x, v) in point.iter_mut().zip(parts) {
+        *x = v
+            .parse::<f64>()
             .ok()
             .filter(|f| f.is_finite())
-            .ok_or_else(|| format!("`{v}` is not a finite number"))
-    };
-    Ok([num(x)?, num(y)?])
+            .ok_or_else(|| format!("`{v}` is not a finite number"))?;
+    }
+    Ok(point)
 }
 
 /// A point X,Y or X,Y,Z (a planar or a spatial scene's), each finite.
@@ -349,16 +352,24 @@ mod tests {
 
     #[test]
     fn points() {
-        assert_eq!(parse_point("0,1"), Ok([0.0, 1.0]));
-        assert_eq!(parse_point(" -1 , 0.65 "), Ok([-1.0, 0.65]));
-        assert_eq!(parse_point("0;1").unwrap_err(), "expected X,Y, got `0;1`");
+        assert_eq!(parse_point::<2>("0,1"), Ok([0.0, 1.0]));
+        assert_eq!(parse_point::<2>(" -1 , 0.65 "), Ok([-1.0, 0.65]));
         assert_eq!(
-            parse_point("0,nan").unwrap_err(),
+            parse_point::<2>("0;1").unwrap_err(),
+            "expected X,Y, got `0;1`"
+        );
+        assert_eq!(
+            parse_point::<2>("0,nan").unwrap_err(),
             "`nan` is not a finite number"
         );
         assert_eq!(
-            parse_point("1,2,3").unwrap_err(),
+            parse_point::<2>("1,2,3").unwrap_err(),
             "expected X,Y, got `1,2,3`"
+        );
+        assert_eq!(parse_point::<3>("1, 2,-3"), Ok([1.0, 2.0, -3.0]));
+        assert_eq!(
+            parse_point::<3>("1,2").unwrap_err(),
+            "expected X,Y,Z, got `1,2`"
         );
     }
 

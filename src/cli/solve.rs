@@ -10,7 +10,7 @@ use cableloop::report::{self, ReportError};
 use cableloop::scene::{AnyScene, SpatialScene};
 use cableloop::{Error, study};
 use clap::Args;
-use nalgebra::{Vector2, Vector3};
+use nalgebra::{SVector, Vector2, Vector3};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -23,7 +23,8 @@ pub struct SolveArgs {
     /// --at=-1,0 for a negative X).
     #[arg(long = "at", value_name = "X,Y[,Z]", value_parser = parse_coords, allow_hyphen_values = true)]
     at: Vec<Vec<f64>>,
-    /// A CSV file of `x,y` rows (header optional), positions of P in frame b [m].
+    /// A CSV file of `x,y` rows (`x,y,z` on a spatial scene; header optional), positions of P
+    /// in frame b [m].
     #[arg(long, value_name = "FILE.csv")]
     points: Option<PathBuf>,
     /// Loop tension difference δt = t2 − t1 [N] (D1,D2,… one per loop on a spatial robot with
@@ -116,12 +117,6 @@ impl SolveArgs {
     /// `solve` on a spatial scene: every equilibrium over SO(3) at each --at X,Y,Z and δt,
     /// under the fixed anchor points and (with loops) the drum model.
     fn run_spatial(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
-        if self.points.is_some() {
-            return Err(Error::Arguments(
-                "solve: --points reads X,Y rows; give a spatial scene's points with --at X,Y,Z"
-                    .into(),
-            ));
-        }
         let mut all = Vec::with_capacity(self.at.len());
         for p in &self.at {
             let [x, y, z] = p[..] else {
@@ -132,9 +127,12 @@ impl SolveArgs {
             };
             all.push(Vector3::new(x, y, z));
         }
+        if let Some(file) = &self.points {
+            all.extend(read_points(file)?);
+        }
         if all.is_empty() {
             return Err(Error::Arguments(
-                "solve: give at least one --at X,Y,Z".into(),
+                "solve: give at least one --at X,Y,Z or --points FILE.csv".into(),
             ));
         }
         let robot = &scene.robot;
@@ -201,16 +199,17 @@ impl SolveArgs {
     }
 }
 
-/// Reads `x,y` rows; a first row that is not two numbers is taken as a header.
-fn read_points(path: &Path) -> Result<Vec<Vector2<f64>>, Error> {
+/// Reads rows of N coordinates (`x,y` or `x,y,z`); a first row that is not N numbers is taken
+/// as a header.
+fn read_points<const N: usize>(path: &Path) -> Result<Vec<SVector<f64, N>>, Error> {
     let bad = |e: String| Error::Arguments(format!("{}: {e}", path.display()));
     let text = std::fs::read_to_string(path).map_err(|e| bad(format!("cannot read: {e}")))?;
     points_of(&text).map_err(bad)
 }
 
-/// The points of CSV text `x,y` rows (header optional, blank rows skipped); the error names
-/// the line.
-fn points_of(text: &str) -> Result<Vec<Vector2<f64>>, String> {
+/// The points of CSV text, rows of N coordinates (header optional, blank rows skipped); the
+/// error names the line.
+fn points_of<const N: usize>(text: &str) -> Result<Vec<SVector<f64, N>>, String> {
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
@@ -223,8 +222,8 @@ fn points_of(text: &str) -> Result<Vec<Vector2<f64>>, String> {
             continue;
         }
         let joined = record.iter().collect::<Vec<_>>().join(",");
-        match parse_point(&joined) {
-            Ok(p) => points.push(Vector2::new(p[0], p[1])),
+        match parse_point::<N>(&joined) {
+            Ok(p) => points.push(SVector::from(p)),
             Err(_) if k == 0 => continue,
             Err(e) => return Err(format!("line {}: {e}", k + 1)),
         }
@@ -238,16 +237,25 @@ mod tests {
 
     #[test]
     fn points_with_or_without_a_header() {
-        let p = points_of("x,y\n0.0,1.0\n0.5, 0.8\n\n").unwrap();
+        let p = points_of::<2>("x,y\n0.0,1.0\n0.5, 0.8\n\n").unwrap();
         assert_eq!(p, vec![Vector2::new(0.0, 1.0), Vector2::new(0.5, 0.8)]);
-        assert_eq!(points_of("1,2\n").unwrap(), vec![Vector2::new(1.0, 2.0)]);
         assert_eq!(
-            points_of("x,y\n0,1\n2,abc\n").unwrap_err(),
+            points_of::<2>("1,2\n").unwrap(),
+            vec![Vector2::new(1.0, 2.0)]
+        );
+        assert_eq!(
+            points_of::<2>("x,y\n0,1\n2,abc\n").unwrap_err(),
             "line 3: `abc` is not a finite number"
         );
         assert_eq!(
-            points_of("0,1\n1;2\n").unwrap_err(),
+            points_of::<2>("0,1\n1;2\n").unwrap_err(),
             "line 2: expected X,Y, got `1;2`"
+        );
+        let p = points_of::<3>("x,y,z\n0.1,0.2,0.3\n").unwrap();
+        assert_eq!(p, vec![Vector3::new(0.1, 0.2, 0.3)]);
+        assert_eq!(
+            points_of::<3>("0,1,2\n0.5,0.8\n").unwrap_err(),
+            "line 2: expected X,Y,Z, got `0.5,0.8`"
         );
     }
 }
