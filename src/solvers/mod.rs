@@ -7,6 +7,7 @@
 //! - [`paper_system`]: the paper's seven equations (16a–17c), solved by Levenberg–Marquardt,
 //!   an independent check of Approach 1.
 //! - [`capacity`]: the loop capacity, the largest δt before a cable goes slack.
+//! - [`distribution`]: tension distribution, tensions within bounds that hold a given pose.
 //! - [`modes`]: natural frequencies, mode shapes and damping ratios of the linearised MP.
 //! - [`poly_roots`]: every real root of a polynomial, isolated where it is monotone.
 //! - [`branch`]: choosing the physical branch and following it along a path (Sec. 5).
@@ -15,6 +16,7 @@ pub mod approach1;
 pub mod approach2;
 pub mod branch;
 pub mod capacity;
+pub mod distribution;
 mod halftan;
 pub mod modes;
 pub mod paper_system;
