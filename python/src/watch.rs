@@ -61,15 +61,20 @@ pub fn watched<T: Send>(
     let watch = PyWatch::default();
     let bar = progress.then(|| bar(py, total, what)).flatten();
     let mut shown = 0;
-    let mut show = |bar: &Option<Bound<'_, PyAny>>| {
-        if let Some(b) = bar {
-            let done = watch.done.load(Ordering::Relaxed);
-            if done > shown {
-                // A bar that cannot be drawn is no reason to fail the work.
-                let _ = b.call_method1("update", (done - shown,));
-                shown = done;
-            }
+    // The bar's update runs Python code, where a pending Ctrl-C raises its KeyboardInterrupt:
+    // that one is returned (to stop the work); any other failure to draw is no reason to fail
+    // the work.
+    let mut show = |bar: &Option<Bound<'_, PyAny>>| -> Option<PyErr> {
+        let b = bar.as_ref()?;
+        let done = watch.done.load(Ordering::Relaxed);
+        if done <= shown {
+            return None;
         }
+        let step = done - shown;
+        shown = done;
+        b.call_method1("update", (step,))
+            .err()
+            .filter(|e| !e.is_instance_of::<pyo3::exceptions::PyException>(py))
     };
     let finished = AtomicBool::new(false);
     let result = std::thread::scope(|s| {
@@ -86,11 +91,11 @@ pub fn watched<T: Send>(
                 }
                 finished.load(Ordering::Acquire)
             });
-            show(&bar);
-            if finished {
+            let raised = show(&bar);
+            if finished && raised.is_none() {
                 break;
             }
-            if let Err(e) = py.check_signals() {
+            if let Some(e) = raised.map_or_else(|| py.check_signals().err(), Some) {
                 watch.stop.store(true, Ordering::Relaxed);
                 let _ = py.detach(|| handle.join());
                 return Err(e);
@@ -100,8 +105,11 @@ pub fn watched<T: Send>(
             crate::error::Error::new_err("the work stopped on an internal error (a panic)")
         })
     });
-    if let Some(b) = &bar {
-        let _ = b.call_method0("close");
+    if let Some(b) = &bar
+        && let Err(e) = b.call_method0("close")
+        && !e.is_instance_of::<pyo3::exceptions::PyException>(py)
+    {
+        return Err(e);
     }
     result
 }

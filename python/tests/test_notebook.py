@@ -94,6 +94,27 @@ def fake_tqdm(monkeypatch):
     return FakeBar
 
 
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda s: s.map(grid=(1000, 1000), delta_t=20.0),
+        lambda s: s.solve(np.tile([[0.0, 1.0]], (400_000, 1))),
+        lambda s: s.run(),
+    ],
+    ids=["map", "solve", "run"],
+)
+def test_ctrl_c_raises_through_a_progress_bar(scene, call, python_sigint, fake_tqdm):
+    """With a bar (a notebook has tqdm), Python code runs on the calling thread between the
+    checks for signals, and Ctrl-C's KeyboardInterrupt may be raised inside the bar's update:
+    it must still reach the caller (it was once swallowed with the bar's own errors)."""
+    sent = interrupt_after(0.5)
+    with pytest.raises(KeyboardInterrupt):
+        call(scene)
+    assert "at" in sent, "the call ended before the signal: make it longer"
+    assert time.monotonic() - sent["at"] < 1.0
+    assert fake_tqdm.made and sum(fake_tqdm.made[-1].updates) > 0, "no bar was updated"
+
+
 def test_progress_goes_to_a_tqdm_bar_and_is_counted_to_the_end(scene, fake_tqdm):
     r = scene.run(sim=True)
     (bar,) = fake_tqdm.made
