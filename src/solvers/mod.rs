@@ -8,6 +8,8 @@
 //!   an independent check of Approach 1.
 //! - [`capacity`]: the loop capacity, the largest δt before a cable goes slack.
 //! - [`distribution`]: tension distribution, tensions within bounds that hold a given pose.
+//! - [`elastic`]: the elasto-geometric statics of a spatial robot (the pose from the winch
+//!   lengths and the cables' stiffness).
 //! - [`modes`]: natural frequencies, mode shapes and damping ratios of the linearised MP.
 //! - [`poly_roots`]: every real root of a polynomial, isolated where it is monotone.
 //! - [`branch`]: choosing the physical branch and following it along a path (Sec. 5).
@@ -17,6 +19,7 @@ pub mod approach2;
 pub mod branch;
 pub mod capacity;
 pub mod distribution;
+pub mod elastic;
 mod halftan;
 pub mod modes;
 pub mod paper_system;
