@@ -95,7 +95,7 @@ pub fn watched<T: Send>(
             if finished && raised.is_none() {
                 break;
             }
-            if let Some(e) = raised.map_or_else(|| py.check_signals().err(), Some) {
+            if let Some(e) = raised.or_else(|| py.check_signals().err()) {
                 watch.stop.store(true, Ordering::Relaxed);
                 let _ = py.detach(|| handle.join());
                 return Err(e);

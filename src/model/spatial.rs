@@ -426,24 +426,45 @@ impl SpatialRobot {
         m_fr: &[f64],
     ) -> Option<DVector<f64>> {
         let (p_b, rot) = pose_of(q, rot0);
-        let (lines, lengths) = self.effective_lengths(contact, q, rot0)?;
-        let tensions: Vec<f64> = self
-            .cables
+        let phi = &q.as_slice()[6..];
+        let spring = |i: usize, stretch: f64| self.cables[i].stiffness * stretch;
+        self.spring_force(contact, &p_b, &rot, phi, rest, m_fr, spring)
+            .map(|(g, _)| g)
+    }
+
+    /// The generalised force, sign reversed, at (`p_b`, `rot_bp`, drums at `phi`) with cable
+    /// i's tension `tension(i, ℓ_i − L_i)` for unstretched lengths `rest`: [−W; each drum's
+    /// −(the strands' moment about its axis) − m_fr], and the tensions. [`Self::gradient`]'s
+    /// springs are k_i (ℓ_i − L_i); the elasto-geometric statics
+    /// ([`crate::solvers::elastic`]) drops slack cables from them. `None` where a line is
+    /// undefined.
+    #[allow(clippy::too_many_arguments)]
+    pub fn spring_force(
+        &self,
+        contact: ContactModel,
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+        phi: &[f64],
+        rest: &[f64],
+        m_fr: &[f64],
+        tension: impl Fn(usize, f64) -> f64,
+    ) -> Option<(DVector<f64>, Vec<f64>)> {
+        let lines = self.lines(contact, p_b, rot_bp)?;
+        let tensions: Vec<f64> = lines
             .iter()
-            .zip(&lengths)
-            .zip(rest)
-            .map(|((c, l), r)| c.stiffness * (l - r))
+            .enumerate()
+            .map(|(i, l)| tension(i, self.effective_length(i, l, phi) - rest[i]))
             .collect();
-        let w = Self::wrench(&lines, &tensions, &self.gravity_wrench(&rot));
+        let w = Self::wrench(&lines, &tensions, &self.gravity_wrench(rot_bp));
         let mut g = DVector::zeros(6 + self.loops.len());
         for k in 0..6 {
             g[k] = -w[k];
         }
-        let on_drums = self.drum_moments(contact, &lines, &tensions, &p_b, &rot);
+        let on_drums = self.drum_moments(contact, &lines, &tensions, p_b, rot_bp);
         for (j, on_drum) in on_drums.iter().enumerate() {
             g[6 + j] = -on_drum - m_fr[j];
         }
-        Some(g)
+        Some((g, tensions))
     }
 
     /// ∇²V at the equilibrium (`p_b`, `rot_bp`, φ = 0) carrying `tensions`, under `contact`:

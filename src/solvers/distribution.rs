@@ -34,7 +34,7 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT,
 };
-use nalgebra::{DMatrix, DVector, Rotation3, Vector2, Vector3};
+use nalgebra::{DMatrix, DVector, Dyn, Rotation3, SVD, Vector2, Vector3};
 
 /// Singular values below this multiple of the largest count as zero.
 const RANK_TOL: f64 = 1e-10;
@@ -159,8 +159,18 @@ pub enum NoDistribution {
     BadInput(String),
 }
 
-/// A's rank and the least-squares solution of A t = b, or why it has none.
-fn least_squares(balance: &Balance) -> Result<(usize, DVector<f64>), NoDistribution> {
+/// A consistent balance's least-squares solution.
+struct LeastSquares {
+    /// A's rank.
+    rank: usize,
+    /// The least-norm t of A t = b.
+    t: DVector<f64>,
+    /// A's SVD (U and Vᵀ computed).
+    svd: SVD<f64, Dyn, Dyn>,
+}
+
+/// A's rank, the least-squares solution of A t = b and A's SVD, or why it has none.
+fn least_squares(balance: &Balance) -> Result<LeastSquares, NoDistribution> {
     let (a, b) = (&balance.a, &balance.b);
     let svd = a.clone().svd(true, true);
     let largest = svd.singular_values.max();
@@ -173,7 +183,7 @@ fn least_squares(balance: &Balance) -> Result<(usize, DVector<f64>), NoDistribut
     if residual > CONSISTENT_TOL * (b.norm() + largest * t.norm()).max(1.0) {
         return Err(NoDistribution::Unbalanced { residual });
     }
-    Ok((rank, t))
+    Ok(LeastSquares { rank, t, svd })
 }
 
 fn check(balance: &Balance, bounds: &Bounds) -> Result<(), NoDistribution> {
@@ -234,14 +244,13 @@ fn found(
 pub fn minimum_norm(balance: &Balance, bounds: &Bounds) -> Result<Distribution, NoDistribution> {
     const METHOD: &str = "minimum 2-norm";
     check(balance, bounds)?;
-    let (rank, t_ls) = least_squares(balance)?;
+    let LeastSquares { rank, t: t_ls, svd } = least_squares(balance)?;
     let n = balance.a.ncols();
     if rank == n {
         return found(balance, bounds, t_ls, 0, METHOD);
     }
     // The equalities as the rank rows Σ_r V_rᵀ t = U_rᵀ b of A's row space, so that the
     // programme holds no dependent rows (a balance at an equilibrium carries one).
-    let svd = balance.a.clone().svd(true, true);
     let (u, v_t) = (svd.u.as_ref().unwrap(), svd.v_t.as_ref().unwrap());
     let mut order: Vec<usize> = (0..svd.singular_values.len()).collect();
     order.sort_by(|&i, &j| svd.singular_values[j].total_cmp(&svd.singular_values[i]));
@@ -304,7 +313,7 @@ pub fn minimum_norm(balance: &Balance, bounds: &Bounds) -> Result<Distribution, 
 pub fn closed_form(balance: &Balance, bounds: &Bounds) -> Result<Distribution, NoDistribution> {
     const METHOD: &str = "closed form";
     check(balance, bounds)?;
-    let (rank, _) = least_squares(balance)?;
+    let rank = least_squares(balance)?.rank;
     let n = balance.a.ncols();
     let redundancy = n - rank;
     let tol = bounds.tolerance();
@@ -327,7 +336,11 @@ pub fn closed_form(balance: &Balance, bounds: &Bounds) -> Result<Distribution, N
             b: &b - &a_free * &mid,
             a: a_free,
         };
-        let (sub_rank, correction) = least_squares(&sub).map_err(|e| match e {
+        let LeastSquares {
+            rank: sub_rank,
+            t: correction,
+            ..
+        } = least_squares(&sub).map_err(|e| match e {
             // Fixing cables removed the balance: no distribution along this way.
             NoDistribution::Unbalanced { .. } => NoDistribution::OutOfBounds { method: METHOD },
             e => e,

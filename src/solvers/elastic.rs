@@ -101,33 +101,20 @@ fn stretches(s: &Springs, pose: &Pose) -> Option<Vec<f64>> {
     )
 }
 
-/// The generalised force's negative (∇V) at `pose` and the tensions there: t_i = k_i (ℓ_i −
-/// L_i) for an active cable (a bilateral spring, so that the force is smooth), 0 otherwise.
+/// The generalised force's negative (∇V) at `pose` and the tensions there
+/// ([`SpatialRobot::spring_force`]): t_i = k_i (ℓ_i − L_i) for an active cable (a bilateral
+/// spring, so that the force is smooth), 0 otherwise.
 fn gradient(s: &Springs, pose: &Pose) -> Option<(DVector<f64>, Vec<f64>)> {
-    let (robot, contact) = (s.robot, s.contact);
-    let lines = robot.lines(contact, &pose.p_b, &pose.rot_bp)?;
-    let tensions: Vec<f64> = lines
-        .iter()
-        .enumerate()
-        .map(|(i, l)| {
-            let stretch = robot.effective_length(i, l, &pose.phi) - s.rest[i];
-            if s.active[i] {
-                robot.cables[i].stiffness * stretch
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    let w = SpatialRobot::wrench(&lines, &tensions, &robot.gravity_wrench(&pose.rot_bp));
-    let mut g = DVector::zeros(6 + robot.loops.len());
-    for k in 0..6 {
-        g[k] = -w[k];
-    }
-    let on_drums = robot.drum_moments(contact, &lines, &tensions, &pose.p_b, &pose.rot_bp);
-    for (j, on) in on_drums.iter().enumerate() {
-        g[6 + j] = -on - s.m_fr[j];
-    }
-    Some((g, tensions))
+    let spring = |i: usize, stretch: f64| {
+        if s.active[i] {
+            s.robot.cables[i].stiffness * stretch
+        } else {
+            0.0
+        }
+    };
+    let (p_b, rot, phi) = (&pose.p_b, &pose.rot_bp, &pose.phi);
+    s.robot
+        .spring_force(s.contact, p_b, rot, phi, s.rest, &s.m_fr, spring)
 }
 
 /// The equilibrium the MP reaches from `start` with the winches holding `rest` [m] (scene
