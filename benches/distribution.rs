@@ -1,6 +1,7 @@
 //! Tension distribution per pose (README, "Performance"): the minimum 2-norm programme and
 //! Pott's closed form on an 8-cable, 6-DoF robot (redundancy 2), and the unique distribution
-//! at an equilibrium of the paper's robot.
+//! at an equilibrium of the paper's robot; a redundant robot's held pose (CoGiRo with its
+//! loop: both distributions, the winch lengths and the held rest under one δt).
 
 use cableloop::model::ContactModel;
 use cableloop::scene::Scene;
@@ -72,5 +73,29 @@ fn per_pose(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, per_pose);
+fn held_pose(c: &mut Criterion) {
+    use cableloop::model::Loads;
+    use cableloop::scene::AnyScene;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cogiro_loop.toml");
+    let AnyScene::Spatial(scene) = AnyScene::load(path).unwrap() else {
+        panic!("cogiro_loop is spatial");
+    };
+    let tensions = scene.tensions.unwrap();
+    let p = Vector3::new(0.0, 0.0, 2.0);
+    let loads = [Loads::every(200.0)];
+    c.bench_function("held_pose_cogiro_loop_one_delta_t_wrap", |b| {
+        b.iter(|| {
+            black_box(cableloop::study::held::solve_held(
+                &scene.robot,
+                &tensions,
+                ContactModel::Wrap,
+                &p,
+                &nalgebra::Rotation3::identity(),
+                &loads,
+            ))
+        })
+    });
+}
+
+criterion_group!(benches, per_pose, held_pose);
 criterion_main!(benches);

@@ -1508,3 +1508,65 @@ fn optimize_on_a_spatial_scene() {
         dir.path().join("run").to_str().unwrap(),
     ]);
 }
+
+/// `solve` on a redundant robot (CoGiRo with a loop): the class, both distributions, the winch
+/// lengths and the rest under each δt with the winches held, the simulation beside it; the
+/// commands built on the geometrico-static search refuse the robot naming its class, and
+/// `--rpy` on an under-constrained robot is refused.
+#[test]
+fn solve_on_a_redundant_robot_gives_distribution_winches_and_rest() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cogiro_loop.toml");
+    let out = succeeds(&[
+        "solve",
+        scene,
+        "--at",
+        "1,-1,2",
+        "--rpy",
+        "2,0,0",
+        "--delta-t",
+        "0",
+        "--delta-t",
+        "100",
+        "--sim",
+    ]);
+    let l = lines(&out);
+    assert_eq!(l.len(), 2);
+    for (q, dt) in l.iter().zip([0.0, 100.0]) {
+        assert_eq!(q["class"], "redundant");
+        assert_eq!(q["delta_t"], dt);
+        assert_eq!(q["rpy_deg"][0].as_f64().unwrap(), 2.0);
+        for key in ["statics", "statics_wrap"] {
+            let s = &q[key];
+            assert_eq!(s["winches"]["method"], "minimum-norm");
+            assert_eq!(s["winches"]["lengths"].as_array().unwrap().len(), 9);
+            assert_eq!(s["winches"]["redundancy"], 2);
+            for m in ["minimum-norm", "closed-form"] {
+                let t = s["distributions"][m]["tensions"].as_array().unwrap();
+                assert!(
+                    t.iter()
+                        .all(|t| (100.0 - 1e-6..=5000.0 + 1e-6).contains(&t.as_f64().unwrap()))
+                );
+            }
+            let rest = &s["rest"];
+            assert_eq!(rest["stable"], true);
+            let tilt = rest["tilt_deg"].as_f64().unwrap();
+            assert_eq!(tilt > 1e-4, dt != 0.0, "{key} δt {dt}: tilt {tilt}");
+        }
+        let sim = &q["sim"];
+        assert_eq!(sim["settled"], true, "{sim}");
+        assert!(sim["error_deg"].as_f64().unwrap() < 1e-5, "{sim}");
+    }
+    assert_bad_input(
+        &["run", scene, "--no-rrd"],
+        "this one is redundant: 9 cables and 1 loop(s), 8 holding",
+    );
+    assert_bad_input(
+        &["map", scene],
+        "`cableloop solve` gives its tension distribution",
+    );
+    let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
+    assert_bad_input(
+        &["solve", grab, "--at", "0,1,-0.2", "--rpy", "0,0,0"],
+        "this one is under-constrained: its orientation follows from P",
+    );
+}

@@ -64,6 +64,10 @@ class Scene:
     @property
     def name(self) -> str: ...
     @property
+    def robot_class(self) -> Literal["under-constrained", "determined", "redundant"]:
+        """From the cables and loops; only ``under-constrained`` robots take the studies
+        (``cableloop solve`` gives a redundant robot's tension distribution)."""
+    @property
     def cables(self) -> list[str]: ...
     @property
     def mass(self) -> float:

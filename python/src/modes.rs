@@ -100,6 +100,7 @@ impl PyScene {
                 (n, pts.len(), d, names.to_vec())
             }
             Body::Spatial { scene, .. } => {
+                crate::spatial::under_constrained(scene)?;
                 let mech = scene
                     .mechanism
                     .as_ref()

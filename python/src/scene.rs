@@ -163,6 +163,17 @@ impl PyScene {
         }
     }
 
+    /// The robot's class from its cables and loops: `under-constrained` (the orientation
+    /// follows from P: every study here), `determined` or `redundant` (the winches fix the
+    /// pose: `cableloop solve` gives its tension distribution and elasto-geometric statics).
+    #[getter]
+    fn robot_class(&self) -> &'static str {
+        match &self.body {
+            Body::Planar { scene, .. } => scene.robot.class().as_str(),
+            Body::Spatial { scene: s, .. } => s.robot.class().as_str(),
+        }
+    }
+
     /// Cable names, in scene order (C1 is `cables[0]`).
     #[getter]
     fn cables(&self) -> Vec<String> {

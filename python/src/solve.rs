@@ -317,6 +317,7 @@ impl PyScene {
         let scene = match &self.body {
             crate::scene::Body::Planar { scene, .. } => scene,
             crate::scene::Body::Spatial { scene: s, .. } => {
+                crate::spatial::under_constrained(s)?;
                 return crate::spatial::solve(py, s, points, delta_t, which, progress);
             }
         };

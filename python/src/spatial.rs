@@ -186,6 +186,13 @@ impl Statics {
 
 /// `delta_t` into `out`: (D,) when every load is one δt for every loop, else (D, L), each
 /// loop's δt.
+/// `InputError` unless the scene's robot is under-constrained (the commands built on the
+/// geometrico-static search; a determined or redundant robot's statics is `solve`'s).
+pub fn under_constrained(scene: &SpatialScene) -> PyResult<()> {
+    cableloop::solvers::spatial::check_architecture(&scene.robot)
+        .map_err(|e| crate::error::input(e.to_string()))
+}
+
 pub fn put_loads(
     py: Python<'_>,
     out: &Bound<'_, PyDict>,

@@ -136,6 +136,7 @@ impl PyScene {
         let scene = match &self.body {
             Body::Planar { scene, .. } => scene,
             Body::Spatial { scene: s, .. } => {
+                crate::spatial::under_constrained(s)?;
                 return self.run_spatial(py, s, out, sim, contact, &rec, progress);
             }
         };
@@ -190,6 +191,7 @@ impl PyScene {
         let mut scene = match &self.body {
             Body::Planar { scene, .. } => scene.as_ref().clone(),
             Body::Spatial { scene: s, .. } => {
+                crate::spatial::under_constrained(s)?;
                 let loads = crate::spatial::dynamic_loads(s, delta_t)?;
                 let s = s.as_ref().clone();
                 return simulate(py, s, out, contact, duration, &loads, &rec, progress);
@@ -240,6 +242,7 @@ impl PyScene {
         let scene = match &self.body {
             Body::Planar { scene, .. } => scene,
             Body::Spatial { scene: s, .. } => {
+                crate::spatial::under_constrained(s)?;
                 if approach2_only {
                     return Err(input(
                         "approach2_only: Approach 2 is planar; a spatial scene has no ICR map",
@@ -344,7 +347,10 @@ impl PyScene {
         let contact = input::contact(self.settings().1, contact)?;
         match &self.body {
             Body::Planar { scene, .. } => compensate(py, &**scene, contact, out, progress),
-            Body::Spatial { scene: s, .. } => compensate(py, &**s, contact, out, progress),
+            Body::Spatial { scene: s, .. } => {
+                crate::spatial::under_constrained(s)?;
+                compensate(py, &**s, contact, out, progress)
+            }
         }
     }
 
@@ -371,6 +377,7 @@ impl PyScene {
                 optimize(py, self, &**raw, &**scene, contact, out, sim, progress)
             }
             Body::Spatial { raw, scene } => {
+                crate::spatial::under_constrained(scene)?;
                 optimize(py, self, &**raw, &**scene, contact, out, sim, progress)
             }
         }

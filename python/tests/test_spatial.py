@@ -268,3 +268,14 @@ def test_solve_names_the_interferences_as_the_cli(cli):
     (line,) = cli_json(cli, "solve", SCENE, "--at=0.1,2.6", "--delta-t", "20")
     r = cableloop.Scene.load(SCENE).solve([[0.1, 2.6]], delta_t=20.0)
     assert r["interference"][0][0] == line["interference"] == ["C1×C2"]
+
+
+def test_a_redundant_scene_loads_and_the_studies_say_why_not(grab, scene):
+    cogiro = cableloop.Scene.load(ROOT / "scenes" / "cogiro_loop.toml")
+    assert cogiro.robot_class == "redundant"
+    assert grab.robot_class == "under-constrained" and scene.robot_class == "under-constrained"
+    assert len(cogiro.cables) == 9
+    with pytest.raises(cableloop.InputError, match="this one is redundant"):
+        cogiro.solve([[0.0, 0.0, 2.0]])
+    with pytest.raises(cableloop.InputError, match="cableloop solve. gives its tension"):
+        cogiro.modes([[0.0, 0.0, 2.0]])

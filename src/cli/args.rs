@@ -5,7 +5,7 @@ use cableloop::error::EXIT_BAD_INPUT;
 use cableloop::model::{ContactModel, Loads};
 use cableloop::record::{self, Recording, Viewer};
 use cableloop::scene::values::{self, Grid, Region};
-use cableloop::scene::{Scene, SceneFile, Simulation};
+use cableloop::scene::{Scene, SceneFile, Simulation, SpatialScene};
 use cableloop::solvers::{approach1, approach2};
 use cableloop::{Error, report};
 use clap::{Args, ValueEnum};
@@ -45,6 +45,17 @@ impl SceneArgs {
         let raw = cableloop::scene::parse(&text, &source)?;
         let scene = self.checked(Scene::from_file(&raw, &source)?)?;
         Ok((text, raw, scene))
+    }
+
+    /// A spatial scene's check for the commands built on the geometrico-static search: its
+    /// robot must be under-constrained.
+    pub fn spatial_checked(&self, scene: &SpatialScene) -> Result<(), Error> {
+        cableloop::solvers::spatial::check_architecture(&scene.robot).map_err(|source| {
+            Error::Unsupported {
+                file: Some(self.scene.display().to_string()),
+                source,
+            }
+        })
     }
 
     /// A planar scene's checks: Approach 1 must handle its robot, and Approach 2 not handling

@@ -30,6 +30,7 @@ impl CompensateArgs {
                 self.compensate(&scene, contact)
             }
             AnyScene::Spatial(s) => {
+                self.scene.spatial_checked(&s)?;
                 let contact = self.contact.model(&s.simulation);
                 self.compensate(&*s, contact)
             }

@@ -46,7 +46,10 @@ impl MapArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = match AnyScene::load(&self.scene.scene)? {
             AnyScene::Planar(s) => self.scene.checked(*s)?,
-            AnyScene::Spatial(s) => return self.run_spatial(&s),
+            AnyScene::Spatial(s) => {
+                self.scene.spatial_checked(&s)?;
+                return self.run_spatial(&s);
+            }
         };
         let rec = self.record.recording()?;
         let region = match self.region {

@@ -58,6 +58,7 @@ impl ModesArgs {
                     .collect()
             }
             AnyScene::Spatial(s) => {
+                self.scene.spatial_checked(&s)?;
                 let mech = s.mechanism.as_ref().ok_or(ModesError::NoMechanism)?;
                 let deltas = if self.delta_t.is_empty() {
                     s.study.delta_t.loads().to_vec()

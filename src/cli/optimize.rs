@@ -30,6 +30,7 @@ impl OptimizeArgs {
         let (text, source) = scene::read_text(&self.scene.scene)?;
         if scene::dimension(&text, &source)? == 3 {
             let (raw, scene) = SpatialScene::read(&text, &source)?;
+            self.scene.spatial_checked(&scene)?;
             let contact = self.contact.model(&scene.simulation);
             return self.optimize(&text, &raw, &scene, contact);
         }

@@ -27,7 +27,10 @@ impl RunArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = match AnyScene::load(&self.scene.scene)? {
             AnyScene::Planar(s) => self.scene.checked(*s)?,
-            AnyScene::Spatial(s) => return self.run_spatial(&s),
+            AnyScene::Spatial(s) => {
+                self.scene.spatial_checked(&s)?;
+                return self.run_spatial(&s);
+            }
         };
         let rec = self.record.recording()?;
         let sim = (!self.no_sim).then(|| self.contact.model(&scene.simulation));

@@ -69,6 +69,7 @@ impl SimulateArgs {
                 self.dynamic(scene, &loads, &rec)
             }
             AnyScene::Spatial(s) => {
+                self.scene.spatial_checked(&s)?;
                 let rec = self.record.recording()?;
                 if let Some(k) = self.release_from {
                     return self.release_spatial(k, *s, &rec);

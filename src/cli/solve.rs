@@ -31,7 +31,13 @@ pub struct SolveArgs {
     /// several); repeat for more [default: the scene's study].
     #[arg(long = "delta-t", value_name = "D", allow_hyphen_values = true, value_parser = parse_loads)]
     delta_t: Vec<Loads>,
-    /// Also settle each pose in the rapier2d simulation (adds "sim" to each line).
+    /// The desired orientation of a determined or redundant robot's MP, roll, pitch, yaw about
+    /// frame b's fixed x, y, z axes [deg] (its winches fix the pose; an under-constrained
+    /// robot's orientation follows from P) [default: 0,0,0, the MP level].
+    #[arg(long, value_name = "R,P,Y", value_parser = parse_point::<3>, allow_hyphen_values = true)]
+    rpy: Option<[f64; 3]>,
+    /// Also settle each pose in the simulation (adds "sim" to each line): rapier2d or
+    /// rapier3d, on a determined or redundant robot holding the winch lengths set there.
     #[arg(long)]
     sim: bool,
     #[command(flatten)]
@@ -143,6 +149,18 @@ impl SolveArgs {
             spatial_loads(self.delta_t.clone(), robot.loops.len())?
         };
         let contact = self.contact.model(&scene.simulation);
+        if let Some(tensions) = &scene.tensions
+            && robot.class().fixes_pose()
+        {
+            return self.run_held(scene, tensions, &all, &deltas, contact);
+        }
+        if self.rpy.is_some() {
+            return Err(Error::Arguments(format!(
+                "solve: --rpy sets the desired orientation of a robot whose winches fix its pose; \
+                 this one is {}: its orientation follows from P",
+                robot.class()
+            )));
+        }
         let mut settler = match (&scene.mechanism, self.sim) {
             (Some(m), true) => Some(cableloop::sim3d::Settler3::new(
                 robot,
@@ -184,6 +202,68 @@ impl SolveArgs {
             let lines =
                 report::spatial_point_lines(robot, p, &fixed, &wrap, sims, checker.as_ref())?;
             for (text, ok) in lines {
+                all_ok &= ok;
+                stdout
+                    .write_all(text.as_bytes())
+                    .map_err(|e| ReportError::new("stdout", e))?;
+            }
+        }
+        stdout.flush().map_err(|e| ReportError::new("stdout", e))?;
+        Ok(if all_ok {
+            ExitCode::SUCCESS
+        } else {
+            ExitCode::from(EXIT_SLACK)
+        })
+    }
+}
+
+impl SolveArgs {
+    /// `solve` on a determined or redundant spatial robot: at each desired pose (--at P and
+    /// --rpy) the tension distribution, the winch lengths it sets, and where the MP rests with
+    /// them held under each δt ([`study::held`]), under the fixed anchor points and (with
+    /// loops) the drum model; with --sim, rapier3d holding the same winch lengths.
+    fn run_held(
+        &self,
+        scene: &SpatialScene,
+        tensions: &cableloop::scene::Tensions,
+        points: &[Vector3<f64>],
+        deltas: &[Loads],
+        contact: ContactModel,
+    ) -> Result<ExitCode, Error> {
+        let robot = &scene.robot;
+        let rot_bp = {
+            let [r, p, y] = self.rpy.unwrap_or([0.0; 3]).map(f64::to_radians);
+            nalgebra::Rotation3::from_euler_angles(r, p, y)
+        };
+        let mut settler = match (&scene.mechanism, self.sim) {
+            (Some(m), true) => Some(cableloop::sim3d::Settler3::new(
+                robot,
+                m,
+                contact,
+                &scene.simulation,
+                &points[0],
+            )?),
+            (None, true) => return Err(cableloop::sim::SimError::NoMechanism.into()),
+            (_, false) => None,
+        };
+        let mut stdout = std::io::BufWriter::new(std::io::stdout());
+        let mut all_ok = true;
+        for p in points {
+            let held = |c| study::held::solve_held(robot, tensions, c, p, &rot_bp, deltas);
+            let fixed = held(ContactModel::Fixed);
+            let wrap = (!robot.loops.is_empty()).then(|| held(ContactModel::Wrap));
+            let sims = match settler.as_mut() {
+                Some(s) => {
+                    let answer = match contact {
+                        ContactModel::Wrap => wrap.as_ref().unwrap_or(&fixed),
+                        ContactModel::Fixed => &fixed,
+                    };
+                    Some(study::held::settle_held(s, answer)?)
+                }
+                None => None,
+            };
+            let sims = sims.as_deref().map(|s| (s, contact));
+            for (text, ok) in report::held_point_lines(robot, &fixed, wrap.as_ref(), sims)? {
                 all_ok &= ok;
                 stdout
                     .write_all(text.as_bytes())

@@ -1,6 +1,7 @@
 //! Geometry and statics of the robot (the paper's Sec. 3), free of any solver.
 //!
 //! - `angle`: wrapping angles to (−π, π];
+//! - [`RobotClass`]: under-constrained, determined or redundant, from the cables and loops;
 //! - `geometry`: loop closure, Eq. (1)–(3);
 //! - [`anchor`]: each cable's line of action under a [`ContactModel`] (B_i fixed, or the
 //!   tangent point on the drum);
@@ -15,6 +16,7 @@
 
 pub mod anchor;
 mod angle;
+mod class;
 mod contact;
 pub mod dynamics;
 mod geometry;
@@ -30,6 +32,7 @@ mod statics;
 
 pub use anchor::{Anchor, LineOfAction};
 pub use angle::{angle_diff, wrap_angle};
+pub use class::RobotClass;
 pub use contact::ContactModel;
 pub use geometry::{CableGeometry, anchor_b, loop_closure, rot_bp};
 pub use loads::Loads;

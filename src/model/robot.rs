@@ -50,6 +50,11 @@ pub struct Robot {
 }
 
 impl Robot {
+    /// Under-constrained, determined or redundant from its cables and loops (x, y, θ: 3 DoF).
+    pub fn class(&self) -> super::RobotClass {
+        super::RobotClass::of(3, self.cables.len(), self.loops.len())
+    }
+
     /// Indices of the cables that are not a loop strand.
     pub fn plain_cables(&self) -> Vec<usize> {
         (0..self.cables.len())

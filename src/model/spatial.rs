@@ -169,6 +169,11 @@ pub fn sigma(side: usize) -> f64 {
 }
 
 impl SpatialRobot {
+    /// Under-constrained, determined or redundant from its cables and loops (6 DoF).
+    pub fn class(&self) -> super::RobotClass {
+        super::RobotClass::of(6, self.cables.len(), self.loops.len())
+    }
+
     /// `(loop index, 0 for the first strand / 1 for the second)` when cable `i` is a strand.
     pub fn loop_of(&self, i: usize) -> Option<(usize, usize)> {
         self.loops
@@ -467,6 +472,29 @@ impl SpatialRobot {
         Some((g, tensions))
     }
 
+    /// The unstretched lengths L_i = ℓ_i − t_i / k_i that make the cables carry `tensions` [N]
+    /// with the MP at (`p_b`, `rot_bp`) and the drums at their reference (φ = 0): what the
+    /// winches hold there [m], with the lines of action. `None` where a line is undefined.
+    pub fn unstretched(
+        &self,
+        contact: ContactModel,
+        p_b: &Vector3<f64>,
+        rot_bp: &Rotation3<f64>,
+        tensions: &[f64],
+    ) -> Option<(Vec<SpatialLine>, Vec<f64>)> {
+        let mut q0 = DVector::zeros(6 + self.loops.len());
+        q0.fixed_rows_mut::<3>(0).copy_from(p_b);
+        let (lines, lengths) = self.effective_lengths(contact, &q0, rot_bp)?;
+        let rest = self
+            .cables
+            .iter()
+            .zip(&lengths)
+            .zip(tensions)
+            .map(|((c, l), t)| l - t / c.stiffness)
+            .collect();
+        Some((lines, rest))
+    }
+
     /// ∇²V at the equilibrium (`p_b`, `rot_bp`, φ = 0) carrying `tensions`, under `contact`:
     /// the central-difference Jacobian of [`Self::gradient`] at the unstretched lengths that
     /// give those tensions, symmetrised. Rows and columns: p (3, m), ω (3, rad), φ (one per
@@ -481,14 +509,7 @@ impl SpatialRobot {
         let n = 6 + self.loops.len();
         let mut q0 = DVector::zeros(n);
         q0.fixed_rows_mut::<3>(0).copy_from(p_b);
-        let (lines, lengths) = self.effective_lengths(contact, &q0, rot_bp)?;
-        let rest: Vec<f64> = self
-            .cables
-            .iter()
-            .zip(&lengths)
-            .zip(tensions)
-            .map(|((c, l), t)| l - t / c.stiffness)
-            .collect();
+        let (lines, rest) = self.unstretched(contact, p_b, rot_bp, tensions)?;
         // The load moments that hold the drums there: m_fr = −(the strands' moment).
         let m_fr: Vec<f64> = self
             .drum_moments(contact, &lines, tensions, p_b, rot_bp)

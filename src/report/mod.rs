@@ -17,6 +17,7 @@ mod compensation;
 mod dynamic;
 mod error;
 mod figures;
+mod held_json;
 mod map;
 mod modes;
 mod optimize;
@@ -36,6 +37,7 @@ pub use compensation::{compensation_csv, compensation_table, write_compensation_
 pub use dynamic::dynamic_csv;
 pub use error::ReportError;
 pub use figures::write_figures;
+pub use held_json::held_point_lines;
 pub use map::{
     Layer, MapCsvFile, UNDEFINED, layer_rgb, map_csv, map_layers, map_rows, ramp, value_range,
     write_layer_figures, write_map_figures,

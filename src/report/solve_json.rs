@@ -98,6 +98,8 @@ struct PairJson {
 struct QueryJson<'a> {
     p: [f64; 2],
     delta_t: f64,
+    /// The robot's class (`under-constrained`: every planar robot the statics takes).
+    class: &'static str,
     approach1: Approach1Json<'a>,
     /// The drum model: Approach 1 with the strands leaving the drum at their tangent points.
     approach1_wrap: Approach1Json<'a>,
@@ -154,6 +156,7 @@ fn query<'a>(
     QueryJson {
         p: [a.p_b.x, a.p_b.y],
         delta_t: a.delta_t,
+        class: robot.class().as_str(),
         approach1: approach1_json(robot, a),
         approach1_wrap: approach1_json(robot, w),
         approach2: approach2_json(a),

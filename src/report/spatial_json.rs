@@ -1,7 +1,7 @@
 //! The JSON lines of `cableloop solve` on a spatial scene: one object per queried P and δt.
 //!
 //! ```text
-//! {"p":[x,y,z],"delta_t":d,
+//! {"p":[x,y,z],"delta_t":d,"class":"under-constrained",
 //!  "statics":{…},        the scene's cables with the paper's fixed anchor points
 //!  "statics_wrap":{…}}   the drum model (only when the robot has loops)
 //! ```
@@ -152,7 +152,7 @@ fn statics_json<'a>(
 }
 
 #[derive(Serialize)]
-struct SimJson {
+pub(super) struct SimJson {
     /// Settled within the scene's thresholds and position tolerance; when not, only `slack`
     /// and `error` are given.
     settled: bool,
@@ -183,6 +183,9 @@ struct QueryJson<'a> {
     p: [f64; 3],
     /// A number, or one per loop when they differ.
     delta_t: &'a crate::model::Loads,
+    /// The robot's class (`under-constrained` here; [`super::held_point_lines`] writes the
+    /// others').
+    class: &'static str,
     statics: StaticsJson<'a>,
     #[serde(skip_serializing_if = "Option::is_none")]
     statics_wrap: Option<StaticsJson<'a>>,
@@ -190,9 +193,10 @@ struct QueryJson<'a> {
     sim: Option<SimJson>,
 }
 
-fn sim_json(
+/// The settled pose `s` against the statics' orientation `analytic`.
+pub(super) fn sim_json(
     s: &Result<crate::sim3d::Settled3, crate::sim::SimError>,
-    analytic: Option<&SpatialEquilibrium>,
+    analytic: Option<&nalgebra::Rotation3<f64>>,
     checker: Option<&Checker>,
 ) -> SimJson {
     let s = match s {
@@ -216,7 +220,7 @@ fn sim_json(
             angle_deg: spatial::rotation_angle(&s.config.rot_bp).to_degrees(),
             tensions: s.tensions.clone(),
             error_deg: analytic
-                .map(|e| spatial::angle_between(&s.config.rot_bp, &e.rot_bp).to_degrees()),
+                .map(|rot| spatial::angle_between(&s.config.rot_bp, rot).to_degrees()),
             steps: s.steps,
             interference: checker.map(|c| config_interference(c, &s.config)),
         }),
@@ -246,6 +250,7 @@ pub fn spatial_point_lines(
             let q = QueryJson {
                 p: [p_b.x, p_b.y, p_b.z],
                 delta_t: &a.loads,
+                class: robot.class().as_str(),
                 statics: statics_json(robot, a, checker),
                 statics_wrap: wrap.get(k).map(|w| statics_json(robot, w, checker)),
                 sim: sims.map(|(s, contact)| {
@@ -253,7 +258,7 @@ pub fn spatial_point_lines(
                         ContactModel::Wrap => wrap.get(k).unwrap_or(a),
                         ContactModel::Fixed => a,
                     };
-                    sim_json(&s[k], answer.physical(), checker)
+                    sim_json(&s[k], answer.physical().map(|e| &e.rot_bp), checker)
                 }),
             };
             let mut text = serde_json::to_string(&q)

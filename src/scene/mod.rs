@@ -32,7 +32,7 @@ pub use file::{
     PartFile, PathFile, PlatformFile, SceneFile, ShapeFile, SupportFile,
 };
 pub use optimize::{DesignField, FreeParameter, Optimize, design_field, design_value};
-pub use settings::{Compensate, Dynamic, Map, Simulation, Study};
+pub use settings::{Compensate, Dynamic, Map, Simulation, Study, Tensions};
 pub use spatial::{SpatialScene, SpatialSceneFile};
 pub use values::{DeltaTs, Grid, Region};
 

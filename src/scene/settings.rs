@@ -6,7 +6,8 @@
 //! - [`Simulation`]: the rapier2d simulation and its quasi-static settling;
 //! - [`Dynamic`]: the timed run of `cableloop simulate`;
 //! - [`Map`]: the workspace map of `cableloop map`;
-//! - [`Compensate`]: the model-based compensation of `cableloop compensate`.
+//! - [`Compensate`]: the model-based compensation of `cableloop compensate`;
+//! - [`Tensions`]: the tension bounds and distribution of a robot whose cables fix its pose.
 //!
 //! Where a default is another section's value (the map's region from the path, the loads of
 //! the map and the compensation from the study) the field is optional and [`super::Scene`]
@@ -156,5 +157,28 @@ impl Compensate {
     pub fn ee_at(&self, s: f64) -> f64 {
         let [a, b] = self.ee_orientation.map(|v| v.get().to_radians());
         a + (b - a) * s
+    }
+}
+
+/// The tension bounds and the distribution method of a determined or redundant robot (its
+/// cables fix the MP's pose, [`crate::model::RobotClass`]): `cableloop solve`'s tension
+/// distribution, and the winch lengths set from it. Every cable takes the same bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tensions {
+    /// t_min [N].
+    pub min: NonNegative,
+    /// t_max [N] (above `min`, checked with the scene).
+    pub max: Positive,
+    /// The distribution that sets the winch lengths: `minimum-norm` (default) or
+    /// `closed-form`; `solve` reports both.
+    #[serde(default)]
+    pub method: crate::solvers::distribution::Method,
+}
+
+impl Tensions {
+    /// The bounds of `cables` cables.
+    pub fn bounds(&self, cables: usize) -> crate::solvers::distribution::Bounds {
+        crate::solvers::distribution::Bounds::uniform(cables, self.min.get(), self.max.get())
     }
 }

@@ -6,10 +6,12 @@
 //! `[simulation]` (its `contact` is the statics' contact model), `[dynamic]` (the planar
 //! section: its δt acts on every loop, its turns on every end-effector), `[interference]` (the
 //! plane's section with solids: `hull` or a ball, and each shape's `loop`), `[optimize]` (the
-//! plane's section, points with three coordinates). Each value is checked while it
-//! is read ([`Finite`], [`Positive`]); the rules that span fields (names, strands on their
-//! drum's rim, the count of unknowns) are checked by [`SpatialScene::from_file`], each naming
-//! its field.
+//! plane's section, points with three coordinates), `[tensions]` (the tension bounds and
+//! distribution method, required when the cables fix the pose: any number of cables and loops
+//! is taken, [`crate::model::RobotClass`]). Each value is checked while it is read
+//! ([`Finite`], [`Positive`]); the rules that span fields (names, strands on their drum's rim,
+//! the tension bounds of a robot that needs them) are checked by [`SpatialScene::from_file`],
+//! each naming its field.
 
 use super::exact;
 use super::values::{Finite, NonNegative, Positive};
@@ -81,6 +83,10 @@ pub struct SpatialSceneFile {
     /// coordinates).
     #[serde(default)]
     pub optimize: Option<super::file::OptimizeFile>,
+    /// The tension bounds and distribution; required when the cables fix the pose
+    /// (determined or redundant robots), else unused.
+    #[serde(default)]
+    pub tensions: Option<super::Tensions>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -251,6 +257,8 @@ pub struct SpatialScene {
     pub compensate: Compensate,
     /// `None` without an `[optimize]` section.
     pub optimize: Option<super::Optimize>,
+    /// The tension bounds and distribution (`Some` for a determined or redundant robot).
+    pub tensions: Option<super::Tensions>,
 }
 
 /// Tolerance of "the anchor lies on the drum's rim" [m].
@@ -359,19 +367,6 @@ impl SpatialScene {
                 axis_p,
             });
         }
-        let unknowns = cables.len() - loops.len();
-        if unknowns > 3 {
-            return fail(
-                "cables".into(),
-                format!(
-                    "{} cables and {} loop(s) leave {unknowns} unknown tensions; the spatial \
-                     statics at a given P has 6 equations and 3 orientation unknowns, so at \
-                     most 3 (cables = 3 + loops)",
-                    cables.len(),
-                    loops.len()
-                ),
-            );
-        }
         if raw.path.via.is_empty() {
             return fail("path.via".into(), "needs at least 1 via point".into());
         }
@@ -395,6 +390,27 @@ impl SpatialScene {
             loops,
         };
         super::check::loads("study.delta_t", &raw.study.delta_t, robot.loops.len(), true)?;
+        let tensions = match (&raw.tensions, robot.class()) {
+            (Some(t), _) if t.max.get() <= t.min.get() => {
+                return fail(
+                    "tensions.max".into(),
+                    format!("must be above tensions.min = {} N", t.min.get()),
+                );
+            }
+            (None, class) if class.fixes_pose() => {
+                return fail(
+                    "tensions".into(),
+                    format!(
+                        "this robot is {class} ({cables} cables and {loops} loop(s) hold its 6 degrees of \
+                         freedom): give its tension bounds, [tensions] min and max [N], for the \
+                         tension distribution that sets its winches",
+                        cables = robot.cables.len(),
+                        loops = robot.loops.len()
+                    ),
+                );
+            }
+            (t, _) => *t,
+        };
         if let Some(d) = &raw.compensate.delta_t {
             super::check::loads("compensate.delta_t", d, robot.loops.len(), true)?;
         }
@@ -429,6 +445,7 @@ impl SpatialScene {
             interference,
             compensate: raw.compensate.clone(),
             optimize,
+            tensions,
         })
     }
 

@@ -43,6 +43,42 @@ const CONSISTENT_TOL: f64 = 1e-8;
 /// A tension this close to its bound (relative to the bounds' span) counts as within it.
 const BOUND_TOL: f64 = 1e-9;
 
+/// A tension distribution method (a scene's `tensions.method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// [`minimum_norm`] (the default).
+    #[default]
+    MinimumNorm,
+    /// [`closed_form`].
+    ClosedForm,
+}
+
+impl Method {
+    /// Both methods, in the outputs' order.
+    pub const ALL: [Self; 2] = [Self::MinimumNorm, Self::ClosedForm];
+
+    /// The method's name as scenes and outputs write it (`minimum-norm`, `closed-form`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::MinimumNorm => "minimum-norm",
+            Self::ClosedForm => "closed-form",
+        }
+    }
+
+    /// The distribution this method finds for `balance` within `bounds`.
+    pub fn distribute(
+        self,
+        balance: &Balance,
+        bounds: &Bounds,
+    ) -> Result<Distribution, NoDistribution> {
+        match self {
+            Self::MinimumNorm => minimum_norm(balance, bounds),
+            Self::ClosedForm => closed_form(balance, bounds),
+        }
+    }
+}
+
 /// The linear balance A t = b of one pose: rows the equations, columns the cables.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Balance {
@@ -154,6 +190,10 @@ pub enum NoDistribution {
     /// The quadratic programme did not converge (the solver's status).
     #[error("the tension distribution did not converge ({status})")]
     NotConverged { status: String },
+    /// A cable's line of action is undefined at the pose (an anchor on its exit or its
+    /// pulley's axis, a strand with no tangent line).
+    #[error("a cable's line of action is undefined at this pose")]
+    Undefined,
     /// The balance or the bounds have the wrong sizes, or a bound is not finite or min > max.
     #[error("bad tension distribution input: {0}")]
     BadInput(String),

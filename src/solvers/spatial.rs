@@ -158,6 +158,29 @@ impl Unknowns {
 /// At most this many unknown tensions (the scene's rule: cables − loops ≤ 3).
 const MAX_FREE: usize = 3;
 
+/// The geometrico-static search takes under-constrained robots: at a given P the orientation
+/// follows from the balance, with at most 3 unknown tensions (cables = loops + 3 at most). A
+/// determined or redundant robot's winches fix the whole pose: its statics is the tension
+/// distribution and the elasto-geometric statics (`cableloop solve`).
+pub fn check_architecture(robot: &SpatialRobot) -> Result<(), super::ArchitectureError> {
+    let class = robot.class();
+    if class.fixes_pose() {
+        let (m, l) = (robot.cables.len(), robot.loops.len());
+        return Err(super::ArchitectureError {
+            approach: "the geometrico-static search over SO(3)",
+            reason: format!(
+                "it takes under-constrained robots (at most 3 + loops cables); this one is \
+                 {class}: {m} cables and {l} loop(s), {} holding the MP's 6 degrees of freedom, \
+                 so its winches fix the pose. `cableloop solve` gives its tension distribution \
+                 and elasto-geometric statics; run, simulate, map, modes, compensate and \
+                 optimize take under-constrained robots so far",
+                m - l
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// The lines at a pose and W's affine form in τ there: its Jacobian (columns past the
 /// unknowns' count are zero), W at τ = 0, and each cable's (α, β); `None` where a line is
 /// undefined.

@@ -8,10 +8,13 @@
 //! - [`modes`]: the MP's natural frequencies at a pose, and the simulation released from a
 //!   mode;
 //! - [`map`]: workspace maps; [`optimize`]: design optimisation; [`compensate`]: model-based
-//!   compensation run in the simulation.
+//!   compensation run in the simulation;
+//! - [`held`]: poses held by the winches (determined and redundant robots): tension
+//!   distribution, the winch lengths it sets, and the rest under each load.
 
 pub mod compensate;
 pub mod dynamic;
+pub mod held;
 pub mod interference;
 pub mod map;
 pub mod modes;

@@ -1,0 +1,205 @@
+//! Poses held by the winches: the statics of a robot whose cables fix the MP's pose
+//! (determined or redundant, [`crate::model::RobotClass`]).
+//!
+//! At a desired pose (P and ^bR_p in frame b, the drums at their reference):
+//! 1. **Tension distribution** with δt = 0 on every loop: tensions within the scene's
+//!    `[tensions]` bounds that balance the MP and each drum ([`Balance::spatial`]), by the
+//!    scene's method.
+//! 2. **Winch lengths** that realise it: L_i = ℓ_i − t_i / k_i
+//!    ([`SpatialRobot::unstretched`]), ℓ_i the effective length (over its pulley, on the drum
+//!    under the drum model).
+//! 3. For each of the study's loads: both methods' distributions at the desired pose under
+//!    those loads (what a controller that re-distributes would command), and where the MP
+//!    rests with the winches **held** at L under the loads — the elasto-geometric statics
+//!    ([`elastic::equilibrium`]) started from the desired pose. With δt = 0 that is the desired
+//!    pose again (the round trip); with δt ≠ 0 the drum turns until its strands' stretch
+//!    carries δt and the MP tilts by the angle between the rest's orientation and the desired
+//!    one: the redundant robot's parasitic inclination, set by the cables' stiffness and the
+//!    distribution's pretension instead of by gravity and geometry alone.
+
+use crate::model::spatial::SpatialRobot;
+use crate::model::{ContactModel, Loads};
+use crate::scene::Tensions;
+use crate::sim::SimError;
+use crate::solvers::distribution::{Balance, Distribution, Method, NoDistribution};
+use crate::solvers::elastic::{self, ElasticEquilibrium, ElasticError, Pose};
+use crate::solvers::spatial::angle_between;
+use nalgebra::{Rotation3, Vector3};
+
+/// The winch lengths set at the desired pose.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Winches {
+    /// The method that found the distribution.
+    pub method: Method,
+    /// The distribution (δt = 0, the scene's method) they realise.
+    pub distribution: Distribution,
+    /// L_i, what each winch holds [m] (scene order).
+    pub lengths: Vec<f64>,
+}
+
+/// The answer at the desired pose under one load.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeldLoad {
+    pub loads: Loads,
+    /// Each method's distribution at the desired pose under `loads`, in [`Method::ALL`]'s
+    /// order.
+    pub distributions: Vec<(Method, Result<Distribution, NoDistribution>)>,
+    /// Where the MP rests with the winches held under `loads` (`None` without winch lengths).
+    pub rest: Option<Result<ElasticEquilibrium, ElasticError>>,
+}
+
+impl HeldLoad {
+    /// The angle from the desired orientation `rot_bp` to the rest's [rad].
+    pub fn tilt(&self, rot_bp: &Rotation3<f64>) -> Option<f64> {
+        match &self.rest {
+            Some(Ok(e)) => Some(angle_between(&e.pose.rot_bp, rot_bp)),
+            _ => None,
+        }
+    }
+}
+
+/// The answer at one desired pose under one contact model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeldAnswer {
+    pub contact: ContactModel,
+    pub p_b: Vector3<f64>,
+    pub rot_bp: Rotation3<f64>,
+    /// The winches, or why no distribution sets them.
+    pub winches: Result<Winches, NoDistribution>,
+    /// One per load, in the order given.
+    pub loads: Vec<HeldLoad>,
+}
+
+impl HeldAnswer {
+    /// Whether the winches were set and the MP rests taut and stable under load `k`.
+    pub fn held(&self, k: usize) -> bool {
+        matches!(
+            &self.loads[k].rest,
+            Some(Ok(e)) if e.stable && e.slack.is_empty()
+        )
+    }
+}
+
+/// The balance at the pose under `loads`, or why it has none.
+fn balance(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    rot_bp: &Rotation3<f64>,
+    loads: &Loads,
+) -> Result<Balance, NoDistribution> {
+    Balance::spatial(robot, contact, p_b, rot_bp, loads).ok_or(NoDistribution::Undefined)
+}
+
+/// The winch lengths at (`p_b`, `rot_bp`) from the `tensions` section's method with δt = 0.
+pub fn winches(
+    robot: &SpatialRobot,
+    tensions: &Tensions,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    rot_bp: &Rotation3<f64>,
+) -> Result<Winches, NoDistribution> {
+    let bounds = tensions.bounds(robot.cables.len());
+    let at_rest = balance(robot, contact, p_b, rot_bp, &Loads::every(0.0))?;
+    let distribution = tensions.method.distribute(&at_rest, &bounds)?;
+    let (_, lengths) = robot
+        .unstretched(contact, p_b, rot_bp, distribution.tensions.as_slice())
+        .ok_or(NoDistribution::Undefined)?;
+    Ok(Winches {
+        method: tensions.method,
+        distribution,
+        lengths,
+    })
+}
+
+/// The desired pose (`p_b`, `rot_bp`) under `contact`: the winches set there and, for each
+/// of `loads`, both distributions and the rest with the winches held (see the module's doc).
+pub fn solve_held(
+    robot: &SpatialRobot,
+    tensions: &Tensions,
+    contact: ContactModel,
+    p_b: &Vector3<f64>,
+    rot_bp: &Rotation3<f64>,
+    loads: &[Loads],
+) -> HeldAnswer {
+    let bounds = tensions.bounds(robot.cables.len());
+    let winches = winches(robot, tensions, contact, p_b, rot_bp);
+    let start = Pose {
+        p_b: *p_b,
+        rot_bp: *rot_bp,
+        phi: vec![0.0; robot.loops.len()],
+    };
+    let loads = loads
+        .iter()
+        .map(|d| {
+            let distributions = Method::ALL
+                .iter()
+                .map(|&m| {
+                    let got = balance(robot, contact, p_b, rot_bp, d)
+                        .and_then(|b| m.distribute(&b, &bounds));
+                    (m, got)
+                })
+                .collect();
+            let rest = winches
+                .as_ref()
+                .ok()
+                .map(|w| elastic::equilibrium(robot, contact, &w.lengths, d, &start));
+            HeldLoad {
+                loads: d.clone(),
+                distributions,
+                rest,
+            }
+        })
+        .collect();
+    HeldAnswer {
+        contact,
+        p_b: *p_b,
+        rot_bp: *rot_bp,
+        winches,
+        loads,
+    }
+}
+
+/// rapier3d holding the winches of `answer` under each of its loads, the MP placed at rest at
+/// the desired pose (the drums and end-effectors at their reference) each time: the settled
+/// states, one per load, in `answer`'s order. A load whose MP does not become quiet within the
+/// scene's `max_steps`, or a pose whose winches were not set, is an unsettled pose (in its
+/// line); any other failure of the simulation ends the study.
+pub fn settle_held(
+    settler: &mut crate::sim3d::Settler3,
+    answer: &HeldAnswer,
+) -> Result<Vec<Result<crate::sim3d::Settled3, SimError>>, SimError> {
+    let n = settler.world().robot().loops.len();
+    let start = crate::sim3d::Config3 {
+        p_b: answer.p_b,
+        rot_bp: answer.rot_bp,
+        phi: vec![0.0; n],
+        psi: vec![0.0; n],
+    };
+    let p = answer.p_b;
+    let what = |d: &Loads| format!("P = ({:.4}, {:.4}, {:.4}) m, δt = {d} N", p.x, p.y, p.z);
+    answer
+        .loads
+        .iter()
+        .map(|load| {
+            let Ok(w) = &answer.winches else {
+                return Ok(Err(SimError::Unsettled {
+                    what: format!(
+                        "{} (no tension distribution set its winches)",
+                        what(&load.loads)
+                    ),
+                    slack: Vec::new(),
+                }));
+            };
+            match settler.settle_commanded(&w.lengths, &start, &load.loads) {
+                Ok((s, true)) => Ok(Ok(s)),
+                Ok((s, false)) => Ok(Err(SimError::Unsettled {
+                    what: what(&load.loads),
+                    slack: s.slack,
+                })),
+                Err(e) if e.is_unsettled() => Ok(Err(e)),
+                Err(e) => Err(e),
+            }
+        })
+        .collect()
+}
