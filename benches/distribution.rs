@@ -97,5 +97,35 @@ fn held_pose(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, per_pose, held_pose);
+/// The map layer of a held robot, one cell under one δt (the MP level): the least-norm and
+/// closed-form distributions, the winches and the held rest (as `held_pose`), the largest
+/// margin and the loop's capacity range (three linear programmes).
+fn held_map_cell(c: &mut Criterion) {
+    use cableloop::model::Loads;
+    use cableloop::scene::AnyScene;
+    use cableloop::study::spatial::SpatialMapSpec;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cogiro_loop.toml");
+    let AnyScene::Spatial(scene) = AnyScene::load(path).unwrap() else {
+        panic!("cogiro_loop is spatial");
+    };
+    let tensions = scene.tensions.unwrap();
+    let spec = SpatialMapSpec {
+        region: [1.0, 1.0, -1.0, -1.0, 2.0, 2.0],
+        grid: [1, 1, 1],
+        delta_t: vec![Loads::every(200.0)],
+        contact: ContactModel::Wrap,
+    };
+    c.bench_function("held_map_cell_cogiro_loop_wrap", |b| {
+        b.iter(|| {
+            black_box(cableloop::study::held::run_held_map(
+                &scene.robot,
+                &tensions,
+                &spec,
+                &|| (),
+            ))
+        })
+    });
+}
+
+criterion_group!(benches, per_pose, held_pose, held_map_cell);
 criterion_main!(benches);

@@ -1561,9 +1561,46 @@ fn solve_on_a_redundant_robot_gives_distribution_winches_and_rest() {
         "this one is redundant: 9 cables and 1 loop(s), 8 holding",
     );
     assert_bad_input(
-        &["map", scene],
+        &["modes", scene, "--at", "0,0,2"],
         "`cableloop solve` gives its tension distribution",
     );
+    // map: the wrench-feasible layer, the capacity and the held tilt, a row per cell and δt.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m");
+    succeeds(&[
+        "map",
+        scene,
+        "--grid",
+        "3,2,1",
+        "--delta-t",
+        "0",
+        "--delta-t",
+        "300",
+        "--out",
+        out.to_str().unwrap(),
+        "--no-rrd",
+    ]);
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    let (header, rows) = csv_rows(&csv);
+    assert_eq!(
+        header.join(","),
+        "x,y,z,delta_t,margin_wrap,feasible_wrap,capacity_wrap,capacity_min_wrap,\
+         tilt_wrap_deg,displacement_wrap,min_tension_wrap,held_wrap"
+    );
+    assert_eq!(rows.len(), 12);
+    for r in &rows {
+        let margin: f64 = r[4].parse().unwrap();
+        let capacity: f64 = r[6].parse().unwrap();
+        let d: f64 = r[3].parse().unwrap();
+        // Feasible exactly when the margin is ≥ 0, and then the load is within the capacity.
+        assert_eq!(r[5] == "true", margin >= 0.0, "{r:?}");
+        if r[5] == "true" {
+            assert!(d <= capacity + 1e-6, "{r:?}");
+        }
+    }
+    for f in ["map_margin.png", "map_capacity_loop.png", "map_tilt.png"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
     let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
     assert_bad_input(
         &["solve", grab, "--at", "0,1,-0.2", "--rpy", "0,0,0"],

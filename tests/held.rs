@@ -242,3 +242,54 @@ fn a_pose_without_a_distribution_is_a_condition() {
         assert!(d.is_err());
     }
 }
+
+/// The map's wrench-feasible layer against the distribution solved alone: at every via point
+/// and study δt (one-point maps), the largest margin m (a linear programme) is where the least-
+/// norm programme on bounds shrunk by s turns infeasible (feasible at s = m − 1e-4 N, not at
+/// m + 1e-4 N), and the loop's capacity range [δ_lo, δ_hi] (two more linear programmes) where
+/// the least-norm programme on the balance under δt turns infeasible (feasible 1e-4 N inside
+/// each end, not 1e-4 N outside); a cell is feasible exactly when m ≥ 0.
+#[test]
+fn the_map_layer_agrees_with_the_distribution_solved_alone() {
+    use cableloop::solvers::distribution::{Balance, Bounds, minimum_norm};
+    use cableloop::study::held::run_held_map;
+    use cableloop::study::spatial::SpatialMapSpec;
+    let scene = cogiro();
+    let tensions = scene.tensions.unwrap();
+    let (lo, hi) = (tensions.min.get(), tensions.max.get());
+    let loads = scene.study.delta_t.loads().to_vec();
+    let contact = ContactModel::Wrap;
+    let level = Rotation3::identity();
+    let feasible =
+        |b: &Balance, s: f64| minimum_norm(b, &Bounds::uniform(9, lo + s, hi - s)).is_ok();
+    let mut checked = 0;
+    for p in &scene.via_b {
+        let spec = SpatialMapSpec {
+            region: [p.x, p.x, p.y, p.y, p.z, p.z],
+            grid: [1, 1, 1],
+            delta_t: loads.clone(),
+            contact,
+        };
+        let cells = run_held_map(&scene.robot, &tensions, &spec, &|| ()).unwrap();
+        assert_eq!(cells.len(), loads.len());
+        for c in &cells {
+            let d = &loads[c.load];
+            let b = Balance::spatial(&scene.robot, contact, p, &level, d).unwrap();
+            let m = c.margin.unwrap();
+            assert!(feasible(&b, m - 1e-4), "{p:?} {d}: margin {m}");
+            assert!(!feasible(&b, m + 1e-4), "{p:?} {d}: margin {m}");
+            assert_eq!(m >= 0.0, feasible(&b, 0.0), "{p:?} {d}");
+            let (d_lo, d_hi) = c.load_range[0].unwrap();
+            assert!(d_lo < 0.0 && d_hi > 0.0, "{p:?} {d}: [{d_lo}, {d_hi}]");
+            let at = |x: f64| {
+                Balance::spatial(&scene.robot, contact, p, &level, &Loads::every(x)).unwrap()
+            };
+            for (end, inward) in [(d_hi, -1e-4), (d_lo, 1e-4)] {
+                assert!(feasible(&at(end + inward), 0.0), "{p:?}: {end}");
+                assert!(!feasible(&at(end - inward), 0.0), "{p:?}: {end}");
+            }
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 20);
+}

@@ -107,11 +107,14 @@ class Scene:
         delta_t: Loads = None,
         contact: Optional[Literal["fixed", "wrap", "both"]] = None,
         progress: bool = True,
+        rpy_deg: Optional[Sequence[float]] = None,
     ) -> dict[str, Any]:
         """Arrays (N, D), (N, D, m), (N,) … named like the CLI's columns; points (N, 3) and
         the JSON's orientation arrays (rpy_deg, quaternion, …) on a spatial scene, with its
         [interference] also `interference` (N × D nested lists of pairs, None without an
-        equilibrium); see help()."""
+        equilibrium); on a determined or redundant robot the held pose's (winch_lengths,
+        distribution_minimum_norm, distribution_closed_form, tilt_deg, …) at the desired
+        orientation `rpy_deg` [deg] (default level); see help()."""
     def modes(
         self,
         points: npt.ArrayLike,

@@ -17,6 +17,7 @@
 mod columns;
 mod equilibria;
 mod error;
+mod held;
 mod input;
 mod modes;
 mod scene;

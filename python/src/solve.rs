@@ -304,7 +304,18 @@ impl PyScene {
     /// physical equilibrium's pairs (`["C1×C2"]`), None without one. With pulleys (the JSON's
     /// `pulleys`): `pulley_exit` (N, D, m, 3) where each cable leaves its pulley (frame b, m),
     /// `pulley_wrap_deg` and `swivel_deg` (N, D, m), NaN for a cable without one.
-    #[pyo3(signature = (points, delta_t = None, contact = None, progress = true))]
+    ///
+    /// **On a determined or redundant robot** (`robot_class`) each point is a desired pose,
+    /// the MP at `rpy_deg` (roll, pitch, yaw about b's fixed axes [deg], default level; the CLI's
+    /// `--rpy`), and the arrays are the held robot's of `cableloop solve`'s JSON: `class`,
+    /// `winch_lengths`, `winch_tensions` (N, m) and `winch_margin`, `redundancy` (N,) (the
+    /// distribution at δt = 0 that set the winches; NaN, −1 without one),
+    /// `distribution_minimum_norm`, `distribution_closed_form` (N, D, m) and `margin_…`
+    /// (N, D) at the desired pose under each δt (NaN where none), and the rest with the
+    /// winches held: `p_rest`, `rpy_deg` (N, D, 3), `quaternion` (N, D, 4), `tilt_deg`,
+    /// `displacement` (N, D), `drum_deg` (N, D, L), `tensions` (N, D, m), `taut`, `stable`
+    /// (N, D); `_wrap` after each for the drum model.
+    #[pyo3(signature = (points, delta_t = None, contact = None, progress = true, rpy_deg = None))]
     fn solve<'py>(
         &self,
         py: Python<'py>,
@@ -312,9 +323,22 @@ impl PyScene {
         delta_t: Option<&Bound<'py, PyAny>>,
         contact: Option<&str>,
         progress: bool,
+        rpy_deg: Option<[f64; 3]>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let which = Which::parse(contact)?;
         let scene = match &self.body {
+            crate::scene::Body::Spatial { scene: s, .. }
+                if s.robot.class().fixes_pose() && s.tensions.is_some() =>
+            {
+                let t = s.tensions.as_ref().expect("checked");
+                return crate::held::solve(py, s, t, points, delta_t, which, rpy_deg, progress);
+            }
+            _ if rpy_deg.is_some() => {
+                return Err(input(
+                    "rpy_deg sets the desired orientation of a robot whose winches fix its \
+                     pose; this one is under-constrained: its orientation follows from P",
+                ));
+            }
             crate::scene::Body::Planar { scene, .. } => scene,
             crate::scene::Body::Spatial { scene: s, .. } => {
                 crate::spatial::under_constrained(s)?;

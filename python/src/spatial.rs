@@ -373,7 +373,50 @@ pub fn map_spec(
     })
 }
 
-/// `Scene.map` on a spatial scene: map.csv's columns shaped (nz, ny, nx, D) with the axes.
+/// A spatial map: the equilibria of an under-constrained robot, or a held robot's
+/// wrench-feasible layer.
+enum MapOutcome {
+    Equilibria(job::spatial::SpatialMapOutcome),
+    Held(job::held::HeldMapOutcome),
+}
+
+impl MapOutcome {
+    fn spec(&self) -> &SpatialMapSpec {
+        match self {
+            Self::Equilibria(o) => &o.spec,
+            Self::Held(o) => &o.spec,
+        }
+    }
+
+    fn csv(&self) -> &[u8] {
+        match self {
+            Self::Equilibria(o) => &o.csv,
+            Self::Held(o) => &o.csv,
+        }
+    }
+
+    fn write(
+        &self,
+        dir: &std::path::Path,
+        scene: &SpatialScene,
+        rec: &Recording,
+    ) -> Result<job::Written, cableloop::Error> {
+        match self {
+            Self::Equilibria(o) => o.write(dir, scene, rec),
+            Self::Held(o) => o.write(dir, scene, rec),
+        }
+    }
+
+    fn record(&self, scene: &SpatialScene, to: &record::Target) -> Result<(), record::RecordError> {
+        match self {
+            Self::Equilibria(o) => o.record(scene, to),
+            Self::Held(o) => o.record(scene, to),
+        }
+    }
+}
+
+/// `Scene.map` on a spatial scene: map.csv's columns shaped (nz, ny, nx, D) with the axes (on
+/// a determined or redundant robot the wrench-feasible layer's, `cableloop map`'s).
 pub fn map<'py>(
     py: Python<'py>,
     scene: &SpatialScene,
@@ -384,16 +427,20 @@ pub fn map<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let rows = spec.grid[1] * spec.grid[2];
     let outcome = watched(py, progress, Some(rows), "map", |w| {
-        job::spatial::run_spatial_map(scene, spec, w)
+        if scene.robot.class().fixes_pose() {
+            job::held::map_held(scene, spec, w).map(MapOutcome::Held)
+        } else {
+            job::spatial::run_spatial_map(scene, spec, w).map(MapOutcome::Equilibria)
+        }
     })?
     .py_err()?;
-    let s = &outcome.spec;
+    let s = outcome.spec();
     let [nx, ny, nz] = s.grid;
     let d = PyDict::new(py);
     let shape = [nz, ny, nx, s.delta_t.len()];
     d.set_item(
         "map",
-        crate::studies::grid_shaped(py, &columns(py, &outcome.csv)?, &shape)?,
+        crate::studies::grid_shaped(py, &columns(py, outcome.csv())?, &shape)?,
     )?;
     let axes = PyDict::new(py);
     let x: Vec<f64> = (0..nx).map(|i| s.point(i, 0, 0).x).collect();

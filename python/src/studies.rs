@@ -242,7 +242,9 @@ impl PyScene {
         let scene = match &self.body {
             Body::Planar { scene, .. } => scene,
             Body::Spatial { scene: s, .. } => {
-                crate::spatial::under_constrained(s)?;
+                if !s.robot.class().fixes_pose() {
+                    crate::spatial::under_constrained(s)?;
+                }
                 if approach2_only {
                     return Err(input(
                         "approach2_only: Approach 2 is planar; a spatial scene has no ICR map",

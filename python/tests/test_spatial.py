@@ -270,12 +270,69 @@ def test_solve_names_the_interferences_as_the_cli(cli):
     assert r["interference"][0][0] == line["interference"] == ["C1×C2"]
 
 
-def test_a_redundant_scene_loads_and_the_studies_say_why_not(grab, scene):
-    cogiro = cableloop.Scene.load(ROOT / "scenes" / "cogiro_loop.toml")
+COGIRO = ROOT / "scenes" / "cogiro_loop.toml"
+
+
+@pytest.fixture(scope="module")
+def cogiro():
+    return cableloop.Scene.load(COGIRO)
+
+
+def test_a_redundant_scene_loads_and_the_studies_say_why_not(cogiro, grab, scene):
     assert cogiro.robot_class == "redundant"
     assert grab.robot_class == "under-constrained" and scene.robot_class == "under-constrained"
     assert len(cogiro.cables) == 9
-    with pytest.raises(cableloop.InputError, match="this one is redundant"):
-        cogiro.solve([[0.0, 0.0, 2.0]])
-    with pytest.raises(cableloop.InputError, match="cableloop solve. gives its tension"):
+    with pytest.raises(cableloop.InputError, match="`cableloop solve` gives its tension"):
         cogiro.modes([[0.0, 0.0, 2.0]])
+    with pytest.raises(cableloop.InputError, match="this one is under-constrained"):
+        grab.solve([[0.0, 1.0, -0.2]], rpy_deg=[0, 0, 0])
+
+
+def test_a_held_robot_solves_as_the_cli_to_the_last_digit(cli, cogiro):
+    """CoGiRo with its loop at three desired poses (tilted 2° in roll) and three loads: the
+    winches, both distributions and the held rest against `cableloop solve --rpy`'s JSON."""
+    points = [[0.0, 0.0, 2.0], [-3.0, 2.0, 2.5], [1.0, -1.0, 1.5]]
+    deltas = [0.0, 200.0, -50.0]
+    at = [f"--at={x},{y},{z}" for x, y, z in points]
+    lines = cli_json(cli, "solve", COGIRO, *at, "--rpy", "2,0,0",
+                     *[f"--delta-t={d}" for d in deltas])
+    r = cogiro.solve(points, delta_t=deltas, rpy_deg=[2, 0, 0])
+    n, d, m = len(points), len(deltas), 9
+    assert r["class"] == "redundant" and r["tilt_deg"].shape == (n, d)
+    assert r["distribution_closed_form_wrap"].shape == (n, d, m)
+    for k in range(n):
+        for j in range(d):
+            c = lines[k * d + j]
+            assert c["p"] == points[k] and c["delta_t"] == deltas[j]
+            for suffix, key in (("", "statics"), ("_wrap", "statics_wrap")):
+                s = c[key]
+                w = s["winches"]
+                same(r[f"winch_lengths{suffix}"][k], w["lengths"])
+                same(r[f"winch_tensions{suffix}"][k], w["tensions"])
+                same(r[f"winch_margin{suffix}"][k], w["margin"])
+                assert r[f"redundancy{suffix}"][k] == w["redundancy"] == 2
+                for name in ("minimum-norm", "closed-form"):
+                    py = name.replace("-", "_")
+                    same(r[f"distribution_{py}{suffix}"][k, j], s["distributions"][name]["tensions"])
+                    same(r[f"margin_{py}{suffix}"][k, j], s["distributions"][name]["margin"])
+                rest = s["rest"]
+                for a in ("rpy_deg", "quaternion", "tilt_deg", "displacement", "drum_deg", "tensions"):
+                    same(r[f"{a}{suffix}"][k, j], rest[a])
+                same(r[f"p_rest{suffix}"][k, j], rest["p"])
+                assert r[f"taut{suffix}"][k, j] == rest["taut"]
+                assert r[f"stable{suffix}"][k, j] == rest["stable"]
+    assert (r["tilt_deg_wrap"][:, 1] > 1e-4).all() and (r["tilt_deg_wrap"][:, 0] < 1e-9).all()
+
+
+def test_a_held_robot_maps_as_the_cli(cli, tmp_path, cogiro):
+    """The wrench-feasible layer on a 4 × 3 plane, two loads, against the CLI's map.csv."""
+    cli_dir, py_dir = tmp_path / "cli", tmp_path / "py"
+    cli("map", COGIRO, "--grid", "4,3,1", "--delta-t", "0", "--delta-t", "300",
+        "--out", cli_dir, "--no-rrd")
+    r = cogiro.map(grid=[4, 3, 1], delta_t=[0, 300], out=py_dir, rrd=False)
+    same_files(cli_dir, py_dir, ["map.csv"])
+    m = r["map"]
+    assert m["margin_wrap"].shape == (1, 3, 4, 2)
+    flat = {k: np.asarray(v).reshape(-1) for k, v in m.items()}
+    assert_columns(flat, cli_dir / "map.csv")
+    assert (m["feasible_wrap"] == (m["margin_wrap"] >= 0)).all()

@@ -47,7 +47,9 @@ impl MapArgs {
         let scene = match AnyScene::load(&self.scene.scene)? {
             AnyScene::Planar(s) => self.scene.checked(*s)?,
             AnyScene::Spatial(s) => {
-                self.scene.spatial_checked(&s)?;
+                if !s.robot.class().fixes_pose() {
+                    self.scene.spatial_checked(&s)?;
+                }
                 return self.run_spatial(&s);
             }
         };
@@ -111,7 +113,8 @@ impl MapArgs {
 
 impl MapArgs {
     /// `map` on a spatial scene: the statics' physical equilibrium over a box (or a plane) of
-    /// positions of P. Default region: the via points' bounding box grown by 0.2 m in x and y
+    /// positions of P; on a determined or redundant robot the wrench-feasible layer, each
+    /// loop's capacity and the held MP's tilt, the MP level. Default region: the via points' bounding box grown by 0.2 m in x and y
     /// at their mean height; default grid 21,21,1.
     fn run_spatial(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
         if self.approach2_only {
@@ -152,10 +155,15 @@ impl MapArgs {
         };
         let dir = self.out.make(&self.scene.scene)?;
         let progress = Progress::new(grid[1] * grid[2], "map");
-        let outcome = job::spatial::run_spatial_map(scene, spec, &|| progress.inc())?;
-        progress.finish();
-        let written = outcome.write(&dir, scene, &rec)?;
-        let rows = outcome.cells.len();
+        let (written, rows) = if scene.robot.class().fixes_pose() {
+            let outcome = job::held::map_held(scene, spec, &|| progress.inc())?;
+            progress.finish();
+            (outcome.write(&dir, scene, &rec)?, outcome.cells.len())
+        } else {
+            let outcome = job::spatial::run_spatial_map(scene, spec, &|| progress.inc())?;
+            progress.finish();
+            (outcome.write(&dir, scene, &rec)?, outcome.cells.len())
+        };
         for n in &written.notes {
             note(n);
         }

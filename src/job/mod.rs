@@ -9,6 +9,7 @@
 
 pub mod compensate;
 pub mod dynamic;
+pub mod held;
 pub mod map;
 pub mod optimize;
 pub mod run;

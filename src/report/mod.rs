@@ -18,6 +18,7 @@ mod dynamic;
 mod error;
 mod figures;
 mod held_json;
+mod held_map;
 mod map;
 mod modes;
 mod optimize;
@@ -38,6 +39,7 @@ pub use dynamic::dynamic_csv;
 pub use error::ReportError;
 pub use figures::write_figures;
 pub use held_json::held_point_lines;
+pub use held_map::held_map_csv;
 pub use map::{
     Layer, MapCsvFile, UNDEFINED, layer_rgb, map_csv, map_layers, map_rows, ramp, value_range,
     write_layer_figures, write_map_figures,

@@ -19,6 +19,11 @@
 //!   one furthest out is fixed at the bound it crossed and the rest solved again. Cheap and
 //!   continuous along a path, but it may miss a feasible distribution that [`minimum_norm`]
 //!   finds (it never returns one outside the bounds).
+//! - [`largest_margin`]: the distribution furthest from its bounds, max s with
+//!   t_min + s ≤ t ≤ t_max − s (a linear programme, Clarabel): the wrench-feasible measure of
+//!   a pose, ≥ 0 exactly when a distribution within the bounds exists.
+//! - [`load_range`]: the least and largest δt of a loop with a distribution within the bounds
+//!   (two linear programmes over (t, δt)): the loop's capacity at the pose.
 //!
 //! Where no tensions within the bounds balance the pose the answer is a per-pose
 //! [`NoDistribution`], not an error.
@@ -129,6 +134,16 @@ impl Balance {
             b[6 + j] = lp.radius * loads.of(j);
         }
         Some(Self { a, b })
+    }
+}
+
+impl Balance {
+    /// ∂b/∂δt_j of [`Balance::spatial`]: loop `loop_j`'s radius in its drum's row (the
+    /// balance's rows 6 + j), zero elsewhere.
+    pub fn spatial_load_direction(robot: &SpatialRobot, loop_j: usize) -> DVector<f64> {
+        let mut e = DVector::zeros(6 + robot.loops.len());
+        e[6 + loop_j] = robot.loops[loop_j].radius;
+        e
     }
 }
 
@@ -289,7 +304,41 @@ pub fn minimum_norm(balance: &Balance, bounds: &Bounds) -> Result<Distribution, 
     if rank == n {
         return found(balance, bounds, t_ls, 0, METHOD);
     }
-    // The equalities as the rank rows Σ_r V_rᵀ t = U_rᵀ b of A's row space, so that the
+    let p = CscMatrix::identity(n);
+    match programme(
+        &svd,
+        rank,
+        &balance.b,
+        n,
+        n,
+        false,
+        bounds,
+        &p,
+        &vec![0.0; n],
+    )? {
+        Some(x) => found(balance, bounds, x, n - rank, METHOD),
+        None => Err(NoDistribution::OutOfBounds { method: METHOD }),
+    }
+}
+
+/// Clarabel on min ½ xᵀP x + qᵀx over `vars` variables x = (t, y) — the n tensions, then
+/// (when `vars` = n + 1) one more, y — subject to the equalities M x = b given by M's SVD
+/// `svd` of rank `rank` (M = A, or [A | −e] when y enters the balance), and the bounds
+/// t_i + g y ≤ t_max_i, −t_i + g y ≤ −t_min_i with g = 1 when y is a margin (`margin_y`),
+/// else 0. `None` when infeasible.
+#[allow(clippy::too_many_arguments)]
+fn programme(
+    svd: &SVD<f64, Dyn, Dyn>,
+    rank: usize,
+    b: &DVector<f64>,
+    n: usize,
+    vars: usize,
+    margin_y: bool,
+    bounds: &Bounds,
+    p: &CscMatrix<f64>,
+    q: &[f64],
+) -> Result<Option<DVector<f64>>, NoDistribution> {
+    // The equalities as the rank rows Σ_r V_rᵀ x = U_rᵀ b of M's row space, so that the
     // programme holds no dependent rows (a balance at an equilibrium carries one).
     let (u, v_t) = (svd.u.as_ref().unwrap(), svd.v_t.as_ref().unwrap());
     let mut order: Vec<usize> = (0..svd.singular_values.len()).collect();
@@ -300,28 +349,32 @@ pub fn minimum_norm(balance: &Balance, bounds: &Bounds) -> Result<Distribution, 
     let mut rhs = Vec::with_capacity(rank + 2 * n);
     for (k, &r) in rows.iter().enumerate() {
         let s = svd.singular_values[r];
-        for c in 0..n {
+        for c in 0..v_t.ncols() {
             ri.push(k);
             ci.push(c);
             vals.push(s * v_t[(r, c)]);
         }
-        rhs.push(u.column(r).dot(&balance.b));
+        rhs.push(u.column(r).dot(b));
     }
-    for c in 0..n {
-        ri.push(rank + c);
-        ci.push(c);
-        vals.push(1.0);
-        rhs.push(bounds.max[c]);
+    for (side, sign) in [(0, 1.0), (1, -1.0)] {
+        for c in 0..n {
+            let row = rank + side * n + c;
+            ri.push(row);
+            ci.push(c);
+            vals.push(sign);
+            if margin_y {
+                ri.push(row);
+                ci.push(n);
+                vals.push(1.0);
+            }
+            rhs.push(if side == 0 {
+                bounds.max[c]
+            } else {
+                -bounds.min[c]
+            });
+        }
     }
-    for c in 0..n {
-        ri.push(rank + n + c);
-        ci.push(c);
-        vals.push(-1.0);
-        rhs.push(-bounds.min[c]);
-    }
-    let a = CscMatrix::new_from_triplets(rank + 2 * n, n, ri, ci, vals);
-    let p = CscMatrix::identity(n);
-    let q = vec![0.0; n];
+    let a = CscMatrix::new_from_triplets(rank + 2 * n, vars, ri, ci, vals);
     let cones = [ZeroConeT(rank), NonnegativeConeT(2 * n)];
     let settings = DefaultSettings {
         verbose: false,
@@ -330,21 +383,94 @@ pub fn minimum_norm(balance: &Balance, bounds: &Bounds) -> Result<Distribution, 
         tol_feas: 1e-12,
         ..DefaultSettings::default()
     };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &rhs, &cones, settings)
+    let mut solver = DefaultSolver::new(p, q, &a, &rhs, &cones, settings)
         .map_err(|e| NoDistribution::BadInput(e.to_string()))?;
     solver.solve();
     match solver.solution.status {
         SolverStatus::Solved | SolverStatus::AlmostSolved => {
-            let t = DVector::from_column_slice(&solver.solution.x);
-            found(balance, bounds, t, n - rank, METHOD)
+            Ok(Some(DVector::from_column_slice(&solver.solution.x)))
         }
-        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-            Err(NoDistribution::OutOfBounds { method: METHOD })
-        }
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Ok(None),
         status => Err(NoDistribution::NotConverged {
             status: format!("{status:?}"),
         }),
     }
+}
+
+/// The largest margin of any distribution: max s over the tensions balancing the pose with
+/// t_min + s ≤ t ≤ t_max − s (a linear programme, Clarabel) [N]. Negative where no
+/// distribution within the bounds exists (how far the nearest one is from them), so the pose
+/// is wrench-feasible exactly when it is ≥ 0; its distribution is the most central one.
+pub fn largest_margin(
+    balance: &Balance,
+    bounds: &Bounds,
+) -> Result<(f64, Distribution), NoDistribution> {
+    const METHOD: &str = "largest margin";
+    check(balance, bounds)?;
+    let LeastSquares { rank, svd, .. } = least_squares(balance)?;
+    let n = balance.a.ncols();
+    // The margin does not enter the balance: A's SVD gives the equalities over t alone.
+    let mut q = vec![0.0; n + 1];
+    q[n] = -1.0;
+    let p = CscMatrix::zeros((n + 1, n + 1));
+    let x = programme(&svd, rank, &balance.b, n, n + 1, true, bounds, &p, &q)?.ok_or(
+        NoDistribution::NotConverged {
+            status: format!("{METHOD}: infeasible"),
+        },
+    )?;
+    let t = x.rows(0, n).into_owned();
+    let residual = (&balance.a * &t - &balance.b).norm();
+    let margin = bounds.margin(&t);
+    Ok((
+        x[n],
+        Distribution {
+            tensions: t,
+            margin,
+            redundancy: n - rank,
+            residual,
+        },
+    ))
+}
+
+/// The range of a loop's δt over which the pose has a distribution within the bounds: the
+/// least and largest δ with A t = b + δ e feasible, `e` the balance's derivative by that
+/// loop's δt (its drum row's r) — two linear programmes (Clarabel) [N]. `None` where no δt
+/// is feasible.
+pub fn load_range(
+    balance: &Balance,
+    bounds: &Bounds,
+    e: &DVector<f64>,
+) -> Result<Option<(f64, f64)>, NoDistribution> {
+    check(balance, bounds)?;
+    let n = balance.a.ncols();
+    // M = [A | −e] x = b with x = (t, δ).
+    let mut m = balance.a.clone().insert_column(n, 0.0);
+    m.set_column(n, &(-e));
+    let svd = m.clone().svd(true, true);
+    let largest = svd.singular_values.max();
+    let rank = svd
+        .singular_values
+        .iter()
+        .filter(|s| **s > RANK_TOL * largest)
+        .count();
+    let x_ls = svd
+        .solve(&balance.b, RANK_TOL * largest)
+        .map_err(|e| NoDistribution::BadInput(e.to_string()))?;
+    let residual = (&m * &x_ls - &balance.b).norm();
+    if residual > CONSISTENT_TOL * (balance.b.norm() + largest * x_ls.norm()).max(1.0) {
+        return Err(NoDistribution::Unbalanced { residual });
+    }
+    let p = CscMatrix::zeros((n + 1, n + 1));
+    let mut q = vec![0.0; n + 1];
+    let mut ends = [0.0; 2];
+    for (k, sign) in [(0, 1.0), (1, -1.0)] {
+        q[n] = sign;
+        match programme(&svd, rank, &balance.b, n, n + 1, false, bounds, &p, &q)? {
+            Some(x) => ends[k] = x[n],
+            None => return Ok(None),
+        }
+    }
+    Ok(Some((ends[0], ends[1])))
 }
 
 /// Pott's improved closed-form distribution (see the module doc): the tensions nearest the

@@ -21,7 +21,9 @@ use crate::model::spatial::SpatialRobot;
 use crate::model::{ContactModel, Loads};
 use crate::scene::Tensions;
 use crate::sim::SimError;
-use crate::solvers::distribution::{Balance, Distribution, Method, NoDistribution};
+use crate::solvers::distribution::{
+    Balance, Distribution, Method, NoDistribution, largest_margin, load_range,
+};
 use crate::solvers::elastic::{self, ElasticEquilibrium, ElasticError, Pose};
 use crate::solvers::spatial::angle_between;
 use nalgebra::{Rotation3, Vector3};
@@ -202,4 +204,100 @@ pub fn settle_held(
             }
         })
         .collect()
+}
+
+/// One cell of a held robot's map (`cableloop map`): the MP level at P under one load.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeldMapCell {
+    pub p_b: Vector3<f64>,
+    /// Index of the load in the map's `delta_t`.
+    pub load: usize,
+    /// The largest margin of a distribution under this load ([`largest_margin`]) [N]: ≥ 0
+    /// where the pose is wrench-feasible; `None` where no tensions balance it at all.
+    pub margin: Option<f64>,
+    /// Per loop, the least and largest δt of that loop (the others as in this load) with a
+    /// distribution within the bounds ([`load_range`]) [N]; `None` where none is feasible.
+    pub load_range: Vec<Option<(f64, f64)>>,
+    /// The MP held by the winches set there at δt = 0 (the scene's method), under this load:
+    /// `None` without winches or a rest.
+    pub rest: Option<HeldRest>,
+}
+
+/// The held MP's rest in a map cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeldRest {
+    pub rot_bp: Rotation3<f64>,
+    /// The angle from the desired (level) orientation [rad].
+    pub tilt: f64,
+    /// |P − desired P| [m].
+    pub displacement: f64,
+    pub min_tension: f64,
+    /// Taut and stable.
+    pub held: bool,
+}
+
+/// Maps `spec` (the MP level at each grid point) over a held robot, in parallel; cells with z
+/// outer, then y, x inner, the loads innermost. `progress` ticks once per grid row.
+pub fn run_held_map(
+    robot: &SpatialRobot,
+    tensions: &Tensions,
+    spec: &super::spatial::SpatialMapSpec,
+    progress: crate::Progress,
+) -> Result<Vec<HeldMapCell>, crate::Cancelled> {
+    use rayon::prelude::*;
+    let [nx, ny, nz] = spec.grid;
+    let bounds = tensions.bounds(robot.cables.len());
+    let level = Rotation3::identity();
+    let directions: Vec<_> = (0..robot.loops.len())
+        .map(|j| Balance::spatial_load_direction(robot, j))
+        .collect();
+    let rows: Vec<Vec<HeldMapCell>> = (0..ny * nz)
+        .into_par_iter()
+        .map(|row| {
+            progress.go_on()?;
+            let (j, k) = (row % ny, row / ny);
+            let mut cells = Vec::with_capacity(nx * spec.delta_t.len());
+            for i in 0..nx {
+                let p = spec.point(i, j, k);
+                let answer = solve_held(robot, tensions, spec.contact, &p, &level, &spec.delta_t);
+                for (load, (d, held)) in spec.delta_t.iter().zip(&answer.loads).enumerate() {
+                    let balance = balance(robot, spec.contact, &p, &level, d);
+                    let margin = balance
+                        .as_ref()
+                        .ok()
+                        .and_then(|b| largest_margin(b, &bounds).ok())
+                        .map(|(m, _)| m);
+                    let load_range = directions
+                        .iter()
+                        .enumerate()
+                        .map(|(l, e)| {
+                            let b = balance.as_ref().ok()?;
+                            let (lo, hi) = load_range(b, &bounds, e).ok()??;
+                            Some((d.of(l) + lo, d.of(l) + hi))
+                        })
+                        .collect();
+                    let rest = match &held.rest {
+                        Some(Ok(e)) => Some(HeldRest {
+                            rot_bp: e.pose.rot_bp,
+                            tilt: angle_between(&e.pose.rot_bp, &level),
+                            displacement: (e.pose.p_b - p).norm(),
+                            min_tension: e.tensions.iter().copied().fold(f64::INFINITY, f64::min),
+                            held: e.stable && e.slack.is_empty(),
+                        }),
+                        _ => None,
+                    };
+                    cells.push(HeldMapCell {
+                        p_b: p,
+                        load,
+                        margin,
+                        load_range,
+                        rest,
+                    });
+                }
+            }
+            progress.tick();
+            Ok(cells)
+        })
+        .collect::<Result<_, crate::Cancelled>>()?;
+    Ok(rows.into_iter().flatten().collect())
 }
