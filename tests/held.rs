@@ -71,6 +71,20 @@ fn cogiro_with_a_loop_is_redundant_and_needs_its_tension_bounds() {
     let e = SpatialScene::from_toml(&bad, "x.toml").unwrap_err();
     assert_eq!(e.field, "tensions.method");
 
+    // A cable's stiffness, or its modulus and section, not both, not one of the pair.
+    let both = text.replacen("stiffness = 2e5", "stiffness = 2e5\nmodulus = 1e11", 1);
+    let e = SpatialScene::from_toml(&both, "x.toml").unwrap_err();
+    assert_eq!(e.field, "cables[0].stiffness");
+    let half = text.replacen("stiffness = 2e5", "modulus = 1e11", 1);
+    let e = SpatialScene::from_toml(&half, "x.toml").unwrap_err();
+    assert_eq!(e.field, "cables[0].section");
+    let half = text.replacen("stiffness = 2e5", "section = 1e-5", 1);
+    let e = SpatialScene::from_toml(&half, "x.toml").unwrap_err();
+    assert_eq!(e.field, "cables[0].modulus");
+    let bad = text.replacen("stiffness = 2e5", "modulus = -1.0\nsection = 1e-5", 1);
+    let e = SpatialScene::from_toml(&bad, "x.toml").unwrap_err();
+    assert!(e.field.starts_with("cables[0].modulus"), "{}", e.field);
+
     // An under-constrained robot needs none (GRAB with its loop: 4 cables, 1 loop).
     let grab = common::spatial_scene("grab33_loop.toml");
     assert_eq!(grab.robot.class(), RobotClass::UnderConstrained);
@@ -292,4 +306,78 @@ fn the_map_layer_agrees_with_the_distribution_solved_alone() {
         }
     }
     assert_eq!(checked, 20);
+}
+
+/// E·A / L: CoGiRo with each cable given by a modulus and a section such that
+/// E·A_i = 2e5 N/m × L_i, L_i the winch length its 2e5 N/m cable gets at the workspace centre.
+/// There the winches are the same (L + t/k = ℓ either way: L = ℓ / (1 + t/(E·A)) with
+/// E·A = k L), and so is the held rest under every load (tilt to 1e-9 relative, tensions to
+/// 1e-7 N; a law k = E·A/ℓ instead of E·A/L moves the winches by 2e-8 of their length and
+/// fails). At another via point the cables are 1.5–3.5 m shorter or longer, so E·A/L differs
+/// from 2e5 N/m and so does the tilt (by > 1 %). rapier3d, with the tendon law of its own,
+/// holding the E·A winches settles on the E·A statics within 1e-5° at both points.
+#[test]
+fn a_cable_of_modulus_and_section_is_stiff_as_ea_over_its_length() {
+    let scene = cogiro();
+    let contact = ContactModel::Wrap;
+    let centre = &answers(&scene, contact)[0];
+    let lengths = centre.winches.as_ref().unwrap().lengths.clone();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/cogiro_loop.toml"
+    ))
+    .unwrap();
+    let mut parts = text.split("stiffness = 2e5");
+    let mut ea_text = parts.next().unwrap().to_string();
+    for (l, rest) in lengths.iter().zip(parts) {
+        let modulus = 2e5 * l / 1e-5;
+        ea_text.push_str(&format!("modulus = {modulus:e}\nsection = 1e-5"));
+        ea_text.push_str(rest);
+    }
+    let ea = SpatialScene::from_toml(&ea_text, "ea.toml").unwrap();
+    for (c, l) in ea.robot.cables.iter().zip(&lengths) {
+        assert!((c.axial.unwrap() - 2e5 * l).abs() < 1e-6 * 2e5 * l);
+    }
+    let ea_answers = answers(&ea, contact);
+    let at_centre = &ea_answers[0];
+    let w = at_centre.winches.as_ref().unwrap();
+    for (a, b) in w.lengths.iter().zip(&lengths) {
+        assert!((a - b).abs() < 1e-12 * b, "{a} vs {b}");
+    }
+    for (la, lb) in at_centre.loads.iter().zip(&centre.loads).skip(1) {
+        let (ta, tb) = (
+            la.tilt(&at_centre.rot_bp).unwrap(),
+            lb.tilt(&centre.rot_bp).unwrap(),
+        );
+        assert!((ta - tb).abs() < 1e-9 * tb, "{ta} vs {tb}");
+        let (ra, rb) = (
+            la.rest.as_ref().unwrap().as_ref().unwrap(),
+            lb.rest.as_ref().unwrap().as_ref().unwrap(),
+        );
+        for (x, y) in ra.tensions.iter().zip(&rb.tensions) {
+            assert!((x - y).abs() < 1e-7, "{x} vs {y}");
+        }
+    }
+    let elsewhere = (&ea_answers[1], &answers(&scene, contact)[1]);
+    for (la, lb) in elsewhere.0.loads.iter().zip(&elsewhere.1.loads).skip(1) {
+        let (ta, tb) = (
+            la.tilt(&elsewhere.0.rot_bp).unwrap(),
+            lb.tilt(&elsewhere.1.rot_bp).unwrap(),
+        );
+        assert!(
+            (ta - tb).abs() > 0.01 * tb,
+            "{ta} vs {tb}: E·A/L should differ from 2e5 N/m here"
+        );
+    }
+    let mech = ea.mechanism.as_ref().unwrap();
+    let mut settler =
+        Settler3::new(&ea.robot, mech, contact, &ea.simulation, &ea.via_b[0]).unwrap();
+    for a in &ea_answers[..2] {
+        for (load, sim) in a.loads.iter().zip(settle_held(&mut settler, a).unwrap()) {
+            let rest = load.rest.as_ref().unwrap().as_ref().unwrap();
+            let s = sim.unwrap();
+            let angle = angle_between(&s.config.rot_bp, &rest.pose.rot_bp).to_degrees();
+            assert!(angle < 1e-5, "{:?} δt {}: {angle}°", a.p_b, load.loads);
+        }
+    }
 }

@@ -54,12 +54,38 @@ pub struct SpatialCable {
     pub a_b: Vector3<f64>,
     /// Anchor point B_i, frame p [m].
     pub b_p: Vector3<f64>,
-    /// Axial stiffness of the whole cable [N/m].
+    /// Axial stiffness of the whole cable [N/m]. For a cable given by its modulus and section
+    /// (`axial`) a representative value, E·A over its length with P at the path's first via
+    /// point and the MP level (the simulation's time-step check takes it); the statics and
+    /// the simulation take E·A / L with L what the winch holds ([`Self::stiffness_at`]).
     pub stiffness: f64,
+    /// E·A, the cable's modulus times its section [N], when the scene gives them: its
+    /// stiffness is then E·A / L for an unstretched length L.
+    pub axial: Option<f64>,
     /// Axial damping of the whole cable [N·s/m]; used by the simulation only.
     pub damping: f64,
     /// The swivel pulley at the exit, entered at A_i (`None`: the cable leaves from A_i).
     pub pulley: Option<Pulley<3>>,
+}
+
+impl SpatialCable {
+    /// The stiffness of the cable when its winch holds the unstretched length `rest` [N/m]:
+    /// `stiffness`, or E·A / `rest` for a cable given by its modulus and section.
+    #[inline]
+    pub fn stiffness_at(&self, rest: f64) -> f64 {
+        self.axial.map_or(self.stiffness, |ea| ea / rest)
+    }
+
+    /// The unstretched length L at which the cable carries `tension` when its effective
+    /// length is `length` [m]: t = k (ℓ − L), so L = ℓ − t / k; with k = E·A / L,
+    /// L = ℓ / (1 + t / (E·A)).
+    #[inline]
+    pub fn unstretched(&self, length: f64, tension: f64) -> f64 {
+        match self.axial {
+            None => length - tension / self.stiffness,
+            Some(ea) => length / (1.0 + tension / ea),
+        }
+    }
 }
 
 /// One rigid part of the articulated spatial MP.
@@ -412,7 +438,7 @@ impl SpatialRobot {
         let (_, lengths) = self.effective_lengths(contact, q, rot0)?;
         let mut v = -self.weight_b().dot(&(p_b + rot * self.h_p));
         for ((c, l), r) in self.cables.iter().zip(&lengths).zip(rest) {
-            v += 0.5 * c.stiffness * (l - r).powi(2);
+            v += 0.5 * c.stiffness_at(*r) * (l - r).powi(2);
         }
         for (j, m) in m_fr.iter().enumerate() {
             v -= m * q[6 + j];
@@ -432,7 +458,7 @@ impl SpatialRobot {
     ) -> Option<DVector<f64>> {
         let (p_b, rot) = pose_of(q, rot0);
         let phi = &q.as_slice()[6..];
-        let spring = |i: usize, stretch: f64| self.cables[i].stiffness * stretch;
+        let spring = |i: usize, stretch: f64| self.cables[i].stiffness_at(rest[i]) * stretch;
         self.spring_force(contact, &p_b, &rot, phi, rest, m_fr, spring)
             .map(|(g, _)| g)
     }
@@ -472,7 +498,7 @@ impl SpatialRobot {
         Some((g, tensions))
     }
 
-    /// The unstretched lengths L_i = ℓ_i − t_i / k_i that make the cables carry `tensions` [N]
+    /// The unstretched lengths L_i = ℓ_i − t_i / k_i ([`SpatialCable::unstretched`]) that make the cables carry `tensions` [N]
     /// with the MP at (`p_b`, `rot_bp`) and the drums at their reference (φ = 0): what the
     /// winches hold there [m], with the lines of action. `None` where a line is undefined.
     pub fn unstretched(
@@ -490,7 +516,7 @@ impl SpatialRobot {
             .iter()
             .zip(&lengths)
             .zip(tensions)
-            .map(|((c, l), t)| l - t / c.stiffness)
+            .map(|((c, l), t)| c.unstretched(*l, *t))
             .collect();
         Some((lines, rest))
     }

@@ -112,9 +112,16 @@ pub struct SpatialCableFile {
     /// ^p b_i [m].
     #[serde(deserialize_with = "exact::point")]
     pub anchor: Point3,
-    /// [N/m]; default 1e5.
-    #[serde(default = "default_stiffness")]
-    pub stiffness: Positive,
+    /// [N/m]; default 1e5 (or give `modulus` and `section`).
+    #[serde(default)]
+    pub stiffness: Option<Positive>,
+    /// E, Young's modulus of the cable [Pa], with `section`: the stiffness is E·A / L for an
+    /// unstretched length L.
+    #[serde(default)]
+    pub modulus: Option<Positive>,
+    /// A, the cable's (metallic or fibre) cross-section [m²], with `modulus`.
+    #[serde(default)]
+    pub section: Option<Positive>,
     /// [N·s/m] (simulation only); default 1000.
     #[serde(default = "default_damping")]
     pub damping: NonNegative,
@@ -126,9 +133,8 @@ pub struct SpatialCableFile {
 /// A swivel pulley at a cable's exit.
 pub type PulleyFile = super::file::PulleyFile<3>;
 
-fn default_stiffness() -> Positive {
-    Positive::new(1e5).expect("1e5 > 0")
-}
+/// The default cable stiffness [N/m].
+const DEFAULT_STIFFNESS: f64 = 1e5;
 
 fn default_damping() -> NonNegative {
     NonNegative::new(1000.0).expect("1000 ≥ 0")
@@ -312,11 +318,44 @@ impl SpatialScene {
                 Some(p) => Some(pulley(&format!("cables[{i}].pulley"), p, a_b)?),
                 None => None,
             };
+            let b_p = vector(&c.anchor);
+            let axial = match (c.stiffness, c.modulus, c.section) {
+                (Some(_), Some(_), _) | (Some(_), _, Some(_)) => {
+                    return fail(
+                        format!("cables[{i}].stiffness"),
+                        "give either stiffness [N/m] or modulus [Pa] and section [m²], not both"
+                            .into(),
+                    );
+                }
+                (None, Some(_), None) => {
+                    return fail(
+                        format!("cables[{i}].section"),
+                        "is needed with modulus (the stiffness is E·A / L)".into(),
+                    );
+                }
+                (None, None, Some(_)) => {
+                    return fail(
+                        format!("cables[{i}].modulus"),
+                        "is needed with section (the stiffness is E·A / L)".into(),
+                    );
+                }
+                (_, Some(e), Some(a)) => Some(e.get() * a.get()),
+                _ => None,
+            };
+            // A representative stiffness for E·A cables: over the straight length with P at the
+            // first via point, the MP level (the time-step check's; the statics and the
+            // simulation take E·A / L).
+            let stiffness = match (axial, raw.path.via.first()) {
+                (Some(ea), Some(v)) => ea / (a_b - (vector(v) + b_p)).norm().max(1e-9),
+                (Some(ea), None) => ea,
+                (None, _) => c.stiffness.map_or(DEFAULT_STIFFNESS, |k| k.get()),
+            };
             cables.push(SpatialCable {
                 name: c.name.clone(),
                 a_b,
-                b_p: vector(&c.anchor),
-                stiffness: c.stiffness.get(),
+                b_p,
+                stiffness,
+                axial,
                 damping: c.damping.get(),
                 pulley,
             });

@@ -362,7 +362,7 @@ impl SpatialWorld {
             .map(|((l, rest), c)| {
                 let stretch = l - rest;
                 if stretch > 0.0 {
-                    0.5 * c.stiffness * stretch * stretch
+                    0.5 * tendon_stiffness(c, *rest) * stretch * stretch
                 } else {
                     0.0
                 }
@@ -489,7 +489,7 @@ impl SpatialWorld {
                     - self.winch_rate[i];
                 let stretch = lengths[i] - self.rest[i];
                 let damping = if self.element_damping { c.damping } else { 0.0 };
-                tendon_tension(c.stiffness, damping, stretch, rate)
+                tendon_tension(tendon_stiffness(c, self.rest[i]), damping, stretch, rate)
             })
             .collect();
         let pulls: Vec<Pull3> = lines
@@ -667,4 +667,11 @@ impl SpatialWorld {
     pub fn robot(&self) -> &SpatialRobot {
         &self.robot
     }
+}
+
+/// The tendon's stiffness with its winch at `rest` [N/m]: the cable's, or E·A / `rest` for one
+/// given by its modulus and section (written here, not taken from the statics' cable, so that
+/// the simulation's constitutive law is its own).
+fn tendon_stiffness(c: &crate::model::spatial::SpatialCable, rest: f64) -> f64 {
+    c.axial.map_or(c.stiffness, |ea| ea / rest)
 }

@@ -107,7 +107,7 @@ fn stretches(s: &Springs, pose: &Pose) -> Option<Vec<f64>> {
 fn gradient(s: &Springs, pose: &Pose) -> Option<(DVector<f64>, Vec<f64>)> {
     let spring = |i: usize, stretch: f64| {
         if s.active[i] {
-            s.robot.cables[i].stiffness * stretch
+            s.robot.cables[i].stiffness_at(s.rest[i]) * stretch
         } else {
             0.0
         }
@@ -257,7 +257,12 @@ fn tolerance(s: &Springs, pose: &Pose, tensions: &[f64]) -> Result<f64, ElasticE
     let weight = s.robot.weight_b().norm();
     let stretch = stretches(s, pose).ok_or(ElasticError::Undefined)?;
     let rounding: f64 = (0..tensions.len())
-        .map(|i| s.robot.cables[i].stiffness * 4.0 * f64::EPSILON * (stretch[i] + s.rest[i]).abs())
+        .map(|i| {
+            s.robot.cables[i].stiffness_at(s.rest[i])
+                * 4.0
+                * f64::EPSILON
+                * (stretch[i] + s.rest[i]).abs()
+        })
         .sum();
     Ok(1e-9 * (weight + tensions.iter().map(|x| x.abs()).sum::<f64>()).max(1.0) + rounding)
 }

@@ -427,8 +427,13 @@ impl Compensated<3> for SpatialScene {
             })
             .collect();
         let at = self.aimed(p_b, eq.rot_bp, ee_desired, &deflection)?;
-        let stiffness = self.robot.cables.iter().map(|c| c.stiffness);
-        Ok(unstretched(&lengths(&at)?, &eq.tensions, stiffness))
+        let lengths = lengths(&at)?;
+        let cables = self
+            .robot
+            .cables
+            .iter()
+            .zip(lengths.iter().zip(&eq.tensions));
+        Ok(cables.map(|(c, (l, t))| c.unstretched(*l, *t)).collect())
     }
 
     fn hold(
