@@ -381,3 +381,37 @@ fn a_cable_of_modulus_and_section_is_stiff_as_ea_over_its_length() {
         }
     }
 }
+
+/// A robot with 4 or 5 cables holding 6 degrees of freedom is under-constrained, but the
+/// search over SO(3) solves for at most 3 tensions with the orientation: it loads (its class
+/// named) and every statics refuses it, saying why (CoGiRo's C2…C6 alone: 5 cables, no loop).
+#[test]
+fn five_cables_in_space_are_refused_by_every_statics() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/cogiro_loop.toml"
+    ))
+    .unwrap();
+    let start = text.find("\n[[cables]]").unwrap();
+    let c2 = text.find("name = \"C2\"").unwrap();
+    let c7 = text.find("\n[[cables]]\nname = \"C7\"").unwrap();
+    let loops = text.find("\n[[loops]]").unwrap();
+    let tensions = text.find("\n[tensions]").unwrap();
+    let mechanism = text.find("\n# The articulated MP").unwrap();
+    let five = format!(
+        "{}\n[[cables]]\n{}{}",
+        &text[..start],
+        &text[c2..c7],
+        &text[tensions..mechanism]
+    );
+    assert!(loops > c7);
+    let scene = SpatialScene::from_toml(&five, "five.toml").unwrap();
+    assert_eq!(scene.robot.cables.len(), 5);
+    assert_eq!(scene.robot.class(), RobotClass::UnderConstrained);
+    let e = cableloop::solvers::spatial::check_architecture(&scene.robot).unwrap_err();
+    assert!(
+        e.reason.contains("leave 5 unknown tensions"),
+        "{}",
+        e.reason
+    );
+}

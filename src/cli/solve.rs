@@ -149,12 +149,11 @@ impl SolveArgs {
             spatial_loads(self.delta_t.clone(), robot.loops.len())?
         };
         let contact = self.contact.model(&scene.simulation);
-        if let Some(tensions) = &scene.tensions
-            && robot.class().fixes_pose()
-        {
-            return self.run_held(scene, tensions, &all, &deltas, contact);
+        let held = (scene.tensions.as_ref()).filter(|_| robot.class().fixes_pose());
+        if held.is_none() {
+            self.scene.spatial_checked(scene)?;
         }
-        if self.rpy.is_some() {
+        if held.is_none() && self.rpy.is_some() {
             return Err(Error::Arguments(format!(
                 "solve: --rpy sets the desired orientation of a robot whose winches fix its pose; \
                  this one is {}: its orientation follows from P",
@@ -172,6 +171,9 @@ impl SolveArgs {
             (None, true) => return Err(cableloop::sim::SimError::NoMechanism.into()),
             (_, false) => None,
         };
+        if let Some(tensions) = held {
+            return self.run_held(scene, tensions, &all, &deltas, (settler, contact));
+        }
         let mut stdout = std::io::BufWriter::new(std::io::stdout());
         let mut all_ok = true;
         for p in &all {
@@ -221,30 +223,20 @@ impl SolveArgs {
     /// `solve` on a determined or redundant spatial robot: at each desired pose (--at P and
     /// --rpy) the tension distribution, the winch lengths it sets, and where the MP rests with
     /// them held under each δt ([`study::held`]), under the fixed anchor points and (with
-    /// loops) the drum model; with --sim, rapier3d holding the same winch lengths.
+    /// loops) the drum model; with --sim, `settler` (rapier3d under `contact`) holding the same
+    /// winch lengths.
     fn run_held(
         &self,
         scene: &SpatialScene,
         tensions: &cableloop::scene::Tensions,
         points: &[Vector3<f64>],
         deltas: &[Loads],
-        contact: ContactModel,
+        (mut settler, contact): (Option<cableloop::sim3d::Settler3>, ContactModel),
     ) -> Result<ExitCode, Error> {
         let robot = &scene.robot;
         let rot_bp = {
             let [r, p, y] = self.rpy.unwrap_or([0.0; 3]).map(f64::to_radians);
             nalgebra::Rotation3::from_euler_angles(r, p, y)
-        };
-        let mut settler = match (&scene.mechanism, self.sim) {
-            (Some(m), true) => Some(cableloop::sim3d::Settler3::new(
-                robot,
-                m,
-                contact,
-                &scene.simulation,
-                &points[0],
-            )?),
-            (None, true) => return Err(cableloop::sim::SimError::NoMechanism.into()),
-            (_, false) => None,
         };
         let mut stdout = std::io::BufWriter::new(std::io::stdout());
         let mut all_ok = true;

@@ -46,13 +46,8 @@ impl HeldMapOutcome {
         let (spec, cells) = (&self.spec, &self.cells);
         let mut w = Written::default();
         w.file(dir, "map.csv", &self.csv)?;
-        let [nx, ny, nz] = spec.grid;
         let shown = spec.delta_t.len().saturating_sub(1);
-        if nz == 1
-            && nx >= 2
-            && ny >= 2
-            && spec.region[0] < spec.region[1]
-            && spec.region[2] < spec.region[3]
+        if spec.is_plane()
             && let Some(last) = spec.delta_t.last()
         {
             let tag = match spec.contact {
@@ -87,16 +82,7 @@ impl HeldMapOutcome {
                     values: at(&|c| c.rest.as_ref().map(|r| r.tilt.to_degrees())),
                 });
             }
-            let via: Vec<(f64, f64)> = scene.via_b.iter().map(|v| (v.x, v.y)).collect();
-            let [x0, x1, y0, y1, _, _] = spec.region;
-            let figures = report::write_layer_figures(
-                dir,
-                [x0, x1, y0, y1],
-                [nx, ny],
-                (&via, &scene.via_names),
-                &layers,
-            )?;
-            w.figures(&figures);
+            w.figures(&super::spatial::plane_figures(dir, scene, spec, &layers)?);
         }
         if rec.any() {
             let to = rec.target(dir, "map.rrd");

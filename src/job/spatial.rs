@@ -109,14 +109,10 @@ impl SpatialMapOutcome {
         let mut w = Written::default();
         w.file(dir, "map.csv", &self.csv)?;
         // A plane (one z point) gets the planar map's figure: θp's angle at the last δt.
-        let [nx, ny, nz] = spec.grid;
         let shown = spec.delta_t.len().saturating_sub(1);
-        if let (1, Some(last)) = (nz, spec.delta_t.last())
+        if let Some(last) = spec.delta_t.last()
             && !last.is_zero()
-            && nx >= 2
-            && ny >= 2
-            && spec.region[0] < spec.region[1]
-            && spec.region[2] < spec.region[3]
+            && spec.is_plane()
         {
             let values = cells
                 .iter()
@@ -156,16 +152,7 @@ impl SpatialMapOutcome {
                         .collect(),
                 });
             }
-            let via: Vec<(f64, f64)> = scene.via_b.iter().map(|v| (v.x, v.y)).collect();
-            let [x0, x1, y0, y1, _, _] = spec.region;
-            let figures = report::write_layer_figures(
-                dir,
-                [x0, x1, y0, y1],
-                [nx, ny],
-                (&via, &scene.via_names),
-                &layers,
-            )?;
-            w.figures(&figures);
+            w.figures(&plane_figures(dir, scene, spec, &layers)?);
         }
         if rec.any() {
             let to = rec.target(dir, "map.rrd");
@@ -183,4 +170,24 @@ impl SpatialMapOutcome {
         let s = &self.spec;
         record::write_spatial_map_recording(to, scene, &self.cells, &s.delta_t, s.contact)
     }
+}
+
+/// The figures of a plane map's `layers` (`spec` a plane: [`SpatialMapSpec::is_plane`]), the
+/// via points drawn over them, into `dir`.
+pub(super) fn plane_figures(
+    dir: &Path,
+    scene: &SpatialScene,
+    spec: &crate::study::spatial::SpatialMapSpec,
+    layers: &[report::Layer],
+) -> Result<Vec<std::path::PathBuf>, Error> {
+    let via: Vec<(f64, f64)> = scene.via_b.iter().map(|v| (v.x, v.y)).collect();
+    let [x0, x1, y0, y1, _, _] = spec.region;
+    let [nx, ny, _] = spec.grid;
+    Ok(report::write_layer_figures(
+        dir,
+        [x0, x1, y0, y1],
+        [nx, ny],
+        (&via, &scene.via_names),
+        layers,
+    )?)
 }

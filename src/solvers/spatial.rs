@@ -158,8 +158,8 @@ impl Unknowns {
 /// At most this many unknown tensions (the scene's rule: cables − loops ≤ 3).
 const MAX_FREE: usize = 3;
 
-/// The geometrico-static search takes under-constrained robots: at a given P the orientation
-/// follows from the balance, with at most 3 unknown tensions (cables = loops + 3 at most). A
+/// The geometrico-static search takes under-constrained robots with at most 3 unknown tensions
+/// (cables = loops + 3 at most): at a given P the orientation follows from the balance. A
 /// determined or redundant robot's winches fix the whole pose: its statics is the tension
 /// distribution and the elasto-geometric statics (`cableloop solve`).
 pub fn check_architecture(robot: &SpatialRobot) -> Result<(), super::ArchitectureError> {
@@ -175,6 +175,20 @@ pub fn check_architecture(robot: &SpatialRobot) -> Result<(), super::Architectur
                  and elasto-geometric statics, `cableloop map` its wrench-feasible workspace; \
                  run, simulate, modes, compensate and optimize take under-constrained robots \
                  so far",
+                m - l
+            ),
+        });
+    }
+    let unknowns = robot.unknown_cables().len();
+    if unknowns > MAX_FREE {
+        let (m, l) = (robot.cables.len(), robot.loops.len());
+        return Err(super::ArchitectureError {
+            approach: "the geometrico-static search over SO(3)",
+            reason: format!(
+                "{m} cables and {l} loop(s) leave {unknowns} unknown tensions at a given P; the \
+                 search solves for at most 3 with the orientation (cables = 3 + loops), and \
+                 with {} holding the MP's 6 degrees of freedom its winches do not fix the pose \
+                 either: no statics takes this robot yet",
                 m - l
             ),
         });

@@ -301,6 +301,17 @@ impl SpatialMapSpec {
     /// The default grid: 21 × 21 × 1.
     pub const DEFAULT_GRID: [usize; 3] = [21, 21, 1];
 
+    /// Whether the grid is a plane with an area (one z point, at least 2 × 2 in x and y over
+    /// ranges that are not empty): what the maps' figures draw.
+    pub fn is_plane(&self) -> bool {
+        let [nx, ny, nz] = self.grid;
+        nz == 1
+            && nx >= 2
+            && ny >= 2
+            && self.region[0] < self.region[1]
+            && self.region[2] < self.region[3]
+    }
+
     /// The grid point (i, j, k), frame b.
     pub fn point(&self, i: usize, j: usize, k: usize) -> Vector3<f64> {
         let at = |lo: f64, hi: f64, n: usize, m: usize| {
