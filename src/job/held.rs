@@ -115,6 +115,7 @@ impl HeldMapOutcome {
             })
             .collect();
         let s = &self.spec;
-        record::write_spatial_map_recording(to, scene, &cells, &s.delta_t, s.contact)
+        let names = ("tilt of the MP held by its winches", "tilt");
+        record::write_spatial_map_recording(to, scene, &cells, (&s.delta_t, s.contact), names)
     }
 }

@@ -168,7 +168,8 @@ impl SpatialMapOutcome {
         to: &record::Target,
     ) -> Result<(), record::RecordError> {
         let s = &self.spec;
-        record::write_spatial_map_recording(to, scene, &self.cells, &s.delta_t, s.contact)
+        let names = ("parasitic inclination's angle", "θp angle");
+        record::write_spatial_map_recording(to, scene, &self.cells, (&s.delta_t, s.contact), names)
     }
 }
 

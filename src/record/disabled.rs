@@ -75,8 +75,8 @@ pub fn write_spatial_map_recording(
     _to: &Target,
     _scene: &crate::scene::SpatialScene,
     _cells: &[crate::study::spatial::SpatialMapCell],
-    _delta_t: &[crate::model::Loads],
-    _contact: crate::model::ContactModel,
+    _loads: (&[crate::model::Loads], crate::model::ContactModel),
+    _names: (&str, &str),
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)
 }

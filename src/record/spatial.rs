@@ -536,17 +536,18 @@ fn log_mp(
 }
 
 /// Writes `map.rrd` of a spatial map: the frame's exits and the path, and for each δt the
-/// grid's points coloured by the parasitic inclination's angle (viridis from the smallest to
+/// grid's points coloured by the cells' `parasitic` angle (viridis from the smallest to
 /// the largest defined value over every δt; grey where there is no physical equilibrium), one
 /// entity per δt, `world/map/dt<δt>`: the last δt shown, the others hidden in the blueprint
 /// (shown again with the eye in the viewer's blueprint panel, one layer over the other being
-/// unreadable), and the colour bar below the view.
+/// unreadable), and the colour bar below the view. `(title, scale)` name that angle in the
+/// view's title and on the colour bar: the parasitic inclination's, or a held robot's tilt.
 pub fn write_spatial_map_recording(
     to: &Target,
     scene: &SpatialScene,
     cells: &[crate::study::spatial::SpatialMapCell],
-    delta_t: &[Loads],
-    contact: ContactModel,
+    (delta_t, contact): (&[Loads], ContactModel),
+    (title, scale): (&str, &str),
 ) -> Result<(), RecordError> {
     let values: Vec<f64> = cells.iter().filter_map(|c| c.parasitic).collect();
     let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
@@ -582,8 +583,8 @@ pub fn write_spatial_map_recording(
             "the other δt hidden"
         };
         let mut map_view = View::spatial_3d(format!(
-            "parasitic inclination's angle, δt = {shown_load} N ({contact}; {hidden}: the \
-             blueprint panel shows them)"
+            "{title}, δt = {shown_load} N ({contact}; {hidden}: the blueprint panel shows \
+             them)"
         ))
         .contents(["/world/**"])
         .eye(view.0, view.1);
@@ -598,7 +599,7 @@ pub fn write_spatial_map_recording(
         Blueprint::new(Layout::Vertical(
             vec![
                 map_view.into(),
-                View::spatial_2d("colour scale: θp angle [°] (every δt)")
+                View::spatial_2d(format!("colour scale: {scale} [°] (every δt)"))
                     .origin("/legend/scale")
                     .bounds(super::map::BAR_BOUNDS)
                     .into(),
