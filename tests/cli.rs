@@ -1509,6 +1509,74 @@ fn optimize_on_a_spatial_scene() {
     ]);
 }
 
+/// `run` on a redundant robot (CoGiRo with a loop): at each via point and study δt the MP
+/// held level by winches set at δt = 0, both contact models and rapier3d holding the same
+/// winches: results.csv, tilt.png, recording.rrd. The simulation (its own cable geometry) is
+/// within 1e-5° and 1e-6 m of the elasto-geometric statics in every row, while the tilts are
+/// 5e-4–3.6e-3° (so a load the simulation dropped fails by 50×); the rows at δt = 0 are the
+/// round trip (no tilt); the tilt grows linearly with δt (200 N over 50 N: 4 within 1 %: a
+/// load dropped or squared fails) and is even in δt (±200 N within 1e-4 relative); the
+/// drum-model rows equal `solve`'s rest at the same via point.
+#[test]
+fn run_on_a_redundant_robot_holds_each_via_point_and_simulates_it() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cogiro_loop.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    succeeds(&["run", scene, "--out", out.to_str().unwrap()]);
+    for f in ["results.csv", "tilt.png", "recording.rrd"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let (header, rows) = csv_rows(&csv);
+    let col = |name: &str| header.iter().position(|h| h == name).expect(name);
+    let val = |r: &[String], name: &str| -> f64 { r[col(name)].parse().expect(name) };
+    assert_eq!(rows.len(), 5 * 4, "5 via points x 4 study loads");
+    let mut worst = (0.0f64, 0.0f64);
+    for r in &rows {
+        let d = val(r, "delta_t");
+        for w in ["", "_wrap"] {
+            assert_eq!(r[col(&format!("stable{w}"))], "true", "{r:?}");
+            assert_eq!(r[col(&format!("why{w}"))], "", "{r:?}");
+        }
+        let tilt = val(r, "tilt_wrap_deg");
+        if d == 0.0 {
+            assert!(tilt < 1e-9, "round trip: {r:?}");
+        } else {
+            assert!(tilt > 4e-4, "{r:?}");
+        }
+        worst.0 = worst.0.max(val(r, "sim_error_deg"));
+        worst.1 = worst.1.max(val(r, "sim_p_error"));
+        assert!((val(r, "sim_tilt_deg") - tilt).abs() < 1e-5, "{r:?}");
+    }
+    assert!(
+        worst.0 < 1e-5 && worst.1 < 1e-6,
+        "simulation against statics: {worst:?}"
+    );
+    for via in ["V1", "V2", "V3", "V4", "V5"] {
+        let at = |d: f64, w: &str| {
+            let r = rows
+                .iter()
+                .find(|r| r[0] == via && val(r, "delta_t") == d)
+                .unwrap();
+            val(r, &format!("tilt{w}_deg"))
+        };
+        for w in ["", "_wrap"] {
+            let ratio = at(200.0, w) / at(50.0, w);
+            assert!((ratio - 4.0).abs() < 0.04, "{via}{w}: {ratio}");
+            let even = (at(200.0, w) - at(-200.0, w)).abs() / at(200.0, w);
+            assert!(even < 1e-4, "{via}{w}: {even}");
+        }
+    }
+    let json = succeeds(&["solve", scene, "--at", "0,0,2", "--delta-t", "200"]);
+    let q = &lines(&json)[0];
+    let solved = q["statics_wrap"]["rest"]["tilt_deg"].as_f64().unwrap();
+    let v1 = rows
+        .iter()
+        .find(|r| r[0] == "V1" && val(r, "delta_t") == 200.0)
+        .unwrap();
+    assert!((val(v1, "tilt_wrap_deg") - solved).abs() < 1e-12);
+}
+
 /// `solve` on a redundant robot (CoGiRo with a loop): the class, both distributions, the winch
 /// lengths and the rest under each δt with the winches held, the simulation beside it; the
 /// commands built on the geometrico-static search refuse the robot naming its class, and
@@ -1557,7 +1625,7 @@ fn solve_on_a_redundant_robot_gives_distribution_winches_and_rest() {
         assert!(sim["error_deg"].as_f64().unwrap() < 1e-5, "{sim}");
     }
     assert_bad_input(
-        &["run", scene, "--no-rrd"],
+        &["simulate", scene, "--no-rrd"],
         "this one is redundant: 9 cables and 1 loop(s), 8 holding",
     );
     assert_bad_input(

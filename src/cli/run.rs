@@ -27,6 +27,7 @@ impl RunArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = match AnyScene::load(&self.scene.scene)? {
             AnyScene::Planar(s) => self.scene.checked(*s)?,
+            AnyScene::Spatial(s) if s.robot.class().fixes_pose() => return self.run_held(&s),
             AnyScene::Spatial(s) => {
                 self.scene.spatial_checked(&s)?;
                 return self.run_spatial(&s);
@@ -61,6 +62,26 @@ impl RunArgs {
         };
         let progress = Progress::new(poses, "simulation");
         let outcome = job::spatial::run_spatial(scene, sim, &|| progress.inc())?;
+        progress.finish();
+        let dir = self.out.make(&self.scene.scene)?;
+        let written = outcome.write(&dir, scene, &rec)?;
+        report_written(&dir, &outcome.notes, &written);
+        Ok(ExitCode::SUCCESS)
+    }
+
+    /// `run` on a determined or redundant spatial robot: at every via point (the MP level)
+    /// the winches set from the scene's distribution at δt = 0, the rest under each study δt
+    /// (both contact models), and rapier3d holding the same winches.
+    fn run_held(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
+        let rec = self.record.recording()?;
+        let sim = (!self.no_sim).then(|| self.contact.model(&scene.simulation));
+        let poses = if sim.is_some() {
+            scene.via_b.len() * scene.study.delta_t.len()
+        } else {
+            0
+        };
+        let progress = Progress::new(poses, "simulation");
+        let outcome = job::held::run_held(scene, sim, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
         let written = outcome.write(&dir, scene, &rec)?;

@@ -6,7 +6,9 @@ use super::Written;
 use crate::model::ContactModel;
 use crate::record::Recording;
 use crate::scene::SpatialScene;
-use crate::study::held::{HeldMapCell, run_held_map};
+use crate::solvers::spatial::SpatialEquilibrium;
+use crate::study::held::{HeldAnswer, HeldMapCell, HeldRow, run_held_map, run_held_path};
+use crate::study::spatial::{SpatialAnswer, SpatialRow};
 use crate::study::spatial::{SpatialMapCell, SpatialMapSpec};
 use crate::{Error, record, report};
 use std::path::Path;
@@ -117,5 +119,126 @@ impl HeldMapOutcome {
         let s = &self.spec;
         let names = ("tilt of the MP held by its winches", "tilt");
         record::write_spatial_map_recording(to, scene, &cells, (&s.delta_t, s.contact), names)
+    }
+}
+
+/// `run` on a held robot: the study and what the user should be told about it.
+pub struct HeldRunOutcome {
+    pub rows: Vec<HeldRow>,
+    /// The simulation's contact model, when it ran.
+    pub sim: Option<ContactModel>,
+    pub notes: Vec<String>,
+}
+
+/// Runs the held robot's study at every via point and study δt (`sim`: the simulation's
+/// contact model, `None` to skip it); `progress` ticks once per simulated load.
+pub fn run_held(
+    scene: &SpatialScene,
+    sim: Option<ContactModel>,
+    progress: crate::Progress,
+) -> Result<HeldRunOutcome, Error> {
+    let tensions = scene.tensions.as_ref().ok_or_else(|| {
+        Error::Arguments("run: a held robot's study needs the scene's [tensions]".into())
+    })?;
+    let rows = run_held_path(scene, tensions, sim, progress)?;
+    let mut notes = Vec::new();
+    let mut not_held = Vec::new();
+    let mut unsettled = Vec::new();
+    for r in &rows {
+        for (k, l) in r.fixed.loads.iter().enumerate() {
+            if !r.fixed.held(k) {
+                not_held.push(format!("{} at δt = {} N", r.via, l.loads));
+            }
+            if let Some(Err(e)) = r.sim.as_ref().map(|s| &s[k]) {
+                unsettled.push(format!("{}: {e}", r.via));
+            }
+        }
+    }
+    if !not_held.is_empty() {
+        notes.push(format!(
+            "{} pose(s) are not held taut and stable by the winches (results.csv `why`, \
+             `slack`): {}",
+            not_held.len(),
+            not_held.join(", ")
+        ));
+    }
+    if !unsettled.is_empty() {
+        notes.push(format!(
+            "{} pose(s) did not settle in the simulation (results.csv `sim_slack` names the \
+             slack cables): {}",
+            unsettled.len(),
+            unsettled.join("; ")
+        ));
+    }
+    Ok(HeldRunOutcome { rows, sim, notes })
+}
+
+impl HeldRunOutcome {
+    /// Writes `dir/results.csv`, `dir/tilt.png` and `dir/recording.rrd` (as `rec` says);
+    /// `dir` must exist.
+    pub fn write(
+        &self,
+        dir: &Path,
+        scene: &SpatialScene,
+        rec: &Recording,
+    ) -> Result<Written, Error> {
+        let tensions = scene.tensions.as_ref().ok_or_else(|| {
+            Error::Arguments("run: a held robot's study needs the scene's [tensions]".into())
+        })?;
+        let mut w = Written::default();
+        let csv = report::held_results_csv(&scene.robot, tensions, &self.rows, self.sim)?;
+        w.file(dir, "results.csv", &csv)?;
+        w.figures(&[report::write_held_figure(dir, &self.rows, self.sim)?]);
+        if rec.any() {
+            let to = rec.target(dir, "recording.rrd");
+            let rows = self.spatial_rows();
+            let result = record::write_spatial_recording(&to, scene, &rows, self.sim, "tilt");
+            w.recording(result, &to)?;
+        }
+        Ok(w)
+    }
+
+    /// The rows as the spatial run's recording takes them: per via point and load, the held
+    /// rest as the one equilibrium (physical when taut and stable) and the desired (level)
+    /// orientation as the natural one, so that its parasitic rotation is the tilt.
+    fn spatial_rows(&self) -> Vec<SpatialRow> {
+        let answer = |a: &HeldAnswer, k: usize| {
+            let rest = a.loads[k].rest.as_ref().and_then(|r| r.as_ref().ok());
+            SpatialAnswer {
+                contact: a.contact,
+                p_b: a.p_b,
+                loads: a.loads[k].loads.clone(),
+                equilibria: rest
+                    .map(|e| SpatialEquilibrium {
+                        rot_bp: e.pose.rot_bp,
+                        tensions: e.tensions.clone(),
+                        // Not drawn: the recording draws each cable from the bodies.
+                        lengths: Vec::new(),
+                        residual: e.residual,
+                        taut: e.slack.is_empty(),
+                        stable: e.stable,
+                        hessian_min_eig: f64::NAN,
+                    })
+                    .into_iter()
+                    .collect(),
+                physical: a.held(k).then_some(0),
+                natural: Some(a.rot_bp),
+            }
+        };
+        let mut rows = Vec::new();
+        for r in &self.rows {
+            for (k, l) in r.fixed.loads.iter().enumerate() {
+                rows.push(SpatialRow {
+                    via: r.via.clone(),
+                    p_b: r.p_b,
+                    loads: l.loads.clone(),
+                    fixed: answer(&r.fixed, k),
+                    wrap: r.wrap.as_ref().map(|w| answer(w, k)),
+                    sim: r.sim.as_ref().map(|s| s[k].clone()),
+                    interference: None,
+                });
+            }
+        }
+        rows
     }
 }

@@ -68,7 +68,7 @@ impl SpatialRunOutcome {
         w.file(dir, "results.csv", &csv)?;
         if rec.any() {
             let to = rec.target(dir, "recording.rrd");
-            let result = record::write_spatial_recording(&to, scene, &self.rows, self.sim);
+            let result = record::write_spatial_recording(&to, scene, &self.rows, self.sim, "θp");
             w.recording(result, &to)?;
         }
         Ok(w)

@@ -66,6 +66,7 @@ pub fn write_spatial_recording(
     _scene: &crate::scene::SpatialScene,
     _rows: &[crate::study::spatial::SpatialRow],
     _sim: Option<crate::model::ContactModel>,
+    _angle: &str,
 ) -> Result<(), RecordError> {
     Err(RecordError::NotBuilt)
 }

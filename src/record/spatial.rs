@@ -279,7 +279,7 @@ pub(super) fn log_cables(
 /// model (the statics with fixed anchors, the drum model, the simulation) over every δt, one
 /// colour per δt; the tensions (of the simulation, else the statics); the simulation's angle
 /// from the statics. The last two are the tensions and the error.
-fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool) -> Vec<Plot> {
+fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool, angle: &str) -> Vec<Plot> {
     let robot = &scene.robot;
     let deltas: Vec<&Loads> = scene
         .study
@@ -288,12 +288,12 @@ fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool) -> Vec<Plot> 
         .iter()
         .filter(|d| !d.is_zero())
         .collect();
-    let mut models: Vec<(&str, &str)> = vec![("statics", "θp [°], fixed anchors")];
+    let mut models = vec![("statics", format!("{angle} [°], fixed anchors"))];
     if !robot.loops.is_empty() {
-        models.push(("statics_wrap", "θp [°], drum model"));
+        models.push(("statics_wrap", format!("{angle} [°], drum model")));
     }
     if sim {
-        models.push(("sim", "θp [°], simulation"));
+        models.push(("sim", format!("{angle} [°], simulation")));
     }
     let mut plots = Vec::new();
     for (m, title) in models {
@@ -364,12 +364,14 @@ fn run_plots(scene: &SpatialScene, rows: &[SpatialRow], sim: bool) -> Vec<Plot> 
     plots
 }
 
-/// Writes the recording of a spatial path study.
+/// Writes the recording of a spatial path study; `angle` names the plotted angle in the
+/// plots' titles (`θp`, the parasitic inclination; a held robot's `tilt`).
 pub fn write_spatial_recording(
     to: &Target,
     scene: &SpatialScene,
     rows: &[SpatialRow],
     sim: Option<ContactModel>,
+    angle: &str,
 ) -> Result<(), RecordError> {
     let robot = &scene.robot;
     let contact = sim.unwrap_or(scene.simulation.contact);
@@ -378,7 +380,7 @@ pub fn write_spatial_recording(
         .filter_map(|r| r.fixed.physical())
         .flat_map(|e| e.tensions.iter().copied())
         .fold(1.0, f64::max);
-    let plots = run_plots(scene, rows, sim.is_some());
+    let plots = run_plots(scene, rows, sim.is_some(), angle);
     save(to, |rec| {
         let mut views: Vec<Layout> = Vec::new();
         let parasitic: Vec<Layout> = plots[..plots.len() - 2]

@@ -19,6 +19,7 @@ mod error;
 mod figures;
 mod held_json;
 mod held_map;
+mod held_results;
 mod map;
 mod modes;
 mod optimize;
@@ -40,6 +41,7 @@ pub use error::ReportError;
 pub use figures::write_figures;
 pub use held_json::held_point_lines;
 pub use held_map::held_map_csv;
+pub use held_results::{held_results_csv, write_held_figure};
 pub use map::{
     Layer, MapCsvFile, UNDEFINED, layer_rgb, map_csv, map_layers, map_rows, ramp, value_range,
     write_layer_figures, write_map_figures,

@@ -172,9 +172,9 @@ pub fn check_architecture(robot: &SpatialRobot) -> Result<(), super::Architectur
                 "it takes under-constrained robots (at most 3 + loops cables); this one is \
                  {class}: {m} cables and {l} loop(s), {} holding the MP's 6 degrees of freedom, \
                  so its winches fix the pose. `cableloop solve` gives its tension distribution \
-                 and elasto-geometric statics, `cableloop map` its wrench-feasible workspace; \
-                 run, simulate, modes, compensate and optimize take under-constrained robots \
-                 so far",
+                 and elasto-geometric statics, `cableloop run` the MP held at each via point \
+                 (statics and simulation), `cableloop map` its wrench-feasible workspace; \
+                 simulate, modes, compensate and optimize take under-constrained robots so far",
                 m - l
             ),
         });

@@ -301,3 +301,79 @@ pub fn run_held_map(
         .collect::<Result<_, crate::Cancelled>>()?;
     Ok(rows.into_iter().flatten().collect())
 }
+
+/// One via point of a held robot's `run`: the desired pose (P at the via point, the MP level)
+/// under both contact models, and the simulation holding the same winches.
+#[derive(Debug, Clone)]
+pub struct HeldRow {
+    /// The via point's name.
+    pub via: String,
+    /// P at the via point, frame b [m].
+    pub p_b: Vector3<f64>,
+    /// The statics with fixed anchor points, one [`HeldLoad`] per study load.
+    pub fixed: HeldAnswer,
+    /// The drum model (only for a robot with loops).
+    pub wrap: Option<HeldAnswer>,
+    /// With the simulation: rapier3d holding the winches of its contact model's answer, one
+    /// settled state (or why it did not settle) per load.
+    pub sim: Option<Vec<Result<crate::sim3d::Settled3, SimError>>>,
+}
+
+impl HeldRow {
+    /// The statics under `contact`.
+    pub fn answer(&self, contact: ContactModel) -> &HeldAnswer {
+        match contact {
+            ContactModel::Wrap => self.wrap.as_ref().unwrap_or(&self.fixed),
+            ContactModel::Fixed => &self.fixed,
+        }
+    }
+}
+
+/// `run` on a held robot: at each via point (the MP level) the winches set from the scene's
+/// distribution at δt = 0 and the rest under each study load (both contact models), and with
+/// `sim` (the simulation's contact model) rapier3d holding the same winches. `progress` ticks
+/// once per simulated load.
+pub fn run_held_path(
+    scene: &crate::scene::SpatialScene,
+    tensions: &Tensions,
+    sim: Option<ContactModel>,
+    progress: crate::Progress,
+) -> Result<Vec<HeldRow>, SimError> {
+    let robot = &scene.robot;
+    let deltas = scene.study.delta_t.loads();
+    let level = Rotation3::identity();
+    let mut settler = match (sim, &scene.mechanism) {
+        (Some(contact), Some(m)) => Some(crate::sim3d::Settler3::new(
+            robot,
+            m,
+            contact,
+            &scene.simulation,
+            &scene.via_b[0],
+        )?),
+        (Some(_), None) => return Err(SimError::NoMechanism),
+        (None, _) => None,
+    };
+    let mut rows = Vec::with_capacity(scene.via_b.len());
+    for (p, name) in scene.via_b.iter().zip(&scene.via_names) {
+        let held = |c| solve_held(robot, tensions, c, p, &level, deltas);
+        let fixed = held(ContactModel::Fixed);
+        let wrap = (!robot.loops.is_empty()).then(|| held(ContactModel::Wrap));
+        let mut row = HeldRow {
+            via: name.clone(),
+            p_b: *p,
+            fixed,
+            wrap,
+            sim: None,
+        };
+        if let (Some(s), Some(contact)) = (settler.as_mut(), sim) {
+            let settled = settle_held(s, row.answer(contact))?;
+            for _ in &settled {
+                progress.tick();
+            }
+            progress.go_on()?;
+            row.sim = Some(settled);
+        }
+        rows.push(row);
+    }
+    Ok(rows)
+}
