@@ -193,16 +193,19 @@ fn architectures_handled_and_refused() {
         "{err}"
     );
 
+    // Two plain cables and a loop hold the MP's 3 DoF: a determined robot (its scene needs
+    // [tensions]), whose winches fix the pose; Approach 1 refuses it naming its class.
     let four = common::OTHER_ROBOT.replacen(
         "[[loops]]",
         "[[cables]]\nname = \"extra\"\nexit = [0.3, 3.1]\nanchor = [0.0, 0.2]\n\n[[loops]]",
         1,
-    );
+    ) + "\n[tensions]\nmin = 10.0\nmax = 1000.0\n";
     let scene = cableloop::scene::Scene::from_toml(&four, "four.toml").unwrap();
     assert_eq!(scene.robot.cables.len(), 4);
     let err = approach1::solve(&scene.robot, &p_b, 0.0).unwrap_err();
     assert!(
-        err.to_string().contains("2 plain cable(s) and 1 loop(s)"),
+        err.to_string()
+            .contains("this one is determined: 4 cables and 1 loop(s), 3 holding"),
         "{err}"
     );
     let err = cableloop::solvers::approach2::solve(&scene.robot, &p_b, 0.0).unwrap_err();
@@ -228,6 +231,7 @@ fn random_design() -> impl Strategy<Value = (Robot, Vector2<f64>, f64)> {
                 a_b: Vector2::new(a[0], a[1]),
                 b_p: Vector2::new(b[0], b[1]),
                 stiffness: 1e5,
+                axial: None,
                 damping: 1e3,
                 pulley: None,
             };

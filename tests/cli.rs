@@ -245,7 +245,10 @@ fn unsupported_architecture_is_refused() {
         "[[cables]]\nname = \"C4\"\nexit = [0.0, 3.5]\nanchor = [0.0, 0.3]\n\n[[loops]]",
         1,
     );
-    std::fs::write(&four, text).unwrap();
+    // Three plain cables and a loop hold the MP's 3 DoF: a determined robot, whose scene needs
+    // its tension bounds; with them, the commands built on Approach 1 refuse it naming its
+    // class (and `run` holds it).
+    std::fs::write(&four, &text).unwrap();
     assert_bad_input(
         &[
             "run",
@@ -253,7 +256,12 @@ fn unsupported_architecture_is_refused() {
             "--out",
             dir.path().join("o").to_str().unwrap(),
         ],
-        "Approach 1 does not handle this robot: it needs plain cables + loops = 2",
+        "tensions: this robot is determined (4 cables and 1 loop(s) hold its 3 degrees",
+    );
+    std::fs::write(&four, text + "\n[tensions]\nmin = 10.0\nmax = 1000.0\n").unwrap();
+    assert_bad_input(
+        &["modes", four.to_str().unwrap(), "--at=-1,0"],
+        "Approach 1 does not handle this robot: it takes under-constrained robots",
     );
 }
 
@@ -1575,6 +1583,91 @@ fn run_on_a_redundant_robot_holds_each_via_point_and_simulates_it() {
         .find(|r| r[0] == "V1" && val(r, "delta_t") == 200.0)
         .unwrap();
     assert!((val(v1, "tilt_wrap_deg") - solved).abs() < 1e-12);
+}
+
+/// The paper's robot held from below (`scenes/cirp2018_held.toml`, planar, redundant):
+/// `solve` (X,Y points; --sim in rapier2d), `run` (results.csv at 7 via points × 5 loads,
+/// tilt.png) and `map` (map.csv over the plane) take it as its lift into z = 0; the simulation
+/// is within 1e-5° of the statics in every row while the tilts under load are 0.005–0.2°; the
+/// commands built on Approach 1 refuse it naming its class and the commands that take it; a
+/// roll or pitch is refused.
+#[test]
+fn a_planar_held_robot_solves_runs_and_maps() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018_held.toml");
+    let out = succeeds(&[
+        "solve",
+        scene,
+        "--at=-1,0",
+        "--delta-t",
+        "0",
+        "--delta-t",
+        "20",
+        "--sim",
+    ]);
+    let l = lines(&out);
+    assert_eq!(l.len(), 2);
+    for (q, dt) in l.iter().zip([0.0, 20.0]) {
+        assert_eq!(q["class"], "redundant");
+        assert_eq!(q["p"], serde_json::json!([-1.0, 0.0, 0.0]));
+        assert_eq!(q["statics"]["winches"]["redundancy"], 1);
+        let rest = &q["statics"]["rest"];
+        assert_eq!(rest["stable"], true);
+        assert_eq!(rest["p"][2].as_f64().unwrap(), 0.0, "in the plane");
+        let tilt = rest["tilt_deg"].as_f64().unwrap();
+        assert_eq!(tilt > 1e-2, dt != 0.0, "δt {dt}: tilt {tilt}");
+        assert_eq!(q["sim"]["settled"], true, "{}", q["sim"]);
+        assert!(
+            q["sim"]["error_deg"].as_f64().unwrap() < 1e-5,
+            "{}",
+            q["sim"]
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("r");
+    succeeds(&["run", scene, "--out", run.to_str().unwrap(), "--no-rrd"]);
+    assert!(run.join("tilt.png").exists());
+    let csv = std::fs::read_to_string(run.join("results.csv")).unwrap();
+    let (header, rows) = csv_rows(&csv);
+    let col = |name: &str| header.iter().position(|h| h == name).expect(name);
+    assert_eq!(rows.len(), 7 * 5);
+    for r in &rows {
+        let tilt: f64 = r[col("tilt_deg")].parse().unwrap();
+        let err: f64 = r[col("sim_error_deg")].parse().unwrap();
+        assert_eq!(r[col("taut")], "true", "{r:?}");
+        assert!(err < 1e-5, "{r:?}");
+        assert_eq!(tilt > 4e-3, r[col("delta_t")] != "0", "{r:?}");
+    }
+    let map = dir.path().join("m");
+    succeeds(&[
+        "map",
+        scene,
+        "--grid",
+        "3,2",
+        "--delta-t",
+        "20",
+        "--out",
+        map.to_str().unwrap(),
+        "--no-rrd",
+    ]);
+    let csv = std::fs::read_to_string(map.join("map.csv")).unwrap();
+    let (header, rows) = csv_rows(&csv);
+    assert_eq!(header[..6].join(","), "x,y,z,delta_t,margin,feasible");
+    assert_eq!(rows.len(), 6);
+    for cmd in ["modes", "simulate", "optimize", "compensate"] {
+        let args: Vec<&str> = match cmd {
+            "modes" => vec![cmd, scene, "--at=-1,0"],
+            "simulate" => vec![cmd, scene, "--no-rrd"],
+            _ => vec![cmd, scene],
+        };
+        assert_bad_input(
+            &args,
+            "this one is redundant: 5 cables and 1 loop(s), 4 holding",
+        );
+    }
+    assert_bad_input(
+        &["solve", scene, "--at=-1,0", "--rpy", "1,0,0"],
+        "a planar robot's MP turns about z only",
+    );
 }
 
 /// `solve` on a redundant robot (CoGiRo with a loop): the class, both distributions, the winch

@@ -7,10 +7,9 @@ mod common;
 
 use cableloop::model::{ContactModel, Loads, RobotClass};
 use cableloop::scene::{SpatialScene, Tensions};
-use cableloop::sim3d::Settler3;
 use cableloop::solvers::distribution::Method;
 use cableloop::solvers::spatial::angle_between;
-use cableloop::study::held::{HeldAnswer, settle_held, solve_held};
+use cableloop::study::held::{HeldAnswer, HeldSettler, settle_held, solve_held};
 use nalgebra::Rotation3;
 
 fn cogiro() -> SpatialScene {
@@ -194,15 +193,7 @@ fn ten_times_stiffer_cables_tilt_the_mp_ten_times_less() {
 fn rapier3d_holding_the_winches_rests_on_the_elastic_statics() {
     let scene = cogiro();
     let contact = scene.simulation.contact;
-    let mech = scene.mechanism.as_ref().unwrap();
-    let mut settler = Settler3::new(
-        &scene.robot,
-        mech,
-        contact,
-        &scene.simulation,
-        &scene.via_b[0],
-    )
-    .unwrap();
+    let mut settler = HeldSettler::new(&scene, None, contact, &scene.via_b[0]).unwrap();
     let mut worst = (0.0_f64, 0.0_f64, 0.0_f64);
     for a in answers(&scene, contact) {
         let sims = settle_held(&mut settler, &a).unwrap();
@@ -369,9 +360,7 @@ fn a_cable_of_modulus_and_section_is_stiff_as_ea_over_its_length() {
             "{ta} vs {tb}: E·A/L should differ from 2e5 N/m here"
         );
     }
-    let mech = ea.mechanism.as_ref().unwrap();
-    let mut settler =
-        Settler3::new(&ea.robot, mech, contact, &ea.simulation, &ea.via_b[0]).unwrap();
+    let mut settler = HeldSettler::new(&ea, None, contact, &ea.via_b[0]).unwrap();
     for a in &ea_answers[..2] {
         for (load, sim) in a.loads.iter().zip(settle_held(&mut settler, a).unwrap()) {
             let rest = load.rest.as_ref().unwrap().as_ref().unwrap();

@@ -478,6 +478,7 @@ fn the_fleet_angle_takes_the_cosine_off_the_strands_moment() {
             radius: r,
             axis_p: nalgebra::Unit::new_normalize(Vector3::z()),
         }],
+        planar: false,
     };
     let p = Vector3::zeros();
     let rot = Rotation3::identity();

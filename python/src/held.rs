@@ -171,7 +171,13 @@ pub fn solve<'py>(
     rpy_deg: Option<[f64; 3]>,
     progress: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let pts = crate::input::points3(py, points)?;
+    // A planar robot's lift takes (N, 2) points, in the plane z = 0.
+    let pts = match scene.robot.planar {
+        true => (crate::input::points(py, points)?.iter())
+            .map(|p| nalgebra::Vector3::new(p.x, p.y, 0.0))
+            .collect(),
+        false => crate::input::points3(py, points)?,
+    };
     let robot = &scene.robot;
     let deltas = crate::input::loads(&scene.study, delta_t, robot.loops.len())?;
     let wrap = which.wrap && !robot.loops.is_empty();

@@ -333,6 +333,16 @@ impl PyScene {
                 let t = s.tensions.as_ref().expect("checked");
                 return crate::held::solve(py, s, t, points, delta_t, which, rpy_deg, progress);
             }
+            crate::scene::Body::Planar { scene: s, .. } if s.robot.class().fixes_pose() => {
+                // A planar held robot: its lift into z = 0, held in the plane's coordinates.
+                let lifted = cableloop::scene::SpatialScene::lift(s);
+                let t = lifted
+                    .tensions
+                    .ok_or_else(|| input("the scene has no [tensions]"))?;
+                return crate::held::solve(
+                    py, &lifted, &t, points, delta_t, which, rpy_deg, progress,
+                );
+            }
             _ if rpy_deg.is_some() => {
                 return Err(input(
                     "rpy_deg sets the desired orientation of a robot whose winches fix its \

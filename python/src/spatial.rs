@@ -334,7 +334,9 @@ impl PyScene {
             rec,
             |dir| py.detach(|| outcome.write(dir, scene, rec)),
             |to| {
-                py.detach(|| record::write_spatial_recording(to, scene, &outcome.rows, outcome.sim))
+                py.detach(|| {
+                    record::write_spatial_recording(to, scene, &outcome.rows, outcome.sim, "θp")
+                })
             },
             &outcome.notes,
         )?;

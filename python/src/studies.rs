@@ -240,6 +240,40 @@ impl PyScene {
     ) -> PyResult<Bound<'py, PyDict>> {
         let rec = input::recording(rrd, connect, spawn)?;
         let scene = match &self.body {
+            Body::Planar { scene, .. } if scene.robot.class().fixes_pose() => {
+                // A planar held robot: its lift mapped over the plane z = 0.
+                if approach2_only {
+                    return Err(input(
+                        "approach2_only: Approach 2 takes under-constrained robots; this one's \
+                         winches fix its pose",
+                    ));
+                }
+                let [x0, x1, y0, y1] = match input::sized(region, "region", "x0, x1, y0, y1")? {
+                    Some(r) => Region::new(r).map_err(|b| input(format!("region: {}", b.0)))?,
+                    None => scene.map_region(),
+                }
+                .bounds();
+                let [nx, ny] = match input::sized(grid, "grid", "nx, ny")? {
+                    Some(g) => Grid::new(g).map_err(|b| input(format!("grid: {}", b.0)))?,
+                    None => scene.map.grid,
+                }
+                .size();
+                let delta_t = match delta_t {
+                    Some(d) if !d.is_none() => input::delta_t(&scene.study, Some(d))?,
+                    _ => scene.map_delta_t().values(),
+                };
+                let lifted = cableloop::scene::SpatialScene::lift(scene);
+                let spec = cableloop::study::spatial::SpatialMapSpec {
+                    region: [x0, x1, y0, y1, 0.0, 0.0],
+                    grid: [nx, ny, 1],
+                    delta_t: delta_t
+                        .into_iter()
+                        .map(cableloop::model::Loads::every)
+                        .collect(),
+                    contact: input::contact(&scene.simulation, contact)?,
+                };
+                return crate::spatial::map(py, &lifted, spec, out, &rec, progress);
+            }
             Body::Planar { scene, .. } => scene,
             Body::Spatial { scene: s, .. } => {
                 if !s.robot.class().fixes_pose() {

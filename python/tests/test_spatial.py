@@ -336,3 +336,36 @@ def test_a_held_robot_maps_as_the_cli(cli, tmp_path, cogiro):
     flat = {k: np.asarray(v).reshape(-1) for k, v in m.items()}
     assert_columns(flat, cli_dir / "map.csv")
     assert (m["feasible_wrap"] == (m["margin_wrap"] >= 0)).all()
+
+
+HELD_PLANAR = ROOT / "scenes" / "cirp2018_held.toml"
+
+
+def test_a_planar_held_robot_solves_and_maps_as_the_cli(cli, tmp_path):
+    """The paper's robot held from below (planar, redundant): `solve` takes (N, 2) points and
+    returns the held arrays of `cableloop solve`'s JSON (the lift's, z = 0), and `map` the
+    CLI's map.csv, over a 3 × 2 grid of the plane."""
+    held = cableloop.Scene.load(HELD_PLANAR)
+    assert held.robot_class == "redundant" and held.dimension == 2
+    points = [[-1.0, 0.0], [0.0, 1.0]]
+    deltas = [0.0, 20.0]
+    lines = cli_json(cli, "solve", HELD_PLANAR, *[f"--at={x},{y}" for x, y in points],
+                     *[f"--delta-t={d}" for d in deltas])
+    r = held.solve(points, delta_t=deltas)
+    assert r["tilt_deg"].shape == (2, 2) and r["winch_lengths"].shape == (2, 5)
+    for k in range(2):
+        for j in range(2):
+            c = lines[k * 2 + j]
+            assert c["p"] == points[k] + [0.0] and c["class"] == "redundant"
+            for suffix, key in (("", "statics"), ("_wrap", "statics_wrap")):
+                rest = c[key]["rest"]
+                same(r[f"winch_lengths{suffix}"][k], c[key]["winches"]["lengths"])
+                for a in ("rpy_deg", "tilt_deg", "displacement", "drum_deg", "tensions"):
+                    same(r[f"{a}{suffix}"][k, j], rest[a])
+    assert (r["tilt_deg_wrap"][:, 1] > 1e-3).all() and (r["tilt_deg_wrap"][:, 0] < 1e-9).all()
+    cli_dir, py_dir = tmp_path / "cli", tmp_path / "py"
+    cli("map", HELD_PLANAR, "--grid", "3,2", "--delta-t", "0", "--delta-t", "20",
+        "--out", cli_dir, "--no-rrd")
+    m = held.map(grid=[3, 2], delta_t=[0, 20], out=py_dir, rrd=False)
+    same_files(cli_dir, py_dir, ["map.csv"])
+    assert m["map"]["margin"].shape == (1, 2, 3, 2)

@@ -45,6 +45,9 @@ pub struct MapArgs {
 impl MapArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) if s.robot.class().fixes_pose() => {
+                return self.run_planar_held(&s);
+            }
             AnyScene::Planar(s) => self.scene.checked(*s)?,
             AnyScene::Spatial(s) => {
                 if !s.robot.class().fixes_pose() {
@@ -112,6 +115,48 @@ impl MapArgs {
 }
 
 impl MapArgs {
+    /// `map` on a determined or redundant planar robot: its lift into z = 0
+    /// ([`SpatialScene::lift`]) mapped as a held spatial robot over the plane's region (the
+    /// scene's `[map]` region, grid and δt by default), the MP level.
+    fn run_planar_held(&self, scene: &cableloop::scene::Scene) -> Result<ExitCode, Error> {
+        if self.approach2_only {
+            return Err(Error::Arguments(
+                "map: --approach2-only: Approach 2 takes under-constrained robots; this one's \
+                 winches fix its pose"
+                    .into(),
+            ));
+        }
+        let [x0, x1, y0, y1] = match self.region {
+            None => scene.map_region().bounds(),
+            Some(RegionArg::Planar(r)) => r.bounds(),
+            Some(RegionArg::Box(_)) => {
+                return Err(Error::Arguments(
+                    "map: --region takes X0,X1,Y0,Y1 on a planar scene".into(),
+                ));
+            }
+        };
+        let [nx, ny] = match self.grid {
+            None => scene.map.grid.size(),
+            Some(GridArg::Planar(g)) => g.size(),
+            Some(GridArg::Spatial(_)) => {
+                return Err(Error::Arguments(
+                    "map: --grid takes NX,NY on a planar scene".into(),
+                ));
+            }
+        };
+        let delta_t = match self.delta_t.is_empty() {
+            true => scene.map_delta_t().values(),
+            false => planar_loads(&self.delta_t)?,
+        };
+        let spec = SpatialMapSpec {
+            region: [x0, x1, y0, y1, 0.0, 0.0],
+            grid: [nx, ny, 1],
+            delta_t: delta_t.into_iter().map(Loads::every).collect(),
+            contact: self.contact.model(&scene.simulation),
+        };
+        self.write_spatial(&SpatialScene::lift(scene), spec)
+    }
+
     /// `map` on a spatial scene: the statics' physical equilibrium over a box (or a plane) of
     /// positions of P; on a determined or redundant robot the wrench-feasible layer, each
     /// loop's capacity and the held MP's tilt, the MP level. Default region: the via points' bounding box grown by 0.2 m in x and y
@@ -123,7 +168,6 @@ impl MapArgs {
                     .into(),
             ));
         }
-        let rec = self.record.recording()?;
         let region = match self.region {
             Some(RegionArg::Box(b)) => b,
             Some(RegionArg::Planar(_)) => {
@@ -153,6 +197,13 @@ impl MapArgs {
             delta_t,
             contact: self.contact.model(&scene.simulation),
         };
+        self.write_spatial(scene, spec)
+    }
+
+    /// Maps `spec` over a spatial scene (held or not) into the output directory.
+    fn write_spatial(&self, scene: &SpatialScene, spec: SpatialMapSpec) -> Result<ExitCode, Error> {
+        let rec = self.record.recording()?;
+        let grid = spec.grid;
         let dir = self.out.make(&self.scene.scene)?;
         let progress = Progress::new(grid[1] * grid[2], "map");
         let (written, rows) = if scene.robot.class().fixes_pose() {

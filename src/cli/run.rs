@@ -3,7 +3,7 @@
 use super::args::{ContactArgs, OutArgs, RecordArgs, SceneArgs};
 use super::progress::Progress;
 use super::report_written;
-use cableloop::scene::{AnyScene, SpatialScene};
+use cableloop::scene::{AnyScene, Scene, SpatialScene};
 use cableloop::{Error, job, study};
 use clap::Args;
 use std::process::ExitCode;
@@ -26,8 +26,11 @@ pub struct RunArgs {
 impl RunArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) if s.robot.class().fixes_pose() => {
+                return self.run_held(&SpatialScene::lift(&s), Some(&s));
+            }
             AnyScene::Planar(s) => self.scene.checked(*s)?,
-            AnyScene::Spatial(s) if s.robot.class().fixes_pose() => return self.run_held(&s),
+            AnyScene::Spatial(s) if s.robot.class().fixes_pose() => return self.run_held(&s, None),
             AnyScene::Spatial(s) => {
                 self.scene.spatial_checked(&s)?;
                 return self.run_spatial(&s);
@@ -71,8 +74,9 @@ impl RunArgs {
 
     /// `run` on a determined or redundant spatial robot: at every via point (the MP level)
     /// the winches set from the scene's distribution at δt = 0, the rest under each study δt
-    /// (both contact models), and rapier3d holding the same winches.
-    fn run_held(&self, scene: &SpatialScene) -> Result<ExitCode, Error> {
+    /// (both contact models), and the simulation holding the same winches. A planar robot
+    /// runs as its lift into z = 0 (`scene`; `planar` the scene read), simulated in rapier2d.
+    fn run_held(&self, scene: &SpatialScene, planar: Option<&Scene>) -> Result<ExitCode, Error> {
         let rec = self.record.recording()?;
         let sim = (!self.no_sim).then(|| self.contact.model(&scene.simulation));
         let poses = if sim.is_some() {
@@ -81,7 +85,7 @@ impl RunArgs {
             0
         };
         let progress = Progress::new(poses, "simulation");
-        let outcome = job::held::run_held(scene, sim, &|| progress.inc())?;
+        let outcome = job::held::run_held(scene, planar, sim, &|| progress.inc())?;
         progress.finish();
         let dir = self.out.make(&self.scene.scene)?;
         let written = outcome.write(&dir, scene, &rec)?;

@@ -47,27 +47,11 @@ pub struct SolveArgs {
 impl SolveArgs {
     pub fn run(&self) -> Result<ExitCode, Error> {
         let scene = match AnyScene::load(&self.scene.scene)? {
+            AnyScene::Planar(s) if s.robot.class().fixes_pose() => return self.run_planar_held(&s),
             AnyScene::Planar(s) => self.scene.checked(*s)?,
             AnyScene::Spatial(s) => return self.run_spatial(&s),
         };
-        let mut all = Vec::with_capacity(self.at.len());
-        for p in &self.at {
-            let [x, y] = p[..] else {
-                return Err(Error::Arguments(format!(
-                    "solve: --at takes X,Y on a planar scene, got {} numbers",
-                    p.len()
-                )));
-            };
-            all.push(Vector2::new(x, y));
-        }
-        if let Some(file) = &self.points {
-            all.extend(read_points(file)?);
-        }
-        if all.is_empty() {
-            return Err(Error::Arguments(
-                "solve: give at least one --at X,Y or --points FILE.csv".into(),
-            ));
-        }
+        let all = self.planar_points()?;
         let deltas = if self.delta_t.is_empty() {
             scene.study.delta_t.values()
         } else {
@@ -160,6 +144,13 @@ impl SolveArgs {
                 robot.class()
             )));
         }
+        if let Some(tensions) = held {
+            let settler = self
+                .sim
+                .then(|| study::held::HeldSettler::new(scene, None, contact, &all[0]))
+                .transpose()?;
+            return self.run_held(scene, tensions, &all, &deltas, (settler, contact));
+        }
         let mut settler = match (&scene.mechanism, self.sim) {
             (Some(m), true) => Some(cableloop::sim3d::Settler3::new(
                 robot,
@@ -171,9 +162,6 @@ impl SolveArgs {
             (None, true) => return Err(cableloop::sim::SimError::NoMechanism.into()),
             (_, false) => None,
         };
-        if let Some(tensions) = held {
-            return self.run_held(scene, tensions, &all, &deltas, (settler, contact));
-        }
         let mut stdout = std::io::BufWriter::new(std::io::stdout());
         let mut all_ok = true;
         for p in &all {
@@ -220,6 +208,64 @@ impl SolveArgs {
 }
 
 impl SolveArgs {
+    /// The positions of P of a planar scene: each --at X,Y, then the rows of --points.
+    fn planar_points(&self) -> Result<Vec<Vector2<f64>>, Error> {
+        let mut all = Vec::with_capacity(self.at.len());
+        for p in &self.at {
+            let [x, y] = p[..] else {
+                return Err(Error::Arguments(format!(
+                    "solve: --at takes X,Y on a planar scene, got {} numbers",
+                    p.len()
+                )));
+            };
+            all.push(Vector2::new(x, y));
+        }
+        if let Some(file) = &self.points {
+            all.extend(read_points(file)?);
+        }
+        if all.is_empty() {
+            return Err(Error::Arguments(
+                "solve: give at least one --at X,Y or --points FILE.csv".into(),
+            ));
+        }
+        Ok(all)
+    }
+
+    /// `solve` on a determined or redundant planar robot: its lift into the plane z = 0
+    /// ([`SpatialScene::lift`]) held as a spatial one, in the plane's coordinates; --sim in
+    /// rapier2d. The desired orientation is the rotation about z (--rpy 0,0,θ).
+    fn run_planar_held(&self, scene: &cableloop::scene::Scene) -> Result<ExitCode, Error> {
+        let all: Vec<Vector3<f64>> = (self.planar_points()?.iter())
+            .map(|p| Vector3::new(p.x, p.y, 0.0))
+            .collect();
+        if let Some([r, p, _]) = self.rpy
+            && (r != 0.0 || p != 0.0)
+        {
+            return Err(Error::Arguments(format!(
+                "solve: a planar robot's MP turns about z only: --rpy 0,0,THETA, got roll {r} \
+                 and pitch {p}"
+            )));
+        }
+        let deltas: Vec<Loads> = if self.delta_t.is_empty() {
+            scene.study.delta_t.values()
+        } else {
+            planar_loads(&self.delta_t)?
+        }
+        .into_iter()
+        .map(Loads::every)
+        .collect();
+        let lifted = SpatialScene::lift(scene);
+        let tensions = lifted.tensions.as_ref().ok_or_else(|| {
+            Error::Arguments("solve: a held robot needs the scene's [tensions]".into())
+        })?;
+        let contact = self.contact.model(&scene.simulation);
+        let settler = self
+            .sim
+            .then(|| study::held::HeldSettler::new(&lifted, Some(scene), contact, &all[0]))
+            .transpose()?;
+        self.run_held(&lifted, tensions, &all, &deltas, (settler, contact))
+    }
+
     /// `solve` on a determined or redundant spatial robot: at each desired pose (--at P and
     /// --rpy) the tension distribution, the winch lengths it sets, and where the MP rests with
     /// them held under each δt ([`study::held`]), under the fixed anchor points and (with
@@ -231,7 +277,7 @@ impl SolveArgs {
         tensions: &cableloop::scene::Tensions,
         points: &[Vector3<f64>],
         deltas: &[Loads],
-        (mut settler, contact): (Option<cableloop::sim3d::Settler3>, ContactModel),
+        (mut settler, contact): (Option<study::held::HeldSettler>, ContactModel),
     ) -> Result<ExitCode, Error> {
         let robot = &scene.robot;
         let rot_bp = {

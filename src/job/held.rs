@@ -131,16 +131,18 @@ pub struct HeldRunOutcome {
 }
 
 /// Runs the held robot's study at every via point and study δt (`sim`: the simulation's
-/// contact model, `None` to skip it); `progress` ticks once per simulated load.
+/// contact model, `None` to skip it; `planar`: the planar scene `scene` lifts, simulated in
+/// rapier2d); `progress` ticks once per simulated load.
 pub fn run_held(
     scene: &SpatialScene,
+    planar: Option<&crate::scene::Scene>,
     sim: Option<ContactModel>,
     progress: crate::Progress,
 ) -> Result<HeldRunOutcome, Error> {
     let tensions = scene.tensions.as_ref().ok_or_else(|| {
         Error::Arguments("run: a held robot's study needs the scene's [tensions]".into())
     })?;
-    let rows = run_held_path(scene, tensions, sim, progress)?;
+    let rows = run_held_path(scene, planar, tensions, sim, progress)?;
     let mut notes = Vec::new();
     let mut not_held = Vec::new();
     let mut unsettled = Vec::new();

@@ -21,6 +21,7 @@ mod contact;
 pub mod dynamics;
 mod geometry;
 pub mod interference;
+mod lift;
 mod loads;
 mod mechanism;
 pub mod path;

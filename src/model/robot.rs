@@ -10,8 +10,13 @@ pub struct Cable {
     pub a_b: Vector2<f64>,
     /// Anchor point B_i, frame p [m].
     pub b_p: Vector2<f64>,
-    /// Axial stiffness of the whole cable [N/m].
+    /// Axial stiffness of the whole cable [N/m]. For a cable given by its modulus and section
+    /// (`axial`) a representative value, E·A over its length with P at the path's first via
+    /// point and the MP level; the held statics and the simulation take E·A / L with L what
+    /// the winch holds.
     pub stiffness: f64,
+    /// E·A, the cable's modulus times its section [N], when the scene gives them.
+    pub axial: Option<f64>,
     /// Axial damping of the whole cable [N·s/m]; used by the simulation only.
     pub damping: f64,
     /// A pulley entered at A_i, in the robot's plane (none: the cable leaves from A_i).

@@ -153,6 +153,11 @@ pub struct SpatialRobot {
     pub g_b: Vector3<f64>,
     pub cables: Vec<SpatialCable>,
     pub loops: Vec<SpatialLoop>,
+    /// A planar scene's robot lifted into z = 0 ([`SpatialRobot::lift`]): its MP moves in the
+    /// plane only (x, y, the rotation about z), so it has 3 degrees of freedom, and the
+    /// statics of a held robot (tension distribution, elasto-geometric statics) keep to the
+    /// plane's rows and coordinates.
+    pub planar: bool,
 }
 
 /// One cable's line of action at a pose; every vector in frame b.
@@ -195,9 +200,25 @@ pub fn sigma(side: usize) -> f64 {
 }
 
 impl SpatialRobot {
-    /// Under-constrained, determined or redundant from its cables and loops (6 DoF).
+    /// Under-constrained, determined or redundant from its cables and loops (6 DoF, 3 for a
+    /// planar robot).
     pub fn class(&self) -> super::RobotClass {
-        super::RobotClass::of(6, self.cables.len(), self.loops.len())
+        super::RobotClass::of(self.dofs(), self.cables.len(), self.loops.len())
+    }
+
+    /// The MP's degrees of freedom: 6, or 3 in the plane ([`Self::planar`]).
+    pub fn dofs(&self) -> usize {
+        if self.planar { 3 } else { 6 }
+    }
+
+    /// The rows of a wrench about P (force, then moment; frame b) that a planar robot keeps:
+    /// the force's x and y and the moment about z (all six in space).
+    pub fn wrench_rows(&self) -> &'static [usize] {
+        if self.planar {
+            &[0, 1, 5]
+        } else {
+            &[0, 1, 2, 3, 4, 5]
+        }
     }
 
     /// `(loop index, 0 for the first strand / 1 for the second)` when cable `i` is a strand.

@@ -65,3 +65,54 @@ pub(super) fn loads(
     list.check(loops, per_loop)
         .map_err(|(k, problem)| SceneError::at(format!("{field}[{k}]"), problem))
 }
+
+/// The `[tensions]` section against the robot's class: required when the cables fix the pose
+/// (determined or redundant: `cables` cables and `loops` loops holding `dofs` degrees of
+/// freedom), `max` above `min`.
+pub fn tensions(
+    t: Option<&super::Tensions>,
+    class: crate::model::RobotClass,
+    (cables, loops, dofs): (usize, usize, usize),
+) -> Result<Option<super::Tensions>, SceneError> {
+    match (t, class) {
+        (Some(t), _) if t.max.get() <= t.min.get() => Err(SceneError::at(
+            "tensions.max",
+            format!("must be above tensions.min = {} N", t.min.get()),
+        )),
+        (None, class) if class.fixes_pose() => Err(SceneError::at(
+            "tensions",
+            format!(
+                "this robot is {class} ({cables} cables and {loops} loop(s) hold its {dofs} \
+                 degrees of freedom): give its tension bounds, [tensions] min and max [N], for \
+                 the tension distribution that sets its winches"
+            ),
+        )),
+        (t, _) => Ok(t.copied()),
+    }
+}
+
+/// E·A of cable `i` from its `modulus` and `section` (`None`: its stiffness is given, or the
+/// default); refused naming the field when only one of them is given, or with `stiffness`.
+pub fn axial(
+    i: usize,
+    has_stiffness: bool,
+    modulus: Option<values::Positive>,
+    section: Option<values::Positive>,
+) -> Result<Option<f64>, SceneError> {
+    match (has_stiffness, modulus, section) {
+        (true, Some(_), _) | (true, _, Some(_)) => Err(SceneError::at(
+            format!("cables[{i}].stiffness"),
+            "give either stiffness [N/m] or modulus [Pa] and section [m²], not both",
+        )),
+        (false, Some(_), None) => Err(SceneError::at(
+            format!("cables[{i}].section"),
+            "is needed with modulus (the stiffness is E·A / L)",
+        )),
+        (false, None, Some(_)) => Err(SceneError::at(
+            format!("cables[{i}].modulus"),
+            "is needed with section (the stiffness is E·A / L)",
+        )),
+        (_, Some(e), Some(a)) => Ok(Some(e.get() * a.get())),
+        _ => Ok(None),
+    }
+}

@@ -48,6 +48,10 @@ pub struct SceneFile {
     pub optimize: Option<OptimizeFile>,
     #[serde(default)]
     pub interference: Option<InterferenceFile>,
+    /// The tension bounds and distribution; required when the cables fix the pose
+    /// (determined or redundant robots), else unused.
+    #[serde(default)]
+    pub tensions: Option<super::Tensions>,
 }
 
 /// The design optimisation of `cableloop optimize`.
@@ -164,9 +168,17 @@ pub struct CableFile {
     /// Anchor point B_i in frame p [m].
     #[serde(deserialize_with = "exact::point")]
     pub anchor: [f64; 2],
-    /// Axial stiffness of the whole cable [N/m]; default 1e5.
-    #[serde(default = "default_stiffness")]
-    pub stiffness: f64,
+    /// Axial stiffness of the whole cable [N/m]; default 1e5 (or give `modulus` and
+    /// `section`).
+    #[serde(default)]
+    pub stiffness: Option<f64>,
+    /// E, Young's modulus of the cable [Pa], with `section`: the stiffness is E·A / L for an
+    /// unstretched length L.
+    #[serde(default)]
+    pub modulus: Option<super::values::Positive>,
+    /// A, the cable's cross-section [m²], with `modulus`.
+    #[serde(default)]
+    pub section: Option<super::values::Positive>,
     /// Axial damping of the whole cable (simulation only) [N·s/m]; default 1000.
     #[serde(default = "default_damping")]
     pub damping: f64,
@@ -291,9 +303,8 @@ fn default_gear_damping() -> f64 {
 fn default_gravity() -> [f64; 2] {
     [0.0, -9.81]
 }
-fn default_stiffness() -> f64 {
-    1e5
-}
+/// A cable's axial stiffness without `stiffness` or `modulus` and `section` [N/m].
+pub const DEFAULT_STIFFNESS: f64 = 1e5;
 fn default_samples() -> usize {
     301
 }

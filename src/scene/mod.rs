@@ -56,6 +56,8 @@ pub struct Scene {
     pub optimize: Option<Optimize>,
     /// `None` without an `[interference]` section (no checks then).
     pub interference: Option<Interference>,
+    /// The tension bounds and distribution (`Some` for a determined or redundant robot).
+    pub tensions: Option<Tensions>,
 }
 
 /// A scene that could not be read: the file, the field and the problem.
@@ -227,6 +229,11 @@ fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
         Some(o) => Some(optimize::optimize(o, raw, &raw.study.delta_t.values())?),
         None => None,
     };
+    let tensions = check::tensions(
+        raw.tensions.as_ref(),
+        robot.class(),
+        (robot.cables.len(), loops, 3),
+    )?;
     Ok(Scene {
         robot,
         path,
@@ -238,6 +245,7 @@ fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
         compensate: raw.compensate.clone(),
         optimize,
         interference,
+        tensions,
     })
 }
 

@@ -66,11 +66,25 @@ pub(super) fn robot(raw: &SceneFile) -> Result<Robot, SceneError> {
             }
             None => None,
         };
+        let b_p = point(&f("anchor"), c.anchor)?;
+        let axial = super::check::axial(i, c.stiffness.is_some(), c.modulus, c.section)?;
+        // A representative stiffness for E·A cables, as in space: over the straight length
+        // with P at the first via point, the MP level (the time-step check's and Approach 1's
+        // modes'; the held statics and the simulation take E·A / L).
+        let stiffness = match (axial, raw.path.via.first()) {
+            (Some(ea), Some(v)) => ea / (a_b - (Vector2::new(v[0], v[1]) + b_p)).norm().max(1e-9),
+            (Some(ea), None) => ea,
+            (None, _) => positive(
+                &f("stiffness"),
+                c.stiffness.unwrap_or(super::file::DEFAULT_STIFFNESS),
+            )?,
+        };
         cables.push(Cable {
             name: c.name.clone(),
             a_b,
-            b_p: point(&f("anchor"), c.anchor)?,
-            stiffness: positive(&f("stiffness"), c.stiffness)?,
+            b_p,
+            stiffness,
+            axial,
             damping: non_negative(&f("damping"), c.damping)?,
             pulley,
         });

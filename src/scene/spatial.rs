@@ -134,7 +134,7 @@ pub struct SpatialCableFile {
 pub type PulleyFile = super::file::PulleyFile<3>;
 
 /// The default cable stiffness [N/m].
-const DEFAULT_STIFFNESS: f64 = 1e5;
+use super::file::DEFAULT_STIFFNESS;
 
 fn default_damping() -> NonNegative {
     NonNegative::new(1000.0).expect("1000 ≥ 0")
@@ -319,29 +319,7 @@ impl SpatialScene {
                 None => None,
             };
             let b_p = vector(&c.anchor);
-            let axial = match (c.stiffness, c.modulus, c.section) {
-                (Some(_), Some(_), _) | (Some(_), _, Some(_)) => {
-                    return fail(
-                        format!("cables[{i}].stiffness"),
-                        "give either stiffness [N/m] or modulus [Pa] and section [m²], not both"
-                            .into(),
-                    );
-                }
-                (None, Some(_), None) => {
-                    return fail(
-                        format!("cables[{i}].section"),
-                        "is needed with modulus (the stiffness is E·A / L)".into(),
-                    );
-                }
-                (None, None, Some(_)) => {
-                    return fail(
-                        format!("cables[{i}].modulus"),
-                        "is needed with section (the stiffness is E·A / L)".into(),
-                    );
-                }
-                (_, Some(e), Some(a)) => Some(e.get() * a.get()),
-                _ => None,
-            };
+            let axial = super::check::axial(i, c.stiffness.is_some(), c.modulus, c.section)?;
             // A representative stiffness for E·A cables: over the straight length with P at the
             // first via point, the MP level (the time-step check's; the statics and the
             // simulation take E·A / L).
@@ -427,29 +405,14 @@ impl SpatialScene {
             g_b,
             cables,
             loops,
+            planar: false,
         };
         super::check::loads("study.delta_t", &raw.study.delta_t, robot.loops.len(), true)?;
-        let tensions = match (&raw.tensions, robot.class()) {
-            (Some(t), _) if t.max.get() <= t.min.get() => {
-                return fail(
-                    "tensions.max".into(),
-                    format!("must be above tensions.min = {} N", t.min.get()),
-                );
-            }
-            (None, class) if class.fixes_pose() => {
-                return fail(
-                    "tensions".into(),
-                    format!(
-                        "this robot is {class} ({cables} cables and {loops} loop(s) hold its 6 degrees of \
-                         freedom): give its tension bounds, [tensions] min and max [N], for the \
-                         tension distribution that sets its winches",
-                        cables = robot.cables.len(),
-                        loops = robot.loops.len()
-                    ),
-                );
-            }
-            (t, _) => *t,
-        };
+        let tensions = super::check::tensions(
+            raw.tensions.as_ref(),
+            robot.class(),
+            (robot.cables.len(), robot.loops.len(), 6),
+        )?;
         if let Some(d) = &raw.compensate.delta_t {
             super::check::loads("compensate.delta_t", d, robot.loops.len(), true)?;
         }
@@ -619,4 +582,30 @@ fn mechanism(
         ));
     }
     Ok(SpatialMechanism { support, loops })
+}
+
+impl SpatialScene {
+    /// A planar scene as a spatial one in its plane (z = 0): its robot and mechanism lifted
+    /// ([`SpatialRobot::lift`], [`SpatialMechanism::lift`]), its via points at z = 0, its
+    /// study, simulation, dynamic run, compensation and tension settings as they are. What
+    /// the lift does not carry: the interference checks (the planar outlines) and the design
+    /// optimisation. The commands on a planar held robot (determined or redundant) run on it.
+    #[must_use]
+    pub fn lift(scene: &super::Scene) -> Self {
+        Self {
+            robot: SpatialRobot::lift(&scene.robot),
+            via_b: (scene.path.via_b.iter())
+                .map(|v| Vector3::new(v.x, v.y, 0.0))
+                .collect(),
+            via_names: scene.path.via_names.clone(),
+            study: scene.study.clone(),
+            simulation: scene.simulation,
+            dynamic: scene.dynamic,
+            mechanism: scene.mechanism.as_ref().map(SpatialMechanism::lift),
+            interference: None,
+            compensate: scene.compensate.clone(),
+            optimize: None,
+            tensions: scene.tensions,
+        }
+    }
 }

@@ -85,8 +85,11 @@ pub struct CableElement {
     /// Anchor point B_i, frame p [m].
     pub b_p: Vector2<f64>,
     pub attachment: Attachment,
-    /// k_i [N/m].
+    /// k_i [N/m] (for a cable given by its modulus and section a representative value; its
+    /// tendon takes E·A / L, [`Self::stiffness_now`]).
     pub stiffness: f64,
+    /// E·A [N], when the cable is given by its modulus and section.
+    pub axial: Option<f64>,
     /// c_i [N·s/m].
     pub damping: f64,
     pub winch: Winch,
@@ -104,6 +107,15 @@ pub fn tendon_tension(stiffness: f64, damping: f64, stretch: f64, rate: f64) -> 
         (stiffness * stretch + damping * rate).max(0.0)
     } else {
         0.0
+    }
+}
+
+impl CableElement {
+    /// The tendon's stiffness with the winch at its rest length L [N/m]: k_i, or E·A / L.
+    #[inline]
+    pub fn stiffness_now(&self) -> f64 {
+        self.axial
+            .map_or(self.stiffness, |ea| ea / self.winch.rest_length)
     }
 }
 
@@ -240,7 +252,7 @@ impl CableElement {
         };
         let stretch = geometry.length - self.winch.rest_length;
         let rate = length_rate - self.winch.rate;
-        let tension = tendon_tension(self.stiffness, self.damping, stretch, rate);
+        let tension = tendon_tension(self.stiffness_now(), self.damping, stretch, rate);
         Pull {
             geometry,
             length_rate,

@@ -322,6 +322,7 @@ impl SimWorld {
                     None => Attachment::Support,
                 },
                 stiffness: c.stiffness,
+                axial: c.axial,
                 damping: c.damping,
                 winch: Winch {
                     rest_length: 0.0,
@@ -496,6 +497,10 @@ impl SimWorld {
         let config = self.state().config;
         let lengths = self.lengths(&config);
         for ((c, scene), l) in self.cables.iter_mut().zip(&self.robot.cables).zip(lengths) {
+            if c.axial.is_some() {
+                // E·A / L: left as it is (its tension, E·A / L times the stretch, unscaled).
+                continue;
+            }
             let k = scene.stiffness * scale;
             let stretch = l - c.winch.rest_length;
             if stretch > 0.0 {
@@ -567,7 +572,7 @@ impl SimWorld {
             .map(|e| {
                 let stretch = e.geometry(&c.p_b, c.theta, c.phi).length - e.winch.rest_length;
                 if stretch > 0.0 {
-                    0.5 * e.stiffness * stretch * stretch
+                    0.5 * e.stiffness_now() * stretch * stretch
                 } else {
                     0.0
                 }

@@ -79,8 +79,24 @@ impl Equilibrium {
 pub fn check_architecture(robot: &Robot) -> Result<(), ArchitectureError> {
     let plain = robot.plain_cables().len();
     let loops = robot.loops.len();
+    let class = robot.class();
     if plain + loops == 2 {
         Ok(())
+    } else if class.fixes_pose() {
+        Err(ArchitectureError {
+            approach: "Approach 1",
+            reason: format!(
+                "it takes under-constrained robots (plain cables + loops = 2); this one is \
+                 {class}: {} cables and {loops} loop(s), {} holding the MP's 3 degrees of \
+                 freedom in the plane, so its winches fix the pose. `cableloop solve` gives its \
+                 tension distribution and elasto-geometric statics, `cableloop run` the MP held \
+                 at each via point (statics and rapier2d), `cableloop map` its wrench-feasible \
+                 workspace; simulate, modes, compensate and optimize take under-constrained \
+                 robots so far",
+                robot.cables.len(),
+                plain + loops
+            ),
+        })
     } else {
         Err(ArchitectureError {
             approach: "Approach 1",

@@ -111,7 +111,9 @@ impl Balance {
     /// The spatial MP's balance at (`p_b`, ^bR_p) under `contact` and the loops' `loads`: rows
     /// the wrench about P in frame b, Σ t_i [u_i; (X_i − P) × u_i] = −[m g; (R h) × m g], then
     /// each loop's drum about its axis, Σ (moment arm) t = r δt
-    /// ([`SpatialRobot::drum_arm`]). `None` where a line of action is undefined.
+    /// ([`SpatialRobot::drum_arm`]). `None` where a line of action is undefined. A planar
+    /// robot ([`SpatialRobot::planar`]) keeps the rows of its plane
+    /// ([`SpatialRobot::wrench_rows`]: force x, y, moment about z), then the drums'.
     pub fn spatial(
         robot: &SpatialRobot,
         contact: ContactModel,
@@ -121,17 +123,25 @@ impl Balance {
     ) -> Option<Self> {
         let lines = robot.lines(contact, p_b, rot_bp)?;
         let (n, l) = (robot.cables.len(), robot.loops.len());
-        let mut a = DMatrix::zeros(6 + l, n);
+        let rows = robot.wrench_rows();
+        let w = rows.len();
+        let mut a = DMatrix::zeros(w + l, n);
         for (i, line) in lines.iter().enumerate() {
-            a.view_mut((0, i), (6, 1)).copy_from(&column(line));
+            let c = column(line);
+            for (r, &k) in rows.iter().enumerate() {
+                a[(r, i)] = c[k];
+            }
         }
-        let mut b = DVector::zeros(6 + l);
-        b.rows_mut(0, 6).copy_from(&-robot.gravity_wrench(rot_bp));
+        let mut b = DVector::zeros(w + l);
+        let gravity = robot.gravity_wrench(rot_bp);
+        for (r, &k) in rows.iter().enumerate() {
+            b[r] = -gravity[k];
+        }
         for (j, lp) in robot.loops.iter().enumerate() {
             for (side, &i) in lp.strands.iter().enumerate() {
-                a[(6 + j, i)] = robot.drum_arm(contact, j, side, &lines[i], p_b, rot_bp);
+                a[(w + j, i)] = robot.drum_arm(contact, j, side, &lines[i], p_b, rot_bp);
             }
-            b[6 + j] = lp.radius * loads.of(j);
+            b[w + j] = lp.radius * loads.of(j);
         }
         Some(Self { a, b })
     }
@@ -139,10 +149,11 @@ impl Balance {
 
 impl Balance {
     /// ∂b/∂δt_j of [`Balance::spatial`]: loop `loop_j`'s radius in its drum's row (the
-    /// balance's rows 6 + j), zero elsewhere.
+    /// balance's row after the wrench's), zero elsewhere.
     pub fn spatial_load_direction(robot: &SpatialRobot, loop_j: usize) -> DVector<f64> {
-        let mut e = DVector::zeros(6 + robot.loops.len());
-        e[6 + loop_j] = robot.loops[loop_j].radius;
+        let w = robot.wrench_rows().len();
+        let mut e = DVector::zeros(w + robot.loops.len());
+        e[w + loop_j] = robot.loops[loop_j].radius;
         e
     }
 }

@@ -101,10 +101,32 @@ fn stretches(s: &Springs, pose: &Pose) -> Option<Vec<f64>> {
     )
 }
 
-/// The generalised force's negative (∇V) at `pose` and the tensions there
-/// ([`SpatialRobot::spring_force`]): t_i = k_i (ℓ_i − L_i) for an active cable (a bilateral
-/// spring, so that the force is smooth), 0 otherwise.
+/// The coordinates of q = (p, ω, φ) the MP moves in: all 6 + L, or for a planar robot
+/// ([`SpatialRobot::planar`]) p's x and y, ω's z and the drums' angles (the rows of the
+/// generalised force kept are the same: the others vanish in the plane).
+fn coordinates(robot: &SpatialRobot) -> Vec<usize> {
+    let mut keep = robot.wrench_rows().to_vec();
+    keep.extend(6..6 + robot.loops.len());
+    keep
+}
+
+/// The generalised force's negative (∇V) at `pose` in the MP's coordinates
+/// ([`coordinates`]) and the tensions there ([`SpatialRobot::spring_force`]): t_i = k_i (ℓ_i −
+/// L_i) for an active cable (a bilateral spring, so that the force is smooth), 0 otherwise.
 fn gradient(s: &Springs, pose: &Pose) -> Option<(DVector<f64>, Vec<f64>)> {
+    let (g, t) = full_gradient(s, pose)?;
+    if !s.robot.planar {
+        return Some((g, t));
+    }
+    let keep = coordinates(s.robot);
+    Some((
+        DVector::from_iterator(keep.len(), keep.iter().map(|&k| g[k])),
+        t,
+    ))
+}
+
+/// [`gradient`] over every coordinate of q.
+fn full_gradient(s: &Springs, pose: &Pose) -> Option<(DVector<f64>, Vec<f64>)> {
     let spring = |i: usize, stretch: f64| {
         if s.active[i] {
             s.robot.cables[i].stiffness_at(s.rest[i]) * stretch
@@ -185,34 +207,47 @@ pub fn equilibrium(
     })
 }
 
-/// The zero of the generalised force as a least-squares problem over x = (p, ω, φ), the
-/// orientation exp([ω]×) R_0 about the start's R_0.
+/// The zero of the generalised force as a least-squares problem over x, the MP's coordinates
+/// ([`coordinates`]) of q = (p, ω, φ), the orientation exp([ω]×) R_0 about the start's R_0
+/// (the other coordinates, in the plane, stay the start's).
 struct Problem<'a, 'b> {
     springs: &'a Springs<'b>,
     rot0: Rotation3<f64>,
+    /// q at the start: (p, 0, φ).
+    q0: DVector<f64>,
+    /// Which of q's coordinates x holds.
+    keep: Vec<usize>,
     x: DVector<f64>,
 }
 
 impl<'a, 'b> Problem<'a, 'b> {
-    /// x = (p, 0, φ) about `pose`'s orientation.
+    /// x = (p, 0, φ) about `pose`'s orientation, in the MP's coordinates.
     fn at(springs: &'a Springs<'b>, pose: &Pose) -> Self {
-        let mut x = DVector::zeros(6 + pose.phi.len());
-        x.fixed_rows_mut::<3>(0).copy_from(&pose.p_b);
+        let mut q0 = DVector::zeros(6 + pose.phi.len());
+        q0.fixed_rows_mut::<3>(0).copy_from(&pose.p_b);
         for (j, f) in pose.phi.iter().enumerate() {
-            x[6 + j] = *f;
+            q0[6 + j] = *f;
         }
+        let keep = coordinates(springs.robot);
+        let x = DVector::from_iterator(keep.len(), keep.iter().map(|&k| q0[k]));
         Self {
             springs,
             rot0: pose.rot_bp,
+            q0,
+            keep,
             x,
         }
     }
 
     fn pose(&self, x: &DVector<f64>) -> Pose {
+        let mut q = self.q0.clone();
+        for (&k, v) in self.keep.iter().zip(x.iter()) {
+            q[k] = *v;
+        }
         Pose {
-            p_b: Vector3::new(x[0], x[1], x[2]),
-            rot_bp: exp_so3(&Vector3::new(x[3], x[4], x[5])) * self.rot0,
-            phi: x.as_slice()[6..].to_vec(),
+            p_b: Vector3::new(q[0], q[1], q[2]),
+            rot_bp: exp_so3(&Vector3::new(q[3], q[4], q[5])) * self.rot0,
+            phi: q.as_slice()[6..].to_vec(),
         }
     }
 }

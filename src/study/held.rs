@@ -162,21 +162,101 @@ pub fn solve_held(
     }
 }
 
-/// rapier3d holding the winches of `answer` under each of its loads, the MP placed at rest at
-/// the desired pose (the drums and end-effectors at their reference) each time: the settled
-/// states, one per load, in `answer`'s order. A load whose MP does not become quiet within the
-/// scene's `max_steps`, or a pose whose winches were not set, is an unsettled pose (in its
-/// line); any other failure of the simulation ends the study.
+/// The simulation that holds a robot's winches: rapier3d, or for a planar scene's robot
+/// rapier2d (its own world, built from the planar scene; its answers reported in the plane
+/// z = 0 of frame b, θ as the rotation about z).
+pub enum HeldSettler {
+    Space(Box<crate::sim3d::Settler3>),
+    Plane(Box<crate::sim::Settler>),
+}
+
+impl HeldSettler {
+    /// The simulation of `scene` (spatial; its world built with P at `at`), or of `planar`
+    /// when the scene is its lift ([`crate::scene::SpatialScene::lift`]), under `contact`.
+    pub fn new(
+        scene: &crate::scene::SpatialScene,
+        planar: Option<&crate::scene::Scene>,
+        contact: ContactModel,
+        at: &Vector3<f64>,
+    ) -> Result<Self, SimError> {
+        if let Some(s) = planar {
+            let m = s.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
+            let settler = crate::sim::Settler::new(&s.robot, m, &s.simulation, contact)?;
+            return Ok(Self::Plane(Box::new(settler)));
+        }
+        let m = scene.mechanism.as_ref().ok_or(SimError::NoMechanism)?;
+        let settler = crate::sim3d::Settler3::new(&scene.robot, m, contact, &scene.simulation, at)?;
+        Ok(Self::Space(Box::new(settler)))
+    }
+
+    /// The MP placed at rest at `start` (the drums and end-effectors at their reference) with
+    /// the winches held at `lengths` under `loads`: the settled state and whether it became
+    /// quiet.
+    fn settle_commanded(
+        &mut self,
+        lengths: &[f64],
+        start: &crate::sim3d::Config3,
+        loads: &Loads,
+    ) -> Result<(crate::sim3d::Settled3, bool), SimError> {
+        match self {
+            Self::Space(s) => s.settle_commanded(lengths, start, loads),
+            Self::Plane(s) => {
+                let (p, rot) = (&start.p_b, &start.rot_bp);
+                let at = crate::sim::Config {
+                    p_b: nalgebra::Vector2::new(p.x, p.y),
+                    theta: rot.scaled_axis().z,
+                    phi: 0.0,
+                    psi: 0.0,
+                };
+                let s = s.settle_commanded(lengths, &at, loads.of(0))?;
+                let quiet = s.settled;
+                Ok((in_space(s, loads), quiet))
+            }
+        }
+    }
+}
+
+/// rapier2d's settled state in the plane z = 0 of frame b (θ about z, the one loop's φ, ψ).
+fn in_space(s: crate::sim::Settled, loads: &Loads) -> crate::sim3d::Settled3 {
+    let c = &s.config;
+    crate::sim3d::Settled3 {
+        target_b: Vector3::new(s.target_b.x, s.target_b.y, 0.0),
+        loads: loads.clone(),
+        config: crate::sim3d::Config3 {
+            p_b: Vector3::new(c.p_b.x, c.p_b.y, 0.0),
+            rot_bp: Rotation3::from_axis_angle(&Vector3::z_axis(), c.theta),
+            phi: vec![c.phi],
+            psi: vec![c.psi],
+        },
+        tensions: s.tensions,
+        rest_lengths: s.rest_lengths,
+        steps: s.steps,
+        corrections: s.corrections,
+        kinetic_energy: s.kinetic_energy,
+        residual: s.residual,
+        position_error: s.position_error,
+        slack: s.slack,
+    }
+}
+
+/// The simulation holding the winches of `answer` under each of its loads, the MP placed at
+/// rest at the desired pose (the drums and end-effectors at their reference) each time: the
+/// settled states, one per load, in `answer`'s order. A load whose MP does not become quiet
+/// within the scene's `max_steps`, or a pose whose winches were not set, is an unsettled pose
+/// (in its line); any other failure of the simulation ends the study.
 pub fn settle_held(
-    settler: &mut crate::sim3d::Settler3,
+    settler: &mut HeldSettler,
     answer: &HeldAnswer,
 ) -> Result<Vec<Result<crate::sim3d::Settled3, SimError>>, SimError> {
-    let n = settler.world().robot().loops.len();
+    let loops = match settler {
+        HeldSettler::Space(s) => s.world().robot().loops.len(),
+        HeldSettler::Plane(_) => 1,
+    };
     let start = crate::sim3d::Config3 {
         p_b: answer.p_b,
         rot_bp: answer.rot_bp,
-        phi: vec![0.0; n],
-        psi: vec![0.0; n],
+        phi: vec![0.0; loops],
+        psi: vec![0.0; loops],
     };
     let p = answer.p_b;
     let what = |d: &Loads| format!("P = ({:.4}, {:.4}, {:.4}) m, δt = {d} N", p.x, p.y, p.z);
@@ -331,10 +411,12 @@ impl HeldRow {
 
 /// `run` on a held robot: at each via point (the MP level) the winches set from the scene's
 /// distribution at δt = 0 and the rest under each study load (both contact models), and with
-/// `sim` (the simulation's contact model) rapier3d holding the same winches. `progress` ticks
-/// once per simulated load.
+/// `sim` (the simulation's contact model) the simulation holding the same winches (rapier2d
+/// on `planar`, the planar scene `scene` lifts, else rapier3d). `progress` ticks once per
+/// simulated load.
 pub fn run_held_path(
     scene: &crate::scene::SpatialScene,
+    planar: Option<&crate::scene::Scene>,
     tensions: &Tensions,
     sim: Option<ContactModel>,
     progress: crate::Progress,
@@ -342,16 +424,9 @@ pub fn run_held_path(
     let robot = &scene.robot;
     let deltas = scene.study.delta_t.loads();
     let level = Rotation3::identity();
-    let mut settler = match (sim, &scene.mechanism) {
-        (Some(contact), Some(m)) => Some(crate::sim3d::Settler3::new(
-            robot,
-            m,
-            contact,
-            &scene.simulation,
-            &scene.via_b[0],
-        )?),
-        (Some(_), None) => return Err(SimError::NoMechanism),
-        (None, _) => None,
+    let mut settler = match sim {
+        Some(contact) => Some(HeldSettler::new(scene, planar, contact, &scene.via_b[0])?),
+        None => None,
     };
     let mut rows = Vec::with_capacity(scene.via_b.len());
     for (p, name) in scene.via_b.iter().zip(&scene.via_names) {
