@@ -1,7 +1,8 @@
 //! Tension distribution per pose (README, "Performance"): the minimum 2-norm programme and
 //! Pott's closed form on an 8-cable, 6-DoF robot (redundancy 2), and the unique distribution
 //! at an equilibrium of the paper's robot; a redundant robot's held pose (CoGiRo with its
-//! loop: both distributions, the winch lengths and the held rest under one δt).
+//! loop: both distributions, the winch lengths and the held rest under one δt), and the
+//! paper's robot held from below (planar, its lift).
 
 use cableloop::model::ContactModel;
 use cableloop::scene::Scene;
@@ -127,5 +128,35 @@ fn held_map_cell(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, per_pose, held_pose, held_map_cell);
+/// A planar held pose (the paper's robot held from below, its lift: both distributions, the
+/// winch lengths and the held rest under one δt over x, y, θ, φ).
+fn held_pose_planar(c: &mut Criterion) {
+    use cableloop::model::Loads;
+    use cableloop::scene::SpatialScene;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cirp2018_held.toml");
+    let scene = SpatialScene::lift(&Scene::load(path).unwrap());
+    let tensions = scene.tensions.unwrap();
+    let p = Vector3::new(-1.0, 0.0, 0.0);
+    let loads = [Loads::every(20.0)];
+    c.bench_function("held_pose_cirp2018_held_one_delta_t_wrap", |b| {
+        b.iter(|| {
+            black_box(cableloop::study::held::solve_held(
+                &scene.robot,
+                &tensions,
+                ContactModel::Wrap,
+                &p,
+                &nalgebra::Rotation3::identity(),
+                &loads,
+            ))
+        })
+    });
+}
+
+criterion_group!(
+    benches,
+    per_pose,
+    held_pose,
+    held_map_cell,
+    held_pose_planar
+);
 criterion_main!(benches);

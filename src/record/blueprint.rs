@@ -43,6 +43,8 @@ pub(crate) struct View {
     contents: Vec<String>,
     /// A 3-D view's eye: its position and the point it looks at (frame b).
     eye: Option<([f32; 3], [f32; 3])>,
+    /// The eye's up direction (frame b), when the view's default will not do.
+    eye_up: Option<[f32; 3]>,
     /// A time-series view's legend corner and vertical range.
     legend: Option<Corner2D>,
     y_range: Option<[f64; 2]>,
@@ -60,6 +62,7 @@ impl View {
             origin: "/".into(),
             contents: vec!["$origin/**".into()],
             eye: None,
+            eye_up: None,
             legend: None,
             y_range: None,
             bounds: None,
@@ -100,6 +103,14 @@ impl View {
     #[must_use]
     pub fn eye(mut self, position: [f32; 3], target: [f32; 3]) -> Self {
         self.eye = Some((position, target));
+        self
+    }
+
+    /// The 3-D view's eye turned so that `up` (frame b) points up (`None`: the viewer's
+    /// default).
+    #[must_use]
+    pub fn eye_up(mut self, up: Option<[f32; 3]>) -> Self {
+        self.eye_up = up;
         self
     }
 
@@ -247,12 +258,13 @@ impl Blueprint {
                     .map(|q| QueryExpression(q.as_str().into()));
                 bp.log(format!("{path}/ViewContents"), &ViewContents::new(queries))?;
                 if let Some((position, target)) = v.eye {
-                    bp.log(
-                        format!("{path}/EyeControls3D"),
-                        &EyeControls3D::new()
-                            .with_position(position)
-                            .with_look_target(target),
-                    )?;
+                    let mut eye = EyeControls3D::new()
+                        .with_position(position)
+                        .with_look_target(target);
+                    if let Some(up) = v.eye_up {
+                        eye = eye.with_eye_up(up);
+                    }
+                    bp.log(format!("{path}/EyeControls3D"), &eye)?;
                 }
                 if let Some(corner) = v.legend {
                     bp.log(

@@ -67,20 +67,20 @@ pub(super) fn circle(centre: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> Vec<
         .collect()
 }
 
+/// A 3-D view's eye: its position, the point it looks at, and its up direction where the
+/// viewer's default would not do (a planar robot seen face on), frame b.
+pub(super) type Eye = ([f32; 3], [f32; 3], Option<[f32; 3]>);
+
 /// A spatial recording's layout: the robot in a 3-D view (its eye from [`eye`]) beside the
 /// `plots`, one above the other, on `timeline`.
-pub(super) fn robot_beside(
-    eye: ([f32; 3], [f32; 3]),
-    plots: Vec<Layout>,
-    timeline: &'static str,
-) -> Blueprint {
+pub(super) fn robot_beside(eye: Eye, plots: Vec<Layout>, timeline: &'static str) -> Blueprint {
     robot_titled_beside("robot", eye, plots, timeline)
 }
 
 /// [`robot_beside`] with the robot view headed `title`.
 pub(super) fn robot_titled_beside(
     title: &str,
-    eye: ([f32; 3], [f32; 3]),
+    eye: Eye,
     plots: Vec<Layout>,
     timeline: &'static str,
 ) -> Blueprint {
@@ -89,6 +89,7 @@ pub(super) fn robot_titled_beside(
             View::spatial_3d(title)
                 .contents(["/world/**"])
                 .eye(eye.0, eye.1)
+                .eye_up(eye.2)
                 .into(),
             Layout::Vertical(plots, vec![]),
         ],
@@ -117,7 +118,7 @@ pub(super) fn support_polygon(
 
 /// An eye for the robot's 3-D view: [`eye`] over the path and the exits, so that every cable
 /// is seen whole.
-pub(super) fn robot_eye(scene: &SpatialScene) -> ([f32; 3], [f32; 3]) {
+pub(super) fn robot_eye(scene: &SpatialScene) -> Eye {
     let points: Vec<Vector3<f64>> = scene
         .via_b
         .iter()
@@ -128,10 +129,11 @@ pub(super) fn robot_eye(scene: &SpatialScene) -> ([f32; 3], [f32; 3]) {
 }
 
 /// An eye for the 3-D view that frames the MP over `points` (the path and the exits, a map's
-/// grid): it looks at their centre from the side and above (away from gravity), as far as
+/// grid): it looks at their centre from the side and above (away from gravity; a planar
+/// robot's face on), as far as
 /// `distance` times the larger of their extent and the MP's (a view fitted to the whole frame
 /// showed GRAB's MP as a speck).
-fn eye_at(scene: &SpatialScene, points: &[Vector3<f64>], distance: f64) -> ([f32; 3], [f32; 3]) {
+fn eye_at(scene: &SpatialScene, points: &[Vector3<f64>], distance: f64) -> Eye {
     let (lo, hi) = points.iter().fold(
         (
             Vector3::repeat(f64::INFINITY),
@@ -154,8 +156,14 @@ fn eye_at(scene: &SpatialScene, points: &[Vector3<f64>], distance: f64) -> ([f32
         Vector3::y()
     };
     let across = up.cross(&side).normalize();
-    let dir = (side * 0.6 - across * 0.8 + up * 0.5).normalize();
-    (p3(&(centre + dir * reach)), p3(&centre))
+    // A planar robot (a planar scene's lift) is seen face on, from +z, x to the right.
+    let dir = if scene.robot.planar {
+        (Vector3::z() + up * 0.1).normalize()
+    } else {
+        (side * 0.6 - across * 0.8 + up * 0.5).normalize()
+    };
+    let up_set = scene.robot.planar.then(|| p3(&up));
+    (p3(&(centre + dir * reach)), p3(&centre), up_set)
 }
 
 /// What does not move: the view coordinates of `world` (z up, or y up when gravity lies
@@ -589,7 +597,8 @@ pub fn write_spatial_map_recording(
              them)"
         ))
         .contents(["/world/**"])
-        .eye(view.0, view.1);
+        .eye(view.0, view.1)
+        .eye_up(view.2);
         for (_, d) in delta_t.iter().enumerate().filter(|(k, _)| *k != shown) {
             map_view = map_view.hide(format!("/world/map/{}", loads_name(d)));
         }

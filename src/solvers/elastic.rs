@@ -24,6 +24,11 @@
 //! in compression dropped, a dropped one stretched taken back). Stability: the Jacobian's
 //! symmetric part positive definite (as [`SpatialRobot::classify`] decides it for the
 //! geometric statics).
+//!
+//! A planar robot takes it as its lift into z = 0 ([`SpatialRobot::lift`],
+//! [`SpatialRobot::planar`]): q and the force then keep the plane's coordinates (p's x and y,
+//! ω's z, the drums' angles), so that its stability is the plane's (`tests/held_planar.rs`
+//! checks the stiff limit against Approach 1).
 
 use crate::model::spatial::{SpatialRobot, exp_so3};
 use crate::model::{ContactModel, Loads};

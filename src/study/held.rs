@@ -1,5 +1,7 @@
 //! Poses held by the winches: the statics of a robot whose cables fix the MP's pose
-//! (determined or redundant, [`crate::model::RobotClass`]).
+//! (determined or redundant, [`crate::model::RobotClass`]), spatial or planar (a planar
+//! scene's robot as its lift into z = 0, [`crate::scene::SpatialScene::lift`]; its simulation
+//! rapier2d's, [`HeldSettler`]).
 //!
 //! At a desired pose (P and ^bR_p in frame b, the drums at their reference):
 //! 1. **Tension distribution** with δt = 0 on every loop: tensions within the scene's
