@@ -1668,6 +1668,29 @@ fn a_planar_held_robot_solves_runs_and_maps() {
         &["solve", scene, "--at=-1,0", "--rpy", "1,0,0"],
         "a planar robot's MP turns about z only",
     );
+    // --every-equilibrium: the rest first, then the MP turned over (taut, unstable).
+    let out = succeeds(&[
+        "solve",
+        scene,
+        "--at=-1,0",
+        "--delta-t",
+        "20",
+        "--every-equilibrium",
+    ]);
+    let q = &lines(&out)[0];
+    for key in ["statics", "statics_wrap"] {
+        let all = q[key]["equilibria"].as_array().unwrap();
+        assert_eq!(all.len(), 2, "{key}");
+        assert_eq!(all[0]["tilt_deg"], q[key]["rest"]["tilt_deg"]);
+        assert_eq!(all[0]["stable"], true);
+        assert_eq!(all[1]["stable"], false);
+        assert!(all[1]["tilt_deg"].as_f64().unwrap() > 170.0);
+    }
+    let grab = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/grab33_loop.toml");
+    assert_bad_input(
+        &["solve", grab, "--at", "0,1,-0.2", "--every-equilibrium"],
+        "--every-equilibrium is for a robot whose winches fix its pose",
+    );
 }
 
 /// `solve` on a redundant robot (CoGiRo with a loop): the class, both distributions, the winch

@@ -404,3 +404,53 @@ fn five_cables_in_space_are_refused_by_every_statics() {
         e.reason
     );
 }
+
+/// Every equilibrium of CoGiRo with its loop held at the workspace's centre
+/// (`study::held::every_equilibrium`, 64 orientations over SO(3) as starts), fixed anchors, δt
+/// 0 and 200 N: the first is the rest reached from the desired pose; the others (MP turned by
+/// 85–180°, moved by 1–4 m) each leave two to five cables slack, so the desired pose is the
+/// only taut and stable one — and a covering four times denser (256) finds no other taut and
+/// stable one (it finds one more equilibrium, stable with C3 and C5 slack: completeness of the
+/// slack ones is not met at 64).
+#[test]
+fn the_desired_pose_is_the_only_taut_stable_equilibrium_of_the_held_mp() {
+    use cableloop::study::held::every_equilibrium;
+    let scene = cogiro();
+    let tensions = scene.tensions.as_ref().unwrap();
+    let loads = [Loads::every(0.0), Loads::every(200.0)];
+    let level = Rotation3::identity();
+    let p = &scene.via_b[0];
+    let mut a = solve_held(
+        &scene.robot,
+        tensions,
+        ContactModel::Fixed,
+        p,
+        &level,
+        &loads,
+    );
+    let mut dense = a.clone();
+    every_equilibrium(&scene.robot, &mut a, 64);
+    every_equilibrium(&scene.robot, &mut dense, 256);
+    for (load, more) in a.loads.iter().zip(&dense.loads) {
+        let rest = load.rest.as_ref().unwrap().as_ref().unwrap();
+        assert!(load.equilibria.len() >= 5, "{}", load.equilibria.len());
+        let first = &load.equilibria[0];
+        assert!(angle_between(&first.pose.rot_bp, &rest.pose.rot_bp) < 1e-9);
+        for (k, e) in load.equilibria.iter().enumerate().skip(1) {
+            assert!(e.slack.len() >= 2, "{k}: {:?}", e.slack);
+        }
+        for list in [&load.equilibria, &more.equilibria] {
+            let physical = list
+                .iter()
+                .filter(|e| e.stable && e.slack.is_empty())
+                .count();
+            assert_eq!(physical, 1, "δt {}", load.loads);
+        }
+        eprintln!(
+            "δt {}: {} equilibria (64 starts), {} (256)",
+            load.loads,
+            load.equilibria.len(),
+            more.equilibria.len()
+        );
+    }
+}

@@ -66,32 +66,38 @@ fn the_paper_robot_held_from_below_is_redundant_in_its_plane() {
 /// entry, at every via point, θ ∈ {0, 0.3} rad, δt ∈ {0, 20} N, both contact models: the rows
 /// kept, their order, the drum's moment arms and the loop's load are the plane's. (Keeping z's
 /// force row in place of the moment about z, or the drum's arm of the wrong sign, fails by
-/// the size of a tension.)
+/// the size of a tension.) Also over the pulleys of `cirp2018_pulleys.toml`.
 #[test]
 fn the_lifts_balance_is_the_planar_balance() {
-    let scene = planar("cirp2018_held.toml");
-    let lifted = SpatialRobot::lift(&scene.robot);
     let mut worst = 0.0_f64;
-    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
-        for p in &scene.path.via_b {
-            for theta in [0.0, 0.3] {
-                for dt in [0.0, 20.0] {
-                    let plane = Balance::planar(&scene.robot, contact, p, theta, dt).unwrap();
-                    let space = Balance::spatial(
-                        &lifted,
-                        contact,
-                        &lift(p),
-                        &rot_z(theta),
-                        &Loads::every(dt),
-                    )
-                    .unwrap();
-                    assert_eq!(plane.a.shape(), space.a.shape());
-                    assert_eq!(plane.b.len(), space.b.len());
-                    let gap = (&plane.a - &space.a)
-                        .amax()
-                        .max((&plane.b - &space.b).amax());
-                    worst = worst.max(gap);
-                    assert!(gap < 1e-12, "{contact:?} P = {p:?} θ = {theta}: {gap:e}");
+    // The held robot, and the paper's over pulleys (the lift's grooves in the plane).
+    for name in ["cirp2018_held.toml", "cirp2018_pulleys.toml"] {
+        let scene = planar(name);
+        let lifted = SpatialRobot::lift(&scene.robot);
+        for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+            for p in &scene.path.via_b {
+                for theta in [0.0, 0.3] {
+                    for dt in [0.0, 20.0] {
+                        let plane = Balance::planar(&scene.robot, contact, p, theta, dt).unwrap();
+                        let space = Balance::spatial(
+                            &lifted,
+                            contact,
+                            &lift(p),
+                            &rot_z(theta),
+                            &Loads::every(dt),
+                        )
+                        .unwrap();
+                        assert_eq!(plane.a.shape(), space.a.shape());
+                        assert_eq!(plane.b.len(), space.b.len());
+                        let gap = (&plane.a - &space.a)
+                            .amax()
+                            .max((&plane.b - &space.b).amax());
+                        worst = worst.max(gap);
+                        assert!(
+                            gap < 1e-12,
+                            "{name} {contact:?} P = {p:?} θ = {theta}: {gap:e}"
+                        );
+                    }
                 }
             }
         }
@@ -106,10 +112,19 @@ fn the_lifts_balance_is_the_planar_balance() {
 /// 1e-6 m and θ within 1e-6 rad of Approach 1's and its tensions within 1e-4; at 1e7 N/m the
 /// gap grows about a hundredfold (the 1/k sag: the limit approached, not met by
 /// construction). Approach 1 brackets θ in one dimension with P given; the elastic statics
-/// solves (x, y, θ, φ) from the lengths: two independent computations.
+/// solves (x, y, θ, φ) from the lengths: two independent computations. The same over the
+/// 10 mm pulleys of `cirp2018_pulleys.toml` (each length's arc on its pulley: dropping it
+/// misses by millimetres).
 #[test]
 fn stiff_cables_in_the_plane_tend_to_approach_1() {
-    let scene = planar("cirp2018.toml");
+    // The paper's robot, and the same over 10 mm pulleys (the lift's grooves in the plane).
+    for name in ["cirp2018.toml", "cirp2018_pulleys.toml"] {
+        stiff_limit(name);
+    }
+}
+
+fn stiff_limit(name: &str) {
+    let scene = planar(name);
     let mut robot = SpatialRobot::lift(&scene.robot);
     let deltas = scene.study.delta_t.values();
     let mut cases = Vec::new();
@@ -165,10 +180,10 @@ fn stiff_cables_in_the_plane_tend_to_approach_1() {
         }
     }
     let ratio = worst[1] / worst[0];
-    eprintln!("worst gaps {worst:?}, ratio {ratio}");
+    eprintln!("{name}: worst gaps {worst:?}, ratio {ratio}");
     assert!(
         (90.0..110.0).contains(&ratio),
-        "worst gaps {worst:?}, ratio {ratio}"
+        "{name}: worst gaps {worst:?}, ratio {ratio}"
     );
 }
 
@@ -305,4 +320,50 @@ fn planar_cables_of_modulus_and_section_are_stiff_as_ea_over_their_length() {
             assert!(angle < 1e-5, "{:?} δt {}: {angle}°", a.p_b, load.loads);
         }
     }
+}
+
+/// Every equilibrium with the winches held (`study::held::every_equilibrium`, 36 turns about z
+/// as starts): at every via point × study δt × both contact models the first is the rest
+/// reached from the desired pose (1e-9), it is the only taut and stable one, and a covering
+/// four times denser (144 starts) finds the same equilibria (their number, each pose within
+/// 1e-6): here the held MP's other equilibrium is the MP turned over (≈ 179°), taut and
+/// unstable.
+#[test]
+fn every_equilibrium_of_the_held_planar_robot_is_found() {
+    use cableloop::study::held::every_equilibrium;
+    let scene = planar("cirp2018_held.toml");
+    let lifted = SpatialScene::lift(&scene);
+    let tensions = lifted.tensions.as_ref().unwrap();
+    let loads = lifted.study.delta_t.loads().to_vec();
+    let level = Rotation3::identity();
+    let robot = &lifted.robot;
+    let mut counts = Vec::new();
+    for contact in [ContactModel::Fixed, ContactModel::Wrap] {
+        for p in &lifted.via_b {
+            let mut a = solve_held(robot, tensions, contact, p, &level, &loads);
+            let mut dense = a.clone();
+            every_equilibrium(robot, &mut a, 36);
+            every_equilibrium(robot, &mut dense, 144);
+            for (load, more) in a.loads.iter().zip(&dense.loads) {
+                let rest = load.rest.as_ref().unwrap().as_ref().unwrap();
+                let first = &load.equilibria[0];
+                assert!((first.pose.p_b - rest.pose.p_b).norm() < 1e-9, "{p:?}");
+                assert!(angle_between(&first.pose.rot_bp, &rest.pose.rot_bp) < 1e-9);
+                let physical: Vec<_> = (load.equilibria.iter())
+                    .filter(|e| e.stable && e.slack.is_empty())
+                    .collect();
+                assert_eq!(physical.len(), 1, "{contact:?} {p:?} δt {}", load.loads);
+                assert_eq!(load.equilibria.len(), more.equilibria.len(), "{p:?}");
+                for (x, y) in load.equilibria.iter().zip(&more.equilibria) {
+                    assert!((x.pose.p_b - y.pose.p_b).norm() < 1e-6, "{p:?}");
+                    assert!(
+                        angle_between(&x.pose.rot_bp, &y.pose.rot_bp) < 1e-6,
+                        "{p:?}"
+                    );
+                }
+                counts.push(load.equilibria.len());
+            }
+        }
+    }
+    eprintln!("equilibria per pose: {counts:?}");
 }

@@ -40,6 +40,11 @@ pub struct SolveArgs {
     /// rapier3d, on a determined or redundant robot holding the winch lengths set there.
     #[arg(long)]
     sim: bool,
+    /// On a determined or redundant robot, also every equilibrium with the winches held
+    /// (adds "equilibria" to each statics: a covering of starts, 64 orientations in space, 36
+    /// turns in the plane); an under-constrained robot's lines list every equilibrium anyway.
+    #[arg(long)]
+    every_equilibrium: bool,
     #[command(flatten)]
     contact: ContactArgs,
 }
@@ -136,6 +141,13 @@ impl SolveArgs {
         let held = (scene.tensions.as_ref()).filter(|_| robot.class().fixes_pose());
         if held.is_none() {
             self.scene.spatial_checked(scene)?;
+        }
+        if held.is_none() && self.every_equilibrium {
+            return Err(Error::Arguments(format!(
+                "solve: --every-equilibrium is for a robot whose winches fix its pose; this one \
+                 is {}: each line lists every equilibrium already",
+                robot.class()
+            )));
         }
         if held.is_none() && self.rpy.is_some() {
             return Err(Error::Arguments(format!(
@@ -287,7 +299,14 @@ impl SolveArgs {
         let mut stdout = std::io::BufWriter::new(std::io::stdout());
         let mut all_ok = true;
         for p in points {
-            let held = |c| study::held::solve_held(robot, tensions, c, p, &rot_bp, deltas);
+            let seeds = cableloop::solvers::elastic::default_seeds(robot);
+            let held = |c| {
+                let mut a = study::held::solve_held(robot, tensions, c, p, &rot_bp, deltas);
+                if self.every_equilibrium {
+                    study::held::every_equilibrium(robot, &mut a, seeds);
+                }
+                a
+            };
             let fixed = held(ContactModel::Fixed);
             let wrap = (!robot.loops.is_empty()).then(|| held(ContactModel::Wrap));
             let sims = match settler.as_mut() {

@@ -17,6 +17,9 @@
 //! the desired orientation: the parasitic inclination), `displacement` (|P − desired P|, m),
 //! `drum_deg` (each drum's angle relative to the support), `tensions`, `taut`, `stable`,
 //! `slack`, `residual`; or `error` when the statics has no answer; `null` without winches.
+//! With `solve --every-equilibrium`, `equilibria`: every equilibrium found with the winches
+//! held (a covering of starts), each as `rest`, sorted by the angle from the desired
+//! orientation.
 
 use super::spatial_json::{SimJson, sim_json, wxyz};
 use crate::model::ContactModel;
@@ -127,6 +130,9 @@ struct HeldStaticsJson<'a> {
     winches: WinchesJson,
     distributions: BTreeMap<&'static str, DistributionJson>,
     rest: Option<RestJson>,
+    /// With `solve --every-equilibrium`: every equilibrium found with the winches held.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    equilibria: Vec<RestJson>,
 }
 
 fn statics_json<'a>(robot: &'a SpatialRobot, a: &HeldAnswer, k: usize) -> HeldStaticsJson<'a> {
@@ -153,6 +159,9 @@ fn statics_json<'a>(robot: &'a SpatialRobot, a: &HeldAnswer, k: usize) -> HeldSt
             .map(|(m, d)| (m.as_str(), DistributionJson::new(d)))
             .collect(),
         rest: load.rest.as_ref().map(|r| RestJson::new(a, r)),
+        equilibria: (load.equilibria.iter())
+            .map(|e| RestJson::new(a, &Ok(e.clone())))
+            .collect(),
     }
 }
 

@@ -212,6 +212,81 @@ pub fn equilibrium(
     })
 }
 
+/// Two equilibria closer than this in P [m], in orientation and in every drum angle [rad] are
+/// one.
+pub const SAME_POSE: f64 = 1e-6;
+
+/// The starts of [`equilibria`]'s default covering: orientations over SO(3) in space (as the
+/// geometric statics' [`super::spatial::SEEDS`]), turns about z in the plane.
+pub fn default_seeds(robot: &SpatialRobot) -> usize {
+    if robot.planar {
+        36
+    } else {
+        super::spatial::SEEDS
+    }
+}
+
+/// Every equilibrium found from a covering of starts with P at `p_b` and the drums at their
+/// reference: `seeds` orientations spread over SO(3) ([`super::spatial::covering`]), or for
+/// a planar robot `seeds` turns about z spread over a whole turn; each start solved as
+/// [`equilibrium`] does, those that converge kept once ([`SAME_POSE`]), sorted by the angle
+/// from `rot_bp` (the desired orientation) and then by the distance from `p_b`. Starts that do
+/// not converge (a pose far from any rest, or one from which no active set settles) are
+/// dropped; like the geometric statics' covering, completeness is not proven
+/// (`tests/held.rs` compares with a covering four times denser).
+pub fn equilibria(
+    robot: &SpatialRobot,
+    contact: ContactModel,
+    rest: &[f64],
+    loads: &Loads,
+    (p_b, rot_bp): (&Vector3<f64>, &Rotation3<f64>),
+    seeds: usize,
+) -> Vec<ElasticEquilibrium> {
+    let starts: Vec<Rotation3<f64>> = if robot.planar {
+        (0..seeds)
+            .map(|k| {
+                let turn = std::f64::consts::TAU * k as f64 / seeds as f64;
+                Rotation3::from_axis_angle(&Vector3::z_axis(), turn) * rot_bp
+            })
+            .collect()
+    } else {
+        super::spatial::covering(seeds)
+            .iter()
+            .map(|q| q.to_rotation_matrix() * rot_bp)
+            .collect()
+    };
+    let mut found: Vec<ElasticEquilibrium> = Vec::new();
+    for rot in starts {
+        let start = Pose {
+            p_b: *p_b,
+            rot_bp: rot,
+            phi: vec![0.0; robot.loops.len()],
+        };
+        let Ok(e) = equilibrium(robot, contact, rest, loads, &start) else {
+            continue;
+        };
+        let same = |f: &ElasticEquilibrium| {
+            (f.pose.p_b - e.pose.p_b).norm() < SAME_POSE
+                && super::spatial::angle_between(&f.pose.rot_bp, &e.pose.rot_bp) < SAME_POSE
+                && (f.pose.phi.iter().zip(&e.pose.phi)).all(|(a, b)| (a - b).abs() < SAME_POSE)
+        };
+        if !found.iter().any(same) {
+            found.push(e);
+        }
+    }
+    let key = |e: &ElasticEquilibrium| {
+        (
+            super::spatial::angle_between(&e.pose.rot_bp, rot_bp),
+            (e.pose.p_b - p_b).norm(),
+        )
+    };
+    found.sort_by(|a, b| {
+        let (ka, kb) = (key(a), key(b));
+        ka.0.total_cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+    });
+    found
+}
+
 /// The zero of the generalised force as a least-squares problem over x, the MP's coordinates
 /// ([`coordinates`]) of q = (p, ω, φ), the orientation exp([ω]×) R_0 about the start's R_0
 /// (the other coordinates, in the plane, stay the start's).

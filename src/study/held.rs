@@ -50,6 +50,9 @@ pub struct HeldLoad {
     pub distributions: Vec<(Method, Result<Distribution, NoDistribution>)>,
     /// Where the MP rests with the winches held under `loads` (`None` without winch lengths).
     pub rest: Option<Result<ElasticEquilibrium, ElasticError>>,
+    /// Every equilibrium found with the winches held ([`elastic::equilibria`], sorted by the
+    /// angle from the desired orientation); empty unless asked for ([`every_equilibrium`]).
+    pub equilibria: Vec<ElasticEquilibrium>,
 }
 
 impl HeldLoad {
@@ -152,6 +155,7 @@ pub fn solve_held(
                 loads: d.clone(),
                 distributions,
                 rest,
+                equilibria: Vec::new(),
             }
         })
         .collect();
@@ -161,6 +165,20 @@ pub fn solve_held(
         rot_bp: *rot_bp,
         winches,
         loads,
+    }
+}
+
+/// Fills each load's [`HeldLoad::equilibria`] of `answer` (a robot's under `answer.contact`):
+/// every equilibrium found from `seeds` starts with the winches held
+/// ([`elastic::equilibria`]); nothing without winches.
+pub fn every_equilibrium(robot: &SpatialRobot, answer: &mut HeldAnswer, seeds: usize) {
+    let Ok(w) = &answer.winches else {
+        return;
+    };
+    let at = (&answer.p_b, &answer.rot_bp);
+    for load in &mut answer.loads {
+        load.equilibria =
+            elastic::equilibria(robot, answer.contact, &w.lengths, &load.loads, at, seeds);
     }
 }
 
