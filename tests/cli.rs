@@ -1668,6 +1668,27 @@ fn a_planar_held_robot_solves_runs_and_maps() {
         &["solve", scene, "--at=-1,0", "--rpy", "1,0,0"],
         "a planar robot's MP turns about z only",
     );
+    // Without [mechanism] (and so without the interference shapes on its parts) `run` notes
+    // that there is no simulation and writes the statics' columns, as on a hanging robot.
+    let text = std::fs::read_to_string(scene).unwrap();
+    let (head, tail) = text.split_once("# The articulated MP").unwrap();
+    let bare = dir.path().join("bare.toml");
+    std::fs::write(
+        &bare,
+        format!("{head}{}", &tail[tail.find("# The schema").unwrap()..]),
+    )
+    .unwrap();
+    let out = dir.path().join("bare");
+    let r = succeeds(&[
+        "run",
+        bare.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--no-rrd",
+    ]);
+    assert!(String::from_utf8_lossy(&r.stderr).contains("the simulation columns stay out"));
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    assert!(!csv.lines().next().unwrap().contains("sim_"));
     // --every-equilibrium: the rest first, then the MP turned over (taut, unstable).
     let out = succeeds(&[
         "solve",

@@ -181,10 +181,19 @@ pub fn render(e: clap::Error) -> ExitCode {
 
 /// `X,Y` (N = 2) or `X,Y,Z` (N = 3) [m], each finite.
 pub fn parse_point<const N: usize>(s: &str) -> Result<[f64; N], String> {
+    parse_named(s, &["X", "Y", "Z"][..N.min(3)])
+}
+
+/// `--rpy R,P,Y`: roll, pitch, yaw [deg], each finite.
+pub fn parse_rpy(s: &str) -> Result<[f64; 3], String> {
+    parse_named(s, &["R", "P", "Y"])
+}
+
+/// N comma-separated finite numbers, the error naming the form `names` (`X,Y,Z`).
+fn parse_named<const N: usize>(s: &str, names: &[&str]) -> Result<[f64; N], String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     if parts.len() != N {
-        let form = ["X", "Y", "Z"][..N.min(3)].join(",");
-        return Err(format!("expected {form}, got `{s}`"));
+        return Err(format!("expected {}, got `{s}`", names.join(",")));
     }
     let mut point = [0.0; N];
     for (x, v) in point.iter_mut().zip(parts) {

@@ -1,7 +1,8 @@
 //! `cableloop solve`: given positions of P, one JSON object per point and δt on stdout.
 
 use super::args::{
-    ContactArgs, SceneArgs, parse_coords, parse_loads, parse_point, planar_loads, spatial_loads,
+    ContactArgs, SceneArgs, parse_coords, parse_loads, parse_point, parse_rpy, planar_loads,
+    spatial_loads,
 };
 use super::progress::Progress;
 use cableloop::error::EXIT_SLACK;
@@ -34,7 +35,7 @@ pub struct SolveArgs {
     /// The desired orientation of a determined or redundant robot's MP, roll, pitch, yaw about
     /// frame b's fixed x, y, z axes [deg] (its winches fix the pose; an under-constrained
     /// robot's orientation follows from P) [default: 0,0,0, the MP level].
-    #[arg(long, value_name = "R,P,Y", value_parser = parse_point::<3>, allow_hyphen_values = true)]
+    #[arg(long, value_name = "R,P,Y", value_parser = parse_rpy, allow_hyphen_values = true)]
     rpy: Option<[f64; 3]>,
     /// Also settle each pose in the simulation (adds "sim" to each line): rapier2d or
     /// rapier3d, on a determined or redundant robot holding the winch lengths set there.

@@ -142,8 +142,19 @@ pub fn run_held(
     let tensions = scene.tensions.as_ref().ok_or_else(|| {
         Error::Arguments("run: a held robot's study needs the scene's [tensions]".into())
     })?;
-    let rows = run_held_path(scene, planar, tensions, sim, progress)?;
     let mut notes = Vec::new();
+    // As the planar run: without the parts there is no simulation, and the study goes on.
+    let sim = match sim {
+        Some(_) if scene.mechanism.is_none() => {
+            notes.push(format!(
+                "note: {}; the simulation columns stay out",
+                crate::sim::SimError::NoMechanism
+            ));
+            None
+        }
+        s => s,
+    };
+    let rows = run_held_path(scene, planar, tensions, sim, progress)?;
     let mut not_held = Vec::new();
     let mut unsettled = Vec::new();
     for r in &rows {
