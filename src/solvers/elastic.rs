@@ -92,6 +92,8 @@ struct Springs<'a> {
     rest: &'a [f64],
     m_fr: Vec<f64>,
     active: Vec<bool>,
+    /// The coordinates of q the MP moves in ([`coordinates`]).
+    keep: Vec<usize>,
 }
 
 /// Each cable's stretch ℓ_i − L_i at `pose` [m].
@@ -123,9 +125,8 @@ fn gradient(s: &Springs, pose: &Pose) -> Option<(DVector<f64>, Vec<f64>)> {
     if !s.robot.planar {
         return Some((g, t));
     }
-    let keep = coordinates(s.robot);
     Some((
-        DVector::from_iterator(keep.len(), keep.iter().map(|&k| g[k])),
+        DVector::from_iterator(s.keep.len(), s.keep.iter().map(|&k| g[k])),
         t,
     ))
 }
@@ -188,6 +189,7 @@ pub fn equilibrium(
         rest,
         m_fr,
         active: vec![true; n_cables],
+        keep: coordinates(robot),
     };
     let mut pose = start.clone();
     let mut iterations = 0;
@@ -295,8 +297,7 @@ struct Problem<'a, 'b> {
     rot0: Rotation3<f64>,
     /// q at the start: (p, 0, φ).
     q0: DVector<f64>,
-    /// Which of q's coordinates x holds.
-    keep: Vec<usize>,
+    /// The MP's coordinates (`springs.keep`).
     x: DVector<f64>,
 }
 
@@ -308,20 +309,19 @@ impl<'a, 'b> Problem<'a, 'b> {
         for (j, f) in pose.phi.iter().enumerate() {
             q0[6 + j] = *f;
         }
-        let keep = coordinates(springs.robot);
+        let keep = &springs.keep;
         let x = DVector::from_iterator(keep.len(), keep.iter().map(|&k| q0[k]));
         Self {
             springs,
             rot0: pose.rot_bp,
             q0,
-            keep,
             x,
         }
     }
 
     fn pose(&self, x: &DVector<f64>) -> Pose {
         let mut q = self.q0.clone();
-        for (&k, v) in self.keep.iter().zip(x.iter()) {
+        for (&k, v) in self.springs.keep.iter().zip(x.iter()) {
             q[k] = *v;
         }
         Pose {
