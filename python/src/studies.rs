@@ -248,30 +248,23 @@ impl PyScene {
                          winches fix its pose",
                     ));
                 }
-                let [x0, x1, y0, y1] = match input::sized(region, "region", "x0, x1, y0, y1")? {
-                    Some(r) => Region::new(r).map_err(|b| input(format!("region: {}", b.0)))?,
-                    None => scene.map_region(),
-                }
-                .bounds();
-                let [nx, ny] = match input::sized(grid, "grid", "nx, ny")? {
-                    Some(g) => Grid::new(g).map_err(|b| input(format!("grid: {}", b.0)))?,
-                    None => scene.map.grid,
-                }
-                .size();
+                let region = match input::sized(region, "region", "x0, x1, y0, y1")? {
+                    Some(r) => Some(Region::new(r).map_err(|b| input(format!("region: {}", b.0)))?),
+                    None => None,
+                };
+                let grid = match input::sized(grid, "grid", "nx, ny")? {
+                    Some(g) => Some(Grid::new(g).map_err(|b| input(format!("grid: {}", b.0)))?),
+                    None => None,
+                };
                 let delta_t = match delta_t {
-                    Some(d) if !d.is_none() => input::delta_t(&scene.study, Some(d))?,
-                    _ => scene.map_delta_t().values(),
+                    Some(d) if !d.is_none() => Some(input::delta_t(&scene.study, Some(d))?),
+                    _ => None,
                 };
+                let contact = input::contact(&scene.simulation, contact)?;
+                let spec = cableloop::study::spatial::SpatialMapSpec::in_plane(
+                    scene, region, grid, delta_t, contact,
+                );
                 let lifted = cableloop::scene::SpatialScene::lift(scene);
-                let spec = cableloop::study::spatial::SpatialMapSpec {
-                    region: [x0, x1, y0, y1, 0.0, 0.0],
-                    grid: [nx, ny, 1],
-                    delta_t: delta_t
-                        .into_iter()
-                        .map(cableloop::model::Loads::every)
-                        .collect(),
-                    contact: input::contact(&scene.simulation, contact)?,
-                };
                 return crate::spatial::map(py, &lifted, spec, out, &rec, progress);
             }
             Body::Planar { scene, .. } => scene,

@@ -126,18 +126,18 @@ impl MapArgs {
                     .into(),
             ));
         }
-        let [x0, x1, y0, y1] = match self.region {
-            None => scene.map_region().bounds(),
-            Some(RegionArg::Planar(r)) => r.bounds(),
+        let region = match self.region {
+            None => None,
+            Some(RegionArg::Planar(r)) => Some(r),
             Some(RegionArg::Box(_)) => {
                 return Err(Error::Arguments(
                     "map: --region takes X0,X1,Y0,Y1 on a planar scene".into(),
                 ));
             }
         };
-        let [nx, ny] = match self.grid {
-            None => scene.map.grid.size(),
-            Some(GridArg::Planar(g)) => g.size(),
+        let grid = match self.grid {
+            None => None,
+            Some(GridArg::Planar(g)) => Some(g),
             Some(GridArg::Spatial(_)) => {
                 return Err(Error::Arguments(
                     "map: --grid takes NX,NY on a planar scene".into(),
@@ -145,15 +145,11 @@ impl MapArgs {
             }
         };
         let delta_t = match self.delta_t.is_empty() {
-            true => scene.map_delta_t().values(),
-            false => planar_loads(&self.delta_t)?,
+            true => None,
+            false => Some(planar_loads(&self.delta_t)?),
         };
-        let spec = SpatialMapSpec {
-            region: [x0, x1, y0, y1, 0.0, 0.0],
-            grid: [nx, ny, 1],
-            delta_t: delta_t.into_iter().map(Loads::every).collect(),
-            contact: self.contact.model(&scene.simulation),
-        };
+        let contact = self.contact.model(&scene.simulation);
+        let spec = SpatialMapSpec::in_plane(scene, region, grid, delta_t, contact);
         self.write_spatial(&SpatialScene::lift(scene), spec)
     }
 

@@ -298,6 +298,27 @@ impl SpatialMapSpec {
         [lo[0] - 0.2, hi[0] + 0.2, lo[1] - 0.2, hi[1] + 0.2, z, z]
     }
 
+    /// The map of a planar scene's lift ([`crate::scene::SpatialScene::lift`]) over its plane
+    /// z = 0: `region` and `grid` (default the scene's `[map]` region and grid), the loads
+    /// `delta_t` on every loop (default the scene's `map.delta_t`), under `contact`.
+    pub fn in_plane(
+        scene: &crate::scene::Scene,
+        region: Option<crate::scene::Region>,
+        grid: Option<crate::scene::Grid>,
+        delta_t: Option<Vec<f64>>,
+        contact: ContactModel,
+    ) -> Self {
+        let [x0, x1, y0, y1] = region.unwrap_or_else(|| scene.map_region()).bounds();
+        let [nx, ny] = grid.unwrap_or(scene.map.grid).size();
+        let delta_t = delta_t.unwrap_or_else(|| scene.map_delta_t().values());
+        Self {
+            region: [x0, x1, y0, y1, 0.0, 0.0],
+            grid: [nx, ny, 1],
+            delta_t: delta_t.into_iter().map(Loads::every).collect(),
+            contact,
+        }
+    }
+
     /// The default grid: 21 × 21 × 1.
     pub const DEFAULT_GRID: [usize; 3] = [21, 21, 1];
 
