@@ -125,6 +125,8 @@ impl HeldMapOutcome {
 /// `run` on a held robot: the study and what the user should be told about it.
 pub struct HeldRunOutcome {
     pub rows: Vec<HeldRow>,
+    /// The scene's tension bounds the rows were held within.
+    pub tensions: crate::scene::Tensions,
     /// The simulation's contact model, when it ran.
     pub sim: Option<ContactModel>,
     pub notes: Vec<String>,
@@ -146,10 +148,7 @@ pub fn run_held(
     // As the planar run: without the parts there is no simulation, and the study goes on.
     let sim = match sim {
         Some(_) if scene.mechanism.is_none() => {
-            notes.push(format!(
-                "note: {}; the simulation columns stay out",
-                crate::sim::SimError::NoMechanism
-            ));
+            notes.push(super::run::no_mechanism_note());
             None
         }
         s => s,
@@ -175,15 +174,13 @@ pub fn run_held(
             not_held.join(", ")
         ));
     }
-    if !unsettled.is_empty() {
-        notes.push(format!(
-            "{} pose(s) did not settle in the simulation (results.csv `sim_slack` names the \
-             slack cables): {}",
-            unsettled.len(),
-            unsettled.join("; ")
-        ));
-    }
-    Ok(HeldRunOutcome { rows, sim, notes })
+    notes.extend(super::spatial::unsettled_note(&unsettled));
+    Ok(HeldRunOutcome {
+        rows,
+        tensions: *tensions,
+        sim,
+        notes,
+    })
 }
 
 impl HeldRunOutcome {
@@ -195,11 +192,8 @@ impl HeldRunOutcome {
         scene: &SpatialScene,
         rec: &Recording,
     ) -> Result<Written, Error> {
-        let tensions = scene.tensions.as_ref().ok_or_else(|| {
-            Error::Arguments("run: a held robot's study needs the scene's [tensions]".into())
-        })?;
         let mut w = Written::default();
-        let csv = report::held_results_csv(&scene.robot, tensions, &self.rows, self.sim)?;
+        let csv = report::held_results_csv(&scene.robot, &self.tensions, &self.rows, self.sim)?;
         w.file(dir, "results.csv", &csv)?;
         w.figures(&[report::write_held_figure(dir, &self.rows, self.sim)?]);
         if rec.any() {

@@ -45,10 +45,7 @@ pub fn run_path(
     let mut notes = Vec::new();
     let sim = match sim {
         Some(_) if scene.mechanism.is_none() => {
-            notes.push(format!(
-                "note: {}; the simulation columns stay out",
-                SimError::NoMechanism
-            ));
+            notes.push(no_mechanism_note());
             None
         }
         Some(contact) => Some(study::run_sim_study(
@@ -137,4 +134,12 @@ impl RunOutcome {
     pub fn record(&self, scene: &Scene, to: &record::Target) -> Result<(), record::RecordError> {
         record::write_run_recording(to, scene, &self.study, &self.drum, self.sim.as_ref())
     }
+}
+
+/// The note of a run whose scene has no `[mechanism]`: no simulation, the study goes on.
+pub(super) fn no_mechanism_note() -> String {
+    format!(
+        "note: {}; the simulation columns stay out",
+        SimError::NoMechanism
+    )
 }

@@ -44,15 +44,21 @@ pub fn run_spatial(
             _ => None,
         })
         .collect();
-    if !unsettled.is_empty() {
-        notes.push(format!(
+    notes.extend(unsettled_note(&unsettled));
+    Ok(SpatialRunOutcome { rows, sim, notes })
+}
+
+/// The note on the poses (`where: why` each) that did not settle in a spatial or held run's
+/// simulation, none without any.
+pub(super) fn unsettled_note(unsettled: &[String]) -> Option<String> {
+    (!unsettled.is_empty()).then(|| {
+        format!(
             "{} pose(s) did not settle in the simulation (results.csv `sim_slack` names the \
              slack cables): {}",
             unsettled.len(),
             unsettled.join("; ")
-        ));
-    }
-    Ok(SpatialRunOutcome { rows, sim, notes })
+        )
+    })
 }
 
 impl SpatialRunOutcome {
